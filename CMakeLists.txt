@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.22)
+project(bbplan VERSION 0.1.0 LANGUAGES CXX)
+
+option(BBPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(BBPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+find_package(NLopt REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+
+# Warnings are a per-target interface, not a directory-wide setting.
+add_library(bbplan_warnings INTERFACE)
+target_compile_options(bbplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+target_compile_features(bbplan_warnings INTERFACE cxx_std_20)
+
+add_subdirectory(src/rikc)
+add_subdirectory(src/instant)
+add_subdirectory(src/io)
+add_subdirectory(app)
+
+if(BBPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(BBPLAN_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS bbplan_rikc bbplan_instant bbplan_warnings EXPORT bbplanTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS bbplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/rikc src/instant DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bbplan FILES_MATCHING PATTERN "*.hpp")
+install(EXPORT bbplanTargets NAMESPACE bbplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
+configure_package_config_file(cmake/bbplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake
+                              INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)

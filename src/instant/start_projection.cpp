@@ -1,0 +1,87 @@
+#include "instant/start_projection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "instant/weighted_pseudoinverse.hpp"
+#include "rikc/forward_map.hpp"
+
+namespace bb::instant {
+namespace {
+std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, double d = 0.0) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
+  return buf;
+}
+}  // namespace
+
+StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t,
+                                  const JointVector& q_guess, const ProjectionOptions& options) {
+  const int n = chain.joint_coordinates();
+  if (q_guess.size() != n)
+    throw InvalidInput("start: expected " + std::to_string(n) + " joint coordinates, got " +
+                       std::to_string(q_guess.size()));
+  for (int i = 0; i < n; ++i)
+    if (q_guess[i] < chain.lower_limit(i) || q_guess[i] > chain.upper_limit(i))
+      throw InvalidInput("start: " + chain.coordinate_name(i) + " = " + format("%.6g", q_guess[i]) +
+                         " is outside its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
+  const auto& space = task.space();
+  rikc::check_compatible(chain, space);
+  TaskVector xt, x, e;
+  TaskJacobian J;
+  const JointMatrix I = JointMatrix::Identity(n, n);
+  WeightedPseudoinverse pinv;
+  JointVector q = q_guess, delta;
+  task.evaluate(t, xt, nullptr);
+  StartProjection out;
+  for (int it = 0;; ++it) {
+    rikc::forward_map(chain, space, q, x, &J);
+    rikc::task_difference(space, x, xt, e);
+    if (it == 0) out.initial_task_error = e.norm();
+    if (e.lpNorm<Eigen::Infinity>() <= options.task_tolerance) break;
+    if (it == options.max_iterations)
+      throw InvalidInput("start: the projection onto the task at t = " + format("%.6g", t) + " does not converge (task error " +
+                         format("%.3g", e.norm()) + " after " + std::to_string(it) +
+                         " Newton steps): the task point is unreachable from this start or the start is singular");
+    pinv.factor(J, I);
+    e = -e;
+    pinv.solve(e, delta);  // minimum-norm Newton step
+    q += delta;
+    out.iterations = it + 1;
+  }
+  out.q = q;
+  out.task_error = e.norm();
+  out.distance = (q - q_guess).norm();
+  for (int i = 0; i < n; ++i)
+    if (q[i] < chain.lower_limit(i) || q[i] > chain.upper_limit(i))
+      throw InvalidInput("start: projected onto the task, " + chain.coordinate_name(i) + " = " + format("%.6g", q[i]) +
+                         " leaves its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
+  if (out.distance > options.tolerance)
+    throw InvalidInput("start: the configuration is " + format("%.4g", out.distance) +
+                       " from the task at t = " + format("%.6g", t) + " (start.projection_tolerance is " +
+                       format("%.4g", options.tolerance) + "): give a start configuration on or near the task");
+  return out;
+}
+
+void check_reachable(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, int samples) {
+  const int np = chain.kinematic_joints();
+  double longest = 0.0;
+  for (int i = 0; i < np; ++i) longest = std::max(longest, chain.link_length(i));
+  const double reach = chain.reach();
+  const double inner = std::max(0.0, 2.0 * longest - reach);  // dead zone radius of a planar chain
+  TaskVector x;
+  for (int k = 0; k < samples; ++k) {
+    const double t = samples == 1 ? 0.0 : static_cast<double>(k) / (samples - 1);
+    task.evaluate(t, x, nullptr);
+    const double d = std::hypot(x[0], x[1]);
+    if (d > reach)
+      throw InvalidInput("task.motion: the point (" + format("%.6g, %.6g", x[0], x[1]) + ") at t = " + format("%.6g", t) +
+                         " is out of reach (distance " + format("%.6g > reach %.6g)", d, reach));
+    if (d < inner)
+      throw InvalidInput("task.motion: the point (" + format("%.6g, %.6g", x[0], x[1]) + ") at t = " + format("%.6g", t) +
+                         " is unreachable (distance " + format("%.6g < inner radius %.6g)", d, inner));
+  }
+}
+
+}  // namespace bb::instant

@@ -1,0 +1,71 @@
+#include "rikc/task_manipulation_path.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cstdio>
+
+namespace bb::rikc {
+
+TaskManipulationPath::TaskManipulationPath(TaskSpace space, std::shared_ptr<const MotionPath> motion,
+                                           std::shared_ptr<const CompliancePath> compliance)
+    : space_(space), motion_(std::move(motion)), compliance_(std::move(compliance)) {
+  if (!motion_) throw InvalidInput("task.motion: missing");
+  if (motion_->dim() != space_.kinematic_dim())
+    throw InvalidInput("task.motion: a " + space_.name() + " task needs " + std::to_string(space_.kinematic_dim()) +
+                       " kinematic coordinates per point, got " + std::to_string(motion_->dim()));
+  space_.compliance = compliance_ != nullptr;
+  if (compliance_ && compliance_->dim() != space_.kinematic_dim())
+    throw InvalidInput("task.compliance: a " + space_.name() + " task needs a " +
+                       std::to_string(space_.kinematic_dim()) + "x" + std::to_string(space_.kinematic_dim()) +
+                       " compliance, got " + std::to_string(compliance_->dim()) + "x" +
+                       std::to_string(compliance_->dim()));
+}
+
+void TaskManipulationPath::evaluate(double t, TaskVector& x, TaskVector* xdot) const {
+  const int mp = space_.kinematic_dim();
+  TwistVector xp, xpdot;
+  motion_->evaluate(t, &xp, xdot ? &xpdot : nullptr);
+  x.resize(space_.dim());
+  x.head(mp) = xp;
+  if (xdot) {
+    xdot->resize(space_.dim());
+    xdot->head(mp) = xpdot;
+  }
+  if (!compliance_) return;
+  const int mc = space_.compliance_dim();
+  ComplianceMatrix c, cdot;
+  compliance_->evaluate(t, &c, xdot ? &cdot : nullptr);
+  sort_upper(c, x.segment(mp, mc));
+  if (xdot) sort_upper(cdot, xdot->segment(mp, mc));
+}
+
+ComplianceMatrix TaskManipulationPath::compliance(double t) const {
+  if (!compliance_) throw InvalidInput("task.compliance: the task has no compliance path");
+  ComplianceMatrix c;
+  compliance_->evaluate(t, &c, nullptr);
+  return c;
+}
+
+void TaskManipulationPath::validate(int samples) const {
+  TaskVector x;
+  for (int k = 0; k < samples; ++k) {
+    const double t = samples == 1 ? 0.0 : static_cast<double>(k) / (samples - 1);
+    evaluate(t, x, nullptr);
+    if (!x.allFinite()) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "task: the path is not finite at t = %.6g", t);
+      throw InvalidInput(buf);
+    }
+    if (!compliance_) continue;
+    const ComplianceMatrix c = compliance(t);
+    const Eigen::SelfAdjointEigenSolver<ComplianceMatrix> eig(c, Eigen::EigenvaluesOnly);
+    if (!(eig.eigenvalues().minCoeff() > 0.0)) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf,
+                    "task.compliance: not positive definite at t = %.6g (smallest eigenvalue %.6g)", t,
+                    eig.eigenvalues().minCoeff());
+      throw InvalidInput(buf);
+    }
+  }
+}
+
+}  // namespace bb::rikc

@@ -1,0 +1,33 @@
+#pragma once
+// A task manipulation path x(t) = [x_p(t); x_c(t)], t in [0, 1] (Sec. 2.2.2), with its analytic
+// derivative: a motion path and, for compliance tasks, a compliance path.
+#include <memory>
+
+#include "rikc/compliance_path.hpp"
+#include "rikc/motion_path.hpp"
+#include "rikc/task_space.hpp"
+
+namespace bb::rikc {
+
+class TaskManipulationPath {
+ public:
+  /// compliance may be null (kinematics-only task). Throws bb::InvalidInput when the motion or the
+  /// compliance does not fit the task space.
+  TaskManipulationPath(TaskSpace space, std::shared_ptr<const MotionPath> motion,
+                       std::shared_ptr<const CompliancePath> compliance);
+
+  [[nodiscard]] const TaskSpace& space() const { return space_; }
+  /// x(t), and dx/dt when xdot is given.
+  void evaluate(double t, TaskVector& x, TaskVector* xdot = nullptr) const;
+  [[nodiscard]] ComplianceMatrix compliance(double t) const;
+  /// Checks that C_x(t) is symmetric positive definite at `samples` uniform times; throws
+  /// bb::InvalidInput naming the first time where it is not.
+  void validate(int samples = 1001) const;
+
+ private:
+  TaskSpace space_;
+  std::shared_ptr<const MotionPath> motion_;
+  std::shared_ptr<const CompliancePath> compliance_;
+};
+
+}  // namespace bb::rikc
