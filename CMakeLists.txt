@@ -20,7 +20,9 @@ find_package(Boost 1.74 REQUIRED)
 
 # Warnings are a per-target interface, not a directory-wide setting.
 add_library(bbplan_warnings INTERFACE)
-target_compile_options(bbplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+target_compile_options(bbplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # GCC 12 reports -Wrestrict false positives inside std::string's operator+ (GCC bug 105329).
+  $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 target_compile_features(bbplan_warnings INTERFACE cxx_std_20)
 
 add_subdirectory(src/rikc)

@@ -1,0 +1,306 @@
+#include "io/config.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+
+#include "rikc/forward_map.hpp"
+
+namespace bb::io {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+rikc::SplineEnd parse_spline_end(const ConfigNode& parent) {
+  const auto n = parent.find("end_conditions");
+  if (!n) return rikc::SplineEnd::kNotAKnot;
+  return n->as_choice({"not_a_knot", "natural"}) == "natural" ? rikc::SplineEnd::kNatural : rikc::SplineEnd::kNotAKnot;
+}
+
+TwistVector to_twist(const std::vector<double>& v) {
+  TwistVector t(static_cast<Eigen::Index>(v.size()));
+  for (size_t i = 0; i < v.size(); ++i) t[static_cast<Eigen::Index>(i)] = v[i];
+  return t;
+}
+
+std::vector<std::optional<rikc::JointInterval>> parse_limits(const ConfigNode& n, size_t np, double unit) {
+  if (n.size() != np) n.fail("expected " + std::to_string(np) + " entries (one per joint, null for none), got " + std::to_string(n.size()));
+  std::vector<std::optional<rikc::JointInterval>> out(np);
+  for (size_t i = 0; i < np; ++i) {
+    const ConfigNode e = n[i];
+    if (e.is_null()) continue;
+    const auto v = e.as_doubles(2);
+    if (!(v[0] < v[1])) e.fail("expected [lower, upper] with lower < upper");
+    out[i] = rikc::JointInterval{v[0] * unit, v[1] * unit};
+  }
+  return out;
+}
+
+std::shared_ptr<const rikc::MotionPath> parse_motion(const ConfigNode& n, int mp) {
+  n.expect_map();
+  const auto type = n.at("type").as_choice({"linear", "circle", "spline"});
+  if (type == "linear") {
+    n.allow_keys({"type", "start", "end"});
+    return std::make_shared<rikc::LinearMotion>(to_twist(n.at("start").as_doubles(static_cast<size_t>(mp))),
+                                                to_twist(n.at("end").as_doubles(static_cast<size_t>(mp))));
+  }
+  if (type == "circle") {
+    n.allow_keys({"type", "center", "radius", "phase", "turns", "orientation"});
+    const auto c = n.at("center").as_doubles(2);
+    const double radius = n.at("radius").as_double();
+    if (!(radius > 0.0)) n.at("radius").fail("expected a positive radius");
+    std::shared_ptr<const rikc::ScalarProfile> orientation;
+    if (mp == 3) orientation = std::make_shared<rikc::ScalarProfile>(parse_profile(n.at("orientation")));
+    else if (n.has("orientation")) n.at("orientation").fail("only general_planar tasks have an orientation");
+    return std::make_shared<rikc::CircleMotion>(Vector2(c[0], c[1]), radius, n.get("phase", 0.0), n.get("turns", 1.0),
+                                                orientation);
+  }
+  n.allow_keys({"type", "waypoints", "end_conditions"});
+  const ConfigNode w = n.at("waypoints");
+  const size_t k = w.size();
+  if (k < 2) w.fail("expected at least 2 waypoints, got " + std::to_string(k));
+  Eigen::MatrixXd values(static_cast<Eigen::Index>(k), mp);
+  for (size_t i = 0; i < k; ++i) {
+    const auto p = w[i].as_doubles(static_cast<size_t>(mp));
+    for (int j = 0; j < mp; ++j) values(static_cast<Eigen::Index>(i), j) = p[static_cast<size_t>(j)];
+  }
+  return std::make_shared<rikc::SplineMotion>(rikc::CubicSpline(std::move(values), parse_spline_end(n)));
+}
+
+std::shared_ptr<const rikc::CompliancePath> parse_compliance(const ConfigNode& n, int mp) {
+  n.expect_map();
+  const auto type = n.at("type").as_choice({"linear", "eigen"});
+  if (type == "linear") {
+    n.allow_keys({"type", "start", "end"});
+    return std::make_shared<rikc::LinearCompliance>(parse_compliance_matrix(n.at("start"), mp),
+                                                    parse_compliance_matrix(n.at("end"), mp));
+  }
+  n.allow_keys({"type", "lambda1", "aspect_ratio", "lambda2", "angle", "rotational"});
+  rikc::EigenCompliance::Profiles p;
+  if (n.has("lambda1") == n.has("aspect_ratio")) n.fail("give exactly one of lambda1 and aspect_ratio");
+  if (n.has("lambda1")) p.lambda1 = parse_profile(n.at("lambda1"));
+  if (n.has("aspect_ratio")) p.aspect_ratio = parse_profile(n.at("aspect_ratio"));
+  p.lambda2 = parse_profile(n.at("lambda2"));
+  if (n.has("angle")) p.angle = parse_profile(n.at("angle"));
+  if (mp == 3) p.rotational = parse_profile(n.at("rotational"));
+  else if (n.has("rotational")) n.at("rotational").fail("only general_planar tasks have a rotational compliance");
+  return std::make_shared<rikc::EigenCompliance>(std::move(p));
+}
+
+}  // namespace
+
+rikc::ScalarProfile parse_profile(const ConfigNode& n) {
+  if (n.is_scalar()) return rikc::ScalarProfile::constant(n.as_double());
+  n.expect_map();
+  if (n.has("linear")) {
+    n.allow_keys({"linear"});
+    const auto v = n.at("linear").as_doubles(2);
+    return rikc::ScalarProfile::linear(v[0], v[1]);
+  }
+  if (n.has("power")) {
+    n.allow_keys({"power"});
+    const ConfigNode p = n.at("power");
+    p.allow_keys({"offset", "scale", "base"});
+    const double base = p.at("base").as_double();
+    if (!(base > 0.0)) p.at("base").fail("expected a positive base");
+    return rikc::ScalarProfile::power(p.get("offset", 0.0), p.get("scale", 1.0), base);
+  }
+  if (n.has("spline")) {
+    n.allow_keys({"spline", "end_conditions"});
+    const auto v = n.at("spline").as_doubles();
+    if (v.size() < 2) n.at("spline").fail("expected at least 2 values");
+    return rikc::ScalarProfile::spline(v, parse_spline_end(n));
+  }
+  n.fail("expected a number or one of {linear: [a, b]}, {power: {offset, scale, base}}, {spline: [...]}");
+}
+
+ComplianceMatrix parse_compliance_matrix(const ConfigNode& n, int mp) {
+  ComplianceMatrix c = ComplianceMatrix::Zero(mp, mp);
+  if (n.size() != static_cast<size_t>(mp))
+    n.fail("expected a " + std::to_string(mp) + "x" + std::to_string(mp) + " matrix or its " + std::to_string(mp) +
+           " diagonal entries, got " + std::to_string(n.size()) + " entries");
+  if (n[0].is_scalar()) {
+    const auto d = n.as_doubles();
+    for (int i = 0; i < mp; ++i) c(i, i) = d[static_cast<size_t>(i)];
+  } else {
+    for (int i = 0; i < mp; ++i) {
+      const auto row = n[static_cast<size_t>(i)].as_doubles(static_cast<size_t>(mp));
+      for (int j = 0; j < mp; ++j) c(i, j) = row[static_cast<size_t>(j)];
+    }
+    if ((c - c.transpose()).cwiseAbs().maxCoeff() > 1e-12 * std::max(1.0, c.cwiseAbs().maxCoeff()))
+      n.fail("the compliance matrix is not symmetric");
+  }
+  const Eigen::SelfAdjointEigenSolver<ComplianceMatrix> eig(c, Eigen::EigenvaluesOnly);
+  if (!(eig.eigenvalues().minCoeff() > 0.0)) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "the compliance matrix is not positive definite (smallest eigenvalue %.6g)",
+                  eig.eigenvalues().minCoeff());
+    n.fail(buf);
+  }
+  return c;
+}
+
+rikc::PlanarChain parse_robot(const ConfigNode& n) {
+  n.allow_keys({"links", "joint_limits", "joint_limits_deg", "vsa", "gravity", "transmission_ratios"});
+  rikc::PlanarChain::Parameters p;
+  p.link_lengths = n.at("links").as_doubles();
+  const size_t np = p.link_lengths.size();
+  if (n.has("joint_limits") && n.has("joint_limits_deg")) n.fail("give joint_limits or joint_limits_deg, not both");
+  if (auto l = n.find("joint_limits")) p.joint_limits = parse_limits(*l, np, 1.0);
+  if (auto l = n.find("joint_limits_deg")) p.joint_limits = parse_limits(*l, np, kDeg);
+  if (auto v = n.find("vsa")) {
+    v->allow_keys({"c0", "xi", "compliance_limits"});
+    rikc::VsaProfile vsa;
+    vsa.c0 = v->get("c0", vsa.c0);
+    vsa.xi = v->get("xi", vsa.xi);
+    if (auto lim = v->find("compliance_limits")) {
+      const auto c = lim->as_doubles(2);
+      if (!(c[0] > 0.0 && c[1] > c[0])) lim->fail("expected [c_min, c_max] with 0 < c_min < c_max");
+      vsa.compliance_min = c[0];
+      vsa.compliance_max = c[1];
+    }
+    if (!(vsa.c0 > 0.0)) v->at("c0").fail("expected a positive number");
+    if (!(vsa.xi > 0.0)) v->at("xi").fail("expected a positive number");
+    p.vsa = vsa;
+  }
+  if (auto g = n.find("gravity")) {
+    g->allow_keys({"weights"});
+    const ConfigNode w = g->at("weights");
+    if (w.is_scalar()) {
+      if (w.as_string() != "proportional") w.fail("expected a list of link weights or 'proportional'");
+      double total = 0.0;
+      for (double l : p.link_lengths) total += l;
+      for (double l : p.link_lengths) p.gravity_weights.push_back(l / total);
+    } else {
+      p.gravity_weights = w.as_doubles(np);
+    }
+  }
+  if (auto t = n.find("transmission_ratios")) p.transmission_ratios = t->as_doubles(np);
+  return rikc::PlanarChain(std::move(p));
+}
+
+rikc::TaskManipulationPath parse_task(const ConfigNode& n) {
+  n.allow_keys({"space", "motion", "compliance"});
+  rikc::TaskSpace space;
+  space.kind = n.at("space").as_choice({"particle_planar", "general_planar"}) == "general_planar"
+                   ? rikc::TaskKind::kGeneralPlanar
+                   : rikc::TaskKind::kParticlePlanar;
+  const int mp = space.kinematic_dim();
+  auto motion = parse_motion(n.at("motion"), mp);
+  std::shared_ptr<const rikc::CompliancePath> compliance;
+  if (auto c = n.find("compliance")) compliance = parse_compliance(*c, mp);
+  space.compliance = compliance != nullptr;
+  rikc::TaskManipulationPath task(space, std::move(motion), std::move(compliance));
+  task.validate();
+  return task;
+}
+
+JointVector parse_start(const ConfigNode& n, const rikc::PlanarChain& chain) {
+  n.allow_keys({"angles", "angles_deg", "compliances", "projection_tolerance"});
+  const int np = chain.kinematic_joints();
+  if (n.has("angles") == n.has("angles_deg")) n.fail("give exactly one of angles (radians) and angles_deg");
+  const bool deg = n.has("angles_deg");
+  const ConfigNode a = n.at(deg ? "angles_deg" : "angles");
+  const auto angles = a.as_doubles(static_cast<size_t>(np));
+  JointVector q(chain.joint_coordinates());
+  for (int i = 0; i < np; ++i) q[i] = angles[static_cast<size_t>(i)] * (deg ? kDeg : 1.0);
+  if (chain.has_vsa()) {
+    const ConfigNode c = n.at("compliances");
+    const auto qc = c.as_doubles(static_cast<size_t>(np));
+    for (int i = 0; i < np; ++i) {
+      const double v = qc[static_cast<size_t>(i)];
+      if (v < chain.vsa().compliance_min || v > chain.vsa().compliance_max) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%.6g is outside the compliance limits [%.6g, %.6g] of robot.vsa", v,
+                      chain.vsa().compliance_min, chain.vsa().compliance_max);
+        c[static_cast<size_t>(i)].fail(buf);
+      }
+      q[np + i] = v;
+    }
+  } else if (n.has("compliances")) {
+    n.at("compliances").fail("the chain is rigid (no robot.vsa): a start has no compliances");
+  }
+  for (int i = 0; i < np; ++i)
+    if (q[i] < chain.lower_limit(i) || q[i] > chain.upper_limit(i))
+      a[static_cast<size_t>(i)].fail("the angle is outside the joint limits of robot.joint_limits");
+  return q;
+}
+
+instant::InstantaneousOptions parse_planner(const ConfigNode& n, const rikc::PlanarChain& chain) {
+  n.allow_keys({"criterion", "t_start", "t_stop", "max_step", "initial_step", "min_step", "relative_tolerance",
+                "absolute_tolerance", "task_tolerance", "newton_tolerance", "max_newton_iterations", "event_tolerance",
+                "max_condition", "rank_tolerance", "max_steps", "presaturated"});
+  instant::InstantaneousOptions o;
+  if (auto c = n.find("criterion"))
+    o.criterion = c->as_choice({"actuator", "joint"}) == "joint" ? rikc::Criterion::kJointVelocity
+                                                                 : rikc::Criterion::kActuatorVelocity;
+  o.t_start = n.get("t_start", o.t_start);
+  o.t_stop = n.get("t_stop", o.t_stop);
+  for (const auto* key : {"t_start", "t_stop"})
+    if (auto v = n.find(key); v && (v->as_double() < 0.0 || v->as_double() > 1.0)) v->fail("expected a time in [0, 1]");
+  o.max_step = n.get("max_step", o.max_step);
+  o.initial_step = n.get("initial_step", o.initial_step);
+  o.min_step = n.get("min_step", o.min_step);
+  o.relative_tolerance = n.get("relative_tolerance", o.relative_tolerance);
+  o.absolute_tolerance = n.get("absolute_tolerance", o.absolute_tolerance);
+  o.task_tolerance = n.get("task_tolerance", o.task_tolerance);
+  o.newton_tolerance = n.get("newton_tolerance", o.newton_tolerance);
+  o.max_newton_iterations = n.get("max_newton_iterations", o.max_newton_iterations);
+  o.event_tolerance = n.get("event_tolerance", o.event_tolerance);
+  o.max_condition = n.get("max_condition", o.max_condition);
+  o.rank_tolerance = n.get("rank_tolerance", o.rank_tolerance);
+  o.max_steps = n.get("max_steps", o.max_steps);
+  if (auto ps = n.find("presaturated")) {
+    for (size_t i = 0; i < ps->size(); ++i) {
+      const ConfigNode e = (*ps)[i];
+      e.allow_keys({"coordinate", "limit"});
+      const auto name = e.at("coordinate").as_string();
+      int index = -1;
+      for (int k = 0; k < chain.joint_coordinates(); ++k)
+        if (chain.coordinate_name(k) == name) index = k;
+      if (index < 0) e.at("coordinate").fail("no joint coordinate named '" + name + "'");
+      o.presaturated.push_back({index, e.at("limit").as_choice({"lower", "upper"}) == "upper"});
+    }
+  }
+  try {
+    o.validate();
+  } catch (const InvalidInput& e) {
+    throw ConfigError(e.what());
+  }
+  return o;
+}
+
+Config parse_config(const YAML::Node& root, const std::string& source) {
+  Config c;
+  c.source = source;
+  c.raw = root;
+  const ConfigNode top(root, "");  // error paths start at the top-level key: "robot.links[1]"
+  if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping with keys robot, task, start, planner");
+  top.allow_keys({"robot", "task", "start", "planner", "name", "description"});
+  c.chain.emplace(parse_robot(top.at("robot")));
+  c.task.emplace(parse_task(top.at("task")));
+  rikc::check_compatible(*c.chain, c.task->space());
+  instant::check_reachable(*c.chain, *c.task);
+  if (auto start = top.find("start")) {
+    c.start = parse_start(*start, *c.chain);
+    c.projection.tolerance = start->get("projection_tolerance", c.projection.tolerance);
+    if (!(c.projection.tolerance > 0.0)) start->at("projection_tolerance").fail("expected a positive distance");
+  }
+  if (auto planner = top.find("planner")) c.planner = parse_planner(*planner, *c.chain);
+  return c;
+}
+
+Config load_config(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the config file");
+  YAML::Node root;
+  try {
+    root = YAML::Load(in);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(path + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  return parse_config(root, path);
+}
+
+}  // namespace bb::io

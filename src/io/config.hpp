@@ -1,0 +1,38 @@
+#pragma once
+// The YAML config of a run (docs/config.md): robot, task, start configuration and planner options.
+// It maps onto the parameter structs of the modules; their in-class defaults are the defaults.
+#include <optional>
+#include <string>
+
+#include "instant/instantaneous_planner.hpp"
+#include "instant/start_projection.hpp"
+#include "io/config_node.hpp"
+#include "rikc/planar_chain.hpp"
+#include "rikc/task_manipulation_path.hpp"
+
+namespace bb::io {
+
+struct Config {
+  std::string source;  ///< file name, for messages
+  std::optional<rikc::PlanarChain> chain;
+  std::optional<rikc::TaskManipulationPath> task;
+  std::optional<JointVector> start;  ///< the given start configuration (before projection)
+  instant::ProjectionOptions projection;
+  instant::InstantaneousOptions planner;
+  YAML::Node raw;  ///< the parsed document, echoed into outputs
+};
+
+/// Parses and validates a whole config; throws ConfigError / bb::InvalidInput with the key path.
+[[nodiscard]] Config parse_config(const YAML::Node& root, const std::string& source);
+/// Reads a file; a missing file or a YAML syntax error is a ConfigError naming the file and line.
+[[nodiscard]] Config load_config(const std::string& path);
+
+// The pieces, for reuse by later commands.
+[[nodiscard]] rikc::PlanarChain parse_robot(const ConfigNode& node);
+[[nodiscard]] rikc::TaskManipulationPath parse_task(const ConfigNode& node);
+[[nodiscard]] rikc::ScalarProfile parse_profile(const ConfigNode& node);
+[[nodiscard]] ComplianceMatrix parse_compliance_matrix(const ConfigNode& node, int mp);
+[[nodiscard]] JointVector parse_start(const ConfigNode& node, const rikc::PlanarChain& chain);
+[[nodiscard]] instant::InstantaneousOptions parse_planner(const ConfigNode& node, const rikc::PlanarChain& chain);
+
+}  // namespace bb::io

@@ -1,0 +1,156 @@
+#include "io/output.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "io/config_node.hpp"
+
+#ifndef BBPLAN_VERSION
+#define BBPLAN_VERSION "unknown"
+#endif
+
+namespace bb::io {
+
+const char* version() { return BBPLAN_VERSION; }
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
+  namespace fs = std::filesystem;
+  if (path.has_parent_path()) fs::create_directories(path.parent_path());
+  std::random_device rd;
+  const fs::path tmp = path.parent_path() / ("." + path.filename().string() + ".tmp" + std::to_string(rd()));
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw InvalidInput("output: cannot write " + tmp.string());
+    out << content;
+    out.flush();
+    if (!out) {
+      fs::remove(tmp);
+      throw InvalidInput("output: writing " + tmp.string() + " failed");
+    }
+  }
+  fs::rename(tmp, path);
+}
+
+void check_finite(const nlohmann::json& value, const std::string& where) {
+  if (value.is_number_float() && !std::isfinite(value.get<double>()))
+    throw InvalidInput("output: refusing to write a non-finite number at " + (where.empty() ? "/" : where));
+  if (value.is_object())
+    for (auto it = value.begin(); it != value.end(); ++it) check_finite(it.value(), where + "/" + it.key());
+  if (value.is_array())
+    for (size_t i = 0; i < value.size(); ++i) check_finite(value[i], where + "/" + std::to_string(i));
+}
+
+std::string path_csv(const rikc::PlanarChain& chain, const instant::InstantaneousResult& result) {
+  const int n = chain.joint_coordinates();
+  std::ostringstream out;
+  out.precision(17);
+  out << "t";
+  for (int i = 0; i < n; ++i) out << ',' << chain.coordinate_name(i);
+  for (int i = 0; i < n; ++i) out << ",phi" << (chain.has_vsa() ? (i < n / 2 ? "p" : "c") : "")
+                                  << (chain.has_vsa() ? i % (n / 2) + 1 : i + 1);
+  out << ",cond,cost_rate\n";
+  for (const auto& s : result.samples) {
+    auto put = [&](double v, const char* what) {
+      if (!std::isfinite(v))
+        throw InvalidInput(std::string("output: refusing to write a non-finite ") + what + " at t = " + std::to_string(s.t));
+      out << v;
+    };
+    put(s.t, "time");
+    for (int i = 0; i < n; ++i) out << ',', put(s.q[i], "joint coordinate");
+    for (int i = 0; i < n; ++i) out << ',', put(s.phi[i], "actuator coordinate");
+    out << ',', put(s.condition, "condition number");
+    out << ',', put(s.cost_rate, "cost rate");
+    out << '\n';
+  }
+  return out.str();
+}
+
+nlohmann::json instantaneous_summary(const rikc::PlanarChain& chain, const instant::InstantaneousResult& result,
+                                     const instant::StartProjection& projection) {
+  using nlohmann::json;
+  json events = json::array();
+  for (const auto& e : result.events)
+    events.push_back({{"t", e.t},
+                      {"kind", e.kind == instant::LimitEvent::Kind::kSaturate ? "saturate" : "release"},
+                      {"coordinate", chain.coordinate_name(e.coordinate)},
+                      {"limit", e.upper ? "upper" : "lower"}});
+  double max_cond = 0.0;
+  for (const auto& s : result.samples) max_cond = std::max(max_cond, s.condition);
+  json start_q = json::array();
+  for (int i = 0; i < projection.q.size(); ++i) start_q.push_back(projection.q[i]);
+  return json{{"status", result.completed() ? "completed" : "terminated"},
+              {"reason", instant::to_string(result.reason)},
+              {"message", result.message},
+              {"t_end", result.t_end},
+              {"max_task_error", result.max_task_error},
+              {"cost", result.cost},
+              {"events", events},
+              {"max_condition", max_cond},
+              {"samples", result.samples.size()},
+              {"accepted_steps", result.accepted_steps},
+              {"rejected_steps", result.rejected_steps},
+              {"start_projection",
+               {{"distance", projection.distance},
+                {"initial_task_error", projection.initial_task_error},
+                {"iterations", projection.iterations},
+                {"q", start_q}}},
+              {"version", version()}};
+}
+
+}  // namespace bb::io
+
+namespace bb::io {
+
+nlohmann::json planner_options_json(const rikc::PlanarChain& chain, const instant::InstantaneousOptions& o) {
+  nlohmann::json presat = nlohmann::json::array();
+  for (const auto& p : o.presaturated)
+    presat.push_back({{"coordinate", chain.coordinate_name(p.coordinate)}, {"limit", p.upper ? "upper" : "lower"}});
+  return {{"criterion", o.criterion == rikc::Criterion::kJointVelocity ? "joint" : "actuator"},
+          {"t_start", o.t_start},
+          {"t_stop", o.t_stop},
+          {"max_step", o.max_step},
+          {"initial_step", o.initial_step},
+          {"min_step", o.min_step},
+          {"relative_tolerance", o.relative_tolerance},
+          {"absolute_tolerance", o.absolute_tolerance},
+          {"task_tolerance", o.task_tolerance},
+          {"newton_tolerance", o.newton_tolerance},
+          {"max_newton_iterations", o.max_newton_iterations},
+          {"event_tolerance", o.event_tolerance},
+          {"max_condition", o.max_condition},
+          {"rank_tolerance", o.rank_tolerance},
+          {"max_steps", o.max_steps},
+          {"presaturated", presat}};
+}
+
+nlohmann::json yaml_to_json(const YAML::Node& node) {
+  using nlohmann::json;
+  if (!node || node.IsNull()) return nullptr;
+  if (node.IsScalar()) {
+    const auto& s = node.Scalar();
+    try {
+      size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used == s.size() && std::isfinite(v)) return v;
+    } catch (const std::exception&) {
+    }
+    if (s == "true") return true;
+    if (s == "false") return false;
+    return s;
+  }
+  if (node.IsSequence()) {
+    json a = json::array();
+    for (const auto& e : node) a.push_back(yaml_to_json(e));
+    return a;
+  }
+  json o = json::object();
+  for (const auto& kv : node) o[kv.first.as<std::string>()] = yaml_to_json(kv.second);
+  return o;
+}
+
+}  // namespace bb::io

@@ -1,0 +1,39 @@
+#pragma once
+// Output files: written atomically (a temporary file in the same folder, then a rename) so that an
+// interrupted run leaves no half-written result, and checked so that no NaN or infinity is written.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+#include <string>
+
+#include "instant/instantaneous_planner.hpp"
+#include "instant/start_projection.hpp"
+#include "rikc/planar_chain.hpp"
+
+namespace bb::io {
+
+/// The toolkit's version, recorded in every output file.
+[[nodiscard]] const char* version();
+
+/// Writes `content` to `path` through a temporary file and a rename; creates missing folders.
+void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+/// Throws bb::InvalidInput naming the first non-finite number in `value` (by its JSON path).
+void check_finite(const nlohmann::json& value, const std::string& where = "");
+
+/// The joint path as CSV: t, the joint coordinates, phi_1..phi_n, cond, cost_rate.
+[[nodiscard]] std::string path_csv(const rikc::PlanarChain& chain, const instant::InstantaneousResult& result);
+
+/// summary.json of an instantaneous run (status, t_end, max_task_error, cost, events, ...).
+[[nodiscard]] nlohmann::json instantaneous_summary(const rikc::PlanarChain& chain,
+                                                   const instant::InstantaneousResult& result,
+                                                   const instant::StartProjection& projection);
+
+/// Every planner option, resolved (defaults included), as recorded in summary.json.
+[[nodiscard]] nlohmann::json planner_options_json(const rikc::PlanarChain& chain,
+                                                  const instant::InstantaneousOptions& options);
+
+/// A YAML document as JSON (scalars that read as numbers become numbers), to echo parameters.
+[[nodiscard]] nlohmann::json yaml_to_json(const YAML::Node& node);
+
+}  // namespace bb::io
