@@ -1,1 +1,18 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+function(bbplan_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE bbplan::io GTest::gtest_main bbplan_warnings)
+  target_compile_definitions(${name} PRIVATE BBPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+bbplan_test(test_rikc rikc/test_forward_map.cpp rikc/test_actuator_map.cpp rikc/test_task_paths.cpp)
+bbplan_test(test_instant instant/test_weighted_pseudoinverse.cpp instant/test_sns.cpp
+            instant/test_instantaneous_planner.cpp)
+bbplan_test(test_allocation instant/test_allocation.cpp)
+bbplan_test(test_io io/test_config.cpp)
+
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})

@@ -35,19 +35,38 @@ StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::Ta
   JointVector q = q_guess, delta;
   task.evaluate(t, xt, nullptr);
   StartProjection out;
-  for (int it = 0;; ++it) {
-    rikc::forward_map(chain, space, q, x, &J);
-    rikc::task_difference(space, x, xt, e);
-    if (it == 0) out.initial_task_error = e.norm();
-    if (e.lpNorm<Eigen::Infinity>() <= options.task_tolerance) break;
+  rikc::forward_map(chain, space, q, x, &J);
+  rikc::task_difference(space, x, xt, e);
+  out.initial_task_error = e.norm();
+  for (int it = 0; e.lpNorm<Eigen::Infinity>() > options.task_tolerance; ++it) {
     if (it == options.max_iterations)
       throw InvalidInput("start: the projection onto the task at t = " + format("%.6g", t) + " does not converge (task error " +
                          format("%.3g", e.norm()) + " after " + std::to_string(it) +
                          " Newton steps): the task point is unreachable from this start or the start is singular");
     pinv.factor(J, I);
-    e = -e;
-    pinv.solve(e, delta);  // minimum-norm Newton step
-    q += delta;
+    TaskVector minus_e = -e;
+    pinv.solve(minus_e, delta);  // minimum-norm Newton step
+    // Backtracking: halve the step until the task error decreases.
+    const double before = e.norm();
+    double step = 1.0, after = before;
+    JointVector trial;
+    for (int k = 0; k < 30; ++k, step *= 0.5) {
+      trial = q + step * delta;
+      rikc::forward_map(chain, space, trial, x, nullptr);
+      rikc::task_difference(space, x, xt, e);
+      after = e.norm();
+      if (after < before) break;
+    }
+    if (!(after < before)) {  // no descent: converged to rounding, or stuck
+      rikc::forward_map(chain, space, q, x, &J);
+      rikc::task_difference(space, x, xt, e);
+      if (before <= 1e-10) break;
+      throw InvalidInput("start: the projection onto the task at t = " + format("%.6g", t) + " stalls at task error " +
+                         format("%.3g", before) + ": the task point is unreachable from this start or the start is singular");
+    }
+    q = trial;
+    rikc::forward_map(chain, space, q, x, &J);
+    rikc::task_difference(space, x, xt, e);
     out.iterations = it + 1;
   }
   out.q = q;

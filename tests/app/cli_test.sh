@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# Command-line tests of bbplan: the Ch. 2 experiments run and write complete outputs; bad input
+# fails with exit code 2 and one line naming the offending key or value.
+# usage: cli_test.sh BBPLAN SOURCE_DIR
+set -u
+bbplan=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+ok() { passed=$((passed + 1)); }
+bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
+
+# A JSON reader that needs nothing beyond Python's standard library.
+json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2], {}, {'d': d}))" "$1" "$2"; }
+
+# 1. every experiment runs; summary.json has the documented keys; the path has no NaN
+for cfg in "$src"/experiments/ch2_*.yaml; do
+  name=$(basename "$cfg" .yaml)
+  if "$bbplan" instantaneous "$cfg" --out "$work/$name" 2>"$work/$name.err"; then ok; else bad "$name exited $?: $(cat "$work/$name.err")"; continue; fi
+  for key in status t_end max_task_error cost events; do
+    [ "$(json_get "$work/$name/summary.json" "'$key' in d")" = True ] && ok || bad "$name: summary.json lacks $key"
+  done
+  grep -qiE 'nan|inf' "$work/$name/path.csv" && bad "$name: path.csv has a non-finite value" || ok
+  [ "$(head -1 "$work/$name/path.csv" | cut -d, -f1)" = t ] && ok || bad "$name: path.csv header"
+  ls -a "$work/$name" | grep -q '\.tmp' && bad "$name: a temporary file was left" || ok
+done
+[ "$(json_get "$work/ch2_5r_general_joint/summary.json" "d['status']")" = terminated ] && ok || bad "5R joint run should terminate"
+[ "$(json_get "$work/ch2_5r_general_joint/summary.json" "[e['coordinate'] for e in d['events']]")" = "['qc3', 'qc3']" ] && ok || bad "5R joint events"
+[ "$(json_get "$work/ch2_5r_general_actuator/summary.json" "d['status']")" = completed ] && ok || bad "5R actuator run should complete"
+
+# 2. eval prints the maps
+"$bbplan" eval "$src/experiments/ch2_3r_vsa_push.yaml" --q 1.8,-2.6,0.75,0.19,0.07,5.9 --t 0.5 >"$work/eval.json" 2>&1 && ok || bad "eval exited non-zero: $(cat "$work/eval.json")"
+[ "$(json_get "$work/eval.json" "sorted(d.keys())")" = "['J', 'J_phi', 'W', 'f', 'h', 't', 'x', 'xdot']" ] && ok || bad "eval keys: $(cat "$work/eval.json" | head -3)"
+[ "$(json_get "$work/eval.json" "(len(d['J']), len(d['J'][0]))")" = "(5, 6)" ] && ok || bad "eval J shape"
+
+# 3. bad input: exit 2, one line on stderr, matching the offending key or value
+base="$src/experiments/ch2_3r_vsa_push.yaml"
+expect_error() {  # description, config text, command..., regex last
+  local desc=$1 text=$2 regex=$3
+  printf '%s\n' "$text" >"$work/bad.yaml"
+  "$bbplan" instantaneous "$work/bad.yaml" --out "$work/bad" 2>"$work/bad.err" >/dev/null
+  local rc=$?
+  local lines
+  lines=$(wc -l <"$work/bad.err")
+  if [ $rc -ne 2 ]; then bad "$desc: exit $rc, expected 2 ($(cat "$work/bad.err"))"; return; fi
+  if [ "$lines" -ne 1 ]; then bad "$desc: expected one line, got $lines: $(cat "$work/bad.err")"; return; fi
+  if ! grep -qE "$regex" "$work/bad.err"; then bad "$desc: '$(cat "$work/bad.err")' does not match '$regex'"; return; fi
+  [ -e "$work/bad/summary.json" ] && { bad "$desc: wrote a summary"; return; }
+  ok
+}
+cfg=$(cat "$base")
+expect_error "non-positive-definite task compliance" "${cfg/lambda2: 0.1/lambda2: -0.1}" '^bbplan: error: task.compliance: not positive definite at t = 0'
+expect_error "unreachable task point" "${cfg/end: \[0.7, 0.15\]/end: [1.2, 0.15]}" '^bbplan: error: task.motion: the point \(0.98.*, 0.15\) at t = 0.7.* is out of reach \(distance 1.0.* > reach 1\)'
+expect_error "start far off the task" "${cfg/angles_deg: \[106, -149, 42.9\]/angles_deg: [136, -149, 42.9]}" '^bbplan: error: start: the configuration is .* from the task at t = 0'
+expect_error "compliance outside its limits" "${cfg/compliances: \[0.187, 0.0676, 5.86\]/compliances: [0.187, 0.0676, 12]}" '^bbplan: error: start.compliances\[2\]: 12 is outside the compliance limits'
+expect_error "unknown key" "${cfg/criterion: actuator/critrion: actuator}" '^bbplan: error: planner.critrion: unknown key'
+expect_error "wrong type" "${cfg/links: \[0.46, 0.43, 0.11\]/links: long}" '^bbplan: error: robot.links: expected a list of numbers'
+expect_error "missing file" "" '^bbplan: error: .*expected a YAML mapping'
+"$bbplan" instantaneous "$work/does-not-exist.yaml" --out "$work/x" 2>"$work/x.err"; [ $? -eq 2 ] && grep -q "cannot open" "$work/x.err" && ok || bad "missing config file"
+"$bbplan" eval "$base" --q 1,2 2>"$work/e.err" >/dev/null; [ $? -eq 2 ] && grep -q -- "--q: expected 6" "$work/e.err" && ok || bad "eval with a short --q: $(cat "$work/e.err")"
+
+echo "cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

@@ -1,0 +1,70 @@
+// The per-step kernel of the instantaneous planner allocates nothing: global operator new is
+// counted around many calls of it.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "common/thesis_runs.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t size) {
+  ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace bb::instant {
+namespace {
+
+TEST(Allocation, AdmissibleVelocityKernelAllocatesNothing) {
+  for (const auto& run : testing::chapter2_runs()) {
+    InstantaneousOptions o;
+    o.criterion = run.criterion;
+    const auto start = project_onto_task(run.chain, run.task, 0.0, run.printed_start);
+    InstantaneousPlanner planner(run.chain, run.task, o);
+    JointVector qdot;
+    (void)planner.admissible_velocity(0.0, start.q, 1e-3, qdot);  // warm up
+    const long before = g_allocations.load();
+    for (int k = 0; k < 100; ++k) (void)planner.admissible_velocity(0.001 * k, start.q, 1e-3, qdot);
+    EXPECT_EQ(g_allocations.load() - before, 0) << run.name;
+  }
+}
+
+}  // namespace
+}  // namespace bb::instant
+
+namespace bb::instant {
+namespace {
+
+// A whole plan allocates a fixed amount (the sample buffer, event list, messages), not an amount
+// per step: two runs whose step counts differ fivefold allocate the same number of times, to within
+// the growth of the event list.
+TEST(Allocation, PlanAllocatesNothingPerStep) {
+  const auto runs = testing::chapter2_runs();
+  const auto& run = runs[3];  // 5R general, actuator norm
+  const auto start = project_onto_task(run.chain, run.task, 0.0, run.printed_start);
+  auto count = [&](double max_step, int& steps) {
+    InstantaneousOptions o;
+    o.max_step = max_step;
+    InstantaneousPlanner planner(run.chain, run.task, o);
+    const long before = g_allocations.load();
+    const auto r = planner.plan(start.q);
+    steps = r.accepted_steps + r.rejected_steps;
+    return g_allocations.load() - before - static_cast<long>(r.events.size());
+  };
+  int coarse_steps = 0, fine_steps = 0;
+  const long coarse = count(5e-3, coarse_steps);
+  const long fine = count(1e-3, fine_steps);
+  ASSERT_GT(fine_steps, 4 * coarse_steps);
+  EXPECT_EQ(fine, coarse) << coarse_steps << " vs " << fine_steps << " steps";
+}
+
+}  // namespace
+}  // namespace bb::instant

@@ -1,0 +1,65 @@
+// The weighted pseudoinverse (2.6), the null-space form (2.8) and rank detection.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <random>
+
+#include "instant/weighted_pseudoinverse.hpp"
+
+namespace bb::instant {
+namespace {
+
+JointMatrix random_spd(int n, std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  Eigen::MatrixXd a(n, n);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) a(i, j) = g(rng);
+  return a * a.transpose() + 0.1 * Eigen::MatrixXd::Identity(n, n);
+}
+
+TaskJacobian random_jacobian(int m, int n, std::mt19937& rng) {
+  std::normal_distribution<double> g;
+  TaskJacobian J(m, n);
+  for (int i = 0; i < m; ++i)
+    for (int j = 0; j < n; ++j) J(i, j) = g(rng);
+  return J;
+}
+
+TEST(WeightedPseudoinverse, MatchesClosedFormForFullRank) {
+  std::mt19937 rng(3);
+  for (auto [m, n] : {std::pair{2, 3}, {5, 6}, {9, 10}, {5, 16}}) {
+    const TaskJacobian J = random_jacobian(m, n, rng);
+    const JointMatrix W = random_spd(n, rng);
+    TaskVector b = Eigen::VectorXd::Random(m);
+    WeightedPseudoinverse p;
+    const auto info = p.factor(J, W);
+    ASSERT_EQ(info.rank, m);
+    JointVector v;
+    p.solve(b, v);
+    const Eigen::MatrixXd Wi = Eigen::MatrixXd(W).inverse();
+    const Eigen::MatrixXd Jd = J;
+    const Eigen::VectorXd closed = Wi * Jd.transpose() * (Jd * Wi * Jd.transpose()).inverse() * Eigen::VectorXd(b);  // (2.6)
+    // relative to |v|: the condition numbers of these random problems stay below ~1e3
+    EXPECT_LT((Eigen::VectorXd(v) - closed).norm(), 1e-10 * closed.norm());
+    EXPECT_LT((J * v - b).norm(), 1e-11 * b.norm());
+    // (2.8): admissible and W-closest to the preferred velocity
+    const JointVector pref = Eigen::VectorXd::Random(n);
+    JointVector w;
+    p.solve_about(b, pref, w);
+    EXPECT_LT((J * w - b).norm(), 1e-10 * b.norm());
+    const Eigen::VectorXd expected = closed + (Eigen::MatrixXd::Identity(n, n) - Wi * Jd.transpose() * (Jd * Wi * Jd.transpose()).inverse() * Jd) * Eigen::VectorXd(pref);
+    EXPECT_LT((Eigen::VectorXd(w) - expected).norm(), 1e-9 * expected.norm());
+  }
+}
+
+TEST(WeightedPseudoinverse, DetectsRankDeficiency) {
+  std::mt19937 rng(5);
+  TaskJacobian J = random_jacobian(3, 5, rng);
+  J.row(2) = 2.0 * J.row(0) - J.row(1);
+  WeightedPseudoinverse p;
+  EXPECT_EQ(p.factor(J, random_spd(5, rng)).rank, 2);
+  EXPECT_FALSE(p.factor(J, -JointMatrix::Identity(5, 5)).positive_definite_weight);
+}
+
+}  // namespace
+}  // namespace bb::instant

@@ -1,0 +1,156 @@
+// Task manipulation paths: analytic xdot against finite differences for every kind; the thesis's
+// block-sliding and crank definitions; spline end conditions; positive definiteness checks.
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <numbers>
+
+#include "rikc/task_manipulation_path.hpp"
+#include "rikc/thesis_models.hpp"
+
+namespace bb::rikc {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// Central difference in t with h = 1e-6: the paths have |x'''| <= (2 pi)^3 * 0.2 ~ 50 (crank), so
+// the truncation error is below 1e-11; rounding ~ 1e-16 * 10 / 1e-6 = 1e-9. Tolerance 1e-8.
+void expect_derivative_matches(const TaskManipulationPath& task, const std::string& name) {
+  for (double t : {0.0, 0.013, 0.25, 0.5, 0.77, 0.999, 1.0}) {
+    TaskVector x, xdot, xp, xm;
+    task.evaluate(t, x, &xdot);
+    const double h = 1e-6;
+    task.evaluate(t + h, xp);
+    task.evaluate(t - h, xm);
+    const TaskVector fd = (xp - xm) / (2 * h);
+    EXPECT_LT((xdot - fd).cwiseAbs().maxCoeff(), 1e-8) << name << " at t = " << t;
+  }
+}
+
+TaskManipulationPath spline_task(SplineEnd end, bool general) {
+  Eigen::MatrixXd w(6, general ? 3 : 2);
+  for (int i = 0; i < 6; ++i) {
+    w(i, 0) = 0.5 + 0.2 * std::cos(i);
+    w(i, 1) = 0.1 * std::sin(2.0 * i);
+    if (general) w(i, 2) = 0.3 * i;
+  }
+  EigenCompliance::Profiles c;
+  c.lambda1 = ScalarProfile::spline({0.01, 0.02, 0.015, 0.03}, end);
+  c.lambda2 = ScalarProfile::linear(0.1, 0.2);
+  c.angle = ScalarProfile::spline({0.0, 1.0, 0.5}, end);
+  if (general) c.rotational = ScalarProfile::power(1.0, 0.5, 3.0);
+  return TaskManipulationPath(TaskSpace{general ? TaskKind::kGeneralPlanar : TaskKind::kParticlePlanar, true},
+                              std::make_shared<SplineMotion>(CubicSpline(w, end)),
+                              std::make_shared<EigenCompliance>(c));
+}
+
+TEST(TaskPaths, AnalyticDerivativesMatchFiniteDifferences) {
+  expect_derivative_matches(block_sliding_task(), "block sliding");
+  expect_derivative_matches(crank_task(2.0), "crank gamma 2");
+  expect_derivative_matches(crank_task(10.0), "crank gamma 10");
+  expect_derivative_matches(five_r_task(TaskKind::kParticlePlanar), "5R particle");
+  expect_derivative_matches(five_r_task(TaskKind::kGeneralPlanar), "5R general");
+  expect_derivative_matches(spline_task(SplineEnd::kNotAKnot, false), "spline not-a-knot particle");
+  expect_derivative_matches(spline_task(SplineEnd::kNatural, true), "spline natural general");
+  TwistVector a(3), b(3);
+  a << 0.5, 0, 0;
+  b << 0.6, 0.1, 1;
+  const TaskManipulationPath rigid(TaskSpace{TaskKind::kGeneralPlanar, false}, std::make_shared<LinearMotion>(a, b), nullptr);
+  expect_derivative_matches(rigid, "rigid linear");
+  const TaskManipulationPath circle(TaskSpace{TaskKind::kGeneralPlanar, false},
+                                    std::make_shared<CircleMotion>(Vector2(0.4, 0.1), 0.2, 0.3, 2.0,
+                                                                   std::make_shared<ScalarProfile>(ScalarProfile::linear(0, 1))),
+                                    nullptr);
+  expect_derivative_matches(circle, "rigid circle");
+}
+
+TEST(TaskPaths, BlockSlidingIsEquations2_37To2_40) {
+  const auto task = block_sliding_task();
+  for (double t : {0.0, 0.3, 1.0}) {
+    TaskVector x;
+    task.evaluate(t, x);
+    const double gamma = 11 - std::pow(10, t);
+    EXPECT_NEAR(x[0], 0.3 + 0.4 * t, 1e-15);
+    EXPECT_NEAR(x[1], 0.15, 1e-15);
+    EXPECT_NEAR(x[2], 0.1 / gamma, 1e-15);
+    EXPECT_NEAR(x[3], 0.0, 1e-15);
+    EXPECT_NEAR(x[4], 0.1, 1e-15);
+  }
+}
+
+// (4.16)-(4.18) with DESIGN.md §4.11: the small compliance lambda2 / gamma is tangential, the large
+// lambda2 = 0.1 radial.
+TEST(TaskPaths, CrankCompliesRadiallyAndIsStiffTangentially) {
+  const double gamma = 2.0;
+  const auto task = crank_task(gamma);
+  for (double t : {0.0, 0.1, 0.37, 0.8}) {
+    TaskVector x;
+    task.evaluate(t, x);
+    EXPECT_NEAR(x[0], 0.5 + 0.2 * std::cos(2 * kPi * t), 1e-15);
+    EXPECT_NEAR(x[1], 0.2 * std::sin(2 * kPi * t), 1e-15);
+    const ComplianceMatrix c = task.compliance(t);
+    const Eigen::Vector2d radial(std::cos(2 * kPi * t), std::sin(2 * kPi * t));
+    const Eigen::Vector2d tangential(-std::sin(2 * kPi * t), std::cos(2 * kPi * t));
+    EXPECT_NEAR(radial.dot(c * radial), 0.1, 1e-15);
+    EXPECT_NEAR(tangential.dot(c * tangential), 0.1 / gamma, 1e-15);
+    EXPECT_NEAR(radial.dot(c * tangential), 0.0, 1e-15);
+  }
+}
+
+TEST(CubicSpline, NotAKnotReproducesACubicAndNaturalHasZeroEndCurvature) {
+  Eigen::MatrixXd v(5, 1);
+  auto cubic = [](double t) { return 1 - 2 * t + 3 * t * t - 4 * t * t * t; };
+  for (int i = 0; i < 5; ++i) v(i, 0) = cubic(i / 4.0);
+  const CubicSpline nak(v);
+  for (double t : {0.05, 0.3, 0.61, 0.97}) {
+    double y, dy;
+    nak.evaluate(t, &y, &dy);
+    EXPECT_NEAR(y, cubic(t), 1e-13);
+    EXPECT_NEAR(dy, -2 + 6 * t - 12 * t * t, 1e-12);
+  }
+  const CubicSpline natural(v, SplineEnd::kNatural);
+  const double h = 1e-4;
+  for (double t : {0.0, 1.0 - 2 * h}) {  // one-sided second difference at each end
+    double y0, y1, y2;
+    natural.evaluate(t, &y0, nullptr);
+    natural.evaluate(t + h, &y1, nullptr);
+    natural.evaluate(t + 2 * h, &y2, nullptr);
+    const double curvature = (y0 - 2 * y1 + y2) / (h * h);
+    EXPECT_NEAR(curvature, 0.0, 0.05) << t;  // the difference sees s'' one step in: |s'''| h < 0.05
+  }
+  // three points, not-a-knot: the parabola through them (MATLAB's spline)
+  Eigen::MatrixXd p(3, 1);
+  p << 0.0, 1.0, 0.0;
+  const CubicSpline parabola(p);
+  double y;
+  parabola.evaluate(0.25, &y, nullptr);
+  EXPECT_NEAR(y, 4 * 0.25 * 0.75, 1e-14);
+}
+
+TEST(TaskPaths, ValidateRejectsANonPositiveDefiniteCompliance) {
+  EigenCompliance::Profiles c;
+  c.lambda1 = ScalarProfile::linear(0.05, -0.05);  // crosses zero at t = 0.5
+  c.lambda2 = ScalarProfile::constant(0.1);
+  TwistVector a(2), b(2);
+  a << 0.5, 0.0;
+  b << 0.6, 0.0;
+  const TaskManipulationPath task(TaskSpace{}, std::make_shared<LinearMotion>(a, b), std::make_shared<EigenCompliance>(c));
+  try {
+    task.validate();
+    FAIL() << "expected InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("t = 0.5"), std::string::npos) << e.what();
+  }
+}
+
+TEST(TaskPaths, RejectsMismatchedDimensions) {
+  TwistVector a(3), b(3);
+  a << 0.5, 0.0, 0.0;
+  b << 0.6, 0.0, 0.0;
+  EXPECT_THROW(TaskManipulationPath(TaskSpace{TaskKind::kParticlePlanar, false}, std::make_shared<LinearMotion>(a, b), nullptr),
+               InvalidInput);
+  EXPECT_THROW(CubicSpline(Eigen::MatrixXd::Zero(1, 2)), InvalidInput);
+}
+
+}  // namespace
+}  // namespace bb::rikc
