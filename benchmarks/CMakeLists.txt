@@ -1,1 +1,4 @@
-
+find_package(benchmark REQUIRED)
+add_executable(bench_instantaneous bench_instantaneous.cpp)
+target_include_directories(bench_instantaneous PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bench_instantaneous PRIVATE bbplan::instant benchmark::benchmark bbplan_warnings)

@@ -12,23 +12,19 @@ PseudoinverseInfo WeightedPseudoinverse::factor(const TaskJacobian& J, const Joi
   }
   at_ = J.transpose();
   llt_.matrixL().solveInPlace(at_);  // L^-1 J^T
-  svd_.compute(at_, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const auto& s = svd_.singularValues();
-  info_.largest_singular = s.size() ? s[0] : 0.0;
-  info_.smallest_singular = s.size() ? s[s.size() - 1] : 0.0;
-  int rank = 0;
-  for (Eigen::Index i = 0; i < s.size(); ++i)
-    if (s[i] > rank_tolerance * info_.largest_singular) ++rank;
-  info_.rank = rank;
+  a_ = at_.transpose();
+  cod_.setThreshold(rank_tolerance);
+  cod_.compute(a_);
+  const auto& qr = cod_.matrixQTZ();
+  const Eigen::Index k = std::min(qr.rows(), qr.cols());
+  info_.largest_pivot = k ? std::abs(qr(0, 0)) : 0.0;
+  info_.smallest_pivot = k ? std::abs(qr(k - 1, k - 1)) : 0.0;
+  info_.rank = static_cast<int>(cod_.rank());
   return info_;
 }
 
 void WeightedPseudoinverse::solve(const TaskVector& b, JointVector& v) const {
-  // A = (L^-1 J^T)^T = V S U^T, A^# = U S^-1 V^T; v = L^-T A^# b
-  const auto& s = svd_.singularValues();
-  TaskVector w = svd_.matrixV().transpose() * b;
-  for (Eigen::Index i = 0; i < s.size(); ++i) w[i] = i < info_.rank ? w[i] / s[i] : 0.0;
-  v.noalias() = svd_.matrixU() * w;
+  v = cod_.solve(b);               // A^# b: the minimum-norm least-squares solution
   llt_.matrixU().solveInPlace(v);  // L^-T
 }
 

@@ -1,10 +1,10 @@
 #pragma once
-// The weighted pseudoinverse (2.6) through a factor of W, with an SVD so that rank deficiency is
-// detected instead of inverted: for W = L L^T and A = J L^-T, the minimiser of 1/2 v^T W v subject
-// to J v = b is v = L^-T A^# b. The null-space projection (2.8) is the same problem about a
+// The weighted pseudoinverse (2.6) through a factor of W, with a rank-revealing complete orthogonal
+// decomposition so that rank deficiency is detected instead of inverted: for W = L L^T and
+// A = J L^-T, the minimiser of 1/2 v^T W v subject to J v = b is v = L^-T A^# b. The null-space projection (2.8) is the same problem about a
 // preferred velocity.
 #include <Eigen/Cholesky>
-#include <Eigen/SVD>
+#include <Eigen/QR>
 
 #include "rikc/types.hpp"
 
@@ -12,8 +12,8 @@ namespace bb::instant {
 
 struct PseudoinverseInfo {
   int rank = 0;                     ///< numerical rank of J W^-1/2
-  double smallest_singular = 0.0;   ///< its smallest singular value (of the m needed)
-  double largest_singular = 0.0;
+  double smallest_pivot = 0.0;      ///< |R_mm| of its pivoted QR: a lower estimate of the m-th singular value
+  double largest_pivot = 0.0;       ///< |R_11|
   bool positive_definite_weight = true;
 };
 
@@ -21,8 +21,8 @@ struct PseudoinverseInfo {
 /// Allocation free for the bounded sizes of rikc/types.hpp.
 class WeightedPseudoinverse {
  public:
-  /// Factors W = L L^T and the SVD of (J L^-T)^T. rank_tolerance is relative to the largest
-  /// singular value. Returns the rank information.
+  /// Factors W = L L^T and the complete orthogonal decomposition of J L^-T. rank_tolerance is
+  /// relative to the largest pivot. Returns the rank information.
   PseudoinverseInfo factor(const TaskJacobian& J, const JointMatrix& W, double rank_tolerance = 1e-10);
   /// v = J^#W b (2.6), the minimum-W-norm solution of J v = b (least-squares if b is out of range).
   void solve(const TaskVector& b, JointVector& v) const;
@@ -35,7 +35,8 @@ class WeightedPseudoinverse {
  private:
   Eigen::LLT<JointMatrix> llt_;
   BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> at_;  // (J L^-T)^T = L^-1 J^T
-  Eigen::JacobiSVD<BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates>> svd_;
+  TaskJacobian a_;                                                // J L^-T
+  Eigen::CompleteOrthogonalDecomposition<TaskJacobian> cod_;
   const TaskJacobian* J_ = nullptr;
   PseudoinverseInfo info_;
 };
