@@ -65,7 +65,7 @@ int run_instantaneous(const std::string& config_path, const std::string& out_dir
   summary["planner"] = bb::io::planner_options_json(*config.chain, config.planner);
   summary["config"] = bb::io::yaml_to_json(config.raw);
   bb::io::check_finite(summary);
-  const std::string csv = bb::io::path_csv(*config.chain, result);
+  const std::string csv = bb::io::path_csv(*config.chain, config.task->space(), result);
   bb::io::write_file_atomically(std::filesystem::path(out_dir) / "path.csv", csv);
   bb::io::write_file_atomically(std::filesystem::path(out_dir) / "summary.json", summary.dump(2) + "\n");
   std::fprintf(stderr, "bbplan: %s at t = %.6g (%s), cost %.6g, max task error %.2e, %zu events, %.3f s -> %s\n",

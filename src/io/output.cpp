@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "io/config_node.hpp"
+#include "rikc/forward_map.hpp"
 
 #ifndef BBPLAN_VERSION
 #define BBPLAN_VERSION "unknown"
@@ -45,15 +46,19 @@ void check_finite(const nlohmann::json& value, const std::string& where) {
     for (size_t i = 0; i < value.size(); ++i) check_finite(value[i], where + "/" + std::to_string(i));
 }
 
-std::string path_csv(const rikc::PlanarChain& chain, const instant::InstantaneousResult& result) {
+std::string path_csv(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
+                     const instant::InstantaneousResult& result) {
   const int n = chain.joint_coordinates();
+  const int m = space.dim();
   std::ostringstream out;
   out.precision(17);
   out << "t";
   for (int i = 0; i < n; ++i) out << ',' << chain.coordinate_name(i);
   for (int i = 0; i < n; ++i) out << ",phi" << (chain.has_vsa() ? (i < n / 2 ? "p" : "c") : "")
                                   << (chain.has_vsa() ? i % (n / 2) + 1 : i + 1);
+  for (int i = 0; i < m; ++i) out << ",f_" << space.coordinate_name(i);
   out << ",cond,cost_rate\n";
+  TaskVector x;
   for (const auto& s : result.samples) {
     auto put = [&](double v, const char* what) {
       if (!std::isfinite(v))
@@ -63,6 +68,8 @@ std::string path_csv(const rikc::PlanarChain& chain, const instant::Instantaneou
     put(s.t, "time");
     for (int i = 0; i < n; ++i) out << ',', put(s.q[i], "joint coordinate");
     for (int i = 0; i < n; ++i) out << ',', put(s.phi[i], "actuator coordinate");
+    rikc::forward_map(chain, space, s.q, x);
+    for (int i = 0; i < m; ++i) out << ',', put(x[i], "task coordinate");
     out << ',', put(s.condition, "condition number");
     out << ',', put(s.cost_rate, "cost rate");
     out << '\n';

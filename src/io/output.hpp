@@ -21,8 +21,10 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
 /// Throws bb::InvalidInput naming the first non-finite number in `value` (by its JSON path).
 void check_finite(const nlohmann::json& value, const std::string& where = "");
 
-/// The joint path as CSV: t, the joint coordinates, phi_1..phi_n, cond, cost_rate.
-[[nodiscard]] std::string path_csv(const rikc::PlanarChain& chain, const instant::InstantaneousResult& result);
+/// The joint path as CSV: t, the joint coordinates q, the actuator coordinates phi = h(q), the
+/// realised task f(q) (columns f_x, f_y[, f_psi], f_C11, ...), cond(J) and G_inst.
+[[nodiscard]] std::string path_csv(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
+                                   const instant::InstantaneousResult& result);
 
 /// summary.json of an instantaneous run (status, t_end, max_task_error, cost, events, ...).
 [[nodiscard]] nlohmann::json instantaneous_summary(const rikc::PlanarChain& chain,
