@@ -1,0 +1,63 @@
+// docs/config.md is checked against the code: every YAML example in it is a complete config that
+// parses, and its table of planner defaults is the code's InstantaneousOptions{}.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "io/config.hpp"
+#include "io/output.hpp"
+#include "rikc/thesis_models.hpp"
+
+namespace bb::io {
+namespace {
+
+std::string read_docs() {
+  std::ifstream in(std::string(BBPLAN_SOURCE_DIR) + "/docs/config.md");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Docs, EveryYamlExampleInConfigMdParses) {
+  const std::string docs = read_docs();
+  ASSERT_FALSE(docs.empty());
+  const std::regex block("```yaml\n([\\s\\S]*?)```");
+  int count = 0;
+  for (auto it = std::sregex_iterator(docs.begin(), docs.end(), block); it != std::sregex_iterator(); ++it) {
+    const std::string yaml = (*it)[1];
+    EXPECT_NO_THROW((void)parse_config(YAML::Load(yaml), "docs/config.md example " + std::to_string(count)))
+        << yaml;
+    ++count;
+  }
+  EXPECT_GE(count, 4);
+}
+
+TEST(Docs, PlannerDefaultsTableMatchesTheCode) {
+  const std::string docs = read_docs();
+  const auto section = docs.find("## `planner`");
+  ASSERT_NE(section, std::string::npos);
+  const std::string table = docs.substr(section, docs.find("\n## ", section + 1) - section);
+  const rikc::PlanarChain chain = rikc::three_r_vsa(false);
+  const nlohmann::json defaults = planner_options_json(chain, instant::InstantaneousOptions{});
+  const std::regex row("\\| `(\\w+)` \\| `?([^|`]+?)`? \\|");
+  int checked = 0;
+  for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it) {
+    const std::string key = (*it)[1], value = (*it)[2];
+    ASSERT_TRUE(defaults.contains(key)) << "docs/config.md lists an unknown planner key " << key;
+    const auto& d = defaults[key];
+    if (d.is_number()) {
+      EXPECT_DOUBLE_EQ(std::stod(value), d.get<double>()) << key;
+    } else if (d.is_string()) {
+      EXPECT_EQ(value, d.get<std::string>()) << key;
+    } else {
+      EXPECT_EQ(value, d.dump()) << key;
+    }
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(defaults.size())) << "every planner option is documented";
+}
+
+}  // namespace
+}  // namespace bb::io
