@@ -38,6 +38,8 @@ if(BBPLAN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
 
+set_target_properties(bbplan_rikc PROPERTIES EXPORT_NAME rikc)
+set_target_properties(bbplan_instant PROPERTIES EXPORT_NAME instant)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS bbplan_rikc bbplan_instant bbplan_warnings EXPORT bbplanTargets
