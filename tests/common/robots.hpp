@@ -50,6 +50,18 @@ inline std::vector<RobotCase> robot_cases() {
   return out;
 }
 
+/// Indices into robot_cases() of the cases that satisfy a predicate.
+template <typename Predicate>
+std::vector<int> robot_case_indices(Predicate keep) {
+  std::vector<int> out;
+  const auto cases = robot_cases();
+  for (size_t i = 0; i < cases.size(); ++i)
+    if (keep(cases[i])) out.push_back(static_cast<int>(i));
+  return out;
+}
+
+inline std::string robot_case_name(int index) { return robot_cases()[static_cast<size_t>(index)].name; }
+
 /// A random configuration: angles uniform in [-pi, pi], compliances log-uniform in [0.01, 5].
 inline JointVector random_configuration(const rikc::PlanarChain& chain, std::mt19937& rng) {
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159), logc(std::log(0.01), std::log(5.0));

@@ -48,10 +48,11 @@ TEST_P(ActuatorMapTest, ActuatorJacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST_P(ActuatorMapTest, GravityTorqueJacobianMatchesFiniteDifferences) {
+class GravityTorqueTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(GravityTorqueTest, JacobianMatchesFiniteDifferences) {
   const auto cases = testing::robot_cases();
   const auto& rc = cases[static_cast<size_t>(GetParam())];
-  if (!rc.chain.has_gravity()) GTEST_SKIP();
   std::mt19937 rng(99 + GetParam());
   for (int k = 0; k < 20; ++k) {
     const JointVector q = testing::random_configuration(rc.chain, rng);
@@ -84,7 +85,10 @@ TEST_P(ActuatorMapTest, GravityTorqueJacobianMatchesFiniteDifferences) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, ActuatorMapTest, ::testing::Range(0, static_cast<int>(testing::robot_cases().size())),
-                         [](const auto& param_info) { return testing::robot_cases()[static_cast<size_t>(param_info.param)].name; });
+                         [](const auto& param_info) { return testing::robot_case_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(GravityRobots, GravityTorqueTest,
+                         ::testing::ValuesIn(testing::robot_case_indices([](const auto& c) { return c.chain.has_gravity(); })),
+                         [](const auto& param_info) { return testing::robot_case_name(param_info.param); });
 
 // (2.45) with its typo corrected (DESIGN.md §4.2): joint 1's second moment arm is p_x1 + p_x2 / 2.
 TEST(ActuatorMap, ThreeRGravityTorqueIsCorrectedEquation2_45) {

@@ -61,10 +61,11 @@ TEST_P(ForwardMapTest, JacobianMatchesFiniteDifferences) {
   }
 }
 
-TEST_P(ForwardMapTest, TaskComplianceIsSymmetricPositiveDefiniteAndMatchesJppCqJppT) {
+class TaskComplianceTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(TaskComplianceTest, IsSymmetricPositiveDefiniteAndMatchesJppCqJppT) {
   const auto cases = testing::robot_cases();
   const auto& rc = cases[static_cast<size_t>(GetParam())];
-  if (!rc.space.compliance) GTEST_SKIP() << "rigid chain";
   std::mt19937 rng(7 + GetParam());
   const int np = rc.chain.kinematic_joints(), mp = rc.space.kinematic_dim();
   for (int k = 0; k < 20; ++k) {
@@ -85,7 +86,10 @@ TEST_P(ForwardMapTest, TaskComplianceIsSymmetricPositiveDefiniteAndMatchesJppCqJ
 }
 
 INSTANTIATE_TEST_SUITE_P(Robots, ForwardMapTest, ::testing::Range(0, static_cast<int>(testing::robot_cases().size())),
-                         [](const auto& param_info) { return testing::robot_cases()[static_cast<size_t>(param_info.param)].name; });
+                         [](const auto& param_info) { return testing::robot_case_name(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(CompliantRobots, TaskComplianceTest,
+                         ::testing::ValuesIn(testing::robot_case_indices([](const auto& c) { return c.space.compliance; })),
+                         [](const auto& param_info) { return testing::robot_case_name(param_info.param); });
 
 TEST(ForwardMap, JacobianOfThreeRIsEquation2_43) {
   const PlanarChain chain = three_r_vsa(false);
