@@ -5,6 +5,7 @@ namespace bb::instant {
 PseudoinverseInfo WeightedPseudoinverse::factor(const TaskJacobian& J, const JointMatrix& W, double rank_tolerance) {
   J_ = &J;
   info_ = PseudoinverseInfo{};
+  rank_deficient_ = false;
   llt_.compute(W);
   if (llt_.info() != Eigen::Success) {
     info_.positive_definite_weight = false;
@@ -20,11 +21,23 @@ PseudoinverseInfo WeightedPseudoinverse::factor(const TaskJacobian& J, const Joi
   info_.largest_pivot = k ? std::abs(qr(0, 0)) : 0.0;
   info_.smallest_pivot = k ? std::abs(qr(k - 1, k - 1)) : 0.0;
   info_.rank = static_cast<int>(cod_.rank());
+  rank_deficient_ = info_.rank < J.rows();
+  if (rank_deficient_) {
+    svd_.compute(a_, Eigen::ComputeThinU | Eigen::ComputeThinV);
+    svd_.setThreshold(rank_tolerance);
+    const auto& sv = svd_.singularValues();
+    info_.largest_pivot = sv.size() ? sv[0] : 0.0;
+    info_.smallest_pivot = sv.size() ? sv[sv.size() - 1] : 0.0;
+    info_.rank = static_cast<int>(svd_.rank());
+  }
   return info_;
 }
 
 void WeightedPseudoinverse::solve(const TaskVector& b, JointVector& v) const {
-  v = cod_.solve(b);               // A^# b: the minimum-norm least-squares solution
+  if (rank_deficient_)
+    v = svd_.solve(b);
+  else
+    v = cod_.solve(b);  // A^# b
   llt_.matrixU().solveInPlace(v);  // L^-T
 }
 

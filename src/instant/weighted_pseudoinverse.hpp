@@ -1,10 +1,13 @@
 #pragma once
 // The weighted pseudoinverse (2.6) through a factor of W, with a rank-revealing complete orthogonal
 // decomposition so that rank deficiency is detected instead of inverted: for W = L L^T and
-// A = J L^-T, the minimiser of 1/2 v^T W v subject to J v = b is v = L^-T A^# b. The null-space projection (2.8) is the same problem about a
+// A = J L^-T, the minimiser of 1/2 v^T W v subject to J v = b is v = L^-T A^# b. When A is rank
+// deficient the solve switches to an SVD of A (the minimum-norm least-squares solution, and the
+// singular values for the report). The null-space projection (2.8) is the same problem about a
 // preferred velocity.
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
+#include <Eigen/SVD>
 
 #include "rikc/types.hpp"
 
@@ -12,8 +15,8 @@ namespace bb::instant {
 
 struct PseudoinverseInfo {
   int rank = 0;                     ///< numerical rank of J W^-1/2
-  double smallest_pivot = 0.0;      ///< |R_mm| of its pivoted QR: a lower estimate of the m-th singular value
-  double largest_pivot = 0.0;       ///< |R_11|
+  double smallest_pivot = 0.0;      ///< |R_mm| of its pivoted QR (the m-th singular value when rank deficient)
+  double largest_pivot = 0.0;       ///< |R_11| (the largest singular value when rank deficient)
   bool positive_definite_weight = true;
 };
 
@@ -37,6 +40,8 @@ class WeightedPseudoinverse {
   BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> at_;  // (J L^-T)^T = L^-1 J^T
   TaskJacobian a_;                                                // J L^-T
   Eigen::CompleteOrthogonalDecomposition<TaskJacobian> cod_;
+  Eigen::JacobiSVD<TaskJacobian> svd_;  // the rank-deficient path
+  bool rank_deficient_ = false;
   const TaskJacobian* J_ = nullptr;
   PseudoinverseInfo info_;
 };

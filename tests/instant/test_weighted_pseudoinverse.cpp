@@ -63,3 +63,30 @@ TEST(WeightedPseudoinverse, DetectsRankDeficiency) {
 
 }  // namespace
 }  // namespace bb::instant
+
+namespace bb::instant {
+namespace {
+
+// Rank deficient: the minimum-W-norm least-squares solution, as the Moore-Penrose pseudoinverse of
+// J W^-1/2 gives it.
+TEST(WeightedPseudoinverse, RankDeficientSolveIsTheMinimumNormLeastSquaresSolution) {
+  std::mt19937 rng(9);
+  TaskJacobian J = random_jacobian(3, 5, rng);
+  J.row(2) = J.row(0) + J.row(1);
+  const JointMatrix W = random_spd(5, rng);
+  const TaskVector b = Eigen::VectorXd::Random(3);
+  WeightedPseudoinverse p;
+  const auto info = p.factor(J, W);
+  ASSERT_EQ(info.rank, 2);
+  EXPECT_LT(info.smallest_pivot, 1e-12 * info.largest_pivot);
+  JointVector v;
+  p.solve(b, v);
+  const Eigen::MatrixXd L = Eigen::LLT<Eigen::MatrixXd>(Eigen::MatrixXd(W)).matrixL();
+  const Eigen::MatrixXd A = Eigen::MatrixXd(J) * L.transpose().inverse();
+  const Eigen::VectorXd expected =
+      L.transpose().inverse() * A.completeOrthogonalDecomposition().pseudoInverse() * Eigen::VectorXd(b);
+  EXPECT_LT((Eigen::VectorXd(v) - expected).norm(), 1e-10 * expected.norm());
+}
+
+}  // namespace
+}  // namespace bb::instant
