@@ -3,24 +3,12 @@
 // step (target: none) and time per step.
 #include <benchmark/benchmark.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
+#include "common/allocation_counter.hpp"
 #include "common/thesis_runs.hpp"
 #include "rikc/forward_map.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
 
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -38,13 +26,13 @@ void BM_ForwardMapAndJacobian(benchmark::State& state) {
   const auto start = instant::project_onto_task(r.chain, r.task, 0.0, r.printed_start);
   TaskVector x;
   TaskJacobian J;
-  const long before = g_allocations.load();
+  const long before = testing::allocations();
   for (auto _ : state) {
     rikc::forward_map(r.chain, r.task.space(), start.q, x, &J);
     benchmark::DoNotOptimize(J.data());
   }
   state.counters["allocs_per_call"] =
-      benchmark::Counter(static_cast<double>(g_allocations.load() - before) / static_cast<double>(state.iterations()));
+      benchmark::Counter(static_cast<double>(testing::allocations() - before) / static_cast<double>(state.iterations()));
   set_label(state, static_cast<int>(state.range(0)));
 }
 
@@ -56,12 +44,12 @@ void BM_AdmissibleVelocity(benchmark::State& state) {
   o.criterion = r.criterion;
   instant::InstantaneousPlanner planner(r.chain, r.task, o);
   JointVector qdot;
-  const long before = g_allocations.load();
+  const long before = testing::allocations();
   for (auto _ : state) {
     benchmark::DoNotOptimize(planner.admissible_velocity(0.0, start.q, 1e-3, qdot));
   }
   state.counters["allocs_per_call"] =
-      benchmark::Counter(static_cast<double>(g_allocations.load() - before) / static_cast<double>(state.iterations()));
+      benchmark::Counter(static_cast<double>(testing::allocations() - before) / static_cast<double>(state.iterations()));
   set_label(state, static_cast<int>(state.range(0)));
 }
 
@@ -74,9 +62,9 @@ void BM_CompletePath(benchmark::State& state) {
   instant::InstantaneousPlanner planner(r.chain, r.task, o);
   long steps = 0, allocations = 0;
   for (auto _ : state) {
-    const long before = g_allocations.load();
+    const long before = testing::allocations();
     const auto result = planner.plan(start.q);
-    allocations += g_allocations.load() - before;
+    allocations += testing::allocations() - before;
     steps += result.accepted_steps + result.rejected_steps;
     benchmark::DoNotOptimize(result.cost);
   }

@@ -2,23 +2,11 @@
 // counted around many calls of it.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
 
+#include "common/allocation_counter.hpp"
 #include "common/thesis_runs.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
 
-void* operator new(std::size_t size) {
-  ++g_allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace bb::instant {
 namespace {
@@ -31,9 +19,9 @@ TEST(Allocation, AdmissibleVelocityKernelAllocatesNothing) {
     InstantaneousPlanner planner(run.chain, run.task, o);
     JointVector qdot;
     (void)planner.admissible_velocity(0.0, start.q, 1e-3, qdot);  // warm up
-    const long before = g_allocations.load();
+    const long before = testing::allocations();
     for (int k = 0; k < 100; ++k) (void)planner.admissible_velocity(0.001 * k, start.q, 1e-3, qdot);
-    EXPECT_EQ(g_allocations.load() - before, 0) << run.name;
+    EXPECT_EQ(testing::allocations() - before, 0) << run.name;
   }
 }
 
@@ -54,10 +42,10 @@ TEST(Allocation, PlanAllocatesNothingPerStep) {
     InstantaneousOptions o;
     o.max_step = max_step;
     InstantaneousPlanner planner(run.chain, run.task, o);
-    const long before = g_allocations.load();
+    const long before = testing::allocations();
     const auto r = planner.plan(start.q);
     steps = r.accepted_steps + r.rejected_steps;
-    return g_allocations.load() - before - static_cast<long>(r.events.size());
+    return testing::allocations() - before - static_cast<long>(r.events.size());
   };
   int coarse_steps = 0, fine_steps = 0;
   const long coarse = count(5e-3, coarse_steps);
