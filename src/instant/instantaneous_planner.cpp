@@ -20,20 +20,6 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0) {
   return buf;
 }
 
-// Dormand-Prince 5(4) tableau.
-constexpr double kC[7] = {0.0, 1.0 / 5, 3.0 / 10, 4.0 / 5, 8.0 / 9, 1.0, 1.0};
-constexpr double kA[7][6] = {
-    {0, 0, 0, 0, 0, 0},
-    {1.0 / 5, 0, 0, 0, 0, 0},
-    {3.0 / 40, 9.0 / 40, 0, 0, 0, 0},
-    {44.0 / 45, -56.0 / 15, 32.0 / 9, 0, 0, 0},
-    {19372.0 / 6561, -25360.0 / 2187, 64448.0 / 6561, -212.0 / 729, 0, 0},
-    {9017.0 / 3168, -355.0 / 33, 46732.0 / 5247, 49.0 / 176, -5103.0 / 18656, 0},
-    {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84}};
-constexpr double kB[7] = {35.0 / 384, 0, 500.0 / 1113, 125.0 / 192, -2187.0 / 6784, 11.0 / 84, 0};
-constexpr double kE[7] = {35.0 / 384 - 5179.0 / 57600, 0, 500.0 / 1113 - 7571.0 / 16695, 125.0 / 192 - 393.0 / 640,
-                          -2187.0 / 6784 + 92097.0 / 339200, 11.0 / 84 - 187.0 / 2100, -1.0 / 40};
-
 }  // namespace
 
 const char* to_string(TerminationReason reason) {
@@ -217,8 +203,7 @@ InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0) {
   cost_before.reserve(samples.capacity());
   cost_before.push_back(0.0);
 
-  JointVector u0, k[7], y, q_new, err;
-  double g[7];
+  JointVector u0, q_new, err;
   auto terminate = [&](TerminationReason reason, std::string message) {
     result.reason = reason;
     result.message = std::move(message);
@@ -279,32 +264,23 @@ InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0) {
     for (int i = 0; i < n; ++i)
       if (!in_mask(sat, i)) fixed[i] = 0.0;
 
-    // Dormand-Prince 5(4) stages in tau, the saturated coordinates moving at `fixed`.
-    bool ok = true;
-    for (int s = 0; s < 7 && ok; ++s) {
-      y = q;
-      for (int j = 0; j < s; ++j) y += (h * kA[s][j]) * k[j];
-      ok = velocity(t + direction_ * kC[s] * h, y, sat, fixed, k[s], g[s]);
-    }
+    // Dormand-Prince 5(4) step in tau, the saturated coordinates moving at `fixed`.
+    double dcost = 0.0;
+    const bool ok = stepper_.step(
+        0.0, q, h,
+        [&](double s, const JointVector& y, JointVector& u, double& rate) {
+          return velocity(t + direction_ * s, y, sat, fixed, u, rate);
+        },
+        q_new, err, dcost);
     if (!ok) {
       h /= 2;
       ++result.rejected_steps;
       continue;
     }
-    q_new = q;
-    err.setZero(n);
-    double dcost = 0.0;
-    for (int s = 0; s < 7; ++s) {
-      q_new += (h * kB[s]) * k[s];
-      err += (h * kE[s]) * k[s];
-      dcost += h * kB[s] * g[s];
-    }
-    double err_norm = 0.0;
-    for (int i = 0; i < n; ++i)
-      err_norm = std::max(err_norm, std::abs(err[i]) / (options_.absolute_tolerance +
-                                                         options_.relative_tolerance * std::max(std::abs(q[i]), std::abs(q_new[i]))));
+    const double err_norm =
+        Stepper::error_norm(q, q_new, err, options_.relative_tolerance, options_.absolute_tolerance);
     if (!(err_norm <= 1.0)) {
-      h *= std::isfinite(err_norm) ? std::max(0.2, 0.9 * std::pow(err_norm, -0.2)) : 0.2;
+      h *= Stepper::step_factor(err_norm);
       ++result.rejected_steps;
       continue;
     }
@@ -355,7 +331,7 @@ InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0) {
                                                   " exceeds planner.max_condition at t = " + format("%.6g", t));
       break;
     }
-    h *= err_norm > 0.0 ? std::min(5.0, 0.9 * std::pow(err_norm, -0.2)) : 5.0;
+    h *= Stepper::step_factor(err_norm);
   }
   result.t_end = t;
   result.cost = cost;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "instant/dormand_prince.hpp"
 #include "instant/sns.hpp"
 #include "rikc/actuator_map.hpp"
 #include "rikc/planar_chain.hpp"
@@ -112,6 +113,8 @@ class InstantaneousPlanner {
   JointVector lower_limit_, upper_limit_;
 
   // workspace (no allocation per step)
+  using Stepper = DormandPrince<JointVector>;
+  Stepper stepper_;
   SnsSolver sns_;
   TaskJacobian J_;
   JointMatrix W_;
