@@ -1,0 +1,80 @@
+#pragma once
+// A self-motion path q(psi): joint configurations realising one task point x, parametrised by arc
+// length psi in the W-metric (3.5)-(3.6), with the reason each end stops (Sec. 3.4.4). Stored as
+// samples with their exact tangents dq/dpsi and evaluated by cubic Hermite interpolation (a C^1
+// cubic spline in psi). A closed path is periodic: q(psi + length) = q(psi) + period_shift, where
+// the shift holds the multiples of 2 pi its joint angles gain over one cycle.
+#include <string>
+#include <vector>
+
+#include "rikc/types.hpp"
+
+namespace bb::selfmotion {
+
+enum class StopReason {
+  kLimit,         ///< a joint or compliance limit (`coordinate`, `upper`)
+  kSingularity,   ///< the smallest singular value of J reaches zero (a bifurcation point)
+  kClosed,        ///< the path returned to its start: a closed manifold
+  kMaxArcLength,  ///< the prescribed arc length was reached
+  kFailed,        ///< the tracer could not continue (no step above the minimum converged)
+};
+[[nodiscard]] const char* to_string(StopReason reason);
+
+struct SelfMotionStop {
+  StopReason reason = StopReason::kMaxArcLength;
+  double psi = 0.0;              ///< arc length at the stop
+  int coordinate = -1;           ///< the limited coordinate (kLimit)
+  bool upper = false;            ///< at its upper limit (kLimit)
+  double smallest_singular = 0;  ///< sigma_min(J) / sigma_max(J) at the stop
+};
+
+class SelfMotionPath {
+ public:
+  /// psi strictly increasing; q and dq (unit W-speed tangents) one per psi. angle_coordinates: how
+  /// many leading coordinates are revolute angles (compared modulo 2 pi by project()).
+  SelfMotionPath(std::vector<double> psi, std::vector<JointVector> q, std::vector<JointVector> dq,
+                 SelfMotionStop lower, SelfMotionStop upper, int angle_coordinates,
+                 bool closed = false, JointVector period_shift = {});
+
+  [[nodiscard]] double lower_bound() const { return psi_.front(); }
+  [[nodiscard]] double upper_bound() const { return psi_.back(); }
+  [[nodiscard]] double length() const { return psi_.back() - psi_.front(); }
+  [[nodiscard]] bool closed() const { return closed_; }
+  [[nodiscard]] const JointVector& period_shift() const { return shift_; }
+  [[nodiscard]] const SelfMotionStop& lower_stop() const { return lower_; }
+  [[nodiscard]] const SelfMotionStop& upper_stop() const { return upper_; }
+  [[nodiscard]] int angle_coordinates() const { return angle_coordinates_; }
+
+  /// q(psi); outside the bounds a closed path continues periodically, an open one is clamped.
+  [[nodiscard]] JointVector configuration(double psi) const;
+  /// dq/dpsi at psi.
+  [[nodiscard]] JointVector derivative(double psi) const;
+
+  struct Projection {
+    double psi = 0.0;
+    double distance = 0.0;  ///< |q - q(psi)| with angles compared modulo 2 pi
+  };
+  /// The point of the path nearest to q (Euclidean in joint space, angles modulo 2 pi).
+  [[nodiscard]] Projection project(const JointVector& q) const;
+
+  [[nodiscard]] const std::vector<double>& arc_lengths() const { return psi_; }
+  [[nodiscard]] const std::vector<JointVector>& configurations() const { return q_; }
+  [[nodiscard]] const std::vector<JointVector>& tangents() const { return dq_; }
+
+ private:
+  [[nodiscard]] size_t segment(double psi) const;
+  [[nodiscard]] double wrap_psi(double psi, int& cycles) const;
+  [[nodiscard]] double distance(const JointVector& a, const JointVector& b) const;
+
+  std::vector<double> psi_;
+  std::vector<JointVector> q_, dq_;
+  SelfMotionStop lower_, upper_;
+  int angle_coordinates_ = 0;
+  bool closed_ = false;
+  JointVector shift_;
+};
+
+/// a - b with the first `angle_coordinates` entries wrapped into (-pi, pi].
+[[nodiscard]] JointVector wrapped_difference(const JointVector& a, const JointVector& b, int angle_coordinates);
+
+}  // namespace bb::selfmotion

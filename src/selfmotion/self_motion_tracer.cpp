@@ -1,0 +1,296 @@
+#include "selfmotion/self_motion_tracer.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "rikc/forward_map.hpp"
+
+namespace bb::selfmotion {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+double sign_of(double v) { return v >= 0.0 ? 1.0 : -1.0; }
+}  // namespace
+
+void TraceOptions::validate() const {
+  auto positive = [](double v, const char* key) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw InvalidInput(std::string("selfmotion.") + key + ": expected a positive number, got " + std::to_string(v));
+  };
+  positive(initial_step, "initial_step");
+  positive(max_step, "max_step");
+  positive(min_step, "min_step");
+  positive(relative_tolerance, "relative_tolerance");
+  positive(absolute_tolerance, "absolute_tolerance");
+  positive(newton_tolerance, "newton_tolerance");
+  positive(max_turn, "max_turn");
+  positive(max_arc_length, "max_arc_length");
+  positive(closure_tolerance, "closure_tolerance");
+  positive(location_tolerance, "location_tolerance");
+  if (max_newton_iterations < 1) throw InvalidInput("selfmotion.max_newton_iterations: expected at least 1");
+  if (max_steps < 1) throw InvalidInput("selfmotion.max_steps: expected at least 1");
+}
+
+SelfMotionTracer::SelfMotionTracer(const rikc::PlanarChain& chain, rikc::TaskSpace space, TraceOptions options)
+    : chain_(chain), space_(space), options_(options) {
+  options_.validate();
+  rikc::check_compatible(chain_, space_);
+  if (chain_.joint_coordinates() - space_.dim() != 1)
+    throw InvalidInput("selfmotion: self-motion paths need one degree of redundancy, the chain has " +
+                       std::to_string(chain_.joint_coordinates() - space_.dim()));
+}
+
+bool SelfMotionTracer::tangent(const JointVector& q, const JointVector* ref, JointVector& dq, double* test) {
+  const int n = chain_.joint_coordinates(), m = space_.dim();
+  rikc::forward_map(chain_, space_, q, fx_, &J_);
+  rikc::weighting_matrix(chain_, options_.criterion, q, W_);
+  const Eigen::LLT<JointMatrix> llt(W_);
+  if (llt.info() != Eigen::Success) return false;
+  BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> at = J_.transpose();
+  llt.matrixL().solveInPlace(at);  // (J W^-1/2)^T with W^1/2 = L^T
+  const Eigen::HouseholderQR<BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates>> qr(at);
+  JointVector nhat = qr.householderQ() * JointVector::Unit(n, n - 1);  // unit null vector of J W^-1/2
+  JointMatrix M(n, n);
+  M.topRows(m) = at.transpose();
+  M.row(m) = nhat.transpose();
+  const double det = M.partialPivLu().determinant();
+  if (!std::isfinite(det)) return false;
+  dq = nhat;
+  llt.matrixU().solveInPlace(dq);  // W^-1/2 n  (3.5)
+  const double s = ref ? sign_of(dq.dot(*ref)) : sign_of(det);
+  dq *= s;
+  if (test) *test = s * det;
+  return true;
+}
+
+bool SelfMotionTracer::correct(const TaskVector& x, JointVector& q) {
+  JointVector delta;
+  for (int it = 0;; ++it) {
+    rikc::forward_map(chain_, space_, q, fx_, &J_);
+    rikc::task_difference(space_, fx_, x, e_);
+    const double err = e_.lpNorm<Eigen::Infinity>();
+    if (err <= options_.newton_tolerance) return true;
+    if (it == options_.max_newton_iterations) return err <= 1e-10;  // converged to rounding
+    rikc::weighting_matrix(chain_, options_.criterion, q, W_);
+    const auto info = pinv_.factor(J_, W_);
+    if (!info.positive_definite_weight) return false;
+    e_ = -e_;
+    pinv_.solve(e_, delta);  // minimum-W-norm correction, orthogonal to the self-motion
+    q += delta;
+    if (!q.allFinite()) return false;
+  }
+}
+
+double SelfMotionTracer::relative_smallest_singular(const JointVector& q) {
+  rikc::forward_map(chain_, space_, q, fx_, &J_);
+  const Eigen::JacobiSVD<TaskJacobian> svd(J_);
+  const auto& s = svd.singularValues();
+  return s[0] > 0.0 ? s[s.size() - 1] / s[0] : 0.0;
+}
+
+double SelfMotionTracer::limit_violation(const JointVector& q, int* coordinate, bool* upper) const {
+  double worst = -kInf;
+  for (int i = 0; i < q.size(); ++i) {
+    const double lo = chain_.lower_limit(i) - q[i], hi = q[i] - chain_.upper_limit(i);
+    if (lo > worst) worst = lo, *coordinate = i, *upper = false;
+    if (hi > worst) worst = hi, *coordinate = i, *upper = true;
+  }
+  return worst;
+}
+
+SelfMotionTracer::Step SelfMotionTracer::advance(const TaskVector& x, const JointVector& q, const JointVector& ref,
+                                                 double h, double* err_norm) {
+  Step s;
+  JointVector err;
+  double unused = 0.0;
+  const bool ok = stepper_.step(
+      0.0, q, h, [&](double, const JointVector& y, JointVector& dy, double& rate) {
+        rate = 0.0;
+        return tangent(y, &ref, dy);
+      },
+      s.q, err, unused);
+  if (err_norm) *err_norm = ok ? instant::DormandPrince<JointVector>::error_norm(q, s.q, err, options_.relative_tolerance,
+                                                                                 options_.absolute_tolerance)
+                               : kInf;
+  if (!ok || (err_norm && *err_norm > 1.0)) return s;
+  if (!correct(x, s.q)) return s;
+  if (!tangent(s.q, &ref, s.dq, &s.test)) return s;
+  const double c = s.dq.dot(ref) / (s.dq.norm() * ref.norm());
+  if (err_norm && std::acos(std::clamp(c, -1.0, 1.0)) > options_.max_turn) {
+    *err_norm = 2.0;  // turning too fast: a shorter step
+    return s;
+  }
+  s.ok = true;
+  return s;
+}
+
+SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0) {
+  const int np = chain_.kinematic_joints();
+  Half out;
+  out.shift.setZero(q0.size());
+  JointVector q = q0, dq = t0;
+  double test = 0.0;
+  tangent(q, &t0, dq, &test);
+  double psi = 0.0, h = options_.initial_step, farthest = 0.0;
+  out.psi.push_back(0.0);
+  out.q.push_back(q);
+  out.dq.push_back(dq);
+  auto closure_g = [&](const JointVector& qq, const JointVector& dd) {
+    return wrapped_difference(qq, q0, np).dot(dd);
+  };
+  // Bisection on the step length for a sign change of g over [0, h]; returns the bracket.
+  auto locate = [&](double hi, auto&& g) {
+    double lo = 0.0;
+    Step s_lo, s_hi = advance(x, q, dq, hi, nullptr);
+    const double g_lo = g(q, dq);
+    s_lo.q = q, s_lo.dq = dq, s_lo.test = test, s_lo.ok = true;
+    while (hi - lo > options_.location_tolerance) {
+      const double mid = 0.5 * (lo + hi);
+      Step s = advance(x, q, dq, mid, nullptr);
+      if (!s.ok) break;
+      if (sign_of(g(s.q, s.dq)) == sign_of(g_lo)) lo = mid, s_lo = s;
+      else hi = mid, s_hi = s;
+    }
+    return std::pair{std::pair{lo, s_lo}, std::pair{hi, s_hi}};
+  };
+
+  for (int step = 0;; ++step) {
+    const double remaining = options_.max_arc_length - psi;
+    if (remaining <= 1e-15 || step >= options_.max_steps) {
+      out.stop.reason = StopReason::kMaxArcLength;
+      break;
+    }
+    h = std::min({h, options_.max_step, remaining});
+    if (h < options_.min_step) {
+      out.stop.reason = StopReason::kFailed;
+      break;
+    }
+    double en = kInf;
+    const Step s = advance(x, q, dq, h, &en);
+    if (!s.ok) {
+      h *= std::isfinite(en) && en > 1.0 ? instant::DormandPrince<JointVector>::step_factor(en) : 0.5;
+      continue;
+    }
+    // Events within this step: the earliest of limit, singularity, closure.
+    double event_h = kInf;
+    Step event_step;
+    SelfMotionStop stop;
+    int coordinate = -1;
+    bool upper = false;
+    if (limit_violation(s.q, &coordinate, &upper) > 0.0) {
+      const int c = coordinate;
+      const bool u = upper;
+      auto g = [&](const JointVector& qq, const JointVector&) {
+        return u ? qq[c] - chain_.upper_limit(c) : chain_.lower_limit(c) - qq[c];
+      };
+      const auto [lo, hi] = locate(h, g);
+      event_h = lo.first, event_step = lo.second;
+      event_step.q[c] = u ? chain_.upper_limit(c) : chain_.lower_limit(c);
+      stop = SelfMotionStop{StopReason::kLimit, 0.0, c, u, 0.0};
+    }
+    if (sign_of(s.test) != sign_of(test)) {
+      auto g = [&](const JointVector& qq, const JointVector&) {
+        double t_det;
+        JointVector d;
+        tangent(qq, &dq, d, &t_det);
+        return t_det;
+      };
+      const auto [lo, hi] = locate(h, g);
+      if (lo.first < event_h) {
+        event_h = lo.first, event_step = lo.second;
+        stop = SelfMotionStop{StopReason::kSingularity, 0.0, -1, false, relative_smallest_singular(lo.second.q)};
+      }
+    }
+    const double d_new = wrapped_difference(s.q, q0, np).norm();
+    farthest = std::max(farthest, d_new);
+    if (farthest > 100.0 * options_.closure_tolerance && closure_g(q, dq) < 0.0 && closure_g(s.q, s.dq) >= 0.0 &&
+        std::min(d_new, wrapped_difference(q, q0, np).norm()) < 2.0 * h + options_.closure_tolerance) {
+      const auto [lo, hi] = locate(h, closure_g);
+      const double at = 0.5 * (lo.first + hi.first);
+      const Step mid = advance(x, q, dq, at, nullptr);
+      if (mid.ok && wrapped_difference(mid.q, q0, np).norm() < options_.closure_tolerance && at < event_h) {
+        event_h = at, event_step = mid;
+        stop = SelfMotionStop{StopReason::kClosed, 0.0, -1, false, 0.0};
+      }
+    }
+    if (std::isfinite(event_h)) {
+      psi += event_h;
+      stop.psi = psi;
+      if (stop.reason == StopReason::kClosed) {
+        // close exactly: the start again, shifted by whole turns of the joint angles
+        JointVector shift = event_step.q - q0;
+        for (int i = 0; i < shift.size(); ++i)
+          shift[i] = i < np ? 2.0 * std::numbers::pi * std::round(shift[i] / (2.0 * std::numbers::pi)) : 0.0;
+        out.shift = shift;
+        event_step.q = q0 + shift;
+        event_step.dq = out.dq.front();
+      }
+      if (event_h > 0.0) {
+        out.psi.push_back(psi);
+        out.q.push_back(event_step.q);
+        out.dq.push_back(event_step.dq);
+      }
+      out.stop = stop;
+      break;
+    }
+    psi += h;
+    q = s.q;
+    dq = s.dq;
+    test = s.test;
+    out.psi.push_back(psi);
+    out.q.push_back(q);
+    out.dq.push_back(dq);
+    h *= instant::DormandPrince<JointVector>::step_factor(en);
+  }
+  out.stop.psi = psi;
+  return out;
+}
+
+SelfMotionPath SelfMotionTracer::trace(const TaskVector& x, const JointVector& q0, const JointVector* direction) {
+  const int n = chain_.joint_coordinates(), np = chain_.kinematic_joints();
+  if (q0.size() != n)
+    throw InvalidInput("selfmotion: expected " + std::to_string(n) + " joint coordinates, got " + std::to_string(q0.size()));
+  if (x.size() != space_.dim())
+    throw InvalidInput("selfmotion: expected a task point of " + std::to_string(space_.dim()) + " coordinates");
+  for (int i = 0; i < n; ++i)
+    if (q0[i] < chain_.lower_limit(i) || q0[i] > chain_.upper_limit(i))
+      throw InvalidInput("selfmotion: the start's " + chain_.coordinate_name(i) + " = " + std::to_string(q0[i]) +
+                         " is outside its limits");
+  JointVector q = q0;
+  if (!correct(x, q)) throw InvalidInput("selfmotion: the start does not converge onto the task point");
+  if ((q - q0).norm() > 1e-6)
+    throw InvalidInput("selfmotion: the start is " + std::to_string((q - q0).norm()) +
+                       " off the task point (project it first)");
+  JointVector t0;
+  if (!tangent(q, direction, t0)) throw InvalidInput("selfmotion: the start is singular (no unique tangent)");
+  Half forward = trace_one(x, q, t0);
+  if (forward.stop.reason == StopReason::kClosed || !options_.both_directions) {
+    SelfMotionStop start{StopReason::kMaxArcLength, 0.0, -1, false, 0.0};
+    if (forward.stop.reason == StopReason::kClosed) start = SelfMotionStop{StopReason::kClosed, 0.0, -1, false, 0.0};
+    return SelfMotionPath(std::move(forward.psi), std::move(forward.q), std::move(forward.dq), start, forward.stop, np,
+                          forward.stop.reason == StopReason::kClosed, forward.shift);
+  }
+  const JointVector back_dir = -t0;
+  Half backward = trace_one(x, q, back_dir);
+  std::vector<double> psi;
+  std::vector<JointVector> qs, dqs;
+  for (size_t i = backward.psi.size(); i-- > 1;) {
+    psi.push_back(-backward.psi[i]);
+    qs.push_back(backward.q[i]);
+    dqs.push_back(-backward.dq[i]);
+  }
+  for (size_t i = 0; i < forward.psi.size(); ++i) {
+    psi.push_back(forward.psi[i]);
+    qs.push_back(forward.q[i]);
+    dqs.push_back(forward.dq[i]);
+  }
+  SelfMotionStop lower = backward.stop;
+  lower.psi = -lower.psi;
+  return SelfMotionPath(std::move(psi), std::move(qs), std::move(dqs), lower, forward.stop, np);
+}
+
+}  // namespace bb::selfmotion

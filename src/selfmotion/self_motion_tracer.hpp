@@ -1,0 +1,87 @@
+#pragma once
+// Self-motion path tracing by arc length in the W-metric (3.5)-(3.6) for one degree of redundancy:
+// dq/dpsi = W^-1/2 n, n the unit null vector of J W^-1/2 (DESIGN.md §4.4), integrated with the
+// Dormand-Prince step in psi and Newton-corrected onto the task point after every step. Each
+// direction stops, located to `location_tolerance` in psi, at a joint or compliance limit, a
+// singularity (the sign change of det[J W^-1/2; n^T], where sigma_min(J) reaches zero), the return
+// to the start (a closed manifold, angles modulo 2 pi) or the maximum arc length.
+#include <vector>
+
+#include "instant/dormand_prince.hpp"
+#include "instant/weighted_pseudoinverse.hpp"
+#include "rikc/actuator_map.hpp"
+#include "rikc/planar_chain.hpp"
+#include "rikc/task_space.hpp"
+#include "selfmotion/self_motion_path.hpp"
+
+namespace bb::selfmotion {
+
+struct TraceOptions {
+  rikc::Criterion criterion = rikc::Criterion::kActuatorVelocity;  ///< the metric W of the arc length
+  double initial_step = 1e-3;         ///< first arc-length step
+  double max_step = 0.05;             ///< largest arc-length step
+  double min_step = 1e-12;            ///< below this the trace stops as failed
+  double relative_tolerance = 1e-10;  ///< Runge-Kutta local error control on q
+  double absolute_tolerance = 1e-12;
+  double newton_tolerance = 1e-12;    ///< max-norm task error after each correction
+  int max_newton_iterations = 8;
+  double max_turn = 0.2;              ///< largest angle (rad) between successive tangents in one step
+  double max_arc_length = 50.0;       ///< per direction
+  double closure_tolerance = 1e-6;    ///< distance to the start that counts as a return
+  double location_tolerance = 1e-10;  ///< stops are located to this arc length
+  bool both_directions = true;        ///< trace backward too when the forward trace does not close
+  int max_steps = 200000;
+
+  /// Throws bb::InvalidInput naming the offending option.
+  void validate() const;
+};
+
+class SelfMotionTracer {
+ public:
+  /// The chain and the task space must fit with one degree of redundancy (n - m = 1).
+  SelfMotionTracer(const rikc::PlanarChain& chain, rikc::TaskSpace space, TraceOptions options = {});
+
+  /// The self-motion path through q0 (first Newton-corrected onto x) at task point x, forward along
+  /// `direction` (or the orientation with det[J W^-1/2; n^T] > 0) and, unless it closes, backward.
+  /// psi = 0 at q0. Throws bb::InvalidInput for a q0 outside the limits or off the task.
+  [[nodiscard]] SelfMotionPath trace(const TaskVector& x, const JointVector& q0, const JointVector* direction = nullptr);
+
+  /// The unit-W-speed tangent at q, oriented along ref (or det > 0 without ref); test receives
+  /// det[J W^-1/2; n^T] for that orientation. False where J W^-1/2 has rank < m.
+  bool tangent(const JointVector& q, const JointVector* ref, JointVector& dq, double* test = nullptr);
+  /// Minimum-W-norm Newton correction of q onto x; false if it does not converge.
+  bool correct(const TaskVector& x, JointVector& q);
+  /// sigma_min(J) / sigma_max(J) at q.
+  double relative_smallest_singular(const JointVector& q);
+
+  [[nodiscard]] const TraceOptions& options() const { return options_; }
+  [[nodiscard]] const rikc::PlanarChain& chain() const { return chain_; }
+  [[nodiscard]] const rikc::TaskSpace& space() const { return space_; }
+
+ private:
+  struct Half {
+    std::vector<double> psi;
+    std::vector<JointVector> q, dq;
+    SelfMotionStop stop;
+    JointVector shift;
+  };
+  struct Step {
+    JointVector q, dq;
+    double test = 0.0;
+    bool ok = false;
+  };
+  Half trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0);
+  Step advance(const TaskVector& x, const JointVector& q, const JointVector& ref, double h, double* err_norm);
+  double limit_violation(const JointVector& q, int* coordinate, bool* upper) const;
+
+  const rikc::PlanarChain& chain_;
+  rikc::TaskSpace space_;
+  TraceOptions options_;
+  instant::DormandPrince<JointVector> stepper_;
+  instant::WeightedPseudoinverse pinv_;
+  TaskJacobian J_;
+  JointMatrix W_;
+  TaskVector fx_, e_;
+};
+
+}  // namespace bb::selfmotion
