@@ -18,6 +18,14 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, do
 
 StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t,
                                   const JointVector& q_guess, const ProjectionOptions& options) {
+  TaskVector xt;
+  task.evaluate(t, xt, nullptr);
+  return project_onto_task_point(chain, task.space(), xt, q_guess, options, "t = " + format("%.6g", t));
+}
+
+StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
+                                        const TaskVector& xt, const JointVector& q_guess,
+                                        const ProjectionOptions& options, const std::string& where) {
   const int n = chain.joint_coordinates();
   if (q_guess.size() != n)
     throw InvalidInput("start: expected " + std::to_string(n) + " joint coordinates, got " +
@@ -26,21 +34,19 @@ StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::Ta
     if (q_guess[i] < chain.lower_limit(i) || q_guess[i] > chain.upper_limit(i))
       throw InvalidInput("start: " + chain.coordinate_name(i) + " = " + format("%.6g", q_guess[i]) +
                          " is outside its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
-  const auto& space = task.space();
   rikc::check_compatible(chain, space);
-  TaskVector xt, x, e;
+  TaskVector x, e;
   TaskJacobian J;
   const JointMatrix I = JointMatrix::Identity(n, n);
   WeightedPseudoinverse pinv;
   JointVector q = q_guess, delta;
-  task.evaluate(t, xt, nullptr);
   StartProjection out;
   rikc::forward_map(chain, space, q, x, &J);
   rikc::task_difference(space, x, xt, e);
   out.initial_task_error = e.norm();
   for (int it = 0; e.lpNorm<Eigen::Infinity>() > options.task_tolerance; ++it) {
     if (it == options.max_iterations)
-      throw InvalidInput("start: the projection onto the task at t = " + format("%.6g", t) + " does not converge (task error " +
+      throw InvalidInput("start: the projection onto the task at " + where + " does not converge (task error " +
                          format("%.3g", e.norm()) + " after " + std::to_string(it) +
                          " Newton steps): the task point is unreachable from this start or the start is singular");
     pinv.factor(J, I);
@@ -61,7 +67,7 @@ StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::Ta
       rikc::forward_map(chain, space, q, x, &J);
       rikc::task_difference(space, x, xt, e);
       if (before <= 1e-10) break;
-      throw InvalidInput("start: the projection onto the task at t = " + format("%.6g", t) + " stalls at task error " +
+      throw InvalidInput("start: the projection onto the task at " + where + " stalls at task error " +
                          format("%.3g", before) + ": the task point is unreachable from this start or the start is singular");
     }
     q = trial;
@@ -78,7 +84,7 @@ StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::Ta
                          " leaves its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
   if (out.distance > options.tolerance)
     throw InvalidInput("start: the configuration is " + format("%.4g", out.distance) +
-                       " from the task at t = " + format("%.6g", t) + " (start.projection_tolerance is " +
+                       " from the task at " + where + " (start.projection_tolerance is " +
                        format("%.4g", options.tolerance) + "): give a start configuration on or near the task");
   return out;
 }

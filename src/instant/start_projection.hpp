@@ -6,6 +6,8 @@
 #include "rikc/task_manipulation_path.hpp"
 #include "rikc/types.hpp"
 
+#include <string>
+
 namespace bb::instant {
 
 struct ProjectionOptions {
@@ -21,6 +23,12 @@ struct StartProjection {
   double task_error = 0;         ///< |f(q) - x(t)| after the projection
   int iterations = 0;
 };
+
+/// The same onto one task point x of a task space (used for seeds of self-motion manifolds).
+[[nodiscard]] StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
+                                                      const TaskVector& x, const JointVector& q_guess,
+                                                      const ProjectionOptions& options = {},
+                                                      const std::string& where = "t = 0");
 
 /// Throws bb::InvalidInput when the iteration does not converge (unreachable task point or
 /// singular start), when the projection leaves the limits, or when the distance moved exceeds the

@@ -31,6 +31,7 @@ void TraceOptions::validate() const {
   positive(max_arc_length, "max_arc_length");
   positive(closure_tolerance, "closure_tolerance");
   positive(location_tolerance, "location_tolerance");
+  positive(singular_tolerance, "singular_tolerance");
   if (max_newton_iterations < 1) throw InvalidInput("selfmotion.max_newton_iterations: expected at least 1");
   if (max_steps < 1) throw InvalidInput("selfmotion.max_steps: expected at least 1");
 }
@@ -92,6 +93,43 @@ double SelfMotionTracer::relative_smallest_singular(const JointVector& q) {
   return s[0] > 0.0 ? s[s.size() - 1] / s[0] : 0.0;
 }
 
+bool SelfMotionTracer::locate_singularity(const TaskVector& x, const JointVector& q_guess, JointVector& q_s) {
+  const int n = chain_.joint_coordinates(), m = space_.dim();
+  q_s = q_guess;
+  rikc::forward_map(chain_, space_, q_s, fx_, &J_);
+  const Eigen::JacobiSVD<TaskJacobian> svd0(J_, Eigen::ComputeFullU);
+  TaskVector u = svd0.matrixU().col(m - 1);
+  Eigen::MatrixXd G(n + m + 1, n + m);
+  Eigen::VectorXd F(n + m + 1);
+  TaskJacobian Jp, Jm;
+  TaskVector xp;
+  for (int it = 0; it < 30; ++it) {
+    rikc::forward_map(chain_, space_, q_s, fx_, &J_);
+    rikc::task_difference(space_, fx_, x, e_);
+    F.head(m) = e_;
+    F.segment(m, n) = J_.transpose() * u;
+    F[n + m] = u.squaredNorm() - 1.0;
+    if (F.lpNorm<Eigen::Infinity>() < 1e-12) return true;
+    G.setZero();
+    G.topLeftCorner(m, n) = J_;
+    const double h = 1e-6;
+    for (int k = 0; k < n; ++k) {  // d(J^T u)/dq_k by central differences
+      JointVector a = q_s, b = q_s;
+      a[k] += h, b[k] -= h;
+      rikc::forward_map(chain_, space_, a, xp, &Jp);
+      rikc::forward_map(chain_, space_, b, xp, &Jm);
+      G.block(m, k, n, 1) = (Jp - Jm).transpose() * u / (2.0 * h);
+    }
+    G.block(m, n, n, m) = J_.transpose();
+    G.block(n + m, n, 1, m) = 2.0 * u.transpose();
+    const Eigen::VectorXd step = G.colPivHouseholderQr().solve(-F);
+    q_s += step.head(n);
+    u += step.tail(m);
+    if (!q_s.allFinite()) return false;
+  }
+  return F.lpNorm<Eigen::Infinity>() < 1e-10;
+}
+
 double SelfMotionTracer::limit_violation(const JointVector& q, int* coordinate, bool* upper) const {
   double worst = -kInf;
   for (int i = 0; i < q.size(); ++i) {
@@ -136,6 +174,9 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
   double test = 0.0;
   tangent(q, &t0, dq, &test);
   double psi = 0.0, h = options_.initial_step, farthest = 0.0;
+  // the previous accepted state, for locating a minimum of sigma_min that lies in the last step
+  JointVector q_prev = q, dq_prev = dq;
+  double h_prev = 0.0, sigma = relative_smallest_singular(q), sigma_prev = sigma;
   out.psi.push_back(0.0);
   out.q.push_back(q);
   out.dq.push_back(dq);
@@ -192,17 +233,46 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
       event_step.q[c] = u ? chain_.upper_limit(c) : chain_.lower_limit(c);
       stop = SelfMotionStop{StopReason::kLimit, 0.0, c, u, 0.0};
     }
-    if (sign_of(s.test) != sign_of(test)) {
-      auto g = [&](const JointVector& qq, const JointVector&) {
-        double t_det;
-        JointVector d;
-        tangent(qq, &dq, d, &t_det);
-        return t_det;
+    const double sigma_new = relative_smallest_singular(s.q);
+    const bool det_flip = sign_of(s.test) != sign_of(test);
+    const bool sigma_min_passed = sigma_new > sigma && sigma < sigma_prev && sigma < options_.singular_tolerance;
+    if (det_flip || sigma_min_passed) {
+      // the minimum of sigma over the last two steps, by golden-section search from q_prev
+      const double span = h_prev + h;
+      auto sigma_at = [&](double a) {
+        const Step st = advance(x, q_prev, dq_prev, a, nullptr);
+        return std::pair{st.ok ? relative_smallest_singular(st.q) : kInf, st};
       };
-      const auto [lo, hi] = locate(h, g);
-      if (lo.first < event_h) {
-        event_h = lo.first, event_step = lo.second;
-        stop = SelfMotionStop{StopReason::kSingularity, 0.0, -1, false, relative_smallest_singular(lo.second.q)};
+      constexpr double kGolden = 0.6180339887498949;
+      double a = 0.0, b = span, c = b - kGolden * (b - a), d = a + kGolden * (b - a);
+      auto fc = sigma_at(c), fd = sigma_at(d);
+      while (b - a > options_.location_tolerance) {
+        if (fc.first < fd.first) {
+          b = d, d = c, fd = fc;
+          c = b - kGolden * (b - a);
+          fc = sigma_at(c);
+        } else {
+          a = c, c = d, fc = fd;
+          d = a + kGolden * (b - a);
+          fd = sigma_at(d);
+        }
+      }
+      const auto best = fc.first < fd.first ? fc : fd;
+      const double at = (fc.first < fd.first ? c : d) - h_prev;  // relative to the current state
+      JointVector q_s;
+      if (best.second.ok && best.first < options_.singular_tolerance && locate_singularity(x, best.second.q, q_s) &&
+          (q_s - best.second.q).norm() < 1e-3 && at < event_h) {
+        event_h = std::max(at, 0.0);
+        event_step = best.second;
+        event_step.q = q_s;
+        stop = SelfMotionStop{StopReason::kSingularity, 0.0, -1, false, relative_smallest_singular(q_s)};
+        if (at <= 0.0 && out.q.size() > 1) {  // the minimum lay in the previous step: drop its end
+          out.psi.pop_back();
+          out.q.pop_back();
+          out.dq.pop_back();
+          psi -= h_prev;
+          event_h = at + h_prev;
+        }
       }
     }
     const double d_new = wrapped_difference(s.q, q0, np).norm();
@@ -229,6 +299,12 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
         event_step.q = q0 + shift;
         event_step.dq = out.dq.front();
       }
+      if (stop.reason == StopReason::kSingularity) {  // the tangent is undefined there: arrive along the chord
+        const JointVector chord = event_step.q - out.q.back();
+        rikc::weighting_matrix(chain_, options_.criterion, event_step.q, W_);
+        const double len = std::sqrt(chord.dot(W_ * chord));
+        if (len > 0.0) event_step.dq = chord / len;
+      }
       if (event_h > 0.0) {
         out.psi.push_back(psi);
         out.q.push_back(event_step.q);
@@ -237,6 +313,8 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
       out.stop = stop;
       break;
     }
+    q_prev = q, dq_prev = dq, h_prev = h;
+    sigma_prev = sigma, sigma = sigma_new;
     psi += h;
     q = s.q;
     dq = s.dq;

@@ -5,6 +5,12 @@
 // direction stops, located to `location_tolerance` in psi, at a joint or compliance limit, a
 // singularity (the sign change of det[J W^-1/2; n^T], where sigma_min(J) reaches zero), the return
 // to the start (a closed manifold, angles modulo 2 pi) or the maximum arc length.
+//
+// At a coregular task point the trace, kept on the task only to the Newton tolerance (1e-12), passes
+// the bifurcation point at a distance of about the square root of that (1e-6) instead of through it;
+// a singularity is therefore detected as a local minimum of sigma_min(J) / sigma_max(J) below
+// `singular_tolerance` (or a sign change of the determinant), and the singular configuration is
+// then refined by Gauss-Newton on f(q) = x, J(q)^T u = 0, |u| = 1 to 1e-10.
 #include <vector>
 
 #include "instant/dormand_prince.hpp"
@@ -29,6 +35,7 @@ struct TraceOptions {
   double max_arc_length = 50.0;       ///< per direction
   double closure_tolerance = 1e-6;    ///< distance to the start that counts as a return
   double location_tolerance = 1e-10;  ///< stops are located to this arc length
+  double singular_tolerance = 1e-5;   ///< a local minimum of sigma_min(J) / sigma_max(J) below this is a singularity
   bool both_directions = true;        ///< trace backward too when the forward trace does not close
   int max_steps = 200000;
 
@@ -53,6 +60,9 @@ class SelfMotionTracer {
   bool correct(const TaskVector& x, JointVector& q);
   /// sigma_min(J) / sigma_max(J) at q.
   double relative_smallest_singular(const JointVector& q);
+  /// The singular configuration near q_guess realising x (Gauss-Newton on f(q) = x, J^T u = 0,
+  /// |u| = 1); false if it does not converge to 1e-10 within 30 iterations.
+  bool locate_singularity(const TaskVector& x, const JointVector& q_guess, JointVector& q_s);
 
   [[nodiscard]] const TraceOptions& options() const { return options_; }
   [[nodiscard]] const rikc::PlanarChain& chain() const { return chain_; }
