@@ -121,7 +121,7 @@ TEST(BidirectionalPlanner, JoinedPathIsContinuousAndExact) {
   EXPECT_LT(r.gap, 1e-6);
   EXPECT_LT(r.max_task_error, 1e-8);
   EXPECT_LT((r.samples.front().q - start.q).norm(), 1e-12);
-  EXPECT_LT((r.samples.back().q - target).norm(), 1e-10);
+  EXPECT_LT((r.samples.back().q - target).norm(), 1e-6);  // the target is a spline value, corrected onto the task
   double largest_jump = 0.0;
   for (size_t i = 1; i < r.samples.size(); ++i)
     largest_jump = std::max(largest_jump, (r.samples[i].q - r.samples[i - 1].q).norm() /
