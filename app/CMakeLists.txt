@@ -1,2 +1,12 @@
-add_executable(bbplan bbplan.cpp)
-target_link_libraries(bbplan PRIVATE bbplan::io CLI11::CLI11 bbplan_warnings)
+add_executable(bbplan
+  bbplan.cpp
+  cli_common.cpp
+  self_motion_output.cpp
+  command_instantaneous.cpp
+  command_eval.cpp
+  command_selfmotion.cpp
+  command_connect.cpp
+  command_surface.cpp
+  command_boundary.cpp
+)
+target_link_libraries(bbplan PRIVATE bbplan::io bbplan::selfmotion CLI11::CLI11 bbplan_warnings)

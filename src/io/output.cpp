@@ -47,7 +47,7 @@ void check_finite(const nlohmann::json& value, const std::string& where) {
 }
 
 std::string path_csv(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
-                     const instant::InstantaneousResult& result) {
+                     const std::vector<instant::PathSample>& samples) {
   const int n = chain.joint_coordinates();
   const int m = space.dim();
   std::ostringstream out;
@@ -59,7 +59,7 @@ std::string path_csv(const rikc::PlanarChain& chain, const rikc::TaskSpace& spac
   for (int i = 0; i < m; ++i) out << ",f_" << space.coordinate_name(i);
   out << ",cond,cost_rate\n";
   TaskVector x;
-  for (const auto& s : result.samples) {
+  for (const auto& s : samples) {
     auto put = [&](double v, const char* what) {
       if (!std::isfinite(v))
         throw InvalidInput(std::string("output: refusing to write a non-finite ") + what + " at t = " + std::to_string(s.t));

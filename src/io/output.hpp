@@ -24,7 +24,7 @@ void check_finite(const nlohmann::json& value, const std::string& where = "");
 /// The joint path as CSV: t, the joint coordinates q, the actuator coordinates phi = h(q), the
 /// realised task f(q) (columns f_x, f_y[, f_psi], f_C11, ...), cond(J) and G_inst.
 [[nodiscard]] std::string path_csv(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
-                                   const instant::InstantaneousResult& result);
+                                   const std::vector<instant::PathSample>& samples);
 
 /// summary.json of an instantaneous run (status, t_end, max_task_error, cost, events, ...).
 [[nodiscard]] nlohmann::json instantaneous_summary(const rikc::PlanarChain& chain,

@@ -94,7 +94,10 @@ SelfMotionPath::Projection SelfMotionPath::project(const JointVector& q) const {
     if (d < best_d) best_d = d, best = i;
   }
   // refine on the neighbouring segments by golden-section search of the distance
-  const double a0 = psi_[best > 0 ? best - 1 : 0], b0 = psi_[std::min(best + 1, psi_.size() - 1)];
+  // a closed path continues across its seam: there the neighbouring segment is at the other end
+  const size_t last = psi_.size() - 1;
+  const double a0 = best > 0 ? psi_[best - 1] : (closed_ ? psi_[0] - (psi_[last] - psi_[last - 1]) : psi_[0]);
+  const double b0 = best < last ? psi_[best + 1] : (closed_ ? psi_[last] + (psi_[1] - psi_[0]) : psi_[last]);
   double a = a0, b = b0;
   constexpr double kGolden = 0.6180339887498949;
   double c = b - kGolden * (b - a), d = a + kGolden * (b - a);

@@ -35,7 +35,31 @@ done
 [ "$(json_get "$work/eval.json" "sorted(d.keys())")" = "['J', 'J_phi', 'W', 'f', 'h', 't', 'x', 'xdot']" ] && ok || bad "eval keys: $(cat "$work/eval.json" | head -3)"
 [ "$(json_get "$work/eval.json" "(len(d['J']), len(d['J'][0]))")" = "(5, 6)" ] && ok || bad "eval J shape"
 
-# 3. bad input: exit 2, one line on stderr, matching the offending key or value
+# 3. the Ch. 3 and Ch. 4 tools
+ch3="$src/experiments/ch3_task1.yaml"
+"$bbplan" selfmotion "$ch3" --t 0 --q 0.9,-1.2,-1.5 --out "$work/sm" 2>/dev/null && ok || bad "selfmotion exited non-zero"
+[ "$(json_get "$work/sm/summary.json" "(d['closed'], d['stops']['forward']['reason'], d['max_task_error'] < 1e-8, d['length'] > 0)")" = "(True, 'closed', True, True)" ] && ok || bad "selfmotion summary: $(head -c 300 "$work/sm/summary.json")"
+[ "$(head -1 "$work/sm/selfmotion.csv")" = "psi,q1,q2,q3" ] && ok || bad "selfmotion.csv header"
+"$bbplan" connect "$ch3" --from 0:0.9,-1.2,-1.5 --to 1:0.93,-1.12,-2.92 --via 0.5:1,-1,-1.5 --out "$work/cn" 2>/dev/null && ok || bad "connect exited non-zero"
+[ "$(json_get "$work/cn/summary.json" "(d['met'], d['gap'] < 1e-6, d['max_task_error'] < 1e-8, d['cost'] > 0)")" = "(True, True, True, True)" ] && ok || bad "connect summary: $(head -c 300 "$work/cn/summary.json")"
+"$bbplan" surface "$src/experiments/ch3_task2.yaml" --times 5 --samples 8 --out "$work/sf" 2>/dev/null && ok || bad "surface exited non-zero"
+[ "$(json_get "$work/sf/summary.json" "[p['paths'] for p in d['per_time']]")" = "[1, 2, 2, 1, 1]" ] && ok || bad "surface counts: $(json_get "$work/sf/summary.json" "[p['paths'] for p in d['per_time']]")"
+"$bbplan" boundary "$src/experiments/ch4_crank_gamma2.yaml" --out "$work/bd" 2>/dev/null && ok || bad "boundary exited non-zero"
+[ "$(json_get "$work/bd/summary.json" "len(d['boundary_edges']) > 0 and all(e['end'] in ('task_end', 'premature_two_saturated', 'premature_tangency', 'joint_limit_bifurcation') for e in d['boundary_edges'])")" = True ] && ok || bad "boundary summary"
+expect_cli_error() {  # description, regex, command...
+  local desc=$1 regex=$2
+  shift 2
+  "$@" >/dev/null 2>"$work/e.err"
+  local rc=$?
+  if [ $rc -eq 2 ] && [ "$(wc -l <"$work/e.err")" -eq 1 ] && grep -qE "$regex" "$work/e.err"; then ok; else bad "$desc: exit $rc, '$(cat "$work/e.err")'"; fi
+}
+expect_cli_error "selfmotion with a short --q" '^bbplan: error: --q: expected 3' "$bbplan" selfmotion "$ch3" --t 0 --q 1,2 --out "$work/x1"
+expect_cli_error "selfmotion at t > 1" '^bbplan: error: --t: expected a time in \[0, 1\]' "$bbplan" selfmotion "$ch3" --t 1.5 --q 1,2,3 --out "$work/x2"
+expect_cli_error "connect without a time" "^bbplan: error: --from: expected t:q1,q2" "$bbplan" connect "$ch3" --from 0.9,-1.2,-1.5 --to 1:1,1,1 --out "$work/x3"
+expect_cli_error "connect backward" "^bbplan: error: --to: its time must come after" "$bbplan" connect "$ch3" --from 1:0.9,-1.2,-1.5 --to 0:1,1,1 --out "$work/x4"
+expect_cli_error "surface with one time" "^bbplan: error: --times: expected at least 2" "$bbplan" surface "$ch3" --times 1 --out "$work/x5"
+
+# 4. bad input: exit 2, one line on stderr, matching the offending key or value
 base="$src/experiments/ch2_3r_vsa_push.yaml"
 expect_error() {  # description, config text, command..., regex last
   local desc=$1 text=$2 regex=$3

@@ -86,10 +86,14 @@ TEST(SelfMotionTracer, PathInterpolatesTheManifoldWithUnitSpeed) {
   // periodic: one length further is the same configuration up to whole turns
   const JointVector a = path.configuration(0.3), b = path.configuration(0.3 + path.length());
   EXPECT_LT(wrapped_difference(a, b, 3).norm(), 1e-9);
-  // a configuration on the manifold projects onto it
+  // a configuration on the manifold projects onto it, also next to the seam of the closed path
   const auto p = path.project(path.configuration(1.234));
   EXPECT_NEAR(p.psi, 1.234, 1e-6);
   EXPECT_LT(p.distance, 1e-9);
+  for (const double near_seam : {path.upper_bound() - 1e-3, path.lower_bound() + 1e-4}) {
+    const auto s = path.project(path.configuration(near_seam));
+    EXPECT_LT(s.distance, 1e-9) << near_seam;
+  }
 }
 
 TEST(SelfMotionTracer, StopsAtAJointLimitNamingTheCoordinate) {

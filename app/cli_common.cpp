@@ -1,0 +1,55 @@
+#include "cli_common.hpp"
+
+#include <sstream>
+
+namespace bb::app {
+
+JointVector parse_configuration(const std::string& text, const rikc::PlanarChain& chain, const std::string& option) {
+  std::vector<double> values;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      values.push_back(io::evaluate_expression(item));
+    } catch (const std::exception&) {
+      throw InvalidInput(option + ": '" + item + "' is not a number");
+    }
+  }
+  const int n = chain.joint_coordinates();
+  if (static_cast<int>(values.size()) != n)
+    throw InvalidInput(option + ": expected " + std::to_string(n) + " comma-separated coordinates (" +
+                       chain.coordinate_name(0) + ", ..., " + chain.coordinate_name(n - 1) + "), got " +
+                       std::to_string(values.size()));
+  JointVector q(n);
+  for (int i = 0; i < n; ++i) q[i] = values[static_cast<size_t>(i)];
+  return q;
+}
+
+std::pair<double, JointVector> parse_timed_configuration(const std::string& text, const rikc::PlanarChain& chain,
+                                                         const std::string& option) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw InvalidInput(option + ": expected t:q1,q2,..., got '" + text + "'");
+  double t;
+  try {
+    t = io::evaluate_expression(text.substr(0, colon));
+  } catch (const std::exception&) {
+    throw InvalidInput(option + ": '" + text.substr(0, colon) + "' is not a time");
+  }
+  if (t < 0.0 || t > 1.0) throw InvalidInput(option + ": the time " + text.substr(0, colon) + " is outside [0, 1]");
+  return {t, parse_configuration(text.substr(colon + 1), chain, option)};
+}
+
+void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
+                   const std::vector<std::pair<std::string, std::string>>& files) {
+  io::check_finite(summary);
+  for (const auto& [name, content] : files) io::write_file_atomically(dir / name, content);
+  io::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");  // last: its presence means complete
+}
+
+void add_provenance(nlohmann::json& summary, const io::Config& config, const std::string& config_path) {
+  summary["version"] = io::version();
+  summary["config_file"] = config_path;
+  summary["config"] = io::yaml_to_json(config.raw);
+}
+
+}  // namespace bb::app

@@ -1,0 +1,17 @@
+#pragma once
+// The bbplan commands. Each returns the process exit code; bad input throws bb::InvalidInput.
+#include <optional>
+#include <string>
+
+namespace bb::app {
+
+int run_instantaneous(const std::string& config_path, const std::string& out_dir);
+int run_eval(const std::string& config_path, const std::string& q_text, const std::optional<double>& t);
+int run_selfmotion(const std::string& config_path, double t, const std::string& q_text, const std::string& out_dir,
+                   double max_arc_length);
+int run_connect(const std::string& config_path, const std::string& from, const std::string& to,
+                const std::optional<std::string>& via, const std::string& out_dir);
+int run_surface(const std::string& config_path, const std::string& out_dir, int times, int samples, int seeds);
+int run_boundary(const std::string& config_path, const std::string& out_dir, std::optional<double> t, int seeds);
+
+}  // namespace bb::app
