@@ -16,7 +16,7 @@ int main(int argc, char** argv) {
   std::optional<std::string> via;
   std::optional<double> t_opt;
   double t = 0.0, max_arc_length = 50.0;
-  int times = 41, samples = 64, seeds = 64;
+  int times = 41, samples = 64, seeds = 256;
 
   auto* inst = app.add_subcommand("instantaneous", "instantaneous resolution (Ch. 2) of the config's task");
   inst->add_option("config", config_path, "YAML config (docs/config.md)")->required();
@@ -46,13 +46,13 @@ int main(int argc, char** argv) {
   surface->add_option("--out", out_dir, "output folder for summary.json and surface.csv")->required();
   surface->add_option("--times", times, "number of task times (default 41)");
   surface->add_option("--samples", samples, "samples per self-motion path (default 64)");
-  surface->add_option("--seeds", seeds, "random seeds per task time for finding paths (default 64)");
+  surface->add_option("--seeds", seeds, "random seeds per task time for finding paths (default 256)");
 
   auto* boundary = app.add_subcommand("boundary", "feasible self-motion paths at one time and their boundary edges (Sec. 4.4)");
   boundary->add_option("config", config_path, "YAML config")->required();
   boundary->add_option("--out", out_dir, "output folder for summary.json")->required();
   boundary->add_option("--t", t_opt, "task time (default planner.t_start)");
-  boundary->add_option("--seeds", seeds, "random seeds for finding paths (default 64)");
+  boundary->add_option("--seeds", seeds, "random seeds for finding paths (default 256)");
 
   try {
     app.parse(argc, argv);
