@@ -102,3 +102,57 @@ void weighting_matrix(const PlanarChain& chain, Criterion criterion, const Eigen
 }
 
 }  // namespace bb::rikc
+
+namespace bb::rikc {
+
+void weighting_gradient(const PlanarChain& chain, Criterion criterion, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& v, JointVector& g) {
+  const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
+  g.setZero(n);
+  if (criterion == Criterion::kJointVelocity || !chain.has_vsa()) return;
+  JointMatrix J_phi;
+  actuator_jacobian(chain, q, J_phi);
+  const JointVector a = J_phi * v;  // phi-dot
+  // dJ_phi/dq_k v, column by column of the structure (2.30):
+  //   J_phi,cc = diag(1 / (xi qc_i))            -> d/dqc_i: -1 / (xi qc_i^2) on (c_i, c_i)
+  //   J_phi,pp = diag(rho)(I + C_q G(q_p))       -> d/dq_p,l: diag(rho) C_q dG/dq_l;  d/dqc_i: rho_i e_i G_i.
+  //   J_phi,pc = diag(rho) diag(g(q_p))          -> d/dq_p,l: diag(rho) diag(G_{., l})
+  // with G = dg/dq_p, G_km = -Y_max(k,m) and dG_km/dq_l = -X_max(k,m,l), X_i, Y_i the suffix sums of
+  // a_j p_x,j and a_j p_y,j (the moment-arm sums of gravity_torque).
+  for (int i = 0; i < np; ++i) {
+    const double qc = q[np + i];
+    g[np + i] += 2.0 * a[np + i] * (-chain.vsa().actuator_derivative(qc) / qc) * v[np + i];
+  }
+  if (!chain.has_gravity()) return;
+  const ChainGeometry geo = chain_geometry(chain, q);
+  KinematicVector w(np), X(np), Y(np);
+  double beyond = 0.0;
+  for (int i = np - 1; i >= 0; --i) {
+    w[i] = 0.5 * chain.gravity_weight(i) + beyond;
+    beyond += chain.gravity_weight(i);
+  }
+  double sx = 0.0, sy = 0.0;
+  for (int i = np - 1; i >= 0; --i) {
+    sx += w[i] * geo.p(0, i);
+    sy += w[i] * geo.p(1, i);
+    X[i] = sx;
+    Y[i] = sy;
+  }
+  for (int l = 0; l < np; ++l) {  // d/dq_p,l
+    double s = 0.0;
+    for (int i = 0; i < np; ++i) {
+      double row = 0.0;  // (dJ_phi/dq_l v)_i for kinematic row i
+      for (int m = 0; m < np; ++m) row += q[np + i] * (-X[std::max({i, m, l})]) * v[m];
+      row += -Y[std::max(i, l)] * v[np + i];
+      s += a[i] * chain.transmission_ratio(i) * row;
+    }
+    g[l] += 2.0 * s;
+  }
+  for (int i = 0; i < np; ++i) {  // d/dqc_i: row i of the pp block gains rho_i G_{i, .}
+    double row = 0.0;
+    for (int m = 0; m < np; ++m) row += -Y[std::max(i, m)] * v[m];
+    g[np + i] += 2.0 * a[i] * chain.transmission_ratio(i) * row;
+  }
+}
+
+}  // namespace bb::rikc

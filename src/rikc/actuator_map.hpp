@@ -30,4 +30,9 @@ enum class Criterion {
 void weighting_matrix(const PlanarChain& chain, Criterion criterion, const Eigen::Ref<const Eigen::VectorXd>& q,
                       JointMatrix& W);
 
+/// The gradient in q of v^T W(q) v at fixed v: g_k = 2 (J_phi v)^T (dJ_phi/dq_k v), zero for W = I
+/// and for rigid arms. It is the configuration term of the gradient of the path cost (3.2).
+void weighting_gradient(const PlanarChain& chain, Criterion criterion, const Eigen::Ref<const Eigen::VectorXd>& q,
+                        const Eigen::Ref<const Eigen::VectorXd>& v, JointVector& g);
+
 }  // namespace bb::rikc

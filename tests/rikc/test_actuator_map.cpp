@@ -147,3 +147,41 @@ TEST(ActuatorMap, RejectsNonPositiveCompliance) {
 
 }  // namespace
 }  // namespace bb::rikc
+
+namespace bb::rikc {
+namespace {
+
+// d(v^T W(q) v)/dq against central differences of W, on every robot and both criteria.
+class WeightingGradientTest : public ::testing::TestWithParam<int> {};
+
+TEST_P(WeightingGradientTest, MatchesFiniteDifferences) {
+  const auto cases = testing::robot_cases();
+  const auto& rc = cases[static_cast<size_t>(GetParam())];
+  std::mt19937 rng(555 + GetParam());
+  std::normal_distribution<double> normal;
+  for (int k = 0; k < 10; ++k) {
+    const JointVector q = testing::random_configuration(rc.chain, rng);
+    JointVector v(q.size());
+    for (int i = 0; i < v.size(); ++i) v[i] = normal(rng);
+    for (auto criterion : {Criterion::kActuatorVelocity, Criterion::kJointVelocity}) {
+      JointVector g;
+      weighting_gradient(rc.chain, criterion, q, v, g);
+      const Eigen::MatrixXd fd = finite_difference(
+          [&](const Eigen::VectorXd& x) {
+            JointMatrix W;
+            weighting_matrix(rc.chain, criterion, x, W);
+            return Eigen::VectorXd::Constant(1, v.dot(W * v));
+          },
+          Eigen::VectorXd(q), kStep);
+      // v^T W v reaches |v|^2 / (xi qc)^2 ~ 1e4 at qc = 0.01: the tolerance scales with it
+      const double scale = std::max(1.0, fd.cwiseAbs().maxCoeff());
+      EXPECT_LT((g.transpose() - fd).cwiseAbs().maxCoeff(), 1e-6 * scale) << rc.name;
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Robots, WeightingGradientTest, ::testing::Range(0, static_cast<int>(testing::robot_cases().size())),
+                         [](const auto& param_info) { return testing::robot_case_name(param_info.param); });
+
+}  // namespace
+}  // namespace bb::rikc
