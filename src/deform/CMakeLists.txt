@@ -1,0 +1,7 @@
+add_library(bbplan_deform
+  joint_path_spline.cpp
+  path_cost.cpp
+)
+add_library(bbplan::deform ALIAS bbplan_deform)
+target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE bbplan_warnings)
+set_target_properties(bbplan_deform PROPERTIES EXPORT_NAME deform)

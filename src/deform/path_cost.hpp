@@ -1,0 +1,33 @@
+#pragma once
+// The global cost (3.2) of a spline joint path, G = int 1/2 qdot^T W(q) qdot dt, by Gauss-Legendre
+// quadrature on every knot interval, and its exact gradient with respect to the node values:
+// dG/dq_i = sum_j w_j [db_i(t_j) W(q_j) qdot_j + b_i(t_j) 1/2 d(qdot^T W qdot)/dq (q_j)].
+#include <Eigen/Core>
+#include <vector>
+
+#include "deform/joint_path_spline.hpp"
+#include "rikc/actuator_map.hpp"
+#include "rikc/planar_chain.hpp"
+
+namespace bb::deform {
+
+class PathCost {
+ public:
+  /// gauss_points per knot interval (1 to 5); 4 integrate the cost exactly for constant W.
+  PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, const JointPathSpline& spline, int gauss_points = 4);
+
+  /// Y: one row per independent node (k, or k - 1 when periodic), one column per joint coordinate;
+  /// shift: q_k - q_1 for a periodic spline (ignored otherwise). With dG_dY given, also the gradient.
+  double evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, Eigen::MatrixXd* dG_dY = nullptr) const;
+  /// The quadrature: times and weights.
+  [[nodiscard]] const std::vector<double>& times() const { return t_; }
+
+ private:
+  const rikc::PlanarChain& chain_;
+  rikc::Criterion criterion_;
+  std::vector<double> t_, w_;
+  Eigen::MatrixXd B_, D_;  // basis values and derivatives at the quadrature times
+  Eigen::VectorXd c_, dc_;
+};
+
+}  // namespace bb::deform
