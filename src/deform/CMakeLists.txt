@@ -1,7 +1,9 @@
 add_library(bbplan_deform
   joint_path_spline.cpp
   path_cost.cpp
+  reduced_deformation.cpp
+  ipopt_deformation.cpp
 )
 add_library(bbplan::deform ALIAS bbplan_deform)
-target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE bbplan_warnings)
+target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT bbplan_warnings)
 set_target_properties(bbplan_deform PROPERTIES EXPORT_NAME deform)

@@ -1,0 +1,113 @@
+#include "deform/ipopt_deformation.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+#include <chrono>
+#include <cmath>
+
+namespace bb::deform {
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+// The adapter: raw Ipopt arrays in, Eigen maps to our problem; evaluations cached on new_x.
+class DeformationNlp : public Ipopt::TNLP {
+ public:
+  DeformationNlp(const ReducedDeformation& problem, DeformationResult& result) : problem_(problem), result_(result) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = problem_.variables();
+    m = 0;
+    nnz_jac_g = 0;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index, Number*, Number*) override {
+    Eigen::VectorXd lo, hi;
+    problem_.bounds(lo, hi);
+    for (Index i = 0; i < n; ++i) x_l[i] = lo[i], x_u[i] = hi[i];
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = problem_.initial();
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool new_x, Number& obj_value) override {
+    update(n, x, new_x);
+    obj_value = f_;
+    return std::isfinite(f_);
+  }
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
+    update(n, x, new_x);
+    Eigen::Map<Eigen::VectorXd>(grad_f, n) = g_;
+    return g_.allFinite();
+  }
+  bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
+  bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    result_.u = Eigen::Map<const Eigen::VectorXd>(x, n);
+    result_.cost = obj_value;
+    result_.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+  }
+
+ private:
+  void update(Index n, const Number* x, bool new_x) {
+    if (!new_x && evaluated_) return;
+    const Eigen::Map<const Eigen::VectorXd> u(x, n);
+    f_ = problem_.cost(u, &g_);
+    evaluated_ = true;
+  }
+  const ReducedDeformation& problem_;
+  DeformationResult& result_;
+  double f_ = 0.0;
+  Eigen::VectorXd g_;
+  bool evaluated_ = false;
+};
+
+const char* status_text(Ipopt::ApplicationReturnStatus s) {
+  switch (s) {
+    case Ipopt::Solve_Succeeded: return "solve_succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "solved_to_acceptable_level";
+    case Ipopt::Maximum_Iterations_Exceeded: return "maximum_iterations_exceeded";
+    case Ipopt::Restoration_Failed: return "restoration_failed";
+    case Ipopt::Error_In_Step_Computation: return "error_in_step_computation";
+    case Ipopt::Invalid_Number_Detected: return "invalid_number_detected";
+    default: return "failed";
+  }
+}
+
+}  // namespace
+
+DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DeformationResult result;
+  result.cost_initial = problem.cost(problem.initial());
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result);
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  app->Options()->SetNumericValue("tol", options.tolerance);
+  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
+  app->Options()->SetIntegerValue("print_level", options.print_level);
+  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("sb", "yes");
+  app->Options()->SetStringValue("mu_strategy", "adaptive");
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput("deformation: Ipopt failed to initialise");
+  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
+  result.status = status_text(status);
+  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
+  result.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (result.u.size() == problem.variables()) {
+    Eigen::VectorXd lo, hi;
+    problem.bounds(lo, hi);
+    for (int v = 0; v < problem.variables(); ++v)
+      if (result.u[v] - lo[v] < 1e-6 || hi[v] - result.u[v] < 1e-6) result.at_bound.push_back(v);
+  }
+  return result;
+}
+
+}  // namespace bb::deform

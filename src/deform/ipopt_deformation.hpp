@@ -1,0 +1,29 @@
+#pragma once
+// The reduced deformation (3.13) solved with Ipopt, an interior-point method: bound constraints on
+// the self-motion positions only, the exact gradient, and a limited-memory quasi-Newton Hessian.
+#include <string>
+
+#include "deform/reduced_deformation.hpp"
+
+namespace bb::deform {
+
+struct IpoptOptions {
+  double tolerance = 1e-9;   ///< Ipopt's tol (scaled KKT error)
+  int max_iterations = 2000;
+  int print_level = 0;
+};
+
+struct DeformationResult {
+  Eigen::VectorXd u;          ///< the optimal self-motion positions
+  double cost_initial = 0.0;
+  double cost = 0.0;
+  int iterations = 0;
+  bool converged = false;
+  std::string status;         ///< Ipopt's return status, as text
+  double seconds = 0.0;
+  std::vector<int> at_bound;  ///< variables that ended on their self-motion bounds
+};
+
+[[nodiscard]] DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options = {});
+
+}  // namespace bb::deform

@@ -1,0 +1,49 @@
+#pragma once
+// The reduced deformation problem (3.13): the joint path is the spline through k nodes, node i
+// moving along its bounded self-motion path q_i(psi_i) at task time t_i, so every node realises the
+// task and the variables are the positions u_i in [psi_i,min, psi_i,max]. Free ends: the end nodes
+// move; fixed: they stay at psi = 0; periodic: node k is node 1 shifted by whole turns, with equal
+// end slopes (Sec. 3.2.2, DESIGN.md §4.12).
+#include <Eigen/Core>
+#include <vector>
+
+#include "deform/path_cost.hpp"
+#include "selfmotion/self_motion_path.hpp"
+
+namespace bb::deform {
+
+enum class PathBoundary { kFree, kFixed, kPeriodic };
+[[nodiscard]] const char* to_string(PathBoundary boundary);
+
+class ReducedDeformation {
+ public:
+  /// times: the k node times; node_paths: one bounded self-motion path per node (k - 1 when
+  /// periodic: the last node is the first shifted by `shift`), each with psi = 0 at the initial
+  /// path's node. Throws bb::InvalidInput when the sizes do not fit.
+  ReducedDeformation(const rikc::PlanarChain& chain, rikc::Criterion criterion, std::vector<double> times,
+                     std::vector<selfmotion::SelfMotionPath> node_paths, PathBoundary boundary,
+                     Eigen::VectorXd shift = {});
+
+  [[nodiscard]] int variables() const { return static_cast<int>(variable_node_.size()); }
+  void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  [[nodiscard]] Eigen::VectorXd initial() const { return Eigen::VectorXd::Zero(variables()); }
+  /// G(u) and, when grad is given, dG/du = dG/dq_i . dq_i/dpsi_i (the chain rule through the spline).
+  double cost(const Eigen::VectorXd& u, Eigen::VectorXd* grad = nullptr) const;
+  /// The node configurations (one row per independent node) for u.
+  [[nodiscard]] Eigen::MatrixXd nodes(const Eigen::VectorXd& u) const;
+  [[nodiscard]] const JointPathSpline& spline() const { return spline_; }
+  [[nodiscard]] const Eigen::VectorXd& shift() const { return shift_; }
+  [[nodiscard]] const selfmotion::SelfMotionPath& node_path(int i) const { return paths_[static_cast<size_t>(i)]; }
+  [[nodiscard]] int node_of_variable(int v) const { return variable_node_[static_cast<size_t>(v)]; }
+
+ private:
+  [[nodiscard]] double psi_of(int node, const Eigen::VectorXd& u) const;
+  const rikc::PlanarChain& chain_;
+  JointPathSpline spline_;
+  PathCost cost_;
+  std::vector<selfmotion::SelfMotionPath> paths_;
+  Eigen::VectorXd shift_;
+  std::vector<int> variable_node_, node_variable_;
+};
+
+}  // namespace bb::deform
