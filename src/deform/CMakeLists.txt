@@ -3,7 +3,10 @@ add_library(bbplan_deform
   path_cost.cpp
   reduced_deformation.cpp
   ipopt_deformation.cpp
+  nlopt_deformation.cpp
+  path_deformer.cpp
+  full_space_deformation.cpp
 )
 add_library(bbplan::deform ALIAS bbplan_deform)
-target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT bbplan_warnings)
+target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt bbplan_warnings)
 set_target_properties(bbplan_deform PROPERTIES EXPORT_NAME deform)

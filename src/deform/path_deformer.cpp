@@ -1,0 +1,189 @@
+#include "deform/path_deformer.hpp"
+
+#include <Eigen/SVD>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "deform/nlopt_deformation.hpp"
+#include "instant/start_projection.hpp"
+#include "rikc/forward_map.hpp"
+#include "selfmotion/self_motion_tracer.hpp"
+
+namespace bb::deform {
+namespace {
+
+JointVector interpolate(const std::vector<instant::PathSample>& path, double t) {
+  size_t i = 1;
+  while (i + 1 < path.size() && path[i].t < t) ++i;
+  const double a = std::clamp((t - path[i - 1].t) / (path[i].t - path[i - 1].t), 0.0, 1.0);
+  return (1 - a) * path[i - 1].q + a * path[i].q;
+}
+
+JointVector on_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t, const JointVector& guess) {
+  TaskVector x;
+  task.evaluate(t, x);
+  instant::ProjectionOptions p;
+  p.tolerance = 1.0;
+  return instant::project_onto_task_point(chain, task.space(), x, guess, p, "t = " + std::to_string(t)).q;
+}
+
+}  // namespace
+
+const char* to_string(Optimizer optimizer) {
+  switch (optimizer) {
+    case Optimizer::kIpopt: return "ipopt";
+    case Optimizer::kNloptLbfgs: return "nlopt_lbfgs";
+    case Optimizer::kNloptSlsqp: return "nlopt_slsqp";
+  }
+  return "?";
+}
+
+void DeformOptions::validate() const {
+  if (nodes < 3) throw InvalidInput("deform.nodes: expected at least 3, got " + std::to_string(nodes));
+  if (!(arc_half_width > 0.0)) throw InvalidInput("deform.arc_half_width: expected a positive arc length");
+  if (!(task_error_threshold > 0.0)) throw InvalidInput("deform.task_error_threshold: expected a positive number");
+  if (max_refinements < 0 || max_recentrings < 0) throw InvalidInput("deform: refinement and re-centring counts must be >= 0");
+}
+
+DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                          const std::vector<instant::PathSample>& initial, const DeformOptions& options) {
+  options.validate();
+  const auto t_start = std::chrono::steady_clock::now();
+  if (initial.size() < 2 || std::abs(initial.front().t) > 1e-9 || std::abs(initial.back().t - 1.0) > 1e-9)
+    throw InvalidInput("deform: the initial path must run from t = 0 to t = 1");
+  const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
+  const bool periodic = options.boundary == PathBoundary::kPeriodic;
+  Eigen::VectorXd shift = Eigen::VectorXd::Zero(n);
+  if (periodic) {  // q(1) = q(0) + whole turns of the angles; everything else must return
+    const JointVector d = initial.back().q - initial.front().q;
+    for (int i = 0; i < n; ++i) {
+      shift[i] = i < np ? 2 * std::numbers::pi * std::round(d[i] / (2 * std::numbers::pi)) : 0.0;
+      if (std::abs(d[i] - shift[i]) > 1e-6)
+        throw InvalidInput("deform: periodic ends need a cyclic initial path, but " + chain.coordinate_name(i) +
+                           " ends " + std::to_string(d[i] - shift[i]) + " from where it started");
+    }
+  }
+  selfmotion::TraceOptions trace;
+  trace.criterion = options.criterion;
+  trace.max_arc_length = options.arc_half_width;
+  selfmotion::SelfMotionTracer tracer(chain, task.space(), trace);
+
+  DeformOutcome out;
+  int k = options.nodes;
+  std::vector<double> times(static_cast<size_t>(k));
+  for (int i = 0; i < k; ++i) times[static_cast<size_t>(i)] = static_cast<double>(i) / (k - 1);
+  // node configurations, on the task
+  std::vector<JointVector> node_q;
+  for (double t : times) node_q.push_back(t == 0.0 ? initial.front().q : t == 1.0 ? initial.back().q
+                                                                                 : on_task(chain, task, t, interpolate(initial, t)));
+  bool first = true;
+  for (int round = 0;; ++round) {
+    const int m = periodic ? k - 1 : k;
+    std::vector<selfmotion::SelfMotionPath> paths;
+    for (int i = 0; i < m; ++i) {
+      TaskVector x;
+      task.evaluate(times[static_cast<size_t>(i)], x);
+      paths.push_back(tracer.trace(x, node_q[static_cast<size_t>(i)]));
+    }
+    const ReducedDeformation problem(chain, options.criterion, times, paths, options.boundary, shift);
+    if (first) out.cost_initial = problem.cost(problem.initial());
+    first = false;
+    const DeformationResult r =
+        options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, options.ipopt) : deform_with_nlopt(problem, options.optimizer);
+    out.iterations += r.iterations;
+    out.converged = r.converged;
+    out.status = r.status;
+    out.cost = r.cost;
+    const Eigen::MatrixXd Y = problem.nodes(r.u);
+    for (int i = 0; i < m; ++i) node_q[static_cast<size_t>(i)] = Y.row(i).transpose();
+    if (periodic) node_q[static_cast<size_t>(k - 1)] = node_q[0] + shift;
+    // re-centre where the optimum touches a prescribed bound +-s (not a limit or bifurcation)
+    bool touched_s = false;
+    out.nodes_at_bound.clear();
+    for (int v : r.at_bound) {
+      const int i = problem.node_of_variable(v);
+      const auto& p = problem.node_path(i);
+      const bool upper = std::abs(r.u[v] - p.upper_bound()) < std::abs(r.u[v] - p.lower_bound());
+      const auto& stop = upper ? p.upper_stop() : p.lower_stop();
+      if (stop.reason == selfmotion::StopReason::kMaxArcLength) touched_s = true;
+      else out.nodes_at_bound.push_back(times[static_cast<size_t>(i)]);
+    }
+    if (touched_s && out.recentrings < options.max_recentrings) {
+      ++out.recentrings;
+      continue;
+    }
+    // the task error (3.14) on a mesh 20 times denser than the nodes
+    const int mesh = 20 * (k - 1);
+    out.path.clear();
+    out.task_error = 0.0;
+    out.max_task_error = 0.0;
+    out.min_relative_singular = 1e300;
+    Eigen::VectorXd b, db;
+    double c = 0.0, dc = 0.0;
+    double prev_e2 = 0.0;
+    for (int j = 0; j <= mesh; ++j) {
+      const double t = static_cast<double>(j) / mesh;
+      problem.spline().basis(t, b, db, &c, &dc);
+      JointVector q = (b.transpose() * Y).transpose();
+      if (periodic) q += c * shift;
+      TaskVector x, f, e;
+      task.evaluate(t, x);
+      TaskJacobian J;
+      rikc::forward_map(chain, task.space(), q, f, &J);
+      rikc::task_difference(task.space(), f, x, e);
+      const double e2 = e.squaredNorm();
+      if (j > 0) out.task_error += 0.5 * (e2 + prev_e2) / mesh;  // (3.14)
+      prev_e2 = e2;
+      out.max_task_error = std::max(out.max_task_error, std::sqrt(e2));
+      const Eigen::JacobiSVD<TaskJacobian> svd(J);
+      out.min_relative_singular = std::min(out.min_relative_singular,
+                                           svd.singularValues()[svd.singularValues().size() - 1] / svd.singularValues()[0]);
+      instant::PathSample s;
+      s.t = t;
+      s.q = q;
+      rikc::actuator_map(chain, q, s.phi);
+      s.condition = 1.0 / std::max(out.min_relative_singular, 1e-300);
+      JointVector qd = (db.transpose() * Y).transpose();
+      if (periodic) qd += dc * shift;
+      JointMatrix W;
+      rikc::weighting_matrix(chain, options.criterion, q, W);
+      s.cost_rate = 0.5 * qd.dot(W * qd);
+      s.condition = svd.singularValues()[0] / svd.singularValues()[svd.singularValues().size() - 1];
+      out.path.push_back(s);
+    }
+    if (out.task_error <= options.task_error_threshold || out.refinements >= options.max_refinements) {
+      out.nodes = k;
+      out.node_configurations.clear();
+      for (int i = 0; i < k; ++i) {
+        instant::PathSample s;
+        s.t = times[static_cast<size_t>(i)];
+        s.q = node_q[static_cast<size_t>(i)];
+        out.node_configurations.push_back(s);
+      }
+      break;
+    }
+    // refine: double the nodes, the new ones from the current spline projected onto the task
+    ++out.refinements;
+    std::vector<double> t2;
+    std::vector<JointVector> q2;
+    for (int i = 0; i < k; ++i) {
+      t2.push_back(times[static_cast<size_t>(i)]);
+      q2.push_back(node_q[static_cast<size_t>(i)]);
+      if (i + 1 == k) break;
+      const double tm = 0.5 * (times[static_cast<size_t>(i)] + times[static_cast<size_t>(i + 1)]);
+      problem.spline().basis(tm, b, db, &c, &dc);
+      JointVector q = (b.transpose() * Y).transpose();
+      if (periodic) q += c * shift;
+      t2.push_back(tm);
+      q2.push_back(on_task(chain, task, tm, q));
+    }
+    times = std::move(t2);
+    node_q = std::move(q2);
+    k = static_cast<int>(times.size());
+  }
+  out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return out;
+}
+
+}  // namespace bb::deform

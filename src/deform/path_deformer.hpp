@@ -1,0 +1,54 @@
+#pragma once
+// The path deformation procedure of Sec. 3.6 around the reduced problem (3.13): discretise an
+// initial joint path into k nodes, trace a bounded self-motion path through each (bounds: limits,
+// bifurcation points or the prescribed arc length s), optimise, re-centre the self-motion paths
+// where the optimum touches +-s, check the task error (3.14) on a mesh 20 times denser than the
+// nodes, and refine (double the nodes) until it is below its threshold.
+#include <string>
+#include <vector>
+
+#include "deform/ipopt_deformation.hpp"
+#include "deform/optimizer.hpp"
+#include "instant/instantaneous_planner.hpp"
+#include "rikc/task_manipulation_path.hpp"
+
+namespace bb::deform {
+
+
+struct DeformOptions {
+  rikc::Criterion criterion = rikc::Criterion::kActuatorVelocity;
+  PathBoundary boundary = PathBoundary::kFree;
+  int nodes = 21;                       ///< initial k
+  double arc_half_width = 1.0;          ///< s: each node's self-motion path spans at most [-s, s]
+  double task_error_threshold = 1e-9;   ///< of (3.14), the integral of |x - f(q)|^2 (thesis: 1e-9)
+  int max_refinements = 4;              ///< doublings of the nodes
+  int max_recentrings = 8;
+  Optimizer optimizer = Optimizer::kIpopt;
+  IpoptOptions ipopt;
+  void validate() const;
+};
+
+struct DeformOutcome {
+  std::vector<instant::PathSample> path;  ///< the deformed path on the dense mesh
+  std::vector<instant::PathSample> node_configurations;  ///< its nodes
+  double cost_initial = 0.0;              ///< of the spline through the initial nodes
+  double cost = 0.0;
+  int iterations = 0;                     ///< optimiser iterations, all restarts
+  int nodes = 0;
+  double task_error = 0.0;                ///< (3.14) on the dense mesh
+  double max_task_error = 0.0;            ///< max |x(t) - f(q(t))| on the dense mesh
+  bool converged = false;
+  std::vector<double> nodes_at_bound;     ///< times of nodes on a limit or bifurcation bound
+  int recentrings = 0;
+  int refinements = 0;
+  double min_relative_singular = 0.0;     ///< along the deformed path (a bifurcation passed close by when tiny)
+  double seconds = 0.0;
+  std::string status;
+};
+
+/// Deforms `initial` (samples with t from 0 to 1 realising the task) into a locally optimal path in
+/// its homotopy class. Throws bb::InvalidInput for an initial path that does not span [0, 1].
+[[nodiscard]] DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                                        const std::vector<instant::PathSample>& initial, const DeformOptions& options = {});
+
+}  // namespace bb::deform

@@ -1,0 +1,134 @@
+// The deformation procedure of Sec. 3.6 end to end: free ends, NLopt against Ipopt, the full-space
+// method against the reduced one, and periodic ends on a cyclic task.
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+#include "deform/full_space_deformation.hpp"
+#include "deform/nlopt_deformation.hpp"
+#include "deform/path_deformer.hpp"
+#include "instant/bidirectional_planner.hpp"
+#include "rikc/thesis_models.hpp"
+#include "selfmotion/planar_three_r.hpp"
+
+namespace bb::deform {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+rikc::TaskManipulationPath circle(double turns) {
+  return rikc::TaskManipulationPath(rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false},
+                                    std::make_shared<rikc::CircleMotion>(Vector2(0.0, 0.0), 0.7, 0.0, turns), nullptr);
+}
+
+JointVector start_configuration() {
+  const selfmotion::PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
+  JointVector q(3);
+  q = analytic.configuration(0, 1.0);
+  return q;
+}
+
+TEST(PathDeformer, FreeEndsDeformTheInstantaneousPathAndMeetTheTaskErrorThreshold) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = circle(0.25);
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start_configuration());
+  ASSERT_TRUE(initial.completed());
+  DeformOptions o;
+  o.boundary = PathBoundary::kFree;
+  const DeformOutcome free_ends = deform_path(chain, task, initial.samples, o);
+  EXPECT_TRUE(free_ends.converged) << free_ends.status;
+  EXPECT_LE(free_ends.cost, free_ends.cost_initial);
+  EXPECT_LE(free_ends.task_error, o.task_error_threshold);
+  EXPECT_LT(free_ends.max_task_error, 1e-4);
+  o.boundary = PathBoundary::kFixed;
+  const DeformOutcome fixed_ends = deform_path(chain, task, initial.samples, o);
+  EXPECT_TRUE(fixed_ends.converged);
+  EXPECT_LE(free_ends.cost, fixed_ends.cost + 1e-9);  // freeing the ends can only help
+  // the instantaneous path minimises the velocity norm pointwise, not the integral with fixed ends:
+  // deformation lowers its cost
+  EXPECT_LT(fixed_ends.cost, initial.cost);
+  RecordProperty("free_cost", std::to_string(free_ends.cost));
+  RecordProperty("fixed_cost", std::to_string(fixed_ends.cost));
+  RecordProperty("instantaneous_cost", std::to_string(initial.cost));
+  RecordProperty("nodes", std::to_string(fixed_ends.nodes));
+  RecordProperty("refinements", std::to_string(fixed_ends.refinements));
+}
+
+TEST(PathDeformer, NloptFindsTheSameOptimumAsIpopt) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = circle(0.25);
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start_configuration());
+  DeformOptions o;
+  o.boundary = PathBoundary::kFixed;
+  o.max_refinements = 0;
+  const DeformOutcome a = deform_path(chain, task, initial.samples, o);
+  o.optimizer = Optimizer::kNloptLbfgs;
+  const DeformOutcome b = deform_path(chain, task, initial.samples, o);
+  EXPECT_TRUE(b.converged) << b.status;
+  EXPECT_NEAR(a.cost, b.cost, 1e-6 * a.cost);  // both stop at their tolerance on the same smooth problem
+}
+
+// The full-space method on the same spline, nodes and cost reaches the same optimum from the same
+// initial nodes, with every node on the task (constraints to 1e-8).
+TEST(FullSpaceDeformation, AgreesWithTheReducedMethodInsideOneWSheet) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = circle(0.25);
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start_configuration());
+  DeformOptions o;
+  o.boundary = PathBoundary::kFixed;
+  o.max_refinements = 0;
+  const DeformOutcome reduced = deform_path(chain, task, initial.samples, o);
+  std::vector<double> times;
+  Eigen::MatrixXd Y(reduced.nodes, 3);
+  for (int i = 0; i < reduced.nodes; ++i) times.push_back(reduced.node_configurations[static_cast<size_t>(i)].t);
+  // start from the initial path's nodes (the reduced method's starting point)
+  const DeformOutcome start_nodes = [&] {
+    DeformOptions z = o;
+    z.ipopt.max_iterations = 0;
+    return deform_path(chain, task, initial.samples, z);
+  }();
+  for (int i = 0; i < reduced.nodes; ++i) Y.row(i) = start_nodes.node_configurations[static_cast<size_t>(i)].q.transpose();
+  const FullSpaceResult full = deform_full_space(chain, o.criterion, task, times, Y, PathBoundary::kFixed);
+  EXPECT_TRUE(full.converged) << full.status;
+  EXPECT_LT(full.max_constraint_violation, 1e-8);
+  EXPECT_NEAR(full.cost, reduced.cost, 1e-5 * reduced.cost);
+  RecordProperty("reduced_seconds", std::to_string(reduced.seconds));
+  RecordProperty("full_space_seconds", std::to_string(full.seconds));
+  RecordProperty("reduced_iterations", std::to_string(reduced.iterations));
+  RecordProperty("full_space_iterations", std::to_string(full.iterations));
+}
+
+// Periodic ends on a cyclic task (a full turn of the tip around the base): an initial cyclic path
+// from the bi-directional planner (the start, and the start with q1 one turn on) deforms into a
+// smooth cyclic path whose angles end one turn from where they started.
+TEST(PathDeformer, PeriodicEndsOnACyclicTask) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = circle(1.0);
+  const JointVector q0 = start_configuration();
+  JointVector q1 = q0;
+  q1[0] += 2 * kPi;
+  instant::BidirectionalPlanner connect(chain, task, {});
+  const auto initial = connect.connect(0.0, q0, 1.0, q1);
+  ASSERT_TRUE(initial.met) << initial.message;
+  DeformOptions o;
+  o.boundary = PathBoundary::kPeriodic;
+  o.nodes = 25;
+  const DeformOutcome r = deform_path(chain, task, initial.samples, o);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_LE(r.cost, r.cost_initial);
+  const auto& first = r.path.front();
+  const auto& last = r.path.back();
+  EXPECT_NEAR(last.q[0] - first.q[0], 2 * kPi, 1e-9);
+  EXPECT_NEAR(last.q[1], first.q[1], 1e-9);
+  EXPECT_NEAR(last.q[2], first.q[2], 1e-9);
+  EXPECT_NEAR(last.cost_rate, first.cost_rate, 1e-6 * std::max(1.0, first.cost_rate));  // equal end slopes
+  EXPECT_LE(r.task_error, o.task_error_threshold);
+  RecordProperty("periodic_cost", std::to_string(r.cost));
+  RecordProperty("periodic_initial_cost", std::to_string(r.cost_initial));
+}
+
+}  // namespace
+}  // namespace bb::deform
