@@ -54,6 +54,12 @@ int main(int argc, char** argv) {
   boundary->add_option("--t", t_opt, "task time (default planner.t_start)");
   boundary->add_option("--seeds", seeds, "random seeds for finding paths (default 256)");
 
+  std::string initial_path;
+  auto* deform = app.add_subcommand("deform", "deform a joint path on self-motion paths into a local optimum (Sec. 3.6)");
+  deform->add_option("config", config_path, "YAML config (its deform section)")->required();
+  deform->add_option("--initial", initial_path, "the initial joint path, a path.csv of bbplan")->required();
+  deform->add_option("--out", out_dir, "output folder for summary.json, path.csv and nodes.csv")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -66,6 +72,7 @@ int main(int argc, char** argv) {
     if (*connect) return bb::app::run_connect(config_path, from, to, via, out_dir);
     if (*surface) return bb::app::run_surface(config_path, out_dir, times, samples, seeds);
     if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
+    if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir);
   } catch (const bb::InvalidInput& e) {
     std::fprintf(stderr, "bbplan: error: %s\n", e.what());
     return 2;

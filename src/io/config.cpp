@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 #include <numbers>
 
 #include "rikc/forward_map.hpp"
@@ -277,7 +278,7 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   c.raw = root;
   const ConfigNode top(root, "");  // error paths start at the top-level key: "robot.links[1]"
   if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping with keys robot, task, start, planner");
-  top.allow_keys({"robot", "task", "start", "planner", "name", "description"});
+  top.allow_keys({"robot", "task", "start", "planner", "deform", "name", "description"});
   c.chain.emplace(parse_robot(top.at("robot")));
   c.task.emplace(parse_task(top.at("task")));
   rikc::check_compatible(*c.chain, c.task->space());
@@ -288,7 +289,80 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
     if (!(c.projection.tolerance > 0.0)) start->at("projection_tolerance").fail("expected a positive distance");
   }
   if (auto planner = top.find("planner")) c.planner = parse_planner(*planner, *c.chain);
+  if (auto d = top.find("deform")) c.deform = parse_deform(*d);
+  c.deform.criterion = c.planner.criterion;
   return c;
+}
+
+deform::DeformOptions parse_deform(const ConfigNode& n) {
+  n.allow_keys({"boundary", "nodes", "arc_half_width", "task_error_threshold", "max_refinements", "max_recentrings",
+                "optimizer", "tolerance", "max_iterations"});
+  deform::DeformOptions o;
+  if (auto b = n.find("boundary")) {
+    const auto v = b->as_choice({"free", "fixed", "periodic"});
+    o.boundary = v == "free" ? deform::PathBoundary::kFree : v == "fixed" ? deform::PathBoundary::kFixed : deform::PathBoundary::kPeriodic;
+  }
+  o.nodes = n.get("nodes", o.nodes);
+  o.arc_half_width = n.get("arc_half_width", o.arc_half_width);
+  o.task_error_threshold = n.get("task_error_threshold", o.task_error_threshold);
+  o.max_refinements = n.get("max_refinements", o.max_refinements);
+  o.max_recentrings = n.get("max_recentrings", o.max_recentrings);
+  if (auto opt = n.find("optimizer")) {
+    const auto v = opt->as_choice({"ipopt", "nlopt_lbfgs", "nlopt_slsqp"});
+    o.optimizer = v == "ipopt" ? deform::Optimizer::kIpopt : v == "nlopt_lbfgs" ? deform::Optimizer::kNloptLbfgs : deform::Optimizer::kNloptSlsqp;
+  }
+  o.ipopt.tolerance = n.get("tolerance", o.ipopt.tolerance);
+  o.ipopt.max_iterations = n.get("max_iterations", o.ipopt.max_iterations);
+  try {
+    o.validate();
+  } catch (const InvalidInput& e) {
+    throw ConfigError(e.what());
+  }
+  return o;
+}
+
+std::vector<instant::PathSample> read_path_csv(const std::string& path, const rikc::PlanarChain& chain) {
+  std::ifstream in(path);
+  if (!in) throw ConfigError(path + ": cannot open the path file");
+  std::string header;
+  std::getline(in, header);
+  std::vector<std::string> names;
+  {
+    std::stringstream ss(header);
+    std::string c;
+    while (std::getline(ss, c, ',')) names.push_back(c);
+  }
+  auto column = [&](const std::string& name) {
+    for (size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return static_cast<int>(i);
+    throw ConfigError(path + ": no column '" + name + "' in the header");
+  };
+  const int ct = column("t");
+  std::vector<int> cq;
+  for (int i = 0; i < chain.joint_coordinates(); ++i) cq.push_back(column(chain.coordinate_name(i)));
+  std::vector<instant::PathSample> out;
+  std::string line;
+  for (int row = 2; std::getline(in, line); ++row) {
+    if (line.empty()) continue;
+    std::vector<double> v;
+    std::stringstream ss(line);
+    std::string c;
+    while (std::getline(ss, c, ',')) {
+      char* end = nullptr;
+      const double d = std::strtod(c.c_str(), &end);
+      if (end == c.c_str() || !std::isfinite(d)) throw ConfigError(path + ": row " + std::to_string(row) + ": '" + c + "' is not a number");
+      v.push_back(d);
+    }
+    if (v.size() != names.size()) throw ConfigError(path + ": row " + std::to_string(row) + " has " + std::to_string(v.size()) + " values for " + std::to_string(names.size()) + " columns");
+    instant::PathSample s;
+    s.t = v[static_cast<size_t>(ct)];
+    s.q.resize(chain.joint_coordinates());
+    for (int i = 0; i < chain.joint_coordinates(); ++i) s.q[i] = v[static_cast<size_t>(cq[static_cast<size_t>(i)])];
+    if (!out.empty() && !(s.t > out.back().t)) throw ConfigError(path + ": row " + std::to_string(row) + ": times must increase");
+    out.push_back(s);
+  }
+  if (out.size() < 2) throw ConfigError(path + ": a path needs at least 2 rows");
+  return out;
 }
 
 Config load_config(const std::string& path) {

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "deform/path_deformer.hpp"
 #include "instant/instantaneous_planner.hpp"
 #include "instant/start_projection.hpp"
 #include "io/config_node.hpp"
@@ -19,6 +20,7 @@ struct Config {
   std::optional<JointVector> start;  ///< the given start configuration (before projection)
   instant::ProjectionOptions projection;
   instant::InstantaneousOptions planner;
+  deform::DeformOptions deform;  ///< the `deform` section (criterion from planner.criterion)
   YAML::Node raw;  ///< the parsed document, echoed into outputs
 };
 
@@ -34,5 +36,10 @@ struct Config {
 [[nodiscard]] ComplianceMatrix parse_compliance_matrix(const ConfigNode& node, int mp);
 [[nodiscard]] JointVector parse_start(const ConfigNode& node, const rikc::PlanarChain& chain);
 [[nodiscard]] instant::InstantaneousOptions parse_planner(const ConfigNode& node, const rikc::PlanarChain& chain);
+[[nodiscard]] deform::DeformOptions parse_deform(const ConfigNode& node);
+
+/// A joint path written by bbplan (path.csv: a column t and one per joint coordinate, by name);
+/// throws ConfigError naming the file and the row of a bad value.
+[[nodiscard]] std::vector<instant::PathSample> read_path_csv(const std::string& path, const rikc::PlanarChain& chain);
 
 }  // namespace bb::io

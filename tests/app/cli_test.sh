@@ -46,6 +46,8 @@ ch3="$src/experiments/ch3_task1.yaml"
 [ "$(json_get "$work/sf/summary.json" "[p['paths'] for p in d['per_time']]")" = "[1, 2, 2, 1, 1]" ] && ok || bad "surface counts: $(json_get "$work/sf/summary.json" "[p['paths'] for p in d['per_time']]")"
 "$bbplan" boundary "$src/experiments/ch4_crank_gamma2.yaml" --out "$work/bd" 2>/dev/null && ok || bad "boundary exited non-zero"
 [ "$(json_get "$work/bd/summary.json" "len(d['boundary_edges']) > 0 and all(e['end'] in ('task_end', 'premature_two_saturated', 'premature_tangency', 'joint_limit_bifurcation') for e in d['boundary_edges'])")" = True ] && ok || bad "boundary summary"
+"$bbplan" instantaneous "$ch3" --out "$work/di" 2>/dev/null && "$bbplan" deform "$ch3" --initial "$work/di/path.csv" --out "$work/df" 2>/dev/null && ok || bad "deform exited non-zero"
+[ "$(json_get "$work/df/summary.json" "(d['converged'], d['cost'] <= d['cost_initial'], d['max_task_error'] < 1e-4, d['task_error'] <= 1e-9, d['nodes'] >= 21, all(k in d for k in ('iterations', 'at_bound', 'seconds')))")" = "(True, True, True, True, True)" ] && ok || bad "deform summary: $(head -c 400 "$work/df/summary.json")"
 expect_cli_error() {  # description, regex, command...
   local desc=$1 regex=$2
   shift 2
@@ -57,6 +59,8 @@ expect_cli_error "selfmotion with a short --q" '^bbplan: error: --q: expected 3'
 expect_cli_error "selfmotion at t > 1" '^bbplan: error: --t: expected a time in \[0, 1\]' "$bbplan" selfmotion "$ch3" --t 1.5 --q 1,2,3 --out "$work/x2"
 expect_cli_error "connect without a time" "^bbplan: error: --from: expected t:q1,q2" "$bbplan" connect "$ch3" --from 0.9,-1.2,-1.5 --to 1:1,1,1 --out "$work/x3"
 expect_cli_error "connect backward" "^bbplan: error: --to: its time must come after" "$bbplan" connect "$ch3" --from 1:0.9,-1.2,-1.5 --to 0:1,1,1 --out "$work/x4"
+printf 't,q1,q2\n0,1,2\n' >"$work/short.csv"
+expect_cli_error "deform with a path lacking a coordinate" "^bbplan: error: .*short.csv: no column 'q3'" "$bbplan" deform "$ch3" --initial "$work/short.csv" --out "$work/x6"
 expect_cli_error "surface with one time" "^bbplan: error: --times: expected at least 2" "$bbplan" surface "$ch3" --times 1 --out "$work/x5"
 
 # 4. bad input: exit 2, one line on stderr, matching the offending key or value

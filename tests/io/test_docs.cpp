@@ -59,5 +59,38 @@ TEST(Docs, PlannerDefaultsTableMatchesTheCode) {
   EXPECT_EQ(checked, static_cast<int>(defaults.size())) << "every planner option is documented";
 }
 
+TEST(Docs, DeformDefaultsTableMatchesTheCode) {
+  const std::string docs = read_docs();
+  const auto section = docs.find("## `deform`");
+  ASSERT_NE(section, std::string::npos);
+  const std::string table = docs.substr(section, docs.find("\n## ", section + 1) - section);
+  const deform::DeformOptions d;
+  const nlohmann::json defaults{{"boundary", deform::to_string(d.boundary)},
+                                {"nodes", d.nodes},
+                                {"arc_half_width", d.arc_half_width},
+                                {"task_error_threshold", d.task_error_threshold},
+                                {"max_refinements", d.max_refinements},
+                                {"max_recentrings", d.max_recentrings},
+                                {"optimizer", deform::to_string(d.optimizer)},
+                                {"tolerance", d.ipopt.tolerance},
+                                {"max_iterations", d.ipopt.max_iterations}};
+  const std::regex row("\\| `(\\w+)` \\| `?([^|`]+?)`? \\|");
+  int checked = 0;
+  for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it) {
+    const std::string key = (*it)[1], value = (*it)[2];
+    ASSERT_TRUE(defaults.contains(key)) << "docs/config.md lists an unknown deform key " << key;
+    if (defaults[key].is_number()) EXPECT_DOUBLE_EQ(std::stod(value), defaults[key].get<double>()) << key;
+    else EXPECT_EQ(value, defaults[key].get<std::string>()) << key;
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(defaults.size()));
+  // and the config keys are exactly these
+  YAML::Node n = YAML::Load("{boundary: fixed, nodes: 9, arc_half_width: 0.5, task_error_threshold: 1e-8, max_refinements: 1, "
+                            "max_recentrings: 2, optimizer: nlopt_lbfgs, tolerance: 1e-7, max_iterations: 50}");
+  const deform::DeformOptions parsed = parse_deform(ConfigNode(n, "deform"));
+  EXPECT_EQ(parsed.nodes, 9);
+  EXPECT_EQ(parsed.optimizer, deform::Optimizer::kNloptLbfgs);
+}
+
 }  // namespace
 }  // namespace bb::io
