@@ -47,7 +47,7 @@ ch3="$src/experiments/ch3_task1.yaml"
 "$bbplan" boundary "$src/experiments/ch4_crank_gamma2.yaml" --out "$work/bd" 2>/dev/null && ok || bad "boundary exited non-zero"
 [ "$(json_get "$work/bd/summary.json" "len(d['boundary_edges']) > 0 and all(e['end'] in ('task_end', 'premature_two_saturated', 'premature_tangency', 'joint_limit_bifurcation') for e in d['boundary_edges'])")" = True ] && ok || bad "boundary summary"
 "$bbplan" instantaneous "$ch3" --out "$work/di" 2>/dev/null && "$bbplan" deform "$ch3" --initial "$work/di/path.csv" --out "$work/df" 2>/dev/null && ok || bad "deform exited non-zero"
-[ "$(json_get "$work/df/summary.json" "(d['converged'], d['cost'] <= d['cost_initial'], d['max_task_error'] < 1e-4, d['task_error'] <= 1e-9, d['nodes'] >= 21, all(k in d for k in ('iterations', 'at_bound', 'seconds')))")" = "(True, True, True, True, True)" ] && ok || bad "deform summary: $(head -c 400 "$work/df/summary.json")"
+[ "$(json_get "$work/df/summary.json" "(d['converged'], d['cost'] <= d['cost_initial'], d['max_task_error'] < 1e-4, d['task_error'] <= 1e-9, d['nodes'] >= 21, all(k in d for k in ('iterations', 'at_bound', 'seconds')))")" = "(True, True, True, True, True, True)" ] && ok || bad "deform summary: $(head -c 400 "$work/df/summary.json")"
 expect_cli_error() {  # description, regex, command...
   local desc=$1 regex=$2
   shift 2
