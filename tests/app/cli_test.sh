@@ -13,7 +13,7 @@ ok() { passed=$((passed + 1)); }
 bad() { failed=$((failed + 1)); echo "FAIL: $*"; }
 
 # A JSON reader that needs nothing beyond Python's standard library.
-json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2], {}, {'d': d}))" "$1" "$2"; }
+json_get() { python3 -c "import json,sys; d=json.load(open(sys.argv[1])); print(eval(sys.argv[2], {'d': d}))" "$1" "$2"; }
 
 # 1. every experiment runs; summary.json has the documented keys; the path has no NaN
 for cfg in "$src"/experiments/ch2_*.yaml; do
