@@ -6,3 +6,6 @@ target_link_libraries(bench_instantaneous PRIVATE bbplan::instant benchmark::ben
 add_executable(bench_selfmotion bench_selfmotion.cpp)
 target_link_libraries(bench_selfmotion PRIVATE bbplan::selfmotion bbplan::io benchmark::benchmark bbplan_warnings)
 target_compile_definitions(bench_selfmotion PRIVATE BBPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+add_executable(bench_deform bench_deform.cpp)
+target_link_libraries(bench_deform PRIVATE bbplan::deform benchmark::benchmark bbplan_warnings)

@@ -1,0 +1,83 @@
+// Google Benchmark of the path deformation (Sec. 3.6) on the quarter turn of the Ch. 3 arm
+// (W-sheet 4, fixed ends, 21 nodes): each iteration times the instantaneous planner and the
+// deformation of its path in the same run, so the ratio deformation / instantaneous (thesis:
+// about 250) is measured on one machine state; and the reduced method with Ipopt and NLopt against
+// the full-space method.
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+
+#include "deform/full_space_deformation.hpp"
+#include "deform/path_deformer.hpp"
+#include "rikc/thesis_models.hpp"
+#include "selfmotion/planar_three_r.hpp"
+
+namespace {
+
+using namespace bb;
+
+rikc::TaskManipulationPath quarter_turn() {
+  return rikc::TaskManipulationPath(rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false},
+                                    std::make_shared<rikc::CircleMotion>(Vector2(0.0, 0.0), 0.7, 0.0, 0.25), nullptr);
+}
+
+JointVector start() {
+  const selfmotion::PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
+  JointVector q(3);
+  q = analytic.configuration(0, 1.0);
+  return q;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+void BM_DeformationOverInstantaneous(benchmark::State& state) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = quarter_turn();
+  deform::DeformOptions o;
+  o.boundary = deform::PathBoundary::kFixed;
+  o.optimizer = static_cast<deform::Optimizer>(state.range(0));
+  double t_inst = 0.0, t_def = 0.0, cost = 0.0;
+  for (auto _ : state) {
+    auto t0 = std::chrono::steady_clock::now();
+    instant::InstantaneousPlanner planner(chain, task, {});
+    const auto initial = planner.plan(start());
+    t_inst += seconds_since(t0);
+    t0 = std::chrono::steady_clock::now();
+    const auto r = deform::deform_path(chain, task, initial.samples, o);
+    t_def += seconds_since(t0);
+    cost = r.cost;
+  }
+  state.counters["ratio"] = t_def / t_inst;
+  state.counters["cost"] = cost;
+  state.SetLabel(deform::to_string(o.optimizer));
+}
+
+void BM_FullSpaceDeformation(benchmark::State& state) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = quarter_turn();
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start());
+  deform::DeformOptions o;
+  o.boundary = deform::PathBoundary::kFixed;
+  o.max_refinements = 0;
+  o.ipopt.max_iterations = 0;
+  const auto nodes = deform::deform_path(chain, task, initial.samples, o);  // the initial nodes only
+  std::vector<double> times;
+  Eigen::MatrixXd Y(nodes.nodes, 3);
+  for (int i = 0; i < nodes.nodes; ++i) {
+    times.push_back(nodes.node_configurations[static_cast<size_t>(i)].t);
+    Y.row(i) = nodes.node_configurations[static_cast<size_t>(i)].q.transpose();
+  }
+  double cost = 0.0;
+  for (auto _ : state) cost = deform::deform_full_space(chain, o.criterion, task, times, Y, deform::PathBoundary::kFixed).cost;
+  state.counters["cost"] = cost;
+}
+
+BENCHMARK(BM_DeformationOverInstantaneous)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullSpaceDeformation)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
