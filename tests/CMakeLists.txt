@@ -19,5 +19,6 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_F
 bbplan_test(test_selfmotion selfmotion/test_self_motion_tracer.cpp selfmotion/test_bidirectional_task3.cpp
             selfmotion/test_boundary_edge.cpp)
 target_link_libraries(test_selfmotion PRIVATE bbplan::selfmotion)
-bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformation.cpp deform/test_path_deformer.cpp)
+bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformation.cpp deform/test_path_deformer.cpp
+            deform/test_homotopy_guard.cpp)
 target_link_libraries(test_deform PRIVATE bbplan::deform)
