@@ -1,6 +1,7 @@
 #include "deform/path_deformer.hpp"
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -73,6 +74,16 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   int k = options.nodes;
   std::vector<double> times(static_cast<size_t>(k));
   for (int i = 0; i < k; ++i) times[static_cast<size_t>(i)] = static_cast<double>(i) / (k - 1);
+  for (const double t : options.required_times) {  // a required time replaces the nearest uniform one
+    if (!(t > 0.0 && t < 1.0)) throw InvalidInput("deform.required_times: " + std::to_string(t) + " is not inside (0, 1)");
+    size_t nearest = 1;
+    for (size_t i = 1; i + 1 < times.size(); ++i)
+      if (std::abs(times[i] - t) < std::abs(times[nearest] - t)) nearest = i;
+    times[nearest] = t;
+  }
+  std::sort(times.begin(), times.end());
+  if (std::adjacent_find(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-9; }) != times.end())
+    throw InvalidInput("deform.required_times: two required times share a node; use more nodes");
   // node configurations, on the task
   std::vector<JointVector> node_q;
   for (double t : times) node_q.push_back(t == 0.0 ? initial.front().q : t == 1.0 ? initial.back().q

@@ -18,7 +18,8 @@ namespace bb::deform {
 struct DeformOptions {
   rikc::Criterion criterion = rikc::Criterion::kActuatorVelocity;
   PathBoundary boundary = PathBoundary::kFree;
-  int nodes = 21;                       ///< initial k
+  int nodes = 21;                       ///< initial k (uniform in t)
+  std::vector<double> required_times;   ///< node times added to the uniform ones: bifurcation-branch crossings
   double arc_half_width = 1.0;          ///< s: each node's self-motion path spans at most [-s, s]
   double task_error_threshold = 1e-9;   ///< of (3.14), the integral of |x - f(q)|^2 (thesis: 1e-9)
   int max_refinements = 4;              ///< doublings of the nodes

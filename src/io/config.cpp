@@ -295,14 +295,15 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
 }
 
 deform::DeformOptions parse_deform(const ConfigNode& n) {
-  n.allow_keys({"boundary", "nodes", "arc_half_width", "task_error_threshold", "max_refinements", "max_recentrings",
-                "optimizer", "tolerance", "max_iterations"});
+  n.allow_keys({"boundary", "nodes", "required_times", "arc_half_width", "task_error_threshold", "max_refinements",
+                "max_recentrings", "optimizer", "tolerance", "max_iterations"});
   deform::DeformOptions o;
   if (auto b = n.find("boundary")) {
     const auto v = b->as_choice({"free", "fixed", "periodic"});
     o.boundary = v == "free" ? deform::PathBoundary::kFree : v == "fixed" ? deform::PathBoundary::kFixed : deform::PathBoundary::kPeriodic;
   }
   o.nodes = n.get("nodes", o.nodes);
+  if (auto r = n.find("required_times")) o.required_times = r->as_doubles();
   o.arc_half_width = n.get("arc_half_width", o.arc_half_width);
   o.task_error_threshold = n.get("task_error_threshold", o.task_error_threshold);
   o.max_refinements = n.get("max_refinements", o.max_refinements);

@@ -70,6 +70,39 @@ TEST(PathDeformer, NloptFindsTheSameOptimumAsIpopt) {
   EXPECT_NEAR(a.cost, b.cost, 1e-6 * a.cost);  // both stop at their tolerance on the same smooth problem
 }
 
+// A prescribed arc length s smaller than the optimal deformation forces re-centring; too few nodes
+// for the task-error threshold force refinement; required times become nodes. Each reaches the
+// optimum of the plain run.
+TEST(PathDeformer, RecentresRefinesAndKeepsRequiredNodes) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = circle(0.25);
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start_configuration());
+  DeformOptions o;
+  o.boundary = PathBoundary::kFixed;
+  const DeformOutcome plain = deform_path(chain, task, initial.samples, o);
+  DeformOptions narrow = o;
+  narrow.arc_half_width = 0.02;
+  narrow.max_recentrings = 50;
+  const DeformOutcome recentred = deform_path(chain, task, initial.samples, narrow);
+  EXPECT_GT(recentred.recentrings, 0);
+  EXPECT_NEAR(recentred.cost, plain.cost, 1e-6 * plain.cost);
+  DeformOptions coarse = o;
+  coarse.nodes = 4;
+  coarse.task_error_threshold = 1e-12;
+  const DeformOutcome refined = deform_path(chain, task, initial.samples, coarse);
+  EXPECT_GT(refined.refinements, 0);
+  EXPECT_GT(refined.nodes, 4);
+  EXPECT_LE(refined.task_error, 1e-12);
+  DeformOptions required = o;
+  required.required_times = {0.333, 0.517};
+  const DeformOutcome with_nodes = deform_path(chain, task, initial.samples, required);
+  int found = 0;
+  for (const auto& n : with_nodes.node_configurations)
+    if (std::abs(n.t - 0.333) < 1e-15 || std::abs(n.t - 0.517) < 1e-15) ++found;
+  EXPECT_EQ(found, 2);
+}
+
 // The full-space method on the same spline, nodes and cost reaches the same optimum from the same
 // initial nodes, with every node on the task (constraints to 1e-8).
 TEST(FullSpaceDeformation, AgreesWithTheReducedMethodInsideOneWSheet) {

@@ -67,6 +67,7 @@ TEST(Docs, DeformDefaultsTableMatchesTheCode) {
   const deform::DeformOptions d;
   const nlohmann::json defaults{{"boundary", deform::to_string(d.boundary)},
                                 {"nodes", d.nodes},
+                                {"required_times", nlohmann::json::array()},
                                 {"arc_half_width", d.arc_half_width},
                                 {"task_error_threshold", d.task_error_threshold},
                                 {"max_refinements", d.max_refinements},
@@ -80,7 +81,8 @@ TEST(Docs, DeformDefaultsTableMatchesTheCode) {
     const std::string key = (*it)[1], value = (*it)[2];
     ASSERT_TRUE(defaults.contains(key)) << "docs/config.md lists an unknown deform key " << key;
     if (defaults[key].is_number()) EXPECT_DOUBLE_EQ(std::stod(value), defaults[key].get<double>()) << key;
-    else EXPECT_EQ(value, defaults[key].get<std::string>()) << key;
+    else if (defaults[key].is_string()) EXPECT_EQ(value, defaults[key].get<std::string>()) << key;
+    else EXPECT_EQ(value, defaults[key].dump()) << key;
     ++checked;
   }
   EXPECT_EQ(checked, static_cast<int>(defaults.size()));
