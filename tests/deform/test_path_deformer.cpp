@@ -8,6 +8,7 @@
 #include "deform/nlopt_deformation.hpp"
 #include "deform/path_deformer.hpp"
 #include "instant/bidirectional_planner.hpp"
+#include "io/config.hpp"
 #include "rikc/thesis_models.hpp"
 #include "selfmotion/planar_three_r.hpp"
 
@@ -161,6 +162,39 @@ TEST(PathDeformer, PeriodicEndsOnACyclicTask) {
   EXPECT_LE(r.task_error, o.task_error_threshold);
   RecordProperty("periodic_cost", std::to_string(r.cost));
   RecordProperty("periodic_initial_cost", std::to_string(r.cost_initial));
+}
+
+}  // namespace
+}  // namespace bb::deform
+
+namespace bb::deform {
+namespace {
+
+// The 3R-VSA crank of Sec. 4.6 (gamma = 2), periodic ends: the bi-directional planner closes a
+// cyclic initial path from the start configuration back to itself, and the deformation makes it a
+// smooth locally optimal cyclic path, compliances included (W depends on q here, (4.20)).
+TEST(PathDeformer, PeriodicCrankOfTheThreeRVsa) {
+  const io::Config config = io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
+  const auto& chain = *config.chain;
+  const auto& task = *config.task;
+  const auto start = instant::project_onto_task(chain, task, 0.0, *config.start, config.projection);
+  instant::BidirectionalPlanner connect(chain, task, {});
+  const auto initial = connect.connect(0.0, start.q, 1.0, start.q);
+  ASSERT_TRUE(initial.met) << initial.message;
+  DeformOptions o;
+  o.boundary = PathBoundary::kPeriodic;
+  o.nodes = 25;
+  o.arc_half_width = 0.5;
+  const DeformOutcome r = deform_path(chain, task, initial.samples, o);
+  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_LE(r.cost, r.cost_initial);
+  EXPECT_LT((r.path.back().q - r.path.front().q).norm(), 1e-9);
+  EXPECT_LE(r.task_error, o.task_error_threshold);
+  for (const auto& s : r.path)
+    for (int i = 3; i < 6; ++i) EXPECT_GT(s.q[i], 0.001 - 1e-9);
+  RecordProperty("crank_periodic_cost", std::to_string(r.cost));
+  RecordProperty("crank_periodic_initial_cost", std::to_string(r.cost_initial));
+  RecordProperty("crank_nodes", std::to_string(r.nodes));
 }
 
 }  // namespace
