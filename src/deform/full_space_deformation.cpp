@@ -1,11 +1,10 @@
 #include "deform/full_space_deformation.hpp"
 
-#include <IpIpoptApplication.hpp>
-#include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
 #include <cmath>
 
+#include "deform/ipopt_run.hpp"
 #include "rikc/forward_map.hpp"
 
 namespace bb::deform {
@@ -138,17 +137,9 @@ FullSpaceResult deform_full_space(const rikc::PlanarChain& chain, rikc::Criterio
   FullSpaceResult result;
   result.cost_initial = cost.evaluate(initial_nodes, shift);
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = new FullSpaceNlp(chain, task, cost, std::move(times), initial_nodes, boundary, shift, result);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  app->Options()->SetNumericValue("tol", options.tolerance);
-  app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetIntegerValue("print_level", options.print_level);
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetStringValue("sb", "yes");
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput("full-space deformation: Ipopt failed to initialise");
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-  result.status = status == Ipopt::Solve_Succeeded ? "solve_succeeded" : "failed";
-  const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
-  result.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+  const IpoptRun run = run_ipopt(nlp, options, "full-space deformation");
+  result.status = run.status;
+  result.iterations = run.iterations;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

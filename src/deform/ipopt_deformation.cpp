@@ -1,5 +1,7 @@
 #include "deform/ipopt_deformation.hpp"
 
+#include "deform/ipopt_run.hpp"
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -69,6 +71,30 @@ class DeformationNlp : public Ipopt::TNLP {
   bool evaluated_ = false;
 };
 
+}  // namespace
+
+DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  DeformationResult result;
+  result.cost_initial = problem.cost(problem.initial());
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result);
+  const IpoptRun run = run_ipopt(nlp, options, "deformation");
+  result.status = run.status;
+  result.iterations = run.iterations;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (result.u.size() == problem.variables()) {
+    Eigen::VectorXd lo, hi;
+    problem.bounds(lo, hi);
+    for (int v = 0; v < problem.variables(); ++v)
+      if (result.u[v] - lo[v] < 1e-6 || hi[v] - result.u[v] < 1e-6) result.at_bound.push_back(v);
+  }
+  return result;
+}
+
+}  // namespace bb::deform
+
+namespace bb::deform {
+namespace {
 const char* status_text(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
     case Ipopt::Solve_Succeeded: return "solve_succeeded";
@@ -83,11 +109,7 @@ const char* status_text(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options) {
-  const auto t0 = std::chrono::steady_clock::now();
-  DeformationResult result;
-  result.cost_initial = problem.cost(problem.initial());
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result);
+IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& options, const std::string& what) {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
@@ -95,19 +117,12 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput("deformation: Ipopt failed to initialise");
-  const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(nlp);
-  result.status = status_text(status);
+  if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput(what + ": Ipopt failed to initialise");
+  IpoptRun run;
+  run.status = status_text(app->OptimizeTNLP(nlp));
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
-  result.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (result.u.size() == problem.variables()) {
-    Eigen::VectorXd lo, hi;
-    problem.bounds(lo, hi);
-    for (int v = 0; v < problem.variables(); ++v)
-      if (result.u[v] - lo[v] < 1e-6 || hi[v] - result.u[v] < 1e-6) result.at_bound.push_back(v);
-  }
-  return result;
+  run.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+  return run;
 }
 
 }  // namespace bb::deform

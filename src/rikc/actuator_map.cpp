@@ -7,11 +7,6 @@
 namespace bb::rikc {
 namespace {
 
-void check_size(const PlanarChain& chain, Eigen::Index size) {
-  if (size != chain.joint_coordinates())
-    throw InvalidInput("joint configuration: expected " + std::to_string(chain.joint_coordinates()) +
-                       " coordinates, got " + std::to_string(size));
-}
 
 void check_positive_compliance(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q) {
   const int np = chain.kinematic_joints();
@@ -52,7 +47,7 @@ void gravity_torque(const PlanarChain& chain, const Eigen::Ref<const Eigen::Vect
 }
 
 void actuator_map(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, JointVector& phi) {
-  check_size(chain, q.size());
+  chain.check_configuration_size(q.size());
   const int np = chain.kinematic_joints();
   phi.resize(chain.joint_coordinates());
   if (!chain.has_vsa()) {
@@ -69,7 +64,7 @@ void actuator_map(const PlanarChain& chain, const Eigen::Ref<const Eigen::Vector
 }
 
 void actuator_jacobian(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, JointMatrix& J_phi_q) {
-  check_size(chain, q.size());
+  chain.check_configuration_size(q.size());
   const int np = chain.kinematic_joints();
   const int n = chain.joint_coordinates();
   J_phi_q.setZero(n, n);

@@ -5,11 +5,6 @@
 namespace bb::rikc {
 namespace {
 
-void check_size(const PlanarChain& chain, Eigen::Index size) {
-  if (size != chain.joint_coordinates())
-    throw InvalidInput("joint configuration: expected " + std::to_string(chain.joint_coordinates()) +
-                       " coordinates, got " + std::to_string(size));
-}
 
 // d t_j / d q_k: translational part -r_max(j,k) (2.44), rotational part 0.
 TwistVector twist_derivative(const ChainGeometry& g, const TaskSpace& space, int j, int k) {
@@ -61,7 +56,7 @@ TwistVector twist(const ChainGeometry& g, const TaskSpace& space, int i) {
 
 ComplianceMatrix task_compliance(const PlanarChain& chain, const TaskSpace& space,
                                  const Eigen::Ref<const Eigen::VectorXd>& q) {
-  check_size(chain, q.size());
+  chain.check_configuration_size(q.size());
   if (!chain.has_vsa()) throw InvalidInput("task compliance: the chain is rigid (no robot.vsa)");
   const int np = chain.kinematic_joints();
   const int mp = space.kinematic_dim();
@@ -76,7 +71,7 @@ ComplianceMatrix task_compliance(const PlanarChain& chain, const TaskSpace& spac
 
 void forward_map(const PlanarChain& chain, const TaskSpace& space, const Eigen::Ref<const Eigen::VectorXd>& q,
                  TaskVector& x, TaskJacobian* J_x_q) {
-  check_size(chain, q.size());
+  chain.check_configuration_size(q.size());
   check_compatible(chain, space);
   const int np = chain.kinematic_joints();
   const int mp = space.kinematic_dim();

@@ -75,6 +75,12 @@ const VsaProfile& PlanarChain::vsa() const {
   return *params_.vsa;
 }
 
+void PlanarChain::check_configuration_size(Eigen::Index size) const {
+  if (size != joint_coordinates())
+    throw InvalidInput("joint configuration: expected " + std::to_string(joint_coordinates()) + " coordinates, got " +
+                       std::to_string(size));
+}
+
 bool PlanarChain::has_limits(int i) const {
   return std::isfinite(lower_[static_cast<size_t>(i)]) || std::isfinite(upper_[static_cast<size_t>(i)]);
 }

@@ -49,6 +49,8 @@ class PlanarChain {
   [[nodiscard]] double lower_limit(int i) const { return lower_[static_cast<size_t>(i)]; }
   [[nodiscard]] double upper_limit(int i) const { return upper_[static_cast<size_t>(i)]; }
   [[nodiscard]] bool has_limits(int i) const;
+  /// Throws bb::InvalidInput unless a configuration has joint_coordinates() entries.
+  void check_configuration_size(Eigen::Index size) const;
   /// "q1".. for a rigid arm, "qp1".."qc1".. with VSAs.
   [[nodiscard]] std::string coordinate_name(int i) const;
 
