@@ -84,6 +84,8 @@ TEST(HomotopyGuard, ReducedDeformationKeepsTheClassOfAPathGrazingABifurcation) {
   RecordProperty("reduced_cost", std::to_string(reduced.cost));
   RecordProperty("full_space_cost", std::to_string(full.cost));
   RecordProperty("full_space_converged", full.converged ? "true" : "false");
+  RecordProperty("full_space_status", full.status);
+  RecordProperty("full_space_iterations", std::to_string(full.iterations));
   RecordProperty("full_space_jumped_class", jumped ? "true" : "false");
 }
 
