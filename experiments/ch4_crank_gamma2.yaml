@@ -19,3 +19,7 @@ start:
   compliances: [0.0572, 0.146, 7.36]
 planner:
   criterion: actuator
+deform:
+  boundary: periodic
+  nodes: 25
+  arc_half_width: 0.5
