@@ -38,6 +38,7 @@ void BM_DeformationOverInstantaneous(benchmark::State& state) {
   deform::DeformOptions o;
   o.boundary = deform::PathBoundary::kFixed;
   o.optimizer = static_cast<deform::Optimizer>(state.range(0));
+  o.ipopt.exact_hessian = state.range(1) != 0;
   double t_inst = 0.0, t_def = 0.0, cost = 0.0;
   for (auto _ : state) {
     auto t0 = std::chrono::steady_clock::now();
@@ -51,7 +52,8 @@ void BM_DeformationOverInstantaneous(benchmark::State& state) {
   }
   state.counters["ratio"] = t_def / t_inst;
   state.counters["cost"] = cost;
-  state.SetLabel(deform::to_string(o.optimizer));
+  state.SetLabel(std::string(deform::to_string(o.optimizer)) +
+                 (o.optimizer == deform::Optimizer::kIpopt ? (o.ipopt.exact_hessian ? " exact Hessian" : " limited-memory") : ""));
 }
 
 void BM_FullSpaceDeformation(benchmark::State& state) {
@@ -75,7 +77,12 @@ void BM_FullSpaceDeformation(benchmark::State& state) {
   state.counters["cost"] = cost;
 }
 
-BENCHMARK(BM_DeformationOverInstantaneous)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DeformationOverInstantaneous)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullSpaceDeformation)->Unit(benchmark::kMillisecond);
 
 }  // namespace

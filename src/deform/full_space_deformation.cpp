@@ -137,7 +137,9 @@ FullSpaceResult deform_full_space(const rikc::PlanarChain& chain, rikc::Criterio
   FullSpaceResult result;
   result.cost_initial = cost.evaluate(initial_nodes, shift);
   Ipopt::SmartPtr<Ipopt::TNLP> nlp = new FullSpaceNlp(chain, task, cost, std::move(times), initial_nodes, boundary, shift, result);
-  const IpoptRun run = run_ipopt(nlp, options, "full-space deformation");
+  IpoptOptions o = options;
+  o.exact_hessian = false;  // its Lagrangian Hessian is not implemented: limited-memory
+  const IpoptRun run = run_ipopt(nlp, o, "full-space deformation");
   result.status = run.status;
   result.iterations = run.iterations;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

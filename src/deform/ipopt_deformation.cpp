@@ -17,13 +17,14 @@ using Ipopt::Number;
 // The adapter: raw Ipopt arrays in, Eigen maps to our problem; evaluations cached on new_x.
 class DeformationNlp : public Ipopt::TNLP {
  public:
-  DeformationNlp(const ReducedDeformation& problem, DeformationResult& result) : problem_(problem), result_(result) {}
+  DeformationNlp(const ReducedDeformation& problem, DeformationResult& result, bool exact_hessian)
+      : problem_(problem), result_(result), exact_hessian_(exact_hessian) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = problem_.variables();
     m = 0;
     nnz_jac_g = 0;
-    nnz_h_lag = 0;
+    nnz_h_lag = exact_hessian_ ? n * (n + 1) / 2 : 0;  // dense lower triangle
     index_style = C_STYLE;
     return true;
   }
@@ -47,6 +48,21 @@ class DeformationNlp : public Ipopt::TNLP {
     Eigen::Map<Eigen::VectorXd>(grad_f, n) = g_;
     return g_.allFinite();
   }
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number*, bool, Index, Index* rows,
+              Index* cols, Number* values) override {
+    if (!values) {
+      Index e = 0;
+      for (Index i = 0; i < n; ++i)
+        for (Index j = 0; j <= i; ++j) rows[e] = i, cols[e] = j, ++e;
+      return true;
+    }
+    Eigen::MatrixXd H;
+    if (!problem_.hessian(Eigen::Map<const Eigen::VectorXd>(x, n), H)) return false;
+    Index e = 0;
+    for (Index i = 0; i < n; ++i)
+      for (Index j = 0; j <= i; ++j) values[e++] = obj_factor * H(i, j);
+    return true;
+  }
   bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
   bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
@@ -69,6 +85,7 @@ class DeformationNlp : public Ipopt::TNLP {
   double f_ = 0.0;
   Eigen::VectorXd g_;
   bool evaluated_ = false;
+  bool exact_hessian_ = false;
 };
 
 }  // namespace
@@ -77,8 +94,13 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
   const auto t0 = std::chrono::steady_clock::now();
   DeformationResult result;
   result.cost_initial = problem.cost(problem.initial());
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result);
-  const IpoptRun run = run_ipopt(nlp, options, "deformation");
+  IpoptOptions o = options;
+  if (o.exact_hessian) {  // only where W is separable
+    Eigen::MatrixXd H;
+    o.exact_hessian = problem.hessian(problem.initial(), H);
+  }
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result, o.exact_hessian);
+  const IpoptRun run = run_ipopt(nlp, o, "deformation");
   result.status = run.status;
   result.iterations = run.iterations;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -114,7 +136,7 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetIntegerValue("print_level", options.print_level);
-  app->Options()->SetStringValue("hessian_approximation", "limited-memory");
+  app->Options()->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput(what + ": Ipopt failed to initialise");

@@ -73,4 +73,25 @@ double PathCost::evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift
   return G;
 }
 
+bool PathCost::hessian(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, std::vector<Eigen::MatrixXd>& blocks) const {
+  const Eigen::Index n = Y.cols(), m = Y.rows();
+  const Eigen::MatrixXd Q = B_ * Y, Qd = D_ * Y;
+  blocks.assign(static_cast<size_t>(n), Eigen::MatrixXd::Zero(m, m));
+  for (Eigen::Index c = 0; c < n; ++c) {
+    Eigen::MatrixXd& H = blocks[static_cast<size_t>(c)];
+    for (Eigen::Index j = 0; j < Q.rows(); ++j) {
+      double q = Q(j, c), qd = Qd(j, c);
+      if (shift.size() == n) q += c_[j] * shift[c], qd += dc_[j] * shift[c];
+      double w, dw, ddw;
+      if (!rikc::separable_weight(chain_, criterion_, static_cast<int>(c), q, w, dw, ddw)) return false;
+      const double a = w_[static_cast<size_t>(j)];
+      const auto b = B_.row(j).transpose(), d = D_.row(j).transpose();
+      // d^2/dy dy of 1/2 w(q) qdot^2
+      H.noalias() += a * (w * d * d.transpose() + dw * qd * (b * d.transpose() + d * b.transpose()) +
+                          0.5 * ddw * qd * qd * b * b.transpose());
+    }
+  }
+  return true;
+}
+
 }  // namespace bb::deform

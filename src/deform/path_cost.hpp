@@ -19,6 +19,9 @@ class PathCost {
   /// Y: one row per independent node (k, or k - 1 when periodic), one column per joint coordinate;
   /// shift: q_k - q_1 for a periodic spline (ignored otherwise). With dG_dY given, also the gradient.
   double evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, Eigen::MatrixXd* dG_dY = nullptr) const;
+  /// The exact Hessian of G in the node values where W is separable (rikc::separable_weight): one
+  /// m x m block per joint coordinate (coordinates do not couple). False where W is not separable.
+  bool hessian(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, std::vector<Eigen::MatrixXd>& blocks) const;
   /// The quadrature: times and weights.
   [[nodiscard]] const std::vector<double>& times() const { return t_; }
 

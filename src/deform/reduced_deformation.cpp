@@ -70,4 +70,30 @@ double ReducedDeformation::cost(const Eigen::VectorXd& u, Eigen::VectorXd* grad)
   return G;
 }
 
+bool ReducedDeformation::hessian(const Eigen::VectorXd& u, Eigen::MatrixXd& H) const {
+  const Eigen::MatrixXd Y = nodes(u);
+  std::vector<Eigen::MatrixXd> blocks;
+  if (!cost_.hessian(Y, shift_, blocks)) return false;
+  Eigen::MatrixXd dY;
+  cost_.evaluate(Y, shift_, &dY);
+  const int nv = variables();
+  H.setZero(nv, nv);
+  std::vector<Eigen::VectorXd> d1(static_cast<size_t>(nv));
+  for (int v = 0; v < nv; ++v) d1[static_cast<size_t>(v)] = paths_[static_cast<size_t>(variable_node_[static_cast<size_t>(v)])].derivative(u[v]);
+  for (int a = 0; a < nv; ++a)
+    for (int b = 0; b < nv; ++b) {
+      const int ia = variable_node_[static_cast<size_t>(a)], ib = variable_node_[static_cast<size_t>(b)];
+      double h = 0.0;
+      for (size_t c = 0; c < blocks.size(); ++c)
+        h += blocks[c](ia, ib) * d1[static_cast<size_t>(a)][static_cast<Eigen::Index>(c)] * d1[static_cast<size_t>(b)][static_cast<Eigen::Index>(c)];
+      H(a, b) = h;
+    }
+  for (int a = 0; a < nv; ++a) {
+    const int i = variable_node_[static_cast<size_t>(a)];
+    const Eigen::VectorXd d2 = paths_[static_cast<size_t>(i)].second_derivative(u[a]);
+    H(a, a) += dY.row(i).dot(d2.transpose());
+  }
+  return true;
+}
+
 }  // namespace bb::deform

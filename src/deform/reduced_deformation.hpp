@@ -29,6 +29,9 @@ class ReducedDeformation {
   [[nodiscard]] Eigen::VectorXd initial() const { return Eigen::VectorXd::Zero(variables()); }
   /// G(u) and, when grad is given, dG/du = dG/dq_i . dq_i/dpsi_i (the chain rule through the spline).
   double cost(const Eigen::VectorXd& u, Eigen::VectorXd* grad = nullptr) const;
+  /// The exact Hessian d^2G/du^2 where W is separable: the node Hessian through dq_i/dpsi_i, plus
+  /// dG/dq_i . d^2q_i/dpsi_i^2 on the diagonal. False where W is not separable.
+  bool hessian(const Eigen::VectorXd& u, Eigen::MatrixXd& H) const;
   /// The node configurations (one row per independent node) for u.
   [[nodiscard]] Eigen::MatrixXd nodes(const Eigen::VectorXd& u) const;
   [[nodiscard]] const JointPathSpline& spline() const { return spline_; }

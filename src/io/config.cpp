@@ -296,7 +296,7 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
 
 deform::DeformOptions parse_deform(const ConfigNode& n) {
   n.allow_keys({"boundary", "nodes", "required_times", "arc_half_width", "task_error_threshold", "max_refinements",
-                "max_recentrings", "optimizer", "tolerance", "max_iterations"});
+                "max_recentrings", "optimizer", "tolerance", "max_iterations", "exact_hessian"});
   deform::DeformOptions o;
   if (auto b = n.find("boundary")) {
     const auto v = b->as_choice({"free", "fixed", "periodic"});
@@ -314,6 +314,7 @@ deform::DeformOptions parse_deform(const ConfigNode& n) {
   }
   o.ipopt.tolerance = n.get("tolerance", o.ipopt.tolerance);
   o.ipopt.max_iterations = n.get("max_iterations", o.ipopt.max_iterations);
+  if (auto e = n.find("exact_hessian")) o.ipopt.exact_hessian = e->as_bool();
   try {
     o.validate();
   } catch (const InvalidInput& e) {

@@ -151,3 +151,26 @@ void weighting_gradient(const PlanarChain& chain, Criterion criterion, const Eig
 }
 
 }  // namespace bb::rikc
+
+namespace bb::rikc {
+
+bool separable_weight(const PlanarChain& chain, Criterion criterion, int c, double q_c, double& w, double& dw, double& ddw) {
+  dw = ddw = 0.0;
+  if (criterion == Criterion::kJointVelocity) {
+    w = 1.0;
+    return true;
+  }
+  if (chain.has_gravity()) return false;
+  const int np = chain.kinematic_joints();
+  if (c < np) {
+    w = chain.transmission_ratio(c) * chain.transmission_ratio(c);
+    return true;
+  }
+  const double xi = chain.vsa().xi;  // w = (xi q)^-2  (4.20)
+  w = 1.0 / (xi * xi * q_c * q_c);
+  dw = -2.0 * w / q_c;
+  ddw = 6.0 * w / (q_c * q_c);
+  return true;
+}
+
+}  // namespace bb::rikc

@@ -30,6 +30,10 @@ enum class Criterion {
 void weighting_matrix(const PlanarChain& chain, Criterion criterion, const Eigen::Ref<const Eigen::VectorXd>& q,
                       JointMatrix& W);
 
+/// Where W(q) is diagonal with each entry a function of its own coordinate only (W = I, rigid arms,
+/// VSAs without gravity: (4.20)), W_cc = w(q_c) and its first two derivatives; false otherwise.
+bool separable_weight(const PlanarChain& chain, Criterion criterion, int c, double q_c, double& w, double& dw, double& ddw);
+
 /// The gradient in q of v^T W(q) v at fixed v: g_k = 2 (J_phi v)^T (dJ_phi/dq_k v), zero for W = I
 /// and for rigid arms. It is the configuration term of the gradient of the path cost (3.2).
 void weighting_gradient(const PlanarChain& chain, Criterion criterion, const Eigen::Ref<const Eigen::VectorXd>& q,

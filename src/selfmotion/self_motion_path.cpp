@@ -82,6 +82,16 @@ JointVector SelfMotionPath::derivative(double psi) const {
   return (d00 / h) * q_[i] + d10 * dq_[i] + (d01 / h) * q_[i + 1] + d11 * dq_[i + 1];
 }
 
+JointVector SelfMotionPath::second_derivative(double psi) const {
+  int cycles;
+  const double p = wrap_psi(psi, cycles);
+  const size_t i = segment(p);
+  const double h = psi_[i + 1] - psi_[i];
+  const double s = (p - psi_[i]) / h;
+  const double e00 = 12 * s - 6, e10 = 6 * s - 4, e01 = 6 - 12 * s, e11 = 6 * s - 2;
+  return (e00 / (h * h)) * q_[i] + (e10 / h) * dq_[i] + (e01 / (h * h)) * q_[i + 1] + (e11 / h) * dq_[i + 1];
+}
+
 double SelfMotionPath::distance(const JointVector& a, const JointVector& b) const {
   return wrapped_difference(a, b, angle_coordinates_).norm();
 }

@@ -49,6 +49,8 @@ class SelfMotionPath {
   [[nodiscard]] JointVector configuration(double psi) const;
   /// dq/dpsi at psi.
   [[nodiscard]] JointVector derivative(double psi) const;
+  /// d^2q/dpsi^2 of the Hermite cubic at psi (piecewise linear in psi: the path is C^1).
+  [[nodiscard]] JointVector second_derivative(double psi) const;
 
   struct Projection {
     double psi = 0.0;

@@ -151,3 +151,46 @@ TEST(ReducedDeformation, FixedEndOptimumInOneWSheetMatchesDynamicProgramming) {
 
 }  // namespace
 }  // namespace bb::deform
+
+namespace bb::deform {
+namespace {
+
+// The exact Hessian of the reduced problem against central differences of its exact gradient.
+// The self-motion spline is C^1 (its second derivative jumps at the samples), so the comparison
+// is made away from sample points (random u) with h = 1e-6; the bound 1e-5 relative covers the
+// O(h^2) difference error and the jumps h away.
+TEST(ReducedDeformation, ExactHessianMatchesDifferencesOfTheGradient) {
+  const QuarterTurnCase s = make_setup();
+  const ReducedDeformation problem = make_problem(s, 9, PathBoundary::kFree, 1.0);
+  Eigen::VectorXd u = Eigen::VectorXd::LinSpaced(problem.variables(), -0.2137, 0.3311);
+  Eigen::MatrixXd H;
+  ASSERT_TRUE(problem.hessian(u, H));
+  double worst = 0.0, scale = 0.0;
+  for (int v = 0; v < problem.variables(); ++v) {
+    Eigen::VectorXd p = u, m = u, gp, gm;
+    p[v] += 1e-6;
+    m[v] -= 1e-6;
+    problem.cost(p, &gp);
+    problem.cost(m, &gm);
+    const Eigen::VectorXd fd = (gp - gm) / 2e-6;
+    worst = std::max(worst, (H.col(v) - fd).cwiseAbs().maxCoeff());
+    scale = std::max(scale, fd.cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-5 * std::max(1.0, scale));
+  EXPECT_LT((H - H.transpose()).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, scale));
+  // and Ipopt with it reaches the quasi-Newton optimum
+  const ReducedDeformation fixed = make_problem(s, 21, PathBoundary::kFixed, 1.5);
+  IpoptOptions limited, exact;
+  limited.exact_hessian = false;
+  exact.exact_hessian = true;
+  const DeformationResult a = deform_with_ipopt(fixed, limited), b = deform_with_ipopt(fixed, exact);
+  EXPECT_TRUE(b.converged) << b.status;
+  EXPECT_NEAR(a.cost, b.cost, 1e-8 * a.cost);
+  RecordProperty("iterations_limited_memory", std::to_string(a.iterations));
+  RecordProperty("iterations_exact", std::to_string(b.iterations));
+  RecordProperty("seconds_limited_memory", std::to_string(a.seconds));
+  RecordProperty("seconds_exact", std::to_string(b.seconds));
+}
+
+}  // namespace
+}  // namespace bb::deform

@@ -74,7 +74,8 @@ TEST(Docs, DeformDefaultsTableMatchesTheCode) {
                                 {"max_recentrings", d.max_recentrings},
                                 {"optimizer", deform::to_string(d.optimizer)},
                                 {"tolerance", d.ipopt.tolerance},
-                                {"max_iterations", d.ipopt.max_iterations}};
+                                {"max_iterations", d.ipopt.max_iterations},
+                                {"exact_hessian", d.ipopt.exact_hessian}};
   const std::regex row("\\| `(\\w+)` \\| `?([^|`]+?)`? \\|");
   int checked = 0;
   for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it) {
@@ -82,6 +83,7 @@ TEST(Docs, DeformDefaultsTableMatchesTheCode) {
     ASSERT_TRUE(defaults.contains(key)) << "docs/config.md lists an unknown deform key " << key;
     if (defaults[key].is_number()) EXPECT_DOUBLE_EQ(std::stod(value), defaults[key].get<double>()) << key;
     else if (defaults[key].is_string()) EXPECT_EQ(value, defaults[key].get<std::string>()) << key;
+    else if (defaults[key].is_boolean()) EXPECT_EQ(value, defaults[key].get<bool>() ? "true" : "false") << key;
     else EXPECT_EQ(value, defaults[key].dump()) << key;
     ++checked;
   }
