@@ -19,13 +19,32 @@ class FullSpaceNlp : public Ipopt::TNLP {
                std::vector<double> times, const Eigen::MatrixXd& Y0, PathBoundary boundary, Eigen::VectorXd shift,
                FullSpaceResult& result)
       : chain_(chain), task_(task), cost_(cost), times_(std::move(times)), Y0_(Y0), boundary_(boundary),
-        shift_(std::move(shift)), result_(result) {}
+        shift_(std::move(shift)), result_(result) {
+    // The exact Lagrangian Hessian for rigid arms with a separable W: the cost couples one
+    // coordinate across all nodes, the constraints all coordinates of one node.
+    std::vector<Eigen::MatrixXd> blocks;
+    exact_ = !chain_.has_vsa() && cost_.hessian(Y0_, shift_, blocks);
+    if (!exact_) return;
+    const Index k = static_cast<Index>(Y0_.rows()), nq = static_cast<Index>(Y0_.cols()), N = k * nq;
+    slot_ = Eigen::MatrixXi::Constant(N, N, -1);
+    auto add = [&](Index r, Index c) {
+      if (r < c) std::swap(r, c);
+      if (slot_(r, c) < 0) slot_(r, c) = static_cast<int>(entries_.size()), entries_.push_back({r, c});
+    };
+    for (Index c = 0; c < nq; ++c)
+      for (Index i = 0; i < k; ++i)
+        for (Index j = 0; j <= i; ++j) add(i * nq + c, j * nq + c);
+    for (Index i = 0; i < k; ++i)
+      for (Index a = 0; a < nq; ++a)
+        for (Index b = 0; b <= a; ++b) add(i * nq + a, i * nq + b);
+  }
+  [[nodiscard]] bool exact() const { return exact_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& style) override {
     n = static_cast<Index>(Y0_.size());
     m = static_cast<Index>(Y0_.rows()) * task_.space().dim();
     nnz_jac_g = static_cast<Index>(Y0_.rows()) * task_.space().dim() * static_cast<Index>(Y0_.cols());
-    nnz_h_lag = 0;
+    nnz_h_lag = static_cast<Index>(entries_.size());
     style = C_STYLE;
     return true;
   }
@@ -88,6 +107,32 @@ class FullSpaceNlp : public Ipopt::TNLP {
     }
     return true;
   }
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool, Index, Index* rows,
+              Index* cols, Number* values) override {
+    if (!values) {
+      for (size_t e = 0; e < entries_.size(); ++e) rows[e] = entries_[e].first, cols[e] = entries_[e].second;
+      return true;
+    }
+    const Index k = static_cast<Index>(Y0_.rows()), nq = static_cast<Index>(Y0_.cols());
+    std::fill(values, values + entries_.size(), 0.0);
+    const Eigen::MatrixXd Y = vector_to_rows(x, n);
+    std::vector<Eigen::MatrixXd> blocks;
+    if (!cost_.hessian(Y, shift_, blocks)) return false;
+    for (Index c = 0; c < nq; ++c)
+      for (Index i = 0; i < k; ++i)
+        for (Index j = 0; j <= i; ++j) values[slot_(i * nq + c, j * nq + c)] += obj_factor * blocks[static_cast<size_t>(c)](i, j);
+    // constraint curvature: d^2 p / dq_a dq_b = -r_max(a, b) (the position rows; psi is linear)
+    const int md = task_.space().dim();
+    for (Index i = 0; i < k; ++i) {
+      const rikc::ChainGeometry g = rikc::chain_geometry(chain_, Y.row(i).transpose());
+      for (Index a = 0; a < nq; ++a)
+        for (Index b = 0; b <= a; ++b) {
+          const Eigen::Index r = std::max(a, b);
+          values[slot_(i * nq + a, i * nq + b)] -= lambda[i * md] * g.r(0, r) + lambda[i * md + 1] * g.r(1, r);
+        }
+    }
+    return true;
+  }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index m,
                          const Number* g, const Number*, Number obj, const Ipopt::IpoptData*,
                          Ipopt::IpoptCalculatedQuantities*) override {
@@ -119,6 +164,9 @@ class FullSpaceNlp : public Ipopt::TNLP {
   PathBoundary boundary_;
   Eigen::VectorXd shift_;
   FullSpaceResult& result_;
+  bool exact_ = false;
+  Eigen::MatrixXi slot_;                           // (row, col) of the lower triangle -> entry
+  std::vector<std::pair<Index, Index>> entries_;  // the sparsity structure
 };
 
 }  // namespace
@@ -136,9 +184,10 @@ FullSpaceResult deform_full_space(const rikc::PlanarChain& chain, rikc::Criterio
   if (shift.size() != chain.joint_coordinates()) shift = Eigen::VectorXd::Zero(chain.joint_coordinates());
   FullSpaceResult result;
   result.cost_initial = cost.evaluate(initial_nodes, shift);
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new FullSpaceNlp(chain, task, cost, std::move(times), initial_nodes, boundary, shift, result);
+  auto* full = new FullSpaceNlp(chain, task, cost, std::move(times), initial_nodes, boundary, shift, result);
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = full;
   IpoptOptions o = options;
-  o.exact_hessian = false;  // its Lagrangian Hessian is not implemented: limited-memory
+  o.exact_hessian = o.exact_hessian && full->exact();  // rigid arms with a separable W; limited-memory otherwise
   const IpoptRun run = run_ipopt(nlp, o, "full-space deformation");
   result.status = run.status;
   result.iterations = run.iterations;

@@ -2,7 +2,9 @@
 // The conventional full-space direct method the thesis argues against (Sec. 3.6), for comparison:
 // the variables are all joint configurations at the k nodes, the task enters as equality
 // constraints f(q_i) = x(t_i), joint limits as bounds; Ipopt with the sparse (block-diagonal)
-// constraint Jacobian and a limited-memory Hessian. Same spline and same cost as the reduced problem.
+// constraint Jacobian and, for rigid arms with a separable W, the exact sparse Lagrangian Hessian
+// (the cost couples one coordinate across the nodes, the constraints the coordinates of one node);
+// limited-memory otherwise. Same spline and same cost as the reduced problem.
 #include <vector>
 
 #include "deform/ipopt_deformation.hpp"

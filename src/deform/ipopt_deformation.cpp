@@ -139,6 +139,16 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   app->Options()->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  if (!options.derivative_test_file.empty()) {
+    // forward differences with a relative step of 1e-6: truncation ~1e-6 |f''| and rounding
+    // ~1e-10 |f| relative to the derivative, both below the tolerance 1e-5
+    const bool second = options.exact_hessian && options.derivative_test_second_order;
+    app->Options()->SetStringValue("derivative_test", second ? "second-order" : "first-order");
+    app->Options()->SetNumericValue("derivative_test_tol", 1e-5);
+    app->Options()->SetNumericValue("derivative_test_perturbation", 1e-6);
+    app->Options()->SetStringValue("output_file", options.derivative_test_file);
+    app->Options()->SetIntegerValue("file_print_level", 5);
+  }
   if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput(what + ": Ipopt failed to initialise");
   IpoptRun run;
   run.status = status_text(app->OptimizeTNLP(nlp));

@@ -2,6 +2,7 @@
 // The reduced deformation (3.13) solved with Ipopt, an interior-point method: bound constraints on
 // the self-motion positions only, the exact gradient, and a limited-memory quasi-Newton Hessian.
 #include <string>
+#include <vector>
 
 #include "deform/reduced_deformation.hpp"
 
@@ -11,6 +12,8 @@ struct IpoptOptions {
   double tolerance = 1e-9;   ///< Ipopt's tol (scaled KKT error)
   int max_iterations = 2000;
   int print_level = 0;
+  std::string derivative_test_file;  ///< when set: Ipopt's derivative checker runs and reports into this file
+  bool derivative_test_second_order = true;  ///< check the Hessian too (when it is exact)
   bool exact_hessian = true;   ///< the exact Hessian where W is separable (25x faster on the quarter turn); limited-memory otherwise
 };
 

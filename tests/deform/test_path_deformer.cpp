@@ -2,7 +2,9 @@
 // method against the reduced one, and periodic ends on a cyclic task.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include "deform/full_space_deformation.hpp"
 #include "deform/nlopt_deformation.hpp"
@@ -195,6 +197,54 @@ TEST(PathDeformer, PeriodicCrankOfTheThreeRVsa) {
   RecordProperty("crank_periodic_cost", std::to_string(r.cost));
   RecordProperty("crank_periodic_initial_cost", std::to_string(r.cost_initial));
   RecordProperty("crank_nodes", std::to_string(r.nodes));
+}
+
+}  // namespace
+}  // namespace bb::deform
+
+namespace bb::deform {
+namespace {
+
+// Ipopt's own derivative checker on both NLPs, relative tolerance 1e-5 against its forward
+// differences: the reduced problem's gradient (its exact Hessian is piecewise continuous, the
+// self-motion spline being C^1, and is checked by central differences away from the samples in
+// ReducedDeformation.ExactHessianMatchesDifferencesOfTheGradient), and the full-space problem's
+// gradient, constraint Jacobian and exact Lagrangian Hessian.
+bool checker_passed(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string log = ss.str();
+  return log.find("No errors detected by derivative checker") != std::string::npos;
+}
+
+TEST(IpoptDerivativeChecker, ReducedAndFullSpaceProblems) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = circle(0.25);
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start_configuration());
+  DeformOptions o;
+  o.boundary = PathBoundary::kFixed;
+  o.max_refinements = 0;
+  o.max_recentrings = 0;
+  o.nodes = 7;
+  o.ipopt.max_iterations = 0;
+  const std::string reduced_log = ::testing::TempDir() + "/bbplan_reduced_derivatives.txt";
+  o.ipopt.derivative_test_file = reduced_log;
+  o.ipopt.derivative_test_second_order = false;
+  const DeformOutcome start = deform_path(chain, task, initial.samples, o);
+  EXPECT_TRUE(checker_passed(reduced_log)) << "see " << reduced_log;
+  std::vector<double> times;
+  Eigen::MatrixXd Y(start.nodes, 3);
+  for (int i = 0; i < start.nodes; ++i) {
+    times.push_back(start.node_configurations[static_cast<size_t>(i)].t);
+    Y.row(i) = start.node_configurations[static_cast<size_t>(i)].q.transpose();
+  }
+  IpoptOptions full_options;
+  full_options.max_iterations = 0;
+  full_options.derivative_test_file = ::testing::TempDir() + "/bbplan_full_space_derivatives.txt";
+  (void)deform_full_space(chain, o.criterion, task, times, Y, PathBoundary::kFree, {}, full_options);
+  EXPECT_TRUE(checker_passed(full_options.derivative_test_file)) << "see " << full_options.derivative_test_file;
 }
 
 }  // namespace
