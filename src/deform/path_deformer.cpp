@@ -111,6 +111,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     if (periodic) node_q[static_cast<size_t>(k - 1)] = node_q[0] + shift;
     // re-centre where the optimum touches a prescribed bound +-s (not a limit or bifurcation)
     bool touched_s = false;
+    bool at_bifurcation = false;
     out.nodes_at_bound.clear();
     for (int v : r.at_bound) {
       const int i = problem.node_of_variable(v);
@@ -119,6 +120,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       const auto& stop = upper ? p.upper_stop() : p.lower_stop();
       if (stop.reason == selfmotion::StopReason::kMaxArcLength) touched_s = true;
       else out.nodes_at_bound.push_back(times[static_cast<size_t>(i)]);
+      if (stop.reason == selfmotion::StopReason::kSingularity) at_bifurcation = true;
     }
     if (touched_s && out.recentrings < options.max_recentrings) {
       ++out.recentrings;
@@ -163,6 +165,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       s.condition = svd.singularValues()[0] / svd.singularValues()[svd.singularValues().size() - 1];
       out.path.push_back(s);
     }
+    out.stayed_in_class = !at_bifurcation && out.min_relative_singular > 1e-5;
     if (out.task_error <= options.task_error_threshold || out.refinements >= options.max_refinements) {
       out.nodes = k;
       out.node_configurations.clear();

@@ -43,6 +43,11 @@ struct DeformOutcome {
   int recentrings = 0;
   int refinements = 0;
   double min_relative_singular = 0.0;     ///< along the deformed path (a bifurcation passed close by when tiny)
+  /// The class guard: no node ended on a bifurcation (singularity) bound of its self-motion path,
+  /// and the spline between the nodes passes no singular configuration (sigma_min / sigma_max of J
+  /// stays above 1e-5 on the dense mesh). The nodes cannot leave their self-motion paths, so a
+  /// path that passes both checks crossed no bifurcation branch it did not cross before.
+  bool stayed_in_class = true;
   double seconds = 0.0;
   std::string status;
 };

@@ -65,6 +65,7 @@ TEST(HomotopyGuard, ReducedDeformationKeepsTheClassOfAPathGrazingABifurcation) {
   EXPECT_TRUE(reduced.converged) << reduced.status;
   EXPECT_GT(reduced.path.back().q[1] * initial_elbow, 0.0) << "the reduced deformation changed the elbow: a class jump";
   EXPECT_LE(reduced.cost, reduced.cost_initial);
+  EXPECT_TRUE(reduced.stayed_in_class);
 
   // the full-space method from the same nodes
   std::vector<double> times;
