@@ -57,40 +57,32 @@ double SelfMotionPath::wrap_psi(double psi, int& cycles) const {
   return psi - k * L;
 }
 
-JointVector SelfMotionPath::configuration(double psi) const {
+JointVector SelfMotionPath::hermite(double psi, int order) const {
   int cycles;
   const double p = wrap_psi(psi, cycles);
   const size_t i = segment(p);
   const double h = psi_[i + 1] - psi_[i];
   const double s = (p - psi_[i]) / h;
-  // cubic Hermite basis
-  const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
-  const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
-  JointVector q = h00 * q_[i] + (h10 * h) * dq_[i] + h01 * q_[i + 1] + (h11 * h) * dq_[i + 1];
-  if (cycles != 0) q += static_cast<double>(cycles) * shift_;
+  // weights of q_i, dq_i, q_i+1, dq_i+1 in the cubic Hermite basis and its derivatives in psi
+  double a0, b0, a1, b1;
+  if (order == 0) {
+    a0 = (1 + 2 * s) * (1 - s) * (1 - s), b0 = h * s * (1 - s) * (1 - s);
+    a1 = s * s * (3 - 2 * s), b1 = h * s * s * (s - 1);
+  } else if (order == 1) {
+    a0 = 6 * s * (s - 1) / h, b0 = (1 - s) * (1 - 3 * s);
+    a1 = -a0, b1 = s * (3 * s - 2);
+  } else {
+    a0 = (12 * s - 6) / (h * h), b0 = (6 * s - 4) / h;
+    a1 = -a0, b1 = (6 * s - 2) / h;
+  }
+  JointVector q = a0 * q_[i] + b0 * dq_[i] + a1 * q_[i + 1] + b1 * dq_[i + 1];
+  if (order == 0 && cycles != 0) q += static_cast<double>(cycles) * shift_;
   return q;
 }
 
-JointVector SelfMotionPath::derivative(double psi) const {
-  int cycles;
-  const double p = wrap_psi(psi, cycles);
-  const size_t i = segment(p);
-  const double h = psi_[i + 1] - psi_[i];
-  const double s = (p - psi_[i]) / h;
-  const double d00 = 6 * s * (s - 1), d10 = (1 - s) * (1 - 3 * s);
-  const double d01 = -6 * s * (s - 1), d11 = s * (3 * s - 2);
-  return (d00 / h) * q_[i] + d10 * dq_[i] + (d01 / h) * q_[i + 1] + d11 * dq_[i + 1];
-}
-
-JointVector SelfMotionPath::second_derivative(double psi) const {
-  int cycles;
-  const double p = wrap_psi(psi, cycles);
-  const size_t i = segment(p);
-  const double h = psi_[i + 1] - psi_[i];
-  const double s = (p - psi_[i]) / h;
-  const double e00 = 12 * s - 6, e10 = 6 * s - 4, e01 = 6 - 12 * s, e11 = 6 * s - 2;
-  return (e00 / (h * h)) * q_[i] + (e10 / h) * dq_[i] + (e01 / (h * h)) * q_[i + 1] + (e11 / h) * dq_[i + 1];
-}
+JointVector SelfMotionPath::configuration(double psi) const { return hermite(psi, 0); }
+JointVector SelfMotionPath::derivative(double psi) const { return hermite(psi, 1); }
+JointVector SelfMotionPath::second_derivative(double psi) const { return hermite(psi, 2); }
 
 double SelfMotionPath::distance(const JointVector& a, const JointVector& b) const {
   return wrapped_difference(a, b, angle_coordinates_).norm();

@@ -66,6 +66,8 @@ class SelfMotionPath {
  private:
   [[nodiscard]] size_t segment(double psi) const;
   [[nodiscard]] double wrap_psi(double psi, int& cycles) const;
+  // The Hermite cubic's order-th derivative (0, 1, 2) at psi, whole-period shift included.
+  [[nodiscard]] JointVector hermite(double psi, int order) const;
   [[nodiscard]] double distance(const JointVector& a, const JointVector& b) const;
 
   std::vector<double> psi_;
