@@ -61,19 +61,12 @@ void BM_FullSpaceDeformation(benchmark::State& state) {
   const auto task = quarter_turn();
   instant::InstantaneousPlanner planner(chain, task, {});
   const auto initial = planner.plan(start());
-  deform::DeformOptions o;
-  o.boundary = deform::PathBoundary::kFixed;
-  o.max_refinements = 0;
-  o.ipopt.max_iterations = 0;
-  const auto nodes = deform::deform_path(chain, task, initial.samples, o);  // the initial nodes only
-  std::vector<double> times;
-  Eigen::MatrixXd Y(nodes.nodes, 3);
-  for (int i = 0; i < nodes.nodes; ++i) {
-    times.push_back(nodes.node_configurations[static_cast<size_t>(i)].t);
-    Y.row(i) = nodes.node_configurations[static_cast<size_t>(i)].q.transpose();
-  }
+  const deform::PathNodes nodes = deform::discretise_initial_path(chain, task, initial.samples, 21);
+  const std::vector<double>& times = nodes.times;
+  const Eigen::MatrixXd& Y = nodes.configurations;
+  const rikc::Criterion criterion = rikc::Criterion::kActuatorVelocity;
   double cost = 0.0;
-  for (auto _ : state) cost = deform::deform_full_space(chain, o.criterion, task, times, Y, deform::PathBoundary::kFixed).cost;
+  for (auto _ : state) cost = deform::deform_full_space(chain, criterion, task, times, Y, deform::PathBoundary::kFixed).cost;
   state.counters["cost"] = cost;
 }
 

@@ -47,6 +47,36 @@ void DeformOptions::validate() const {
   if (max_refinements < 0 || max_recentrings < 0) throw InvalidInput("deform: refinement and re-centring counts must be >= 0");
 }
 
+PathNodes discretise_initial_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                                  const std::vector<instant::PathSample>& initial, int nodes,
+                                  const std::vector<double>& required_times) {
+  if (nodes < 3) throw InvalidInput("deform.nodes: expected at least 3, got " + std::to_string(nodes));
+  if (initial.size() < 2 || std::abs(initial.front().t) > 1e-9 || std::abs(initial.back().t - 1.0) > 1e-9)
+    throw InvalidInput("deform: the initial path must run from t = 0 to t = 1");
+  PathNodes out;
+  out.times.resize(static_cast<size_t>(nodes));
+  for (int i = 0; i < nodes; ++i) out.times[static_cast<size_t>(i)] = static_cast<double>(i) / (nodes - 1);
+  for (const double t : required_times) {  // a required time replaces the nearest uniform one
+    if (!(t > 0.0 && t < 1.0)) throw InvalidInput("deform.required_times: " + std::to_string(t) + " is not inside (0, 1)");
+    size_t nearest = 1;
+    for (size_t i = 1; i + 1 < out.times.size(); ++i)
+      if (std::abs(out.times[i] - t) < std::abs(out.times[nearest] - t)) nearest = i;
+    out.times[nearest] = t;
+  }
+  std::sort(out.times.begin(), out.times.end());
+  if (std::adjacent_find(out.times.begin(), out.times.end(), [](double a, double b) { return b - a < 1e-9; }) !=
+      out.times.end())
+    throw InvalidInput("deform.required_times: two required times share a node; use more nodes");
+  out.configurations.resize(nodes, chain.joint_coordinates());
+  for (int i = 0; i < nodes; ++i) {
+    const double t = out.times[static_cast<size_t>(i)];
+    const JointVector q = i == 0 ? initial.front().q : i == nodes - 1 ? initial.back().q
+                                                                      : on_task(chain, task, t, interpolate(initial, t));
+    out.configurations.row(i) = q.transpose();
+  }
+  return out;
+}
+
 DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                           const std::vector<instant::PathSample>& initial, const DeformOptions& options) {
   options.validate();
@@ -71,23 +101,11 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   selfmotion::SelfMotionTracer tracer(chain, task.space(), trace);
 
   DeformOutcome out;
-  int k = options.nodes;
-  std::vector<double> times(static_cast<size_t>(k));
-  for (int i = 0; i < k; ++i) times[static_cast<size_t>(i)] = static_cast<double>(i) / (k - 1);
-  for (const double t : options.required_times) {  // a required time replaces the nearest uniform one
-    if (!(t > 0.0 && t < 1.0)) throw InvalidInput("deform.required_times: " + std::to_string(t) + " is not inside (0, 1)");
-    size_t nearest = 1;
-    for (size_t i = 1; i + 1 < times.size(); ++i)
-      if (std::abs(times[i] - t) < std::abs(times[nearest] - t)) nearest = i;
-    times[nearest] = t;
-  }
-  std::sort(times.begin(), times.end());
-  if (std::adjacent_find(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-9; }) != times.end())
-    throw InvalidInput("deform.required_times: two required times share a node; use more nodes");
-  // node configurations, on the task
+  PathNodes discretised = discretise_initial_path(chain, task, initial, options.nodes, options.required_times);
+  std::vector<double> times = std::move(discretised.times);
+  int k = static_cast<int>(times.size());
   std::vector<JointVector> node_q;
-  for (double t : times) node_q.push_back(t == 0.0 ? initial.front().q : t == 1.0 ? initial.back().q
-                                                                                 : on_task(chain, task, t, interpolate(initial, t)));
+  for (int i = 0; i < k; ++i) node_q.push_back(discretised.configurations.row(i).transpose());
   bool first = true;
   for (int round = 0;; ++round) {
     const int m = periodic ? k - 1 : k;

@@ -52,6 +52,16 @@ struct DeformOutcome {
   std::string status;
 };
 
+/// Step 1 of Sec. 3.6: `nodes` uniform node times (each required time replaces the nearest inner
+/// one) and the initial path's configurations at them, projected onto the task (one row per node).
+struct PathNodes {
+  std::vector<double> times;
+  Eigen::MatrixXd configurations;
+};
+[[nodiscard]] PathNodes discretise_initial_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                                                const std::vector<instant::PathSample>& initial, int nodes,
+                                                const std::vector<double>& required_times = {});
+
 /// Deforms `initial` (samples with t from 0 to 1 realising the task) into a locally optimal path in
 /// its homotopy class. Throws bb::InvalidInput for an initial path that does not span [0, 1].
 [[nodiscard]] DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,

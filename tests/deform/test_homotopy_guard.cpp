@@ -68,17 +68,9 @@ TEST(HomotopyGuard, ReducedDeformationKeepsTheClassOfAPathGrazingABifurcation) {
   EXPECT_TRUE(reduced.stayed_in_class);
 
   // the full-space method from the same nodes
-  std::vector<double> times;
-  Eigen::MatrixXd Y(reduced.nodes, 3);
-  {
-    DeformOptions z = d;
-    z.ipopt.max_iterations = 0;
-    const DeformOutcome nodes = deform_path(chain, task, initial, z);
-    for (int i = 0; i < nodes.nodes; ++i) {
-      times.push_back(nodes.node_configurations[static_cast<size_t>(i)].t);
-      Y.row(i) = nodes.node_configurations[static_cast<size_t>(i)].q.transpose();
-    }
-  }
+  const PathNodes start_nodes = discretise_initial_path(chain, task, initial, d.nodes);
+  const std::vector<double>& times = start_nodes.times;
+  const Eigen::MatrixXd& Y = start_nodes.configurations;
   const FullSpaceResult full = deform_full_space(chain, d.criterion, task, times, Y, PathBoundary::kFree);
   const bool jumped = full.nodes(full.nodes.rows() - 1, 1) * initial_elbow < 0.0;
   RecordProperty("t_c", std::to_string(t_c));

@@ -117,16 +117,11 @@ TEST(FullSpaceDeformation, AgreesWithTheReducedMethodInsideOneWSheet) {
   o.boundary = PathBoundary::kFixed;
   o.max_refinements = 0;
   const DeformOutcome reduced = deform_path(chain, task, initial.samples, o);
-  std::vector<double> times;
-  Eigen::MatrixXd Y(reduced.nodes, 3);
-  for (int i = 0; i < reduced.nodes; ++i) times.push_back(reduced.node_configurations[static_cast<size_t>(i)].t);
   // start from the initial path's nodes (the reduced method's starting point)
-  const DeformOutcome start_nodes = [&] {
-    DeformOptions z = o;
-    z.ipopt.max_iterations = 0;
-    return deform_path(chain, task, initial.samples, z);
-  }();
-  for (int i = 0; i < reduced.nodes; ++i) Y.row(i) = start_nodes.node_configurations[static_cast<size_t>(i)].q.transpose();
+  const PathNodes start_nodes = discretise_initial_path(chain, task, initial.samples, o.nodes);
+  const std::vector<double>& times = start_nodes.times;
+  const Eigen::MatrixXd& Y = start_nodes.configurations;
+  ASSERT_EQ(static_cast<int>(times.size()), reduced.nodes);
   const FullSpaceResult full = deform_full_space(chain, o.criterion, task, times, Y, PathBoundary::kFixed);
   EXPECT_TRUE(full.converged) << full.status;
   EXPECT_LT(full.max_constraint_violation, 1e-8);
@@ -232,14 +227,11 @@ TEST(IpoptDerivativeChecker, ReducedAndFullSpaceProblems) {
   const std::string reduced_log = ::testing::TempDir() + "/bbplan_reduced_derivatives.txt";
   o.ipopt.derivative_test_file = reduced_log;
   o.ipopt.derivative_test_second_order = false;
-  const DeformOutcome start = deform_path(chain, task, initial.samples, o);
+  (void)deform_path(chain, task, initial.samples, o);
   EXPECT_TRUE(checker_passed(reduced_log)) << "see " << reduced_log;
-  std::vector<double> times;
-  Eigen::MatrixXd Y(start.nodes, 3);
-  for (int i = 0; i < start.nodes; ++i) {
-    times.push_back(start.node_configurations[static_cast<size_t>(i)].t);
-    Y.row(i) = start.node_configurations[static_cast<size_t>(i)].q.transpose();
-  }
+  const PathNodes start = discretise_initial_path(chain, task, initial.samples, o.nodes);
+  const std::vector<double>& times = start.times;
+  const Eigen::MatrixXd& Y = start.configurations;
   IpoptOptions full_options;
   full_options.max_iterations = 0;
   full_options.derivative_test_file = ::testing::TempDir() + "/bbplan_full_space_derivatives.txt";
