@@ -174,7 +174,6 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       s.t = t;
       s.q = q;
       rikc::actuator_map(chain, q, s.phi);
-      s.condition = 1.0 / std::max(out.min_relative_singular, 1e-300);
       JointVector qd = (db.transpose() * Y).transpose();
       if (periodic) qd += dc * shift;
       JointMatrix W;
