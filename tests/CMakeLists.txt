@@ -22,3 +22,5 @@ target_link_libraries(test_selfmotion PRIVATE bbplan::selfmotion)
 bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformation.cpp deform/test_path_deformer.cpp
             deform/test_homotopy_guard.cpp)
 target_link_libraries(test_deform PRIVATE bbplan::deform)
+bbplan_test(test_roadmap roadmap/test_roadmap.cpp)
+target_link_libraries(test_roadmap PRIVATE bbplan::roadmap)

@@ -4,6 +4,47 @@
 #include <cstdio>
 
 namespace bb::rikc {
+namespace {
+
+// x(t0 + tau (t1 - t0)) and its tau-derivative.
+class WindowMotion final : public MotionPath {
+ public:
+  WindowMotion(std::shared_ptr<const MotionPath> base, double t0, double t1) : base_(std::move(base)), t0_(t0), dt_(t1 - t0) {}
+  [[nodiscard]] int dim() const override { return base_->dim(); }
+  void evaluate(double t, TwistVector* x, TwistVector* xdot) const override {
+    base_->evaluate(t0_ + t * dt_, x, xdot);
+    if (xdot) *xdot *= dt_;
+  }
+
+ private:
+  std::shared_ptr<const MotionPath> base_;
+  double t0_, dt_;
+};
+
+class WindowCompliance final : public CompliancePath {
+ public:
+  WindowCompliance(std::shared_ptr<const CompliancePath> base, double t0, double t1)
+      : base_(std::move(base)), t0_(t0), dt_(t1 - t0) {}
+  [[nodiscard]] int dim() const override { return base_->dim(); }
+  void evaluate(double t, ComplianceMatrix* c, ComplianceMatrix* cdot) const override {
+    base_->evaluate(t0_ + t * dt_, c, cdot);
+    if (cdot) *cdot *= dt_;
+  }
+
+ private:
+  std::shared_ptr<const CompliancePath> base_;
+  double t0_, dt_;
+};
+
+}  // namespace
+
+TaskManipulationPath TaskManipulationPath::window(double t0, double t1) const {
+  if (!(t0 >= 0.0 && t0 < t1 && t1 <= 1.0))
+    throw InvalidInput("task window [" + std::to_string(t0) + ", " + std::to_string(t1) + "] is not inside [0, 1]");
+  auto compliance = compliance_ ? std::make_shared<WindowCompliance>(compliance_, t0, t1) : nullptr;
+  TaskSpace space = space_;
+  return TaskManipulationPath(space, std::make_shared<WindowMotion>(motion_, t0, t1), std::move(compliance));
+}
 
 TaskManipulationPath::TaskManipulationPath(TaskSpace space, std::shared_ptr<const MotionPath> motion,
                                            std::shared_ptr<const CompliancePath> compliance)

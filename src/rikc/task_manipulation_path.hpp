@@ -23,6 +23,10 @@ class TaskManipulationPath {
   /// Checks that C_x(t) is symmetric positive definite at `samples` uniform times; throws
   /// bb::InvalidInput naming the first time where it is not.
   void validate(int samples = 1001) const;
+  /// The sub-task path on [t0, t1] as its own task on [0, 1]: y(tau) = x(t0 + tau (t1 - t0)), so
+  /// dy/dtau = (t1 - t0) dx/dt. A joint path's cost (3.2) over the window is the window task's cost
+  /// divided by (t1 - t0). Throws bb::InvalidInput unless 0 <= t0 < t1 <= 1.
+  [[nodiscard]] TaskManipulationPath window(double t0, double t1) const;
 
  private:
   TaskSpace space_;

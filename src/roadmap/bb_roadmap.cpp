@@ -1,0 +1,113 @@
+#include "roadmap/bb_roadmap.hpp"
+
+#include <algorithm>
+#include <boost/graph/graphviz.hpp>
+#include <boost/graph/topological_sort.hpp>
+#include <ostream>
+
+#include "rikc/types.hpp"
+
+namespace bb::roadmap {
+namespace {
+
+std::uint64_t checked_multiply(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t r = 0;
+  if (__builtin_mul_overflow(a, b, &r)) throw InvalidInput("roadmap: the number of homotopy classes exceeds 2^64");
+  return r;
+}
+
+std::uint64_t checked_add(std::uint64_t a, std::uint64_t b) {
+  std::uint64_t r = 0;
+  if (__builtin_add_overflow(a, b, &r)) throw InvalidInput("roadmap: the number of homotopy classes exceeds 2^64");
+  return r;
+}
+
+void check_permutation(const std::vector<int>& map, int size, const std::string& what) {
+  std::vector<int> sorted = map;
+  std::sort(sorted.begin(), sorted.end());
+  bool ok = static_cast<int>(map.size()) == size;
+  for (int i = 0; ok && i < size; ++i) ok = sorted[static_cast<size_t>(i)] == i;
+  if (!ok) throw InvalidInput("roadmap: " + what + " is not a permutation of its layer's nodes");
+}
+
+std::string node_name(int layer, int layers, int branch, int count) {
+  const std::string suffix = count > 1 ? std::string(1, static_cast<char>('a' + branch)) : "";
+  if (layer == 0) return count > 1 ? "S_" + suffix : "S";
+  if (layer == layers - 1) return count > 1 ? "T_" + suffix : "T";
+  return std::to_string(layer) + suffix;
+}
+
+}  // namespace
+
+BbRoadmap::BbRoadmap(std::vector<SubtaskPlacement> subtasks, std::vector<double> layer_times)
+    : subtasks_(std::move(subtasks)), times_(std::move(layer_times)) {
+  if (subtasks_.empty()) throw InvalidInput("roadmap: a task needs at least one sub-task");
+  if (times_.size() != subtasks_.size() + 1) throw InvalidInput("roadmap: one layer time per sub-task end expected");
+  const int K = static_cast<int>(subtasks_.size());
+  for (int k = 0; k < K; ++k) {
+    const auto& s = subtasks_[static_cast<size_t>(k)];
+    if (k + 1 < K && s.roadmap.end_nodes != subtasks_[static_cast<size_t>(k + 1)].roadmap.start_nodes)
+      throw InvalidInput("roadmap: sub-tasks " + std::to_string(k + 1) + " (" + s.roadmap.label() + ") and " +
+                         std::to_string(k + 2) + " disagree on the nodes they share");
+    check_permutation(s.start_map, s.roadmap.start_nodes, "the start map of sub-task " + std::to_string(k + 1));
+    check_permutation(s.end_map, s.roadmap.end_nodes, "the end map of sub-task " + std::to_string(k + 1));
+  }
+  layers_.resize(static_cast<size_t>(K + 1));
+  for (int layer = 0; layer <= K; ++layer) {
+    const int count = layer < K ? subtasks_[static_cast<size_t>(layer)].roadmap.start_nodes
+                                : subtasks_.back().roadmap.end_nodes;
+    for (int b = 0; b < count; ++b)
+      layers_[static_cast<size_t>(layer)].push_back(
+          boost::add_vertex(RoadmapNode{layer, b, times_[static_cast<size_t>(layer)], node_name(layer, K + 1, b, count)}, graph_));
+  }
+  for (int k = 0; k < K; ++k) {
+    const auto& s = subtasks_[static_cast<size_t>(k)];
+    for (const auto& e : s.roadmap.edges)
+      boost::add_edge(vertex(k, s.start_map[static_cast<size_t>(e.from)]), vertex(k + 1, s.end_map[static_cast<size_t>(e.to)]),
+                      RoadmapEdge{k, e.number, e.crossings}, graph_);
+  }
+}
+
+std::uint64_t BbRoadmap::count_classes_by_formula() const {
+  const auto& first = subtasks_.front().roadmap;
+  std::uint64_t n = first.edges.size();
+  for (size_t k = 1; k < subtasks_.size(); ++k)
+    n = checked_multiply(n, static_cast<std::uint64_t>(subtasks_[k].roadmap.classes_per_start_node()));
+  return n;
+}
+
+std::uint64_t BbRoadmap::count_classes_by_traversal() const {
+  std::vector<RoadmapVertex> order;
+  boost::topological_sort(graph_, std::back_inserter(order));  // reverse topological order
+  std::vector<std::uint64_t> routes(boost::num_vertices(graph_), 0);  // routes from a vertex to the last layer
+  const int last = static_cast<int>(layers_.size()) - 1;
+  for (const RoadmapVertex v : order) {
+    if (graph_[v].layer == last) {
+      routes[v] = 1;
+      continue;
+    }
+    for (const auto e : boost::make_iterator_range(boost::out_edges(v, graph_)))
+      routes[v] = checked_add(routes[v], routes[boost::target(e, graph_)]);
+  }
+  std::uint64_t total = 0;
+  for (const RoadmapVertex v : layers_.front()) total = checked_add(total, routes[v]);
+  return total;
+}
+
+void BbRoadmap::write_dot(std::ostream& out) const {
+  boost::write_graphviz(
+      out, graph_,
+      [&](std::ostream& o, RoadmapVertex v) {
+        const auto& n = graph_[v];
+        o << "[label=\"" << n.name << "\", t=\"" << n.t << "\", shape=circle, style=filled, fillcolor="
+          << (n.layer == 0 || n.layer + 1 == static_cast<int>(layers_.size()) ? "white" : "black, fontcolor=white") << "]";
+      },
+      [&](std::ostream& o, RoadmapGraph::edge_descriptor e) {
+        const auto& d = graph_[e];
+        o << "[label=\"" << d.number << " (" << d.crossings[0] << "," << d.crossings[1] << ")\", subtask=\""
+          << d.subtask + 1 << "\"]";
+      },
+      [](std::ostream& o) { o << "rankdir=LR;\n"; });
+}
+
+}  // namespace bb::roadmap

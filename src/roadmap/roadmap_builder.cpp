@@ -1,0 +1,201 @@
+#include "roadmap/roadmap_builder.hpp"
+
+#include <limits>
+
+#include "selfmotion/singular_branches.hpp"
+
+namespace bb::roadmap {
+namespace {
+
+TaskVector task_point(const rikc::TaskManipulationPath& task, double t) {
+  TaskVector x;
+  task.evaluate(t, x);
+  return x;
+}
+
+std::vector<int> identity(int n) {
+  std::vector<int> m(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) m[static_cast<size_t>(i)] = i;
+  return m;
+}
+
+// The node a free instantaneous path from (t_from, q) reaches at t_to, by nearest node path.
+int carried_to(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, rikc::Criterion criterion,
+               double t_from, const JointVector& q, double t_to, const std::vector<selfmotion::SelfMotionPath>& nodes) {
+  instant::InstantaneousOptions o;
+  o.criterion = criterion;
+  o.t_start = t_from;
+  o.t_stop = t_to;
+  instant::InstantaneousPlanner planner(chain, task, o);
+  const auto r = planner.plan(q);
+  if (!r.completed())
+    throw InvalidInput("roadmap: an instantaneous path from t = " + std::to_string(t_from) + " to " + std::to_string(t_to) +
+                       " used to match node labels ended early: " + r.message);
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t b = 0; b < nodes.size(); ++b) {
+    const double d = nodes[b].project(r.samples.back().q).distance;
+    if (d < best_d) best_d = d, best = static_cast<int>(b);
+  }
+  return best;
+}
+
+}  // namespace
+
+void RoadmapOptions::validate() const {
+  if (!(label_offset > 0.0 && label_offset < 0.5)) throw InvalidInput("roadmap.label_offset: expected a number in (0, 0.5)");
+  if (search.seeds < 1) throw InvalidInput("roadmap.seeds: expected a positive number of seeds");
+}
+
+int nearest_node(const Roadmap& roadmap, int layer, const JointVector& q, double* distance) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  const auto& nodes = roadmap.node_paths[static_cast<size_t>(layer)];
+  for (size_t b = 0; b < nodes.size(); ++b) {
+    const double d = nodes[b].project(q).distance;
+    if (d < best_d) best_d = d, best = static_cast<int>(b);
+  }
+  if (distance) *distance = best_d;
+  return best;
+}
+
+Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                      const BifurcationModel& model, const RoadmapOptions& options) {
+  options.validate();
+  Roadmap out;
+  out.coregular_values = model.coregular_values(task);
+  const auto& cv = out.coregular_values;
+  const bool start_on = !cv.empty() && cv.front().t == 0.0, end_on = !cv.empty() && cv.back().t == 1.0;
+  std::vector<double> times{0.0};
+  std::vector<int> conditions{start_on ? cv.front().condition : -1};
+  for (const auto& c : cv)
+    if (c.t > 0.0 && c.t < 1.0) times.push_back(c.t), conditions.push_back(c.condition);
+  times.push_back(1.0);
+  conditions.push_back(end_on ? cv.back().condition : -1);
+  const int K = static_cast<int>(times.size()) - 1;
+
+  selfmotion::TraceOptions trace;
+  trace.criterion = options.criterion;
+  selfmotion::SelfMotionTracer tracer(chain, task.space(), trace);
+
+  // sub-tasks
+  for (int k = 0; k < K; ++k) {
+    Subtask s;
+    s.t0 = times[static_cast<size_t>(k)];
+    s.t1 = times[static_cast<size_t>(k + 1)];
+    s.start_condition = conditions[static_cast<size_t>(k)];
+    s.end_condition = conditions[static_cast<size_t>(k + 1)];
+    s.sheet = model.sheet(task_point(task, 0.5 * (s.t0 + s.t1)));
+    const bool a = s.start_condition >= 0, b = s.end_condition >= 0;
+    s.kind = a && b ? SubtaskKind::kCoregular : b ? SubtaskKind::kStart : a ? SubtaskKind::kTerminal : SubtaskKind::kWhole;
+    if (s.kind == SubtaskKind::kCoregular && model.connection_paths(s.sheet) == 0)
+      throw InvalidInput("roadmap: sub-task " + std::to_string(k + 1) + " (t in [" + std::to_string(s.t0) + ", " +
+                         std::to_string(s.t1) + "]) runs between coregular values in W-sheet " + std::to_string(s.sheet + 1) +
+                         ", where the " + model.name() + " model has no singularity connection path");
+    out.subtasks.push_back(s);
+  }
+
+  // nodes: bifurcation branches at coregular layers, regular manifolds at free task ends
+  for (int layer = 0; layer <= K; ++layer) {
+    const double t = times[static_cast<size_t>(layer)];
+    const TaskVector x = task_point(task, t);
+    const int condition = conditions[static_cast<size_t>(layer)];
+    if (condition >= 0) {
+      JointVector q_s;
+      if (!tracer.locate_singularity(x, model.singular_configuration(x, condition), q_s))
+        throw InvalidInput("roadmap: the singular configuration of the coregular value at t = " + std::to_string(t) +
+                           " could not be refined");
+      auto branches = selfmotion::trace_branches(tracer, x, q_s);
+      if (branches.branches.size() != 2)
+        throw InvalidInput("roadmap: the coregular self-motion at t = " + std::to_string(t) + " has " +
+                           std::to_string(branches.branches.size()) + " bifurcation branches, the sub-task roadmaps need 2");
+      out.node_paths.push_back(std::move(branches.branches));
+      out.singular_configurations.push_back(q_s);
+    } else {
+      const int sheet = out.subtasks[static_cast<size_t>(layer == 0 ? 0 : K - 1)].sheet;
+      auto manifolds = selfmotion::find_self_motion_paths(tracer, x, options.search);
+      if (static_cast<int>(manifolds.size()) != model.manifold_count(sheet))
+        throw InvalidInput("roadmap: found " + std::to_string(manifolds.size()) + " self-motion manifolds at t = " +
+                           std::to_string(t) + ", W-sheet " + std::to_string(sheet + 1) + " has " +
+                           std::to_string(model.manifold_count(sheet)) + " (raise roadmap.seeds)");
+      out.node_paths.push_back(std::move(manifolds));
+      out.singular_configurations.emplace_back();
+    }
+  }
+
+  // sub-task roadmaps and their label maps
+  std::vector<SubtaskPlacement> placements;
+  for (int k = 0; k < K; ++k) {
+    const auto& s = out.subtasks[static_cast<size_t>(k)];
+    SubtaskPlacement p{make_subtask_roadmap(s.kind, model.manifold_count(s.sheet)), {}, {}};
+    p.start_map = identity(p.roadmap.start_nodes);
+    p.end_map = identity(p.roadmap.end_nodes);
+    const double eps = options.label_offset * (s.t1 - s.t0);
+    const auto& start_nodes = out.node_paths[static_cast<size_t>(k)];
+    const auto& end_nodes = out.node_paths[static_cast<size_t>(k + 1)];
+    if (s.kind == SubtaskKind::kCoregular) {
+      for (const int end : {0, 1}) {
+        const double t = end == 0 ? s.t0 + eps : s.t1 - eps;
+        const TaskVector x = task_point(task, t);
+        std::vector<int> found;
+        for (int path = 0; path < (p.roadmap.manifolds == 2 ? 2 : 1); ++path) {
+          const auto m = tracer.trace(x, model.connection_configuration(s.sheet, path, x));
+          if (!m.closed())
+            throw InvalidInput("roadmap: the self-motion through connection path " + std::string(1, static_cast<char>('A' + path)) +
+                               " at t = " + std::to_string(t) + " is not closed (" + to_string(m.upper_stop().reason) + ")");
+          found.push_back(nearest_node(out, end == 0 ? k : k + 1, m.configuration(0.25 * m.length())));
+        }
+        if (found.size() == 2 && found[0] == found[1])
+          throw InvalidInput("roadmap: both connection paths of sub-task " + std::to_string(k + 1) +
+                             " lie next to the same bifurcation branch at t = " + std::to_string(t));
+        auto& map = end == 0 ? p.start_map : p.end_map;
+        map = {found[0], 1 - found[0]};
+      }
+    } else if (p.roadmap.manifolds == 2 || s.kind == SubtaskKind::kWhole) {
+      if (s.kind == SubtaskKind::kStart || s.kind == SubtaskKind::kWhole) {
+        const double t_to = s.kind == SubtaskKind::kStart ? s.t1 - eps : s.t1;
+        for (int m = 0; m < p.roadmap.start_nodes; ++m)
+          p.end_map[static_cast<size_t>(m)] = carried_to(chain, task, options.criterion, s.t0,
+                                                         start_nodes[static_cast<size_t>(m)].configuration(0.0), t_to, end_nodes);
+      } else {  // terminal: carry each end manifold backward
+        for (int m = 0; m < p.roadmap.end_nodes; ++m)
+          p.start_map[static_cast<size_t>(m)] = carried_to(chain, task, options.criterion, s.t1,
+                                                           end_nodes[static_cast<size_t>(m)].configuration(0.0), s.t0 + eps,
+                                                           start_nodes);
+      }
+    }
+    placements.push_back(std::move(p));
+  }
+  out.graph = std::make_unique<BbRoadmap>(std::move(placements), times);
+  return out;
+}
+
+SubtaskClass classify_subtask_path(const Roadmap& roadmap, int k, const BifurcationModel& model,
+                                   const rikc::TaskManipulationPath& task, selfmotion::SelfMotionTracer& tracer,
+                                   const std::vector<instant::PathSample>& samples) {
+  const auto& s = roadmap.subtasks[static_cast<size_t>(k)];
+  const instant::PathSample* first = nullptr;
+  const instant::PathSample* last = nullptr;
+  for (const auto& p : samples) {
+    if (p.t < s.t0 - 1e-9 || p.t > s.t1 + 1e-9) continue;
+    if (!first) first = &p;
+    last = &p;
+  }
+  if (!first || first == last) throw InvalidInput("roadmap: the joint path has no samples in sub-task " + std::to_string(k + 1));
+  SubtaskClass c;
+  c.from = nearest_node(roadmap, k, first->q, &c.start_distance);
+  c.to = nearest_node(roadmap, k + 1, last->q, &c.end_distance);
+  if (s.kind == SubtaskKind::kCoregular)
+    c.crossings = net_crossings(connection_crossings(model, s.sheet, task, tracer, samples, s.t0, s.t1));
+  const auto& placement = roadmap.graph->subtasks()[static_cast<size_t>(k)];
+  auto local = [](const std::vector<int>& map, int global) {
+    for (size_t i = 0; i < map.size(); ++i)
+      if (map[i] == global) return static_cast<int>(i);
+    return -1;
+  };
+  const auto* edge = placement.roadmap.find(local(placement.start_map, c.from), local(placement.end_map, c.to), c.crossings);
+  c.edge_number = edge ? edge->number : -1;
+  return c;
+}
+
+}  // namespace bb::roadmap
