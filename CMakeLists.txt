@@ -30,6 +30,7 @@ add_subdirectory(src/instant)
 add_subdirectory(src/selfmotion)
 add_subdirectory(src/deform)
 add_subdirectory(src/roadmap)
+add_subdirectory(src/bb)
 add_subdirectory(src/io)
 add_subdirectory(app)
 
@@ -45,10 +46,10 @@ set_target_properties(bbplan_rikc PROPERTIES EXPORT_NAME rikc)
 set_target_properties(bbplan_instant PROPERTIES EXPORT_NAME instant)
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(TARGETS bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_deform bbplan_roadmap bbplan_warnings EXPORT bbplanTargets
+install(TARGETS bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_deform bbplan_roadmap bbplan_bb bbplan_warnings EXPORT bbplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS bbplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/rikc src/instant src/selfmotion src/deform src/roadmap DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bbplan FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY src/rikc src/instant src/selfmotion src/deform src/roadmap src/bb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bbplan FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bbplanTargets NAMESPACE bbplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
 configure_package_config_file(cmake/bbplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)

@@ -9,5 +9,6 @@ add_executable(bbplan
   command_surface.cpp
   command_boundary.cpp
   command_deform.cpp
+  command_global.cpp
 )
 target_link_libraries(bbplan PRIVATE bbplan::io bbplan::selfmotion CLI11::CLI11 bbplan_warnings)

@@ -60,6 +60,26 @@ int main(int argc, char** argv) {
   deform->add_option("--initial", initial_path, "the initial joint path, a path.csv of bbplan")->required();
   deform->add_option("--out", out_dir, "output folder for summary.json, path.csv and nodes.csv")->required();
 
+  std::optional<double> budget;
+  std::optional<int> ms_seeds;
+  bool quiet = false;
+  auto* rm = app.add_subcommand("roadmap", "the bb-roadmap of the task (Step 1 of Sec. 3.3): coregular values, sub-tasks, classes");
+  rm->add_option("config", config_path, "YAML config")->required();
+  rm->add_option("--out", out_dir, "output folder for summary.json, roadmap.dot and node_paths.csv")->required();
+  auto* solve = app.add_subcommand("solve", "the bifurcation branch algorithm (Sec. 3.3): the best path over all classes");
+  solve->add_option("config", config_path, "YAML config (its bb and deform sections)")->required();
+  solve->add_option("--out", out_dir, "output folder for summary.json, best_path.csv and optimum_N.csv")->required();
+  solve->add_option("--time-budget", budget, "seconds (default bb.time_budget: none)");
+  solve->add_flag("--quiet", quiet, "no progress on stderr");
+  auto* ms = app.add_subcommand("multistart", "the multi-start baseline (Sec. 3.7.3)");
+  ms->add_option("config", config_path, "YAML config")->required();
+  ms->add_option("--seeds", ms_seeds, "equally spaced starts on the start self-motion (default multistart.seeds: 1000)");
+  ms->add_option("--out", out_dir, "output folder for summary.json and best_path.csv")->required();
+  ms->add_flag("--quiet", quiet, "no progress on stderr");
+  auto* dp = app.add_subcommand("dp", "the dynamic-programming baseline over a (t, self-motion) grid, then deformed");
+  dp->add_option("config", config_path, "YAML config (its dp section)")->required();
+  dp->add_option("--out", out_dir, "output folder for summary.json, grid_path.csv and best_path.csv")->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -73,6 +93,10 @@ int main(int argc, char** argv) {
     if (*surface) return bb::app::run_surface(config_path, out_dir, times, samples, seeds);
     if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
     if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir);
+    if (*rm) return bb::app::run_roadmap(config_path, out_dir);
+    if (*solve) return bb::app::run_solve(config_path, out_dir, budget, quiet);
+    if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, quiet);
+    if (*dp) return bb::app::run_dp(config_path, out_dir);
   } catch (const bb::InvalidInput& e) {
     std::fprintf(stderr, "bbplan: error: %s\n", e.what());
     return 2;

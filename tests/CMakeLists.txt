@@ -24,3 +24,5 @@ bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformatio
 target_link_libraries(test_deform PRIVATE bbplan::deform)
 bbplan_test(test_roadmap roadmap/test_roadmap.cpp)
 target_link_libraries(test_roadmap PRIVATE bbplan::roadmap)
+bbplan_test(test_bb bb/test_bb_solver.cpp)
+target_link_libraries(test_bb PRIVATE bbplan::bb)

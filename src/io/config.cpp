@@ -278,7 +278,7 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   c.raw = root;
   const ConfigNode top(root, "");  // error paths start at the top-level key: "robot.links[1]"
   if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping with keys robot, task, start, planner");
-  top.allow_keys({"robot", "task", "start", "planner", "deform", "name", "description"});
+  top.allow_keys({"robot", "task", "start", "planner", "deform", "bb", "multistart", "dp", "name", "description"});
   c.chain.emplace(parse_robot(top.at("robot")));
   c.task.emplace(parse_task(top.at("task")));
   rikc::check_compatible(*c.chain, c.task->space());
@@ -291,7 +291,70 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   if (auto planner = top.find("planner")) c.planner = parse_planner(*planner, *c.chain);
   if (auto d = top.find("deform")) c.deform = parse_deform(*d);
   c.deform.criterion = c.planner.criterion;
+  if (auto b = top.find("bb")) c.bb = parse_bb(*b);
+  c.bb.deform = c.deform;
+  c.bb.roadmap.criterion = c.planner.criterion;
+  if (auto m = top.find("multistart")) c.multistart = parse_multistart(*m);
+  if (auto d = top.find("dp")) c.dp = parse_dp(*d);
   return c;
+}
+
+namespace {
+template <typename F>
+void validated(F&& f) {
+  try {
+    f();
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const InvalidInput& e) {
+    throw ConfigError(e.what());
+  }
+}
+}  // namespace
+
+global::BbOptions parse_bb(const ConfigNode& n) {
+  n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "initial_paths_per_class", "cull",
+                "time_budget", "max_deformed_classes", "roadmap_seeds", "progress_interval"});
+  global::BbOptions o;
+  o.subtask.samples_per_node = n.get("samples_per_node", o.subtask.samples_per_node);
+  o.subtask.bound_offset = n.get("bound_offset", o.subtask.bound_offset);
+  o.subtask.seeds_per_class = n.get("seeds_per_class", o.subtask.seeds_per_class);
+  o.subtask.nodes = n.get("subtask_nodes", o.subtask.nodes);
+  o.initial_paths_per_class = n.get("initial_paths_per_class", o.initial_paths_per_class);
+  if (auto c = n.find("cull")) o.cull = c->as_bool();
+  o.time_budget = n.get("time_budget", o.time_budget);
+  o.max_deformed_classes = n.get("max_deformed_classes", static_cast<int>(o.max_deformed_classes));
+  o.roadmap.search.seeds = n.get("roadmap_seeds", o.roadmap.search.seeds);
+  o.progress_interval = n.get("progress_interval", o.progress_interval);
+  validated([&] {
+    o.roadmap.validate();
+    o.subtask.validate();
+    if (o.initial_paths_per_class < 1) throw InvalidInput("bb.initial_paths_per_class: expected at least 1");
+    if (!(o.time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
+    if (o.max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
+  });
+  return o;
+}
+
+global::MultistartOptions parse_multistart(const ConfigNode& n) {
+  n.allow_keys({"seeds", "optimum_tolerance", "time_budget"});
+  global::MultistartOptions o;
+  o.seeds = n.get("seeds", o.seeds);
+  o.optimum_tolerance = n.get("optimum_tolerance", o.optimum_tolerance);
+  o.time_budget = n.get("time_budget", o.time_budget);
+  validated([&] { o.validate(); });
+  return o;
+}
+
+global::DpOptions parse_dp(const ConfigNode& n) {
+  n.allow_keys({"times", "spacing", "max_joint_step", "search_seeds"});
+  global::DpOptions o;
+  o.times = n.get("times", o.times);
+  o.spacing = n.get("spacing", o.spacing);
+  o.max_joint_step = n.get("max_joint_step", o.max_joint_step);
+  o.search_seeds = n.get("search_seeds", o.search_seeds);
+  validated([&] { o.validate(); });
+  return o;
 }
 
 deform::DeformOptions parse_deform(const ConfigNode& n) {

@@ -4,6 +4,9 @@
 #include <optional>
 #include <string>
 
+#include "bb/bb_solver.hpp"
+#include "bb/dynamic_programming.hpp"
+#include "bb/multistart.hpp"
 #include "deform/path_deformer.hpp"
 #include "instant/instantaneous_planner.hpp"
 #include "instant/start_projection.hpp"
@@ -21,6 +24,9 @@ struct Config {
   instant::ProjectionOptions projection;
   instant::InstantaneousOptions planner;
   deform::DeformOptions deform;  ///< the `deform` section (criterion from planner.criterion)
+  global::BbOptions bb;          ///< the `bb` section; bb.deform is `deform`
+  global::MultistartOptions multistart;
+  global::DpOptions dp;
   YAML::Node raw;  ///< the parsed document, echoed into outputs
 };
 
@@ -37,6 +43,9 @@ struct Config {
 [[nodiscard]] JointVector parse_start(const ConfigNode& node, const rikc::PlanarChain& chain);
 [[nodiscard]] instant::InstantaneousOptions parse_planner(const ConfigNode& node, const rikc::PlanarChain& chain);
 [[nodiscard]] deform::DeformOptions parse_deform(const ConfigNode& node);
+[[nodiscard]] global::BbOptions parse_bb(const ConfigNode& node);
+[[nodiscard]] global::MultistartOptions parse_multistart(const ConfigNode& node);
+[[nodiscard]] global::DpOptions parse_dp(const ConfigNode& node);
 
 /// A joint path written by bbplan (path.csv: a column t and one per joint coordinate, by name);
 /// throws ConfigError naming the file and the row of a bad value.

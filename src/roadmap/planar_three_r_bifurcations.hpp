@@ -11,6 +11,7 @@
 // the sheet's coregular values; its two elbow solutions are the connection paths A and B.
 // (For the Ch. 3 arm: q3 = pi in W-sheet 3, link 1 along +p in W-sheet 4, none in W-sheet 2.)
 #include <array>
+#include <memory>
 #include <optional>
 
 #include "rikc/planar_chain.hpp"
@@ -58,4 +59,11 @@ class PlanarThreeRBifurcations final : public BifurcationModel {
   std::vector<std::optional<Family>> families_;
 };
 
+}  // namespace bb::roadmap
+
+namespace bb::roadmap {
+/// The bifurcation model for a chain and task space: today the planar 3R on particle tasks; throws
+/// bb::InvalidInput naming what is not supported otherwise.
+[[nodiscard]] std::unique_ptr<BifurcationModel> bifurcation_model_for(const rikc::PlanarChain& chain,
+                                                                      const rikc::TaskSpace& space);
 }  // namespace bb::roadmap

@@ -1,0 +1,281 @@
+#include "bb/bb_solver.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include "bb/route_search.hpp"
+
+namespace bb::global {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Via plans for a class with crossings h: the matching plan first, then the others.
+std::vector<std::vector<int>> via_plans_for(const std::array<int, 2>& h, int connection_paths) {
+  if (connection_paths < 2) return {{}};
+  std::vector<std::vector<int>> all{{}, {0}, {1}, {0, 1}, {1, 0}};
+  std::vector<int> preferred;
+  if (h[0] != 0) preferred.push_back(0);
+  if (h[1] != 0) preferred.push_back(1);
+  std::stable_partition(all.begin(), all.end(), [&](const auto& p) {
+    auto sorted = p;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted == preferred;
+  });
+  return all;
+}
+
+class Joiner {
+ public:
+  Joiner(GlobalProblem& problem, const std::vector<std::vector<SubtaskClassData>>& classes) : p_(problem), classes_(classes) {}
+
+  const SubtaskClassData& data(int k, const RoadmapEdge& e) const {
+    for (const auto& c : classes_[static_cast<size_t>(k)])
+      if (c.edge == e) return c;
+    throw InvalidInput("bb: internal: a route edge without class data");
+  }
+
+  // Step 4: the optima of sub-tasks k = parity, parity + 2, ... joined within the route's classes;
+  // `variant` > 0 takes the second-best optimum of the variant-th used sub-task that has one.
+  std::optional<Samples> build(const std::vector<RoadmapEdge>& route, int parity, int variant) {
+    unavailable_ = false;
+    const int K = p_.subtasks();
+    std::vector<const SubtaskClassData*> c(static_cast<size_t>(K));
+    for (int k = 0; k < K; ++k) c[static_cast<size_t>(k)] = &data(k, route[static_cast<size_t>(k)]);
+    auto used = [&](int k) { return k % 2 == parity && !c[static_cast<size_t>(k)]->optima.empty(); };
+    std::vector<size_t> choice(static_cast<size_t>(K), 0);
+    if (variant > 0) {
+      int seen = 0;
+      for (int k = 0; k < K; ++k)
+        if (used(k) && c[static_cast<size_t>(k)]->optima.size() > 1 && ++seen == variant) choice[static_cast<size_t>(k)] = 1;
+      if (seen < variant) {
+        unavailable_ = true;
+        return std::nullopt;
+      }
+    }
+    Samples path;
+    for (int k = 0; k < K; ++k) {
+      const auto& d = *c[static_cast<size_t>(k)];
+      if (used(k)) {
+        Samples seg = d.optima[choice[static_cast<size_t>(k)]].path;
+        if (!path.empty()) {
+          lift_path_near(seg, path.back().q, p_.angles());
+          if ((seg.front().q - path.back().q).norm() > 1e-6) return std::nullopt;
+        }
+        append(path, seg);
+        continue;
+      }
+      const auto& s = p_.subtask(k);
+      const bool next_used = k + 1 < K && used(k + 1);
+      const JointVector* next_start = next_used ? &c[static_cast<size_t>(k + 1)]->optima[choice[static_cast<size_t>(k + 1)]].path.front().q : nullptr;
+      std::optional<Samples> seg;
+      if (path.empty()) {
+        if (next_start) {
+          seg = free_path(p_, s.t1, *next_start, s.t0);
+        } else if (!d.seeds.empty()) {
+          seg = d.seeds.front();
+        }
+        if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+      } else if (k == K - 1) {
+        seg = free_path(p_, s.t0, path.back().q, s.t1);
+        if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+      } else {
+        const JointVector target = next_start ? *next_start : d.seeds.front().back().q;
+        std::vector<JointVector> shifts{JointVector()};
+        for (const auto& sh : p_.period_shifts(k)) shifts.push_back(sh), shifts.push_back(-sh);
+        for (const auto& plan : via_plans_for(d.key.crossings, p_.model.connection_paths(s.sheet))) {
+          for (const auto& sh : shifts) {
+            seg = connect_subtask(p_, k, path.back().q, target, plan, sh);
+            if (seg && p_.classify(k, *seg) == d.key) break;
+            seg.reset();
+          }
+          if (seg) break;
+        }
+      }
+      if (!seg) return std::nullopt;
+      append(path, *seg);
+    }
+    return path;
+  }
+
+  bool unavailable() const { return unavailable_; }  ///< the last build asked for a variant that does not exist
+
+ private:
+  GlobalProblem& p_;
+  const std::vector<std::vector<SubtaskClassData>>& classes_;
+  bool unavailable_ = false;
+};
+
+}  // namespace
+
+void BbOptions::validate() const {
+  roadmap.validate();
+  subtask.validate();
+  deform.validate();
+  if (initial_paths_per_class < 1) throw InvalidInput("bb.initial_paths_per_class: expected at least 1");
+  if (!(time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
+  if (max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
+  if (deform.boundary != deform::PathBoundary::kFree)
+    throw InvalidInput("deform.boundary: the bb-algorithm supports free task ends (fixed and periodic ends are not implemented yet)");
+}
+
+deform::DeformOptions complete_deform_options(const deform::DeformOptions& base, const roadmap::Roadmap& roadmap) {
+  deform::DeformOptions d = base;
+  const int K = static_cast<int>(roadmap.subtasks.size());
+  d.nodes = std::max(d.nodes, 4 * K + 1);
+  d.required_times.clear();
+  for (int k = 1; k < K; ++k) d.required_times.push_back(roadmap.subtasks[static_cast<size_t>(k)].t0);
+  return d;
+}
+
+BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+               const roadmap::BifurcationModel& model, const BbOptions& options) {
+  options.validate();
+  const auto t_start = Clock::now();
+  auto elapsed = [&] { return since(t_start); };
+  BbResult out;
+  // Step 1
+  roadmap::RoadmapOptions ro = options.roadmap;
+  ro.criterion = options.deform.criterion;
+  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
+  out.homotopy_classes = roadmap.graph->count_classes_by_formula();
+  out.homotopy_classes_traversal = roadmap.graph->count_classes_by_traversal();
+  GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
+  out.seconds.roadmap = elapsed();
+  const int K = problem.subtasks();
+  auto report = [&](const char* step, const std::string& text) {
+    if (options.progress) std::fprintf(stderr, "bbplan solve: [%7.1f s] %s: %s\n", elapsed(), step, text.c_str());
+  };
+  report("step 1", std::to_string(K) + " sub-tasks, " + std::to_string(out.homotopy_classes) + " homotopy classes");
+
+  // Steps 2 and 3
+  std::vector<std::vector<SubtaskClassData>> classes(static_cast<size_t>(K));
+  for (int k = 0; k < K; ++k) {
+    classes[static_cast<size_t>(k)] = seed_subtask(problem, k, options.subtask, out.subtask_stats);
+    deform_subtask(problem, k, classes[static_cast<size_t>(k)], options.subtask, options.deform, out.subtask_stats);
+    const auto& placement = roadmap.graph->subtasks()[static_cast<size_t>(k)];
+    SubtaskReport r{placement.roadmap.label(), problem.subtask(k).t0, problem.subtask(k).t1,
+                    static_cast<int>(placement.roadmap.edges.size()), 0, 0, 0, std::numeric_limits<double>::infinity()};
+    for (const auto& c : classes[static_cast<size_t>(k)]) {
+      ++r.seeded;
+      if (!c.optima.empty()) ++r.with_optimum, r.best = std::min(r.best, c.optima.front().cost);
+      r.optima += static_cast<int>(c.optima.size());
+    }
+    if (!std::isfinite(r.best)) r.best = 0.0;
+    out.subtasks.push_back(r);
+    report("steps 2-3", "sub-task " + std::to_string(k + 1) + "/" + std::to_string(K) + " " + r.label + ": " +
+                            std::to_string(r.seeded) + "/" + std::to_string(r.classes) + " classes seeded, " +
+                            std::to_string(r.with_optimum) + " with an optimum");
+    if (elapsed() > options.time_budget) break;
+  }
+  out.seconds.seeds = out.subtask_stats.seed_seconds;
+  out.seconds.subtask_deformation = out.subtask_stats.deform_seconds;
+
+  // Step 5 (with Step 4 inside): best-first over routes by lower bound
+  auto weight = [&](const RoadmapEdge& e) {
+    const int k = roadmap.graph->graph()[e].subtask;
+    for (const auto& c : classes[static_cast<size_t>(k)])
+      if (c.edge == e) return c.lower_bound();
+    return 0.0;  // a class without an optimum: no bound (0 keeps the certificate valid)
+  };
+  RouteQueue queue(*roadmap.graph, weight);
+  Joiner joiner(problem, classes);
+  const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap);
+  const int preferred_parity = K % 2 == 1 ? 0 : 0;  // K odd: sub-tasks 1, 3, ..., K use the most optima
+  std::vector<double> deformed_bounds;
+  auto last_report = Clock::now();
+  out.stop_reason = "culled: every class left has a lower bound above the best cost";
+  std::vector<RoadmapEdge> route;
+  double lb = 0.0;
+  while (true) {
+    const double next_lb = queue.peek_lower_bound();
+    if (!std::isfinite(next_lb)) {
+      out.stop_reason = "every class deformed";
+      break;
+    }
+    if (options.cull && next_lb >= out.best_cost) break;
+    if (elapsed() > options.time_budget) {
+      out.stop_reason = "time budget";
+      break;
+    }
+    if (options.max_deformed_classes > 0 && out.deformed_classes >= options.max_deformed_classes) {
+      out.stop_reason = "max_deformed_classes";
+      break;
+    }
+    queue.next(route, lb);
+    ++out.deformed_classes;
+    deformed_bounds.push_back(lb);
+    std::vector<LocalOptimum> in_class;
+    for (int v = 0; v < options.initial_paths_per_class; ++v) {
+      const auto tj = Clock::now();
+      const int parity = v % 2 == 0 ? preferred_parity : 1 - preferred_parity;
+      auto initial = joiner.build(route, parity, v / 2);
+      out.seconds.join += since(tj);
+      if (!initial) {
+        if (!joiner.unavailable()) ++out.initial_path_failures;
+        continue;
+      }
+      const auto td = Clock::now();
+      deform::DeformOutcome r;
+      try {
+        r = deform::deform_path(chain, task, *initial, complete);
+      } catch (const InvalidInput&) {
+        out.seconds.deformation += since(td);
+        continue;
+      }
+      out.seconds.deformation += since(td);
+      ++out.complete_deformations;
+      if (!r.converged) continue;
+      const auto deformed_route = problem.route_of(r.path);
+      if (!r.stayed_in_class || !deformed_route || *deformed_route != route) {
+        ++out.left_class;
+        continue;
+      }
+      const bool duplicate = std::any_of(in_class.begin(), in_class.end(), [&](const auto& o) {
+        return std::abs(o.cost - r.cost) <= options.subtask.optimum_tolerance * std::max(1.0, r.cost);
+      });
+      if (duplicate) continue;
+      LocalOptimum o{problem.route_text(route), {}, r.cost, lb, r.path};
+      for (const auto& e : route) o.edges.push_back(roadmap.graph->graph()[e].number);
+      if (r.cost < out.best_cost) {
+        out.best_cost = r.cost;
+        out.best_path = r.path;
+        out.best_route = o.route;
+      }
+      in_class.push_back(std::move(o));
+    }
+    for (auto& o : in_class) out.local_optima.push_back(std::move(o));
+    if (options.progress && since(last_report) > options.progress_interval) {
+      last_report = Clock::now();
+      char line[200];
+      std::snprintf(line, sizeof line, "%ld classes deformed, next lower bound %.6g, best cost %.6g", out.deformed_classes,
+                    queue.peek_lower_bound(), out.best_cost);
+      report("step 5", line);
+    }
+  }
+  out.lower_bound_not_deformed = queue.peek_lower_bound();
+  // promising: every class with a lower bound below the best cost, deformed or not
+  out.promising_classes = static_cast<std::uint64_t>(
+      std::count_if(deformed_bounds.begin(), deformed_bounds.end(), [&](double b) { return b < out.best_cost; }));
+  long counted = 0;
+  while (queue.peek_lower_bound() < out.best_cost) {
+    if (++counted > options.max_counted_routes) {
+      out.promising_counted = false;
+      break;
+    }
+    queue.next(route, lb);
+    ++out.promising_classes;
+  }
+  out.gap = std::isfinite(out.lower_bound_not_deformed) ? out.best_cost - out.lower_bound_not_deformed : 0.0;
+  out.certified = std::isfinite(out.best_cost) && out.gap <= 0.0;
+  std::sort(out.local_optima.begin(), out.local_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+  out.seconds.total = elapsed();
+  report("done", out.stop_reason + "; best cost " + std::to_string(out.best_cost) + ", " +
+                     std::to_string(out.deformed_classes) + " classes deformed");
+  return out;
+}
+
+}  // namespace bb::global

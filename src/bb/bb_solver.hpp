@@ -1,0 +1,91 @@
+#pragma once
+// The bifurcation branch algorithm (Sec. 3.3) for one degree of redundancy and free task ends:
+//  1 the bb-roadmap (src/roadmap);
+//  2 initial paths of every sub-task homotopy class between sampled node configurations;
+//  3 their deformation with free ends: sub-task optima, whose costs summed along a route bound the
+//    route's complete class from below;
+//  4 complete initial paths: the optima of every other sub-task joined by the bi-directional
+//    planner within the route's classes (Sec. 3.5.3);
+//  5 routes taken best-first by lower bound (RouteQueue), each deformed into a locally optimal
+//    complete path; the best cost so far is the upper bound and every class whose lower bound
+//    reaches it is culled. The result certifies optimality when the smallest lower bound of the
+//    classes not deformed is not below the best cost (gap <= 0).
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "bb/subtask_classes.hpp"
+
+namespace bb::global {
+
+struct BbOptions {
+  roadmap::RoadmapOptions roadmap;
+  SubtaskSearchOptions subtask;
+  deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
+  int initial_paths_per_class = 1;       ///< Step 4 variants per route: parities, then second-best optima
+  double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
+  long max_deformed_classes = 0;         ///< 0: no limit
+  bool cull = true;                      ///< false: deform every class (all local optima of a small task)
+  long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
+  bool progress = false;                 ///< report on stderr
+  double progress_interval = 2.0;        ///< seconds between reports
+  void validate() const;
+};
+
+struct LocalOptimum {
+  std::string route;        ///< GlobalProblem::route_text
+  std::vector<int> edges;   ///< edge number of each sub-task
+  double cost = 0.0;
+  double lower_bound = 0.0; ///< of its class
+  Samples path;
+};
+
+struct SubtaskReport {
+  std::string label;
+  double t0 = 0.0, t1 = 0.0;
+  int classes = 0;          ///< roadmap edges of the sub-task
+  int seeded = 0;           ///< classes with an initial path
+  int with_optimum = 0;     ///< classes with a sub-task optimum
+  int optima = 0;           ///< distinct sub-task optima, all classes
+  double best = 0.0;        ///< cheapest sub-task optimum
+};
+
+struct StepSeconds {
+  double roadmap = 0, seeds = 0, subtask_deformation = 0, join = 0, deformation = 0, total = 0;
+};
+
+struct BbResult {
+  double best_cost = std::numeric_limits<double>::infinity();
+  Samples best_path;
+  std::string best_route;
+  std::uint64_t homotopy_classes = 0;            ///< by (3.4)
+  std::uint64_t homotopy_classes_traversal = 0;  ///< by traversal of the roadmap
+  std::uint64_t promising_classes = 0;           ///< lower bound below the best cost
+  bool promising_counted = true;                 ///< false when max_counted_routes stopped the count
+  long deformed_classes = 0;
+  long complete_deformations = 0;
+  long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
+  long left_class = 0;                           ///< complete deformations that ended in another class
+  double lower_bound_not_deformed = std::numeric_limits<double>::infinity();
+  double gap = 0.0;                              ///< best_cost - lower_bound_not_deformed
+  bool certified = false;                        ///< gap <= 0: no class left can beat best_cost
+  std::string stop_reason;
+  std::vector<LocalOptimum> local_optima;        ///< distinct, increasing cost
+  std::vector<SubtaskReport> subtasks;
+  SubtaskSearchStats subtask_stats;
+  StepSeconds seconds;
+};
+
+/// Throws bb::InvalidInput for options out of range, fixed or periodic boundaries (not yet), and
+/// whatever the roadmap cannot handle.
+[[nodiscard]] BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                             const roadmap::BifurcationModel& model, const BbOptions& options = {});
+
+/// The deformation options for complete paths of a task with K sub-tasks: the given ones with the
+/// coregular times as required node times and at least 4 K + 1 nodes (shared with the baselines).
+[[nodiscard]] deform::DeformOptions complete_deform_options(const deform::DeformOptions& base,
+                                                            const roadmap::Roadmap& roadmap);
+
+}  // namespace bb::global

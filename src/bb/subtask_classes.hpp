@@ -1,0 +1,70 @@
+#pragma once
+// Steps 2 and 3 of the bb-algorithm (Sec. 3.3): initial joint paths for every sub-task homotopy
+// class, and their deformation with free ends into the locally optimal sub-task paths whose costs
+// bound every complete class from below.
+//
+// Step 2 samples each bb-node's self-motion path (`samples_per_node` points, two of them
+// `bound_offset` of its length from the bounds of an open path, equally spaced on a closed one) and
+// joins start and end samples with the bi-directional planner (Sec. 3.5), directly or through
+// intermediate points on the singularity connection paths (Sec. 3.5.2), with the end lifted by
+// whole self-motion cycles; a sub-task with a free regular end is seeded by instantaneous paths
+// from the other end's samples. Each path is classified by its end nodes and signed crossings.
+#include <map>
+#include <vector>
+
+#include "bb/global_problem.hpp"
+#include "deform/path_deformer.hpp"
+#include "instant/bidirectional_planner.hpp"
+
+namespace bb::global {
+
+struct SubtaskOptimum {
+  Samples path;  ///< task time, over the sub-task
+  double cost = 0.0;
+};
+
+struct SubtaskClassData {
+  roadmap::SubtaskClass key;
+  RoadmapEdge edge;
+  std::vector<Samples> seeds;
+  std::vector<SubtaskOptimum> optima;  ///< distinct local optima, increasing cost
+  [[nodiscard]] double lower_bound() const { return optima.empty() ? 0.0 : optima.front().cost; }
+};
+
+struct SubtaskSearchOptions {
+  int samples_per_node = 3;
+  double bound_offset = 0.05;   ///< fraction of an open node path's length between a sample and its bound
+  int seeds_per_class = 3;
+  int nodes = 15;               ///< nodes of a sub-task deformation
+  double optimum_tolerance = 1e-6;  ///< relative cost difference below which two optima of a class are one
+  double optimum_distance = 1e-2;   ///< ... when their paths are also this close (joint space)
+  void validate() const;
+};
+
+struct SubtaskSearchStats {
+  long attempts = 0;        ///< planner runs of Step 2
+  long seeds = 0;           ///< paths kept as seeds
+  long cycles = 0;          ///< paths in a class with a self-motion cycle (not a roadmap edge)
+  long deformations = 0;    ///< Step 3 deformations
+  long left_class = 0;      ///< deformations that ended in another class (discarded)
+  long not_converged = 0;
+  double seed_seconds = 0.0, deform_seconds = 0.0;
+};
+
+/// A path over sub-task k from qa (at t0) to qb lifted by whole turns near where the planner
+/// arrives plus end_shift, through intermediate points on the connection paths `vias` in order.
+[[nodiscard]] std::optional<Samples> connect_subtask(GlobalProblem& problem, int k, const JointVector& qa,
+                                                     const JointVector& qb, const std::vector<int>& vias,
+                                                     const JointVector& end_shift);
+/// An instantaneous path from (t_from, q) to t_to (either direction), samples in increasing time.
+[[nodiscard]] std::optional<Samples> free_path(GlobalProblem& problem, double t_from, const JointVector& q, double t_to);
+
+/// Step 2 for sub-task k: the classes found, each with up to seeds_per_class seeds.
+[[nodiscard]] std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const SubtaskSearchOptions& options,
+                                                         SubtaskSearchStats& stats);
+/// Step 3 for sub-task k: every seed deformed with free ends (deform: the options of the
+/// deformation; its boundary, nodes and required times are set here).
+void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>& classes,
+                    const SubtaskSearchOptions& options, const deform::DeformOptions& deform, SubtaskSearchStats& stats);
+
+}  // namespace bb::global
