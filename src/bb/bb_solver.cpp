@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "bb/route_search.hpp"
@@ -12,21 +14,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// Via plans for a class with crossings h: the matching plan first, then the others.
-std::vector<std::vector<int>> via_plans_for(const std::array<int, 2>& h, int connection_paths) {
-  if (connection_paths < 2) return {{}};
-  std::vector<std::vector<int>> all{{}, {0}, {1}, {0, 1}, {1, 0}};
-  std::vector<int> preferred;
-  if (h[0] != 0) preferred.push_back(0);
-  if (h[1] != 0) preferred.push_back(1);
-  std::stable_partition(all.begin(), all.end(), [&](const auto& p) {
-    auto sorted = p;
-    std::sort(sorted.begin(), sorted.end());
-    return sorted == preferred;
-  });
-  return all;
-}
 
 class Joiner {
  public:
@@ -84,18 +71,24 @@ class Joiner {
         if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
       } else {
         const JointVector target = next_start ? *next_start : d.seeds.front().back().q;
-        std::vector<JointVector> shifts{JointVector()};
-        for (const auto& sh : p_.period_shifts(k)) shifts.push_back(sh), shifts.push_back(-sh);
-        for (const auto& plan : via_plans_for(d.key.crossings, p_.model.connection_paths(s.sheet))) {
-          for (const auto& sh : shifts) {
-            seg = connect_subtask(p_, k, path.back().q, target, plan, sh);
-            if (seg && p_.classify(k, *seg) == d.key) break;
-            seg.reset();
-          }
-          if (seg) break;
+        if (s.start_condition >= 0 && s.end_condition >= 0) {
+          seg = sweep_subtask(p_, k, path.back().q, target, d.key.crossings);
+        } else {
+          seg = connect_subtask(p_, k, path.back().q, target, {}, JointVector());
         }
+        if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
       }
-      if (!seg) return std::nullopt;
+      if (!seg) {
+        if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "join: sub-task %d (%s) failed, class %d->%d (%d,%d)\n", k + 1, path.empty() ? "first" : k == K - 1 ? "last" : "middle", d.key.from, d.key.to, d.key.crossings[0], d.key.crossings[1]);
+        return std::nullopt;
+      }
+      if (std::getenv("BBPLAN_DEBUG")) {
+        for (size_t i = 1; i < seg->size(); ++i) {
+          const double dq = ((*seg)[i].q - (*seg)[i - 1].q).norm();
+          if (dq > 0.3 || (*seg)[i].t < (*seg)[i - 1].t) std::fprintf(stderr, "join seg %d: jump %g at t %g -> %g\n", k, dq, (*seg)[i - 1].t, (*seg)[i].t);
+        }
+        if (!path.empty()) std::fprintf(stderr, "join seg %d: start gap %g\n", k, (seg->front().q - path.back().q).norm());
+      }
       append(path, *seg);
     }
     return path;
@@ -116,18 +109,26 @@ void BbOptions::validate() const {
   subtask.validate();
   deform.validate();
   if (initial_paths_per_class < 1) throw InvalidInput("bb.initial_paths_per_class: expected at least 1");
+  if (complete_nodes_per_subtask < 2) throw InvalidInput("bb.complete_nodes_per_subtask: expected at least 2");
   if (!(time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
   if (max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
   if (deform.boundary != deform::PathBoundary::kFree)
     throw InvalidInput("deform.boundary: the bb-algorithm supports free task ends (fixed and periodic ends are not implemented yet)");
 }
 
-deform::DeformOptions complete_deform_options(const deform::DeformOptions& base, const roadmap::Roadmap& roadmap) {
+deform::DeformOptions complete_deform_options(const deform::DeformOptions& base, const roadmap::Roadmap& roadmap,
+                                              int nodes_per_subtask) {
   deform::DeformOptions d = base;
-  const int K = static_cast<int>(roadmap.subtasks.size());
-  d.nodes = std::max(d.nodes, 4 * K + 1);
   d.required_times.clear();
-  for (int k = 1; k < K; ++k) d.required_times.push_back(roadmap.subtasks[static_cast<size_t>(k)].t0);
+  d.node_times.clear();
+  // nodes per sub-task in proportion to its duration (base.nodes over the whole task), at least
+  // nodes_per_subtask in each: the coregular times are nodes
+  for (const auto& s : roadmap.subtasks) {
+    const int n = std::max(nodes_per_subtask, static_cast<int>(std::ceil((s.t1 - s.t0) * (base.nodes - 1))));
+    for (int i = 0; i < n; ++i) d.node_times.push_back(s.t0 + (s.t1 - s.t0) * i / n);
+  }
+  d.node_times.push_back(1.0);
+  d.nodes = static_cast<int>(d.node_times.size());
   return d;
 }
 
@@ -183,7 +184,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   };
   RouteQueue queue(*roadmap.graph, weight);
   Joiner joiner(problem, classes);
-  const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap);
+  const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask);
   const int preferred_parity = K % 2 == 1 ? 0 : 0;  // K odd: sub-tasks 1, 3, ..., K use the most optima
   std::vector<double> deformed_bounds;
   auto last_report = Clock::now();
@@ -218,18 +219,29 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
         if (!joiner.unavailable()) ++out.initial_path_failures;
         continue;
       }
+      if (const char* dump = std::getenv("BBPLAN_DUMP")) {
+        FILE* f = std::fopen(dump, "w");
+        for (const auto& smp : *initial) std::fprintf(f, "%.10f %.10f %.10f %.10f\n", smp.t, smp.q[0], smp.q[1], smp.q[2]);
+        std::fclose(f);
+      }
       const auto td = Clock::now();
       deform::DeformOutcome r;
       try {
         r = deform::deform_path(chain, task, *initial, complete);
-      } catch (const InvalidInput&) {
+      } catch (const InvalidInput& e) {
+        if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "complete deformation threw: %s\n", e.what());
         out.seconds.deformation += since(td);
         continue;
       }
       out.seconds.deformation += since(td);
       ++out.complete_deformations;
+      if (std::getenv("BBPLAN_DEBUG"))
+        std::fprintf(stderr, "complete: %s converged %d cost %g -> %g nodes %d iter %d stayed %d %.2f s status %s\n",
+                     problem.route_text(route).c_str(), r.converged, r.cost_initial, r.cost, r.nodes, r.iterations,
+                     r.stayed_in_class, r.seconds, r.status.c_str());
       if (!r.converged) continue;
       const auto deformed_route = problem.route_of(r.path);
+      if (std::getenv("BBPLAN_DEBUG") && deformed_route) std::fprintf(stderr, "  deformed route %s\n", problem.route_text(*deformed_route).c_str());
       if (!r.stayed_in_class || !deformed_route || *deformed_route != route) {
         ++out.left_class;
         continue;

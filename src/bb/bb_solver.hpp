@@ -24,6 +24,7 @@ struct BbOptions {
   roadmap::RoadmapOptions roadmap;
   SubtaskSearchOptions subtask;
   deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
+  int complete_nodes_per_subtask = 12;   ///< Step 5 nodes in each sub-task, at least (Sec. 3.6 step 1)
   int initial_paths_per_class = 1;       ///< Step 4 variants per route: parities, then second-best optima
   double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
   long max_deformed_classes = 0;         ///< 0: no limit
@@ -83,9 +84,10 @@ struct BbResult {
 [[nodiscard]] BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                              const roadmap::BifurcationModel& model, const BbOptions& options = {});
 
-/// The deformation options for complete paths of a task with K sub-tasks: the given ones with the
-/// coregular times as required node times and at least 4 K + 1 nodes (shared with the baselines).
+/// The deformation options for complete paths (shared with the baselines): node times uniform
+/// within each sub-task, the coregular times among them, at least nodes_per_subtask per sub-task
+/// and base.nodes over the whole task in proportion to the durations.
 [[nodiscard]] deform::DeformOptions complete_deform_options(const deform::DeformOptions& base,
-                                                            const roadmap::Roadmap& roadmap);
+                                                            const roadmap::Roadmap& roadmap, int nodes_per_subtask);
 
 }  // namespace bb::global

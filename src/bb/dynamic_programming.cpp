@@ -105,7 +105,7 @@ DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskMan
   const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
   try {
-    const auto r = deform::deform_path(chain, task, out.grid_path, complete_deform_options(options.deform, roadmap));
+    const auto r = deform::deform_path(chain, task, out.grid_path, complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask));
     out.deformed = r.converged;
     if (r.converged) {
       out.cost = r.cost;

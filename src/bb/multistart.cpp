@@ -26,7 +26,7 @@ MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskMani
   ro.criterion = options.deform.criterion;
   const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
-  const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap);
+  const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask);
   out.seconds_roadmap = since(t_start);
   // equally spaced by arc length over the start node paths
   const auto& starts = roadmap.node_paths.front();

@@ -1,9 +1,14 @@
 #include "bb/subtask_classes.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <chrono>
 #include <map>
+#include <limits>
 #include <tuple>
+#include <cstdio>
+#include <cstdlib>
 
 namespace bb::global {
 namespace {
@@ -36,6 +41,7 @@ void SubtaskSearchOptions::validate() const {
   if (!(bound_offset > 0.0 && bound_offset < 0.5)) throw InvalidInput("bb.bound_offset: expected a number in (0, 0.5)");
   if (seeds_per_class < 1) throw InvalidInput("bb.seeds_per_class: expected at least 1");
   if (nodes < 3) throw InvalidInput("bb.subtask_nodes: expected at least 3");
+  if (!(extra_seed_factor >= 1.0)) throw InvalidInput("bb.extra_seed_factor: expected a number >= 1");
   if (!(optimum_tolerance > 0.0)) throw InvalidInput("bb.optimum_tolerance: expected a positive number");
 }
 
@@ -74,11 +80,138 @@ std::optional<Samples> connect_subtask(GlobalProblem& problem, int k, const Join
       if (end_shift.size() == target.size()) target += end_shift;
     }
     const auto r = planner.connect(t, q, t_next, target);
-    if (!r.met) return std::nullopt;
+    if (!r.met) {
+      if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "connect k %d seg %d: %s gap %g\n", k, i, r.message.c_str(), r.gap);
+      return std::nullopt;
+    }
     append(out, r.samples);
     t = t_next;
     q = r.samples.back().q;
   }
+  return out;
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The self-motion manifold at t traced from connection path `landmark` in the positive orientation,
+// with the arc length at which it passes the other connection path (C1) and a circle coordinate.
+struct Circle {
+  selfmotion::SelfMotionPath path;
+  double psi_other = -1.0;  ///< where the other connection path lies on it (-1: another manifold)
+  [[nodiscard]] double theta(const JointVector& q) const {
+    const double L = path.length();
+    double psi = std::fmod(path.project(q).psi - path.lower_bound(), L);
+    if (psi < 0) psi += L;
+    if (psi_other < 0) return 2 * kPi * psi / L;
+    return psi < psi_other ? kPi * psi / psi_other : kPi + kPi * (psi - psi_other) / (L - psi_other);
+  }
+  [[nodiscard]] JointVector at(double theta) const {
+    const double L = path.length();
+    double th = std::fmod(theta, 2 * kPi);
+    if (th < 0) th += 2 * kPi;
+    double psi = 0.0;
+    if (psi_other < 0) psi = th / (2 * kPi) * L;
+    else psi = th < kPi ? th / kPi * psi_other : psi_other + (th - kPi) / kPi * (L - psi_other);
+    return path.configuration(path.lower_bound() + psi);
+  }
+};
+
+std::optional<Circle> circle_at(GlobalProblem& problem, int sheet, int landmark, double t) {
+  TaskVector x;
+  problem.task.evaluate(t, x);
+  auto path = problem.tracer.trace(x, problem.model.connection_configuration(sheet, landmark, x));
+  if (!path.closed()) return std::nullopt;
+  Circle c{std::move(path), -1.0};
+  if (problem.model.connection_paths(sheet) >= 2) {
+    const JointVector other = problem.model.connection_configuration(sheet, 1 - landmark, x);
+    const auto pr = c.path.project(other);
+    if (pr.distance < 1e-6) {
+      c.psi_other = std::fmod(pr.psi - c.path.lower_bound() + c.path.length(), c.path.length());
+    }
+  }
+  return c;
+}
+
+// Signed count of the points a + 2 pi n strictly passed going from th0 to th1.
+int passes(double th0, double th1, double a) {
+  auto below = [&](double th) { return static_cast<int>(std::floor((th - a) / (2 * kPi))); };
+  return below(th1) - below(th0);
+}
+
+}  // namespace
+
+std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
+                                     const std::array<int, 2>& crossings, double end_fraction) {
+  const auto& s = problem.subtask(k);
+  auto fail = [&](const char* where) -> std::optional<Samples> {
+    if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "sweep k %d failed at %s\n", k, where);
+    return std::nullopt;
+  };
+  if (problem.model.connection_paths(s.sheet) == 0) return fail("1");
+  const double dt = s.t1 - s.t0;
+  const double t_a = s.t0 + end_fraction * dt, t_b = s.t1 - end_fraction * dt;
+  const auto head = free_path(problem, s.t0, qa, t_a);
+  auto tail = free_path(problem, s.t1, qb, t_b);
+  if (!head || !tail) return fail("2");
+  const JointVector q1 = head->back().q, q2 = tail->front().q;
+  // the circle both free ends lie on: in C2 one per connection path (cylinder), in C1 one for both
+  const int paths = problem.model.connection_paths(s.sheet);
+  int landmark = 0;
+  std::optional<Circle> c1, c2;
+  for (int j = 0; j < (paths >= 2 && problem.model.manifold_count(s.sheet) == 2 ? 2 : 1); ++j) {
+    auto a = circle_at(problem, s.sheet, j, t_a);
+    auto b = circle_at(problem, s.sheet, j, t_b);
+    if (!a || !b) return fail("3");
+    if (a->path.project(q1).distance < 1e-5 && b->path.project(q2).distance < 1e-5) {
+      landmark = j;
+      c1 = std::move(a);
+      c2 = std::move(b);
+      break;
+    }
+  }
+  if (!c1) return fail("4");  // the ends lie on different cylinders
+  const bool two_landmarks = c1->psi_other >= 0 && c2->psi_other >= 0;
+  const double th1 = c1->theta(q1);
+  const double th2_base = c2->theta(q2);
+  // whole turns m so that the sweep from th1 to th2 + 2 pi m makes the class's crossings
+  std::optional<double> th2;
+  for (int m = -3; m <= 3 && !th2; ++m) {
+    const double th = th2_base + 2 * kPi * m;
+    std::array<int, 2> h{};
+    h[static_cast<size_t>(landmark)] = passes(th1, th, 0.0);
+    if (two_landmarks) h[static_cast<size_t>(1 - landmark)] = passes(th1, th, kPi);
+    if (h == crossings) th2 = th;
+  }
+  if (!th2) return fail("5");
+  const int n = std::max(2, static_cast<int>(std::ceil(std::abs(*th2 - th1) / (kPi / 6))));
+  instant::BidirectionalOptions bo;
+  bo.criterion = problem.criterion;
+  instant::BidirectionalPlanner planner(problem.chain, problem.task, bo);
+  Samples out = *head;
+  JointVector q = q1;
+  double t = t_a;
+  for (int j = 1; j <= n; ++j) {
+    const double tj = t_a + (t_b - t_a) * j / n;
+    JointVector target;
+    if (j == n) {
+      target = lift_near(q2, q, problem.angles());
+    } else {
+      const double th = th1 + (*th2 - th1) * j / n;
+      const auto cj = circle_at(problem, s.sheet, landmark, tj);
+      if (!cj) return fail("6");
+      Circle c = std::move(*cj);
+      target = lift_near(c.at(th), q, problem.angles());
+    }
+    const auto r = planner.connect(t, q, tj, target);
+    if (!r.met) return fail("7");
+    append(out, r.samples);
+    q = r.samples.back().q;
+    t = tj;
+  }
+  lift_path_near(*tail, q, problem.angles());
+  append(out, *tail);
   return out;
 }
 
@@ -119,37 +252,22 @@ std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const 
         if (path) keep(*path);
       }
   } else {
-    std::vector<std::vector<int>> via_plans{{}};
-    if (problem.model.connection_paths(s.sheet) >= 2) via_plans = {{}, {0}, {1}, {0, 1}, {1, 0}};
-    std::vector<JointVector> shifts{JointVector()};
-    for (const auto& p : problem.period_shifts(k))
-      for (const double sign : {1.0, -1.0}) {
-        const JointVector d = sign * p;
-        if (std::none_of(shifts.begin() + 1, shifts.end(), [&](const auto& e) { return (e - d).norm() < 1e-6; }))
-          shifts.push_back(d);
-      }
-    // the class each (start node, end node, via plan, shift) strategy led to first
-    std::map<std::tuple<int, int, size_t, size_t>, roadmap::SubtaskClass> strategy_class;
+    // every roadmap edge between each pair of nodes, by a sweep in its class
+    const auto& g = problem.roadmap.graph->graph();
     for (int a = 0; a < static_cast<int>(start_nodes.size()); ++a) {
       const auto qa_list = node_samples(start_nodes[static_cast<size_t>(a)], options.samples_per_node, options.bound_offset);
-      for (int b = 0; b < static_cast<int>(end_nodes.size()); ++b) {
+      for (const auto e : boost::make_iterator_range(boost::out_edges(problem.roadmap.graph->vertex(k, a), g))) {
+        const int b = g[boost::target(e, g)].branch;
         const auto qb_list = node_samples(end_nodes[static_cast<size_t>(b)], options.samples_per_node, options.bound_offset);
-        for (size_t v = 0; v < via_plans.size(); ++v)
-          for (size_t sh = 0; sh < shifts.size(); ++sh) {
-            const auto key = std::make_tuple(a, b, v, sh);
-            for (const auto& qa : qa_list)
-              for (const auto& qb : qb_list) {
-                const auto known = strategy_class.find(key);
-                if (known != strategy_class.end()) {
-                  const auto it = std::find_if(classes.begin(), classes.end(), [&](const auto& d) { return d.key == known->second; });
-                  if (it != classes.end() && static_cast<int>(it->seeds.size()) >= options.seeds_per_class) continue;
-                }
-                ++stats.attempts;
-                const auto path = connect_subtask(problem, k, qa, qb, via_plans[v], shifts[sh]);
-                if (!path) continue;
-                const auto* d = keep(*path);
-                if (d && known == strategy_class.end()) strategy_class[key] = d->key;
-              }
+        int found = 0;
+        for (const auto& qa : qa_list)
+          for (const auto& qb : qb_list) {
+            if (found >= options.seeds_per_class) break;
+            ++stats.attempts;
+            const auto path = sweep_subtask(problem, k, qa, qb, g[e].crossings);
+            if (!path) continue;
+            const auto* d = keep(*path);
+            if (d && d->edge == e) ++found;
           }
       }
     }
@@ -168,38 +286,52 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
   d.boundary = deform::PathBoundary::kFree;
   d.nodes = options.nodes;
   d.required_times.clear();
-  for (auto& c : classes) {
-    for (const auto& seed : c.seeds) {
-      ++stats.deformations;
-      deform::DeformOutcome r;
-      try {
-        r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d);
-      } catch (const InvalidInput&) {
-        ++stats.not_converged;
-        continue;
-      }
-      if (!r.converged) {
-        ++stats.not_converged;
-        continue;
-      }
-      Samples path = from_window(r.path, s.t0, s.t1);
-      if (!r.stayed_in_class || !(problem.classify(k, path) == c.key)) {
-        ++stats.left_class;
-        continue;
-      }
-      const double cost = r.cost / dt;  // (3.2) over [t0, t1] from the window's time
-      bool duplicate = false;
-      for (auto& o : c.optima)
-        if (std::abs(o.cost - cost) <= options.optimum_tolerance * std::max(1.0, cost) ||
-            path_distance(o.path, path, s.t0, s.t1, problem.angles()) < options.optimum_distance) {
-          duplicate = true;
-          if (cost < o.cost) o = {std::move(path), cost};
-          break;
-        }
-      if (!duplicate) c.optima.push_back({std::move(path), cost});
+  auto deform_seed = [&](SubtaskClassData& c, const Samples& seed) {
+    ++stats.deformations;
+    deform::DeformOutcome r;
+    try {
+      r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d);
+    } catch (const InvalidInput& e) {
+      if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "deformation threw: %s\n", e.what());
+      ++stats.not_converged;
+      return;
     }
-    std::sort(c.optima.begin(), c.optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+    if (!r.converged) {
+      if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "not converged: %s cost %g nodes %d iter %d task error %g refinements %d recentrings %d\n", r.status.c_str(), r.cost, r.nodes, r.iterations, r.task_error, r.refinements, r.recentrings);
+      ++stats.not_converged;
+      return;
+    }
+    if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "deformed k %d (%d,%d): cost %g nodes %d iter %d recentrings %d refinements %d %.3f s\n", k, c.key.crossings[0], c.key.crossings[1], r.cost / dt, r.nodes, r.iterations, r.recentrings, r.refinements, r.seconds);
+    Samples path = from_window(r.path, s.t0, s.t1);
+    if (!r.stayed_in_class || !(problem.classify(k, path) == c.key)) {
+      if (std::getenv("BBPLAN_DEBUG")) { const auto cc = problem.classify(k, path); std::fprintf(stderr, "left: stayed %d, %d->%d (%d,%d) from %d->%d (%d,%d) cost %g status %s\n", r.stayed_in_class, cc.from, cc.to, cc.crossings[0], cc.crossings[1], c.key.from, c.key.to, c.key.crossings[0], c.key.crossings[1], r.cost, r.status.c_str()); }
+      ++stats.left_class;
+      return;
+    }
+    const double cost = r.cost / dt;  // (3.2) over [t0, t1] from the window's time
+    bool duplicate = false;
+    for (auto& o : c.optima)
+      if (std::abs(o.cost - cost) <= options.optimum_tolerance * std::max(1.0, cost) ||
+          path_distance(o.path, path, s.t0, s.t1, problem.angles()) < options.optimum_distance) {
+        duplicate = true;
+        if (cost < o.cost) o = {std::move(path), cost};
+        break;
+      }
+    if (!duplicate) c.optima.push_back({std::move(path), cost});
+  };
+  // pass 1: the first seed of every class; pass 2: the other seeds of the classes whose optimum is
+  // within extra_seed_factor of the sub-task's cheapest (a class far above it cannot matter)
+  for (auto& c : classes)
+    if (!c.seeds.empty()) deform_seed(c, c.seeds.front());
+  double cheapest = std::numeric_limits<double>::infinity();
+  for (const auto& c : classes)
+    if (!c.optima.empty()) cheapest = std::min(cheapest, c.optima.front().cost);
+  for (auto& c : classes) {
+    if (!c.optima.empty() && c.optima.front().cost > options.extra_seed_factor * cheapest) continue;
+    for (size_t i = 1; i < c.seeds.size(); ++i) deform_seed(c, c.seeds[i]);
   }
+  for (auto& c : classes)
+    std::sort(c.optima.begin(), c.optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
   stats.deform_seconds += since(start_time);
 }
 

@@ -35,9 +35,12 @@ struct SubtaskSearchOptions {
   int samples_per_node = 3;
   double bound_offset = 0.05;   ///< fraction of an open node path's length between a sample and its bound
   int seeds_per_class = 3;
-  int nodes = 15;               ///< nodes of a sub-task deformation
+  int nodes = 31;               ///< nodes of a sub-task deformation (fewer let nodes near a pinch slip across it)
   double optimum_tolerance = 1e-6;  ///< relative cost difference below which two optima of a class are one
-  double optimum_distance = 1e-2;   ///< ... when their paths are also this close (joint space)
+  double optimum_distance = 1e-2;   ///< ... or when their paths are this close (joint space)
+  /// Step 3 deforms the first seed of every class, then the other seeds only of the classes whose
+  /// optimum costs at most this times the sub-task's cheapest (the others cannot enter a promising route)
+  double extra_seed_factor = 10.0;
   void validate() const;
 };
 
@@ -56,6 +59,17 @@ struct SubtaskSearchStats {
 [[nodiscard]] std::optional<Samples> connect_subtask(GlobalProblem& problem, int k, const JointVector& qa,
                                                      const JointVector& qb, const std::vector<int>& vias,
                                                      const JointVector& end_shift);
+/// A path over coregular sub-task k from qa (at t0) to qb (at t1) in the class with net crossings
+/// `crossings`, by a sweep over the solution surface: free instantaneous paths leave qa and reach
+/// qb over the first and last `end_fraction` of the sub-task; in between, intermediate
+/// configurations at evenly spaced times sweep the circle coordinate of the self-motion manifold
+/// (0 at connection path A, pi at B, increasing with the orientation of the crossing count) from
+/// where the first free path arrives to where the last one leaves, lifted by the whole turns the
+/// class asks for; consecutive ones are joined by the bi-directional planner. nullopt when the
+/// class does not join these ends or a connection does not meet.
+[[nodiscard]] std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa,
+                                                   const JointVector& qb, const std::array<int, 2>& crossings,
+                                                   double end_fraction = 0.1);
 /// An instantaneous path from (t_from, q) to t_to (either direction), samples in increasing time.
 [[nodiscard]] std::optional<Samples> free_path(GlobalProblem& problem, double t_from, const JointVector& q, double t_to);
 

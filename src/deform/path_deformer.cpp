@@ -67,6 +67,17 @@ PathNodes discretise_initial_path(const rikc::PlanarChain& chain, const rikc::Ta
   if (std::adjacent_find(out.times.begin(), out.times.end(), [](double a, double b) { return b - a < 1e-9; }) !=
       out.times.end())
     throw InvalidInput("deform.required_times: two required times share a node; use more nodes");
+  return discretise_initial_path_at(chain, task, initial, std::move(out.times));
+}
+
+PathNodes discretise_initial_path_at(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                                     const std::vector<instant::PathSample>& initial, std::vector<double> times) {
+  const int nodes = static_cast<int>(times.size());
+  if (nodes < 3 || times.front() != 0.0 || times.back() != 1.0 ||
+      std::adjacent_find(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-9; }) != times.end())
+    throw InvalidInput("deform.node_times: expected at least 3 increasing times from 0 to 1");
+  PathNodes out;
+  out.times = std::move(times);
   out.configurations.resize(nodes, chain.joint_coordinates());
   for (int i = 0; i < nodes; ++i) {
     const double t = out.times[static_cast<size_t>(i)];
@@ -101,7 +112,9 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   selfmotion::SelfMotionTracer tracer(chain, task.space(), trace);
 
   DeformOutcome out;
-  PathNodes discretised = discretise_initial_path(chain, task, initial, options.nodes, options.required_times);
+  PathNodes discretised = options.node_times.empty()
+                              ? discretise_initial_path(chain, task, initial, options.nodes, options.required_times)
+                              : discretise_initial_path_at(chain, task, initial, options.node_times);
   std::vector<double> times = std::move(discretised.times);
   int k = static_cast<int>(times.size());
   std::vector<JointVector> node_q;
@@ -136,8 +149,15 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       const auto& p = problem.node_path(i);
       const bool upper = std::abs(r.u[v] - p.upper_bound()) < std::abs(r.u[v] - p.lower_bound());
       const auto& stop = upper ? p.upper_stop() : p.lower_stop();
-      if (stop.reason == selfmotion::StopReason::kMaxArcLength) touched_s = true;
-      else out.nodes_at_bound.push_back(times[static_cast<size_t>(i)]);
+      if (stop.reason == selfmotion::StopReason::kMaxArcLength) {
+        touched_s = true;
+      } else {
+        out.nodes_at_bound.push_back(times[static_cast<size_t>(i)]);
+        // a re-trace must not start on the bound itself (a singular configuration has no unique
+        // tangent): keep the node a hair inside its path
+        const double inside = 1e-6 * p.length();
+        node_q[static_cast<size_t>(i)] = p.configuration(upper ? r.u[v] - inside : r.u[v] + inside);
+      }
       if (stop.reason == selfmotion::StopReason::kSingularity) at_bifurcation = true;
     }
     if (touched_s && out.recentrings < options.max_recentrings) {

@@ -20,6 +20,9 @@ struct DeformOptions {
   PathBoundary boundary = PathBoundary::kFree;
   int nodes = 21;                       ///< initial k (uniform in t)
   std::vector<double> required_times;   ///< node times added to the uniform ones: bifurcation-branch crossings
+  /// Explicit initial node times (increasing, from 0 to 1); when given they replace `nodes` and
+  /// `required_times` (the bb-algorithm places nodes per sub-task).
+  std::vector<double> node_times;
   double arc_half_width = 1.0;          ///< s: each node's self-motion path spans at most [-s, s]
   double task_error_threshold = 1e-9;   ///< of (3.14), the integral of |x - f(q)|^2 (thesis: 1e-9)
   int max_refinements = 4;              ///< doublings of the nodes
@@ -64,6 +67,10 @@ struct PathNodes {
 
 /// Deforms `initial` (samples with t from 0 to 1 realising the task) into a locally optimal path in
 /// its homotopy class. Throws bb::InvalidInput for an initial path that does not span [0, 1].
+/// The same at explicit node times (increasing, the first 0 and the last 1).
+[[nodiscard]] PathNodes discretise_initial_path_at(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                                                   const std::vector<instant::PathSample>& initial, std::vector<double> times);
+
 [[nodiscard]] DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                                         const std::vector<instant::PathSample>& initial, const DeformOptions& options = {});
 
