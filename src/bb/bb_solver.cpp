@@ -4,8 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <map>
+#include <set>
 
 #include "bb/route_search.hpp"
 
@@ -78,17 +78,7 @@ class Joiner {
         }
         if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
       }
-      if (!seg) {
-        if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "join: sub-task %d (%s) failed, class %d->%d (%d,%d)\n", k + 1, path.empty() ? "first" : k == K - 1 ? "last" : "middle", d.key.from, d.key.to, d.key.crossings[0], d.key.crossings[1]);
-        return std::nullopt;
-      }
-      if (std::getenv("BBPLAN_DEBUG")) {
-        for (size_t i = 1; i < seg->size(); ++i) {
-          const double dq = ((*seg)[i].q - (*seg)[i - 1].q).norm();
-          if (dq > 0.3 || (*seg)[i].t < (*seg)[i - 1].t) std::fprintf(stderr, "join seg %d: jump %g at t %g -> %g\n", k, dq, (*seg)[i - 1].t, (*seg)[i].t);
-        }
-        if (!path.empty()) std::fprintf(stderr, "join seg %d: start gap %g\n", k, (seg->front().q - path.back().q).norm());
-      }
+      if (!seg) return std::nullopt;
       append(path, *seg);
     }
     return path;
@@ -191,6 +181,42 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   out.stop_reason = "culled: every class left has a lower bound above the best cost";
   std::vector<RoadmapEdge> route;
   double lb = 0.0;
+  std::set<std::vector<RoadmapEdge>> primed;  // classes whose optimum the priming found
+  if (options.prime_upper_bound > 0) {
+    const auto tp = Clock::now();
+    const auto& starts = roadmap.node_paths.front();
+    for (int i = 0; i < options.prime_upper_bound; ++i) {
+      const auto& start = starts[static_cast<size_t>(i) % starts.size()];
+      const double f = (i / static_cast<int>(starts.size()) + 0.5) /
+                       std::ceil(static_cast<double>(options.prime_upper_bound) / static_cast<double>(starts.size()));
+      const auto initial = free_path(problem, 0.0, start.configuration(start.lower_bound() + f * start.length()), 1.0);
+      if (!initial) continue;
+      deform::DeformOutcome r;
+      try {
+        r = deform::deform_path(chain, task, *initial, complete);
+      } catch (const InvalidInput&) {
+        continue;
+      }
+      ++out.complete_deformations;
+      const auto deformed_route = r.converged && r.stayed_in_class ? problem.route_of(r.path) : std::nullopt;
+      if (!deformed_route) continue;
+      LocalOptimum o{problem.route_text(*deformed_route), {}, r.cost, 0.0, r.path};
+      for (const auto& e : *deformed_route) {
+        o.edges.push_back(roadmap.graph->graph()[e].number);
+        o.lower_bound += weight(e);
+      }
+      if (std::any_of(out.local_optima.begin(), out.local_optima.end(), [&](const auto& x) {
+            return x.route == o.route && std::abs(x.cost - o.cost) <= options.subtask.optimum_tolerance * std::max(1.0, o.cost);
+          }))
+        continue;
+      primed.insert(*deformed_route);
+      if (r.cost < out.best_cost) out.best_cost = r.cost, out.best_path = r.path, out.best_route = o.route;
+      out.local_optima.push_back(std::move(o));
+    }
+    out.seconds.deformation += since(tp);
+    report("step 5", "primed upper bound " + std::to_string(out.best_cost) + " from " +
+                         std::to_string(options.prime_upper_bound) + " instantaneous paths");
+  }
   while (true) {
     const double next_lb = queue.peek_lower_bound();
     if (!std::isfinite(next_lb)) {
@@ -219,29 +245,18 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
         if (!joiner.unavailable()) ++out.initial_path_failures;
         continue;
       }
-      if (const char* dump = std::getenv("BBPLAN_DUMP")) {
-        FILE* f = std::fopen(dump, "w");
-        for (const auto& smp : *initial) std::fprintf(f, "%.10f %.10f %.10f %.10f\n", smp.t, smp.q[0], smp.q[1], smp.q[2]);
-        std::fclose(f);
-      }
       const auto td = Clock::now();
       deform::DeformOutcome r;
       try {
         r = deform::deform_path(chain, task, *initial, complete);
-      } catch (const InvalidInput& e) {
-        if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "complete deformation threw: %s\n", e.what());
+      } catch (const InvalidInput&) {
         out.seconds.deformation += since(td);
         continue;
       }
       out.seconds.deformation += since(td);
       ++out.complete_deformations;
-      if (std::getenv("BBPLAN_DEBUG"))
-        std::fprintf(stderr, "complete: %s converged %d cost %g -> %g nodes %d iter %d stayed %d %.2f s status %s\n",
-                     problem.route_text(route).c_str(), r.converged, r.cost_initial, r.cost, r.nodes, r.iterations,
-                     r.stayed_in_class, r.seconds, r.status.c_str());
       if (!r.converged) continue;
       const auto deformed_route = problem.route_of(r.path);
-      if (std::getenv("BBPLAN_DEBUG") && deformed_route) std::fprintf(stderr, "  deformed route %s\n", problem.route_text(*deformed_route).c_str());
       if (!r.stayed_in_class || !deformed_route || *deformed_route != route) {
         ++out.left_class;
         continue;

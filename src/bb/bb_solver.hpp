@@ -28,6 +28,9 @@ struct BbOptions {
   int initial_paths_per_class = 1;       ///< Step 4 variants per route: parities, then second-best optima
   double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
   long max_deformed_classes = 0;         ///< 0: no limit
+  /// Before Step 5, deform the instantaneous paths from this many equally spaced start configurations
+  /// and use the best as the first upper bound (0: start from the cheapest route, as the thesis)
+  int prime_upper_bound = 4;
   bool cull = true;                      ///< false: deform every class (all local optima of a small task)
   long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
   bool progress = false;                 ///< report on stderr

@@ -7,8 +7,6 @@
 #include <map>
 #include <limits>
 #include <tuple>
-#include <cstdio>
-#include <cstdlib>
 
 namespace bb::global {
 namespace {
@@ -80,10 +78,7 @@ std::optional<Samples> connect_subtask(GlobalProblem& problem, int k, const Join
       if (end_shift.size() == target.size()) target += end_shift;
     }
     const auto r = planner.connect(t, q, t_next, target);
-    if (!r.met) {
-      if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "connect k %d seg %d: %s gap %g\n", k, i, r.message.c_str(), r.gap);
-      return std::nullopt;
-    }
+    if (!r.met) return std::nullopt;
     append(out, r.samples);
     t = t_next;
     q = r.samples.back().q;
@@ -145,16 +140,12 @@ int passes(double th0, double th1, double a) {
 std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
                                      const std::array<int, 2>& crossings, double end_fraction) {
   const auto& s = problem.subtask(k);
-  auto fail = [&](const char* where) -> std::optional<Samples> {
-    if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "sweep k %d failed at %s\n", k, where);
-    return std::nullopt;
-  };
-  if (problem.model.connection_paths(s.sheet) == 0) return fail("1");
+  if (problem.model.connection_paths(s.sheet) == 0) return std::nullopt;
   const double dt = s.t1 - s.t0;
   const double t_a = s.t0 + end_fraction * dt, t_b = s.t1 - end_fraction * dt;
   const auto head = free_path(problem, s.t0, qa, t_a);
   auto tail = free_path(problem, s.t1, qb, t_b);
-  if (!head || !tail) return fail("2");
+  if (!head || !tail) return std::nullopt;
   const JointVector q1 = head->back().q, q2 = tail->front().q;
   // the circle both free ends lie on: in C2 one per connection path (cylinder), in C1 one for both
   const int paths = problem.model.connection_paths(s.sheet);
@@ -163,7 +154,7 @@ std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointV
   for (int j = 0; j < (paths >= 2 && problem.model.manifold_count(s.sheet) == 2 ? 2 : 1); ++j) {
     auto a = circle_at(problem, s.sheet, j, t_a);
     auto b = circle_at(problem, s.sheet, j, t_b);
-    if (!a || !b) return fail("3");
+    if (!a || !b) return std::nullopt;
     if (a->path.project(q1).distance < 1e-5 && b->path.project(q2).distance < 1e-5) {
       landmark = j;
       c1 = std::move(a);
@@ -171,7 +162,7 @@ std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointV
       break;
     }
   }
-  if (!c1) return fail("4");  // the ends lie on different cylinders
+  if (!c1) return std::nullopt;  // the ends lie on different cylinders
   const bool two_landmarks = c1->psi_other >= 0 && c2->psi_other >= 0;
   const double th1 = c1->theta(q1);
   const double th2_base = c2->theta(q2);
@@ -184,7 +175,7 @@ std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointV
     if (two_landmarks) h[static_cast<size_t>(1 - landmark)] = passes(th1, th, kPi);
     if (h == crossings) th2 = th;
   }
-  if (!th2) return fail("5");
+  if (!th2) return std::nullopt;
   const int n = std::max(2, static_cast<int>(std::ceil(std::abs(*th2 - th1) / (kPi / 6))));
   instant::BidirectionalOptions bo;
   bo.criterion = problem.criterion;
@@ -200,12 +191,12 @@ std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointV
     } else {
       const double th = th1 + (*th2 - th1) * j / n;
       const auto cj = circle_at(problem, s.sheet, landmark, tj);
-      if (!cj) return fail("6");
+      if (!cj) return std::nullopt;
       Circle c = std::move(*cj);
       target = lift_near(c.at(th), q, problem.angles());
     }
     const auto r = planner.connect(t, q, tj, target);
-    if (!r.met) return fail("7");
+    if (!r.met) return std::nullopt;
     append(out, r.samples);
     q = r.samples.back().q;
     t = tj;
@@ -291,20 +282,16 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
     deform::DeformOutcome r;
     try {
       r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d);
-    } catch (const InvalidInput& e) {
-      if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "deformation threw: %s\n", e.what());
+    } catch (const InvalidInput&) {
       ++stats.not_converged;
       return;
     }
     if (!r.converged) {
-      if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "not converged: %s cost %g nodes %d iter %d task error %g refinements %d recentrings %d\n", r.status.c_str(), r.cost, r.nodes, r.iterations, r.task_error, r.refinements, r.recentrings);
       ++stats.not_converged;
       return;
     }
-    if (std::getenv("BBPLAN_DEBUG")) std::fprintf(stderr, "deformed k %d (%d,%d): cost %g nodes %d iter %d recentrings %d refinements %d %.3f s\n", k, c.key.crossings[0], c.key.crossings[1], r.cost / dt, r.nodes, r.iterations, r.recentrings, r.refinements, r.seconds);
     Samples path = from_window(r.path, s.t0, s.t1);
     if (!r.stayed_in_class || !(problem.classify(k, path) == c.key)) {
-      if (std::getenv("BBPLAN_DEBUG")) { const auto cc = problem.classify(k, path); std::fprintf(stderr, "left: stayed %d, %d->%d (%d,%d) from %d->%d (%d,%d) cost %g status %s\n", r.stayed_in_class, cc.from, cc.to, cc.crossings[0], cc.crossings[1], c.key.from, c.key.to, c.key.crossings[0], c.key.crossings[1], r.cost, r.status.c_str()); }
       ++stats.left_class;
       return;
     }

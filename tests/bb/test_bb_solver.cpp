@@ -1,10 +1,17 @@
-// The bb-algorithm (Sec. 3.3) on the small tasks of Sec. 3.7.2.
+// The bb-algorithm (Sec. 3.3) and its baselines on the small tasks of Sec. 3.7.2: the sweep seeds
+// every class of Task 3's C1 roadmap (Table 3.2); on Task 2 every class is deformed, two local optima
+// share a class (Fig. 3.12), every lower bound holds, and neither baseline beats the bb-algorithm.
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <cstdlib>
+#include <algorithm>
+#include <map>
+#include <random>
+#include <set>
 
 #include "bb/bb_solver.hpp"
+#include "bb/dynamic_programming.hpp"
+#include "bb/multistart.hpp"
+#include "bb/route_search.hpp"
 #include "io/config.hpp"
 #include "roadmap/planar_three_r_bifurcations.hpp"
 
@@ -15,82 +22,130 @@ io::Config load(const std::string& name) {
   return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/" + name + ".yaml");
 }
 
-TEST(BbSolver, TaskTwo) {
-  const auto config = load("ch3_task2");
+TEST(RouteQueue, PopsEveryRouteOnceInIncreasingLowerBound) {
+  std::vector<roadmap::SubtaskPlacement> s;
+  for (const auto& [kind, w] : std::vector<std::pair<roadmap::SubtaskKind, int>>{
+           {roadmap::SubtaskKind::kStart, 1}, {roadmap::SubtaskKind::kCoregular, 2}, {roadmap::SubtaskKind::kCoregular, 1},
+           {roadmap::SubtaskKind::kTerminal, 1}}) {
+    auto r = roadmap::make_subtask_roadmap(kind, w);
+    std::vector<int> a(static_cast<size_t>(r.start_nodes)), b(static_cast<size_t>(r.end_nodes));
+    for (size_t i = 0; i < a.size(); ++i) a[i] = static_cast<int>(i);
+    for (size_t i = 0; i < b.size(); ++i) b[i] = static_cast<int>(i);
+    s.push_back({r, a, b});
+  }
+  const roadmap::BbRoadmap g(s, {0.0, 0.25, 0.5, 0.75, 1.0});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::map<RoadmapEdge, double> w;
+  for (const auto e : boost::make_iterator_range(boost::edges(g.graph()))) w[e] = u(rng);
+  RouteQueue q(g, [&](const RoadmapEdge& e) { return w.at(e); });
+  std::vector<RoadmapEdge> route;
+  double lb = 0.0, previous = -1.0;
+  std::set<std::vector<RoadmapEdge>> seen;
+  while (q.next(route, lb)) {
+    ASSERT_EQ(route.size(), 4u);
+    double sum = 0.0;
+    for (const auto& e : route) sum += w.at(e);
+    EXPECT_NEAR(lb, sum, 1e-12);
+    EXPECT_GE(lb, previous - 1e-12);
+    previous = lb;
+    EXPECT_TRUE(seen.insert(route).second);
+  }
+  EXPECT_EQ(seen.size(), g.count_classes_by_traversal());  // 2 * 3 * 5 = 30
+  EXPECT_EQ(seen.size(), 30u);
+}
+
+TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
+  const auto config = load("ch3_task3");
   const roadmap::PlanarThreeRBifurcations model(*config.chain, config.task->space());
-  BbOptions o;
-  o.deform = config.deform;
-  o.deform.criterion = config.planner.criterion;
-  o.initial_paths_per_class = 4;
-  o.cull = false;
-  o.progress = true;
-  const BbResult r = solve(*config.chain, *config.task, model, o);
-  std::printf("best %.6f route %s classes %lu promising %lu deformed %ld failures %ld left %ld gap %.4g\n", r.best_cost,
-              r.best_route.c_str(), (unsigned long)r.homotopy_classes, (unsigned long)r.promising_classes, r.deformed_classes,
-              r.initial_path_failures, r.left_class, r.gap);
-  for (const auto& s : r.subtasks)
-    std::printf("  %s [%.3f %.3f] classes %d seeded %d optimum %d optima %d best %.5f\n", s.label.c_str(), s.t0, s.t1, s.classes,
-                s.seeded, s.with_optimum, s.optima, s.best);
-  for (const auto& l : r.local_optima) std::printf("  optimum %.6f (lb %.6f) %s\n", l.cost, l.lower_bound, l.route.c_str());
-  std::printf("stats attempts %ld seeds %ld cycles %ld deformations %ld left %ld nc %ld; seconds %.2f %.2f %.2f %.2f %.2f total %.2f\n",
-              r.subtask_stats.attempts, r.subtask_stats.seeds, r.subtask_stats.cycles, r.subtask_stats.deformations,
-              r.subtask_stats.left_class, r.subtask_stats.not_converged, r.seconds.roadmap, r.seconds.seeds,
-              r.seconds.subtask_deformation, r.seconds.join, r.seconds.deformation, r.seconds.total);
+  const auto rm = roadmap::build_roadmap(*config.chain, *config.task, model);
+  ASSERT_EQ(rm.subtasks.size(), 1u);
+  ASSERT_EQ(rm.graph->subtasks()[0].roadmap.label(), "C1");
+  GlobalProblem p(*config.chain, *config.task, model, rm, config.planner.criterion);
+  const auto& g = rm.graph->graph();
+  int found = 0;
+  for (int a = 0; a < 2; ++a) {
+    const auto& start = rm.node_paths[0][static_cast<size_t>(a)];
+    const JointVector qa = start.configuration(start.lower_bound() + 0.5 * start.length());
+    for (const auto e : boost::make_iterator_range(boost::out_edges(rm.graph->vertex(0, a), g))) {
+      const int b = g[boost::target(e, g)].branch;
+      const auto& end = rm.node_paths[1][static_cast<size_t>(b)];
+      const JointVector qb = end.configuration(end.lower_bound() + 0.5 * end.length());
+      const auto path = sweep_subtask(p, 0, qa, qb, g[e].crossings);
+      ASSERT_TRUE(path.has_value()) << "edge " << g[e].number;
+      const auto c = p.classify(0, *path);
+      EXPECT_EQ(c.from, a);
+      EXPECT_EQ(c.to, b);
+      EXPECT_EQ(c.crossings, g[e].crossings) << "edge " << g[e].number;
+      EXPECT_LT(c.start_distance, 1e-6);
+      EXPECT_LT(c.end_distance, 1e-5);
+      ++found;
+    }
+  }
+  EXPECT_EQ(found, 10);  // Table 3.2
+}
+
+class TaskTwo : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    config_ = new io::Config(load("ch3_task2"));
+    model_ = new roadmap::PlanarThreeRBifurcations(*config_->chain, config_->task->space());
+    BbOptions o = config_->bb;
+    o.cull = false;  // deform every class: all local optima (Fig. 3.12)
+    o.initial_paths_per_class = 4;
+    result_ = new BbResult(solve(*config_->chain, *config_->task, *model_, o));
+  }
+  static void TearDownTestSuite() {
+    delete result_;
+    delete model_;
+    delete config_;
+  }
+  static io::Config* config_;
+  static roadmap::PlanarThreeRBifurcations* model_;
+  static BbResult* result_;
+};
+io::Config* TaskTwo::config_ = nullptr;
+roadmap::PlanarThreeRBifurcations* TaskTwo::model_ = nullptr;
+BbResult* TaskTwo::result_ = nullptr;
+
+TEST_F(TaskTwo, EveryClassIsDeformedAndTwoOptimaShareAClass) {
+  const BbResult& r = *result_;
+  EXPECT_EQ(r.homotopy_classes, 6u);  // S1 (2 routes) x C2 (3 per node) x T1
+  EXPECT_EQ(r.homotopy_classes_traversal, 6u);
+  EXPECT_EQ(r.deformed_classes, 6);
+  EXPECT_EQ(r.initial_path_failures, 0);
+  EXPECT_EQ(r.left_class, 0);
+  for (const auto& s : r.subtasks) EXPECT_EQ(s.with_optimum, s.classes) << s.label;
+  std::map<std::string, int> per_class;
+  for (const auto& o : r.local_optima) ++per_class[o.route];
+  EXPECT_EQ(per_class.size(), 6u);  // an optimum in every class
+  EXPECT_TRUE(std::any_of(per_class.begin(), per_class.end(), [](const auto& c) { return c.second >= 2; }))
+      << "Fig. 3.12: two locally optimal paths in one class";
+  EXPECT_TRUE(r.certified);
+  EXPECT_DOUBLE_EQ(r.best_cost, r.local_optima.front().cost);
+}
+
+TEST_F(TaskTwo, LowerBoundsHold) {
+  // the sum of free-end sub-task optima is below every complete path of the class (tolerance: the
+  // deformations converge to 1e-8 relative; 1e-6 covers the quadrature of the two discretisations)
+  for (const auto& o : result_->local_optima) EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+}
+
+TEST_F(TaskTwo, NeitherBaselineBeatsTheBbAlgorithm) {
+  MultistartOptions ms;
+  ms.seeds = 8;
+  const auto m = multistart(*config_->chain, *config_->task, *model_, config_->bb, ms);
+  ASSERT_GT(m.deformed, 0);
+  EXPECT_GE(m.best_cost, result_->best_cost * (1 - 1e-6));
+  EXPECT_LE(m.distinct_optima.size(), 8u);
+  DpOptions dp;
+  dp.times = 41;
+  dp.spacing = 0.05;
+  const auto d = dynamic_programming(*config_->chain, *config_->task, *model_, config_->bb, dp);
+  ASSERT_TRUE(d.deformed);
+  EXPECT_GE(d.cost, result_->best_cost * (1 - 1e-6));
+  EXPECT_LE(d.cost, d.grid_cost * (1 + 0.05));  // deforming the grid path does not make it worse (grid error ~ spacing^2)
 }
 
 }  // namespace
-}  // namespace bb::global
-namespace bb::global {
-TEST(BbDebug, SubtaskOptima) {
-  const auto config = io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch3_general.yaml");
-  const roadmap::PlanarThreeRBifurcations model(*config.chain, config.task->space());
-  const auto rm = roadmap::build_roadmap(*config.chain, *config.task, model);
-  GlobalProblem p(*config.chain, *config.task, model, rm, config.planner.criterion);
-  SubtaskSearchOptions so;
-  if (const char* n = std::getenv("NODES")) so.nodes = std::atoi(n);
-  SubtaskSearchStats st;
-  for (int k = 2; k < 3; ++k) {
-    auto cls = seed_subtask(p, k, so, st);
-    deform_subtask(p, k, cls, so, config.deform, st);
-    std::printf("attempts %ld seeds %ld cycles %ld deformations %ld left %ld nc %ld seed s %.2f deform s %.2f\n", st.attempts, st.seeds, st.cycles, st.deformations, st.left_class, st.not_converged, st.seed_seconds, st.deform_seconds);
-    for (const auto& e : rm.graph->subtasks()[k].roadmap.edges) std::printf("edge %d: %d->%d (%d,%d)  maps %d%d %d%d\n", e.number, e.from, e.to, e.crossings[0], e.crossings[1], rm.graph->subtasks()[k].start_map[0], rm.graph->subtasks()[k].start_map[1], rm.graph->subtasks()[k].end_map[0], rm.graph->subtasks()[k].end_map[1]);
-    for (const auto& c : cls) {
-      std::printf("k %d class %d->%d (%d,%d) edge %d seeds %zu:", k, c.key.from, c.key.to, c.key.crossings[0], c.key.crossings[1],
-                  c.key.edge_number, c.seeds.size());
-      for (const auto& o : c.optima) std::printf(" %.8f", o.cost);
-      std::printf("\n");
-    }
-  }
-}
-}  // namespace bb::global
-namespace bb::global {
-TEST(BbDebug, DoubleVia) {
-  const auto config = io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch3_general.yaml");
-  const roadmap::PlanarThreeRBifurcations model(*config.chain, config.task->space());
-  const auto rm = roadmap::build_roadmap(*config.chain, *config.task, model);
-  GlobalProblem p(*config.chain, *config.task, model, rm, config.planner.criterion);
-  const int k = 2;
-  std::printf("shifts %zu\n", p.period_shifts(k).size());
-  for (auto& s : p.period_shifts(k)) std::printf("  shift %g %g %g\n", s[0], s[1], s[2]);
-  const auto& a = rm.node_paths[k][0];
-  const auto& b = rm.node_paths[k + 1][0];
-  const JointVector qa = a.configuration(a.lower_bound() + 0.5 * a.length());
-  const JointVector qb = b.configuration(b.lower_bound() + 0.5 * b.length());
-  std::vector<JointVector> shifts{JointVector()};
-  for (auto& s : p.period_shifts(k)) shifts.push_back(s), shifts.push_back(-s);
-  for (const std::vector<int> plan : {std::vector<int>{}, {0}, {1}, {0, 1}, {1, 0}})
-    for (size_t sh = 0; sh < shifts.size(); ++sh) {
-      const auto path = connect_subtask(p, k, qa, qb, plan, shifts[sh]);
-      if (!path) {
-        std::printf("plan %zu shift %zu: failed\n", plan.size() ? plan[0] * 10 + (plan.size() > 1 ? plan[1] : 9) : 99, sh);
-        continue;
-      }
-      const auto c = p.classify(k, *path);
-      auto cr = roadmap::connection_crossings(model, rm.subtasks[k].sheet, *config.task, p.tracer, *path, rm.subtasks[k].t0, rm.subtasks[k].t1);
-      std::printf("plan %zu shift %zu: %d->%d (%d,%d) edge %d crossings:", plan.size() ? plan[0] * 10 + (plan.size() > 1 ? plan[1] : 9) : 99, sh,
-                  c.from, c.to, c.crossings[0], c.crossings[1], c.edge_number);
-      for (auto& x : cr) std::printf(" [%.3f p%d %+d]", x.t, x.path, x.sign);
-      std::printf("\n");
-    }
-}
 }  // namespace bb::global
