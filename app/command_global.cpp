@@ -115,6 +115,8 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"complete_deformations", r.complete_deformations},
       {"initial_path_failures", r.initial_path_failures},
       {"left_class", r.left_class},
+      {"culled_by_pair_bounds", r.culled_by_pair_bounds},
+      {"pair_bounds", {{"computed", r.pair_bounds_computed}, {"failed", r.pair_bounds_failed}}},
       {"lower_bound", finite_or_null(r.lower_bound_not_deformed)},
       {"gap", r.gap},
       {"certified", r.certified},
@@ -124,6 +126,7 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"subtask_search", {{"attempts", st.attempts}, {"seeds", st.seeds}, {"cycles", st.cycles},
                           {"deformations", st.deformations}, {"left_class", st.left_class}, {"not_converged", st.not_converged}}},
       {"seconds", {{"roadmap", r.seconds.roadmap}, {"seeds", r.seconds.seeds}, {"subtask_deformation", r.seconds.subtask_deformation},
+                   {"pair_bounds", r.seconds.pair_bounds},
                    {"join", r.seconds.join}, {"deformation", r.seconds.deformation}, {"total", r.seconds.total}}}};
   add_provenance(summary, config, config_path);
   std::vector<std::pair<std::string, std::string>> files{{"best_path.csv", csv(config, r.best_path)}};

@@ -21,3 +21,8 @@ start:
   projection_tolerance: 10
 planner:
   criterion: actuator
+bb:
+  time_budget: 3600           # seconds; the result reports the gap to the classes left
+dp:
+  times: 201
+  spacing: 0.02

@@ -13,3 +13,6 @@ start:
   projection_tolerance: 10
 planner:
   criterion: actuator
+bb:
+  cull: false                 # deform every class: all locally optimal paths (Fig. 3.12)
+  initial_paths_per_class: 4

@@ -25,13 +25,16 @@ struct BbOptions {
   SubtaskSearchOptions subtask;
   deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
   int complete_nodes_per_subtask = 12;   ///< Step 5 nodes in each sub-task, at least (Sec. 3.6 step 1)
-  int initial_paths_per_class = 1;       ///< Step 4 variants per route: parities, then second-best optima
+  int initial_paths_per_class = 1;
+  double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
+  double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join       ///< Step 4 variants per route: parities, then second-best optima
   double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
   long max_deformed_classes = 0;         ///< 0: no limit
   /// Before Step 5, deform the instantaneous paths from this many equally spaced start configurations
   /// and use the best as the first upper bound (0: start from the cheapest route, as the thesis)
   int prime_upper_bound = 4;
-  bool cull = true;                      ///< false: deform every class (all local optima of a small task)
+  bool cull = true;
+  bool pair_bounds = true;               ///< cull by the bounds of consecutive sub-task pairs too (our addition)                      ///< false: deform every class (all local optima of a small task)
   long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
   bool progress = false;                 ///< report on stderr
   double progress_interval = 2.0;        ///< seconds between reports
@@ -57,7 +60,7 @@ struct SubtaskReport {
 };
 
 struct StepSeconds {
-  double roadmap = 0, seeds = 0, subtask_deformation = 0, join = 0, deformation = 0, total = 0;
+  double roadmap = 0, seeds = 0, subtask_deformation = 0, pair_bounds = 0, join = 0, deformation = 0, total = 0;
 };
 
 struct BbResult {
@@ -72,6 +75,8 @@ struct BbResult {
   long complete_deformations = 0;
   long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
   long left_class = 0;                           ///< complete deformations that ended in another class
+  long culled_by_pair_bounds = 0;                ///< classes taken from the queue and culled by their pair bound
+  long pair_bounds_computed = 0, pair_bounds_failed = 0;  ///< pair optima (failed: the sum of the singles stands)
   double lower_bound_not_deformed = std::numeric_limits<double>::infinity();
   double gap = 0.0;                              ///< best_cost - lower_bound_not_deformed
   bool certified = false;                        ///< gap <= 0: no class left can beat best_cost

@@ -13,7 +13,7 @@ namespace bb::global {
 
 struct MultistartOptions {
   int seeds = 1000;
-  double optimum_tolerance = 1e-6;  ///< relative cost difference of two optima in one class
+  double optimum_tolerance = 1e-3;  ///< relative cost difference of two optima in one class (the deformation's discretisation moves costs by ~1e-4)
   double time_budget = std::numeric_limits<double>::infinity();
   bool progress = false;
   void validate() const;

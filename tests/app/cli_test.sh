@@ -89,5 +89,28 @@ expect_error "missing file" "" '^bbplan: error: .*expected a YAML mapping'
 "$bbplan" instantaneous "$work/does-not-exist.yaml" --out "$work/x" 2>"$work/x.err"; [ $? -eq 2 ] && grep -q "cannot open" "$work/x.err" && ok || bad "missing config file"
 "$bbplan" eval "$base" --q 1,2 2>"$work/e.err" >/dev/null; [ $? -eq 2 ] && grep -q -- "--q: expected 6" "$work/e.err" && ok || bad "eval with a short --q: $(cat "$work/e.err")"
 
+# 5. global planning (Ch. 3): roadmap, solve, and the two baselines
+gen="$src/experiments/ch3_general.yaml"
+t2="$src/experiments/ch3_task2.yaml"
+"$bbplan" roadmap "$gen" --out "$work/rm" 2>/dev/null && ok || bad "roadmap run"
+[ "$(json_get "$work/rm/summary.json" "(d['homotopy_classes'], d['homotopy_classes_traversal'], len(d['coregular_times']), d['nodes'], d['edges'])")" = "(4556250, 4556250, 12, 26, 90)" ] && ok || bad "roadmap counts: $(head -c 300 "$work/rm/summary.json")"
+[ "$(json_get "$work/rm/summary.json" "' '.join(d['subtasks'])")" = "S1 C2 C1 C2 C1 C2 C1 C2 C1 C2 C1 C2 T1" ] && ok || bad "roadmap sub-tasks"
+grep -q "^digraph" "$work/rm/roadmap.dot" && head -1 "$work/rm/node_paths.csv" | grep -q "^layer,branch,t,psi,q1,q2,q3" && ok || bad "roadmap.dot / node_paths.csv"
+"$bbplan" solve "$t2" --out "$work/solve" --quiet 2>/dev/null && ok || bad "solve run"
+[ "$(json_get "$work/solve/summary.json" "all(k in d for k in ['best_cost', 'homotopy_classes', 'promising_classes', 'deformed_classes', 'lower_bound', 'local_optima', 'seconds', 'gap', 'certified'])")" = True ] && ok || bad "solve summary keys"
+[ "$(json_get "$work/solve/summary.json" "(d['homotopy_classes'], d['certified'], d['best_cost'] == min(o['cost'] for o in d['local_optima']), 'total' in d['seconds'])")" = "(6, True, True, True)" ] && ok || bad "solve summary: $(head -c 400 "$work/solve/summary.json")"
+head -1 "$work/solve/best_path.csv" | grep -q "^t," && ok || bad "solve best_path.csv"
+"$bbplan" multistart "$t2" --seeds 4 --out "$work/ms" --quiet 2>/dev/null && ok || bad "multistart run"
+[ "$(json_get "$work/ms/summary.json" "(d['seeds'], len(d['costs']) <= 4, d['best_cost'] >= $(json_get "$work/solve/summary.json" "d['best_cost']") * (1 - 1e-6), len(d['distinct_optima']) >= 1)")" = "(4, True, True, True)" ] && ok || bad "multistart summary: $(head -c 300 "$work/ms/summary.json")"
+printf '%s\ndp: {times: 21, spacing: 0.08}\n' "$(cat "$t2")" >"$work/dp.yaml"
+"$bbplan" dp "$work/dp.yaml" --out "$work/dp" 2>/dev/null && ok || bad "dp run"
+[ "$(json_get "$work/dp/summary.json" "(d['times'], d['best_cost'] > 0, d['grid_cost'] > 0, 'deformed' in d['costs'])")" = "(21, True, True, True)" ] && ok || bad "dp summary: $(head -c 300 "$work/dp/summary.json")"
+expect_cli_error "solve without a bifurcation model" '^bbplan: error: roadmap: no bifurcation model for a 5-joint chain' "$bbplan" solve "$src/experiments/ch2_5r_particle_actuator.yaml" --out "$work/x7"
+printf '%s\nbb: {samples_per_nodes: 3}\n' "$(cat "$t2")" >"$work/badbb.yaml"
+expect_cli_error "unknown bb key" '^bbplan: error: bb.samples_per_nodes: unknown key' "$bbplan" solve "$work/badbb.yaml" --out "$work/x8"
+printf '%s\ndeform: {boundary: fixed}\n' "$(cat "$t2")" >"$work/fixed.yaml"
+expect_cli_error "solve with fixed ends" '^bbplan: error: deform.boundary: the bb-algorithm supports free task ends' "$bbplan" solve "$work/fixed.yaml" --out "$work/x9"
+[ -e "$work/x9/summary.json" ] && bad "a refused solve wrote a summary" || ok
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,0 +1,120 @@
+"""Figures of the bb-algorithm (Sec. 3.7) from bbplan's own outputs.
+
+usage: ch3_bb_figures.py RESULTS_DIR FIGURES_DIR
+
+RESULTS_DIR (out/ch3 of scripts/reproduce) holds task2_surface/surface.csv and task2_solve/
+(bbplan solve with every class deformed: summary.json, optimum_N.csv) for Fig. 3.12's local optima;
+when general_solve/ and general_multistart/ exist (BBPLAN_LONG=1 scripts/reproduce) also the
+stroboscopic comparison of Fig. 3.14 and the cost rates of Fig. 3.15.
+"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+LINKS = np.array([0.4, 1 / 3, 4 / 15])
+RHO = np.array([1.0, 0.6, 4 / 15])  # transmission ratios (3.15): W = diag(rho^2)
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.DictReader(f))
+    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
+
+
+def wrap(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+def cost_rate(p):
+    q = np.c_[p["q1"], p["q2"], p["q3"]]
+    t = p["t"]
+    qd = np.gradient(q, t, axis=0)
+    return 0.5 * np.sum((RHO**2) * qd**2, axis=1)
+
+
+def task2_optima(results, figures):
+    surface = os.path.join(results, "task2_surface", "surface.csv")
+    summary = os.path.join(results, "task2_solve", "summary.json")
+    for p in (surface, summary):
+        if not os.path.exists(p):
+            sys.exit(f"ch3_bb_figures: {p} is missing: run scripts/reproduce first")
+    s = read_csv(surface)
+    optima = json.load(open(summary))["local_optima"]
+    fig, ax = plt.subplots(figsize=(7, 5.5))
+    ax.scatter(wrap(s["q1"]), wrap(s["q3"]), c="0.8", s=2)
+    for i, o in enumerate(optima):
+        p = read_csv(os.path.join(results, "task2_solve", f"optimum_{i + 1}.csv"))
+        ax.plot(wrap(p["q1"]), wrap(p["q3"]), ".", ms=1.5, label=f"{o['cost']:.4f}  {o['route']}")
+    ax.set_xlabel("q1 (rad, mod 2 pi)")
+    ax.set_ylabel("q3 (rad, mod 2 pi)")
+    ax.set_title("Fig. 3.12: locally optimal paths of Task 2 (every class deformed)", fontsize=10)
+    ax.legend(fontsize=6, markerscale=6, loc="lower left")
+    fig.tight_layout()
+    out = os.path.join(figures, "fig3_12_task2_local_optima.png")
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    print(out)
+
+
+def arm_points(q):
+    s = np.cumsum(q)
+    x = np.concatenate([[0], np.cumsum(LINKS * np.cos(s))])
+    y = np.concatenate([[0], np.cumsum(LINKS * np.sin(s))])
+    return x, y
+
+
+def general(results, figures):
+    runs = [("bb-algorithm", os.path.join(results, "general_solve")), ("multi-start", os.path.join(results, "general_multistart"))]
+    if not all(os.path.exists(os.path.join(d, "best_path.csv")) for _, d in runs):
+        print("ch3_bb_figures: no general_solve / general_multistart results (BBPLAN_LONG=1 scripts/reproduce): Figs. 3.14-3.15 skipped")
+        return
+    paths = [(name, read_csv(os.path.join(d, "best_path.csv")), json.load(open(os.path.join(d, "summary.json")))) for name, d in runs]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 10))
+    for col, (name, p, summ) in enumerate(paths):
+        for row, (a, b) in enumerate([(0.0, 0.5), (0.5, 1.0)]):
+            ax = axes[row][col]
+            for t in np.linspace(a, b, 13):
+                i = int(np.argmin(np.abs(p["t"] - t)))
+                x, y = arm_points(np.array([p["q1"][i], p["q2"][i], p["q3"][i]]))
+                ax.plot(x, y, "-", color=plt.cm.viridis((t - a) / (b - a)), lw=1)
+            m = (p["t"] >= a) & (p["t"] <= b)
+            tip = [arm_points(np.array([p["q1"][i], p["q2"][i], p["q3"][i]])) for i in np.where(m)[0][::5]]
+            ax.plot([x[-1] for x, _ in tip], [y[-1] for _, y in tip], "k-", lw=0.8)
+            ax.set_aspect("equal")
+            ax.set_xlim(-1, 1)
+            ax.set_ylim(-1, 1)
+            ax.set_title(f"{name}, cost {summ['best_cost']:.3f}, t in [{a}, {b}]", fontsize=9)
+    fig.suptitle("Fig. 3.14: best joint paths of the 12-crossing task")
+    fig.tight_layout()
+    out = os.path.join(figures, "fig3_14_general_stroboscopic.png")
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    print(out)
+    fig, ax = plt.subplots(figsize=(8, 4))
+    for name, p, summ in paths:
+        ax.plot(p["t"], cost_rate(p), label=f"{name} ({summ['best_cost']:.3f})")
+    ax.set_xlabel("t")
+    ax.set_ylabel("cost rate 1/2 qdot^T W qdot")
+    ax.set_yscale("log")
+    ax.legend()
+    ax.set_title("Fig. 3.15: cost rates of the best paths")
+    fig.tight_layout()
+    out = os.path.join(figures, "fig3_15_general_cost_rates.png")
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    print(out)
+
+
+if __name__ == "__main__":
+    if len(sys.argv) != 3:
+        sys.exit(__doc__)
+    os.makedirs(sys.argv[2], exist_ok=True)
+    task2_optima(sys.argv[1], sys.argv[2])
+    general(sys.argv[1], sys.argv[2])
