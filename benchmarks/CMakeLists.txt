@@ -9,3 +9,7 @@ target_compile_definitions(bench_selfmotion PRIVATE BBPLAN_SOURCE_DIR="${PROJECT
 
 add_executable(bench_deform bench_deform.cpp)
 target_link_libraries(bench_deform PRIVATE bbplan::deform benchmark::benchmark bbplan_warnings)
+
+add_executable(bench_bb bench_bb.cpp)
+target_link_libraries(bench_bb PRIVATE bbplan::bb bbplan::io benchmark::benchmark bbplan_warnings)
+target_compile_definitions(bench_bb PRIVATE BBPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
