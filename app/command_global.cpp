@@ -116,6 +116,7 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"initial_path_failures", r.initial_path_failures},
       {"left_class", r.left_class},
       {"culled_by_pair_bounds", r.culled_by_pair_bounds},
+      {"unsearched_classes", r.unsearched_classes},
       {"pair_bounds", {{"computed", r.pair_bounds_computed}, {"failed", r.pair_bounds_failed}}},
       {"lower_bound", finite_or_null(r.lower_bound_not_deformed)},
       {"gap", r.gap},

@@ -338,6 +338,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   out.stop_reason = "culled: every class left has a lower bound above the best cost";
   std::vector<RoadmapEdge> route;
   double lb = 0.0;
+  double lowest_unsearched = std::numeric_limits<double>::infinity();
   std::optional<PairBounds> pairs;
   if (options.pair_bounds && K >= 2) pairs.emplace(problem, joiner, options.subtask, options.deform, weight, options.join_fraction);
   std::set<std::vector<RoadmapEdge>> primed;  // classes whose optimum the priming found
@@ -403,6 +404,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
     ++out.deformed_classes;
     deformed_bounds.push_back(lb);
     std::vector<LocalOptimum> in_class;
+    bool searched = false;  // a deformation converged in the class
     for (int v = 0; v < options.initial_paths_per_class; ++v) {
       const auto tj = Clock::now();
       // variant 0: every sub-task optimum, rejoined around the coregular times; then Step 4's
@@ -438,6 +440,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
       auto same = [&](const LocalOptimum& o) {
         return o.route == text && std::abs(o.cost - r.cost) <= options.optimum_tolerance * std::max(1.0, r.cost);
       };
+      searched = true;
       const bool duplicate = std::any_of(in_class.begin(), in_class.end(), same) ||
                              std::any_of(out.local_optima.begin(), out.local_optima.end(), same);
       if (duplicate) continue;
@@ -451,6 +454,10 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
       in_class.push_back(std::move(o));
     }
     for (auto& o : in_class) out.local_optima.push_back(std::move(o));
+    if (!searched && !primed.count(route)) {  // not searched: it stays in the certificate
+      ++out.unsearched_classes;
+      lowest_unsearched = std::min(lowest_unsearched, lb);
+    }
     if (options.progress && since(last_report) > options.progress_interval) {
       last_report = Clock::now();
       char line[200];
@@ -464,7 +471,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
     out.pair_bounds_failed = pairs->failed();
     out.seconds.pair_bounds = pairs->seconds;
   }
-  out.lower_bound_not_deformed = queue.peek_lower_bound();
+  out.lower_bound_not_deformed = std::min(queue.peek_lower_bound(), lowest_unsearched);
   // promising: every class with a lower bound below the best cost, deformed or not
   out.promising_classes = static_cast<std::uint64_t>(
       std::count_if(deformed_bounds.begin(), deformed_bounds.end(), [&](double b) { return b < out.best_cost; }));

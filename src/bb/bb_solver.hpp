@@ -75,8 +75,11 @@ struct BbResult {
   long complete_deformations = 0;
   long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
   long left_class = 0;                           ///< complete deformations that ended in another class
+  long unsearched_classes = 0;                   ///< taken from the queue but no deformation converged in them (kept in lower_bound)
   long culled_by_pair_bounds = 0;                ///< classes taken from the queue and culled by their pair bound
   long pair_bounds_computed = 0, pair_bounds_failed = 0;  ///< pair optima (failed: the sum of the singles stands)
+  /// The smallest lower bound of the classes not searched: left in the queue or taken without a
+  /// converged deformation (their initial path failed or every deformation left the class).
   double lower_bound_not_deformed = std::numeric_limits<double>::infinity();
   double gap = 0.0;                              ///< best_cost - lower_bound_not_deformed
   bool certified = false;                        ///< gap <= 0: no class left can beat best_cost

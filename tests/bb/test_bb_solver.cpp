@@ -115,6 +115,7 @@ TEST_F(TaskTwo, EveryClassIsDeformedAndTwoOptimaShareAClass) {
   EXPECT_EQ(r.deformed_classes, 6);
   EXPECT_EQ(r.initial_path_failures, 0);
   EXPECT_EQ(r.left_class, 0);
+  EXPECT_EQ(r.unsearched_classes, 0);
   for (const auto& s : r.subtasks) EXPECT_EQ(s.with_optimum, s.classes) << s.label;
   std::map<std::string, int> per_class;
   for (const auto& o : r.local_optima) ++per_class[o.route];
