@@ -313,14 +313,17 @@ void validated(F&& f) {
 }  // namespace
 
 global::BbOptions parse_bb(const ConfigNode& n) {
-  n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "initial_paths_per_class", "cull",
-                "time_budget", "max_deformed_classes", "roadmap_seeds", "progress_interval"});
+  n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "complete_nodes_per_subtask",
+                "initial_paths_per_class", "prime_upper_bound", "cull", "time_budget", "max_deformed_classes", "roadmap_seeds",
+                "progress_interval"});
   global::BbOptions o;
   o.subtask.samples_per_node = n.get("samples_per_node", o.subtask.samples_per_node);
   o.subtask.bound_offset = n.get("bound_offset", o.subtask.bound_offset);
   o.subtask.seeds_per_class = n.get("seeds_per_class", o.subtask.seeds_per_class);
   o.subtask.nodes = n.get("subtask_nodes", o.subtask.nodes);
+  o.complete_nodes_per_subtask = n.get("complete_nodes_per_subtask", o.complete_nodes_per_subtask);
   o.initial_paths_per_class = n.get("initial_paths_per_class", o.initial_paths_per_class);
+  o.prime_upper_bound = n.get("prime_upper_bound", o.prime_upper_bound);
   if (auto c = n.find("cull")) o.cull = c->as_bool();
   o.time_budget = n.get("time_budget", o.time_budget);
   o.max_deformed_classes = n.get("max_deformed_classes", static_cast<int>(o.max_deformed_classes));
@@ -330,6 +333,8 @@ global::BbOptions parse_bb(const ConfigNode& n) {
     o.roadmap.validate();
     o.subtask.validate();
     if (o.initial_paths_per_class < 1) throw InvalidInput("bb.initial_paths_per_class: expected at least 1");
+    if (o.complete_nodes_per_subtask < 2) throw InvalidInput("bb.complete_nodes_per_subtask: expected at least 2");
+    if (o.prime_upper_bound < 0) throw InvalidInput("bb.prime_upper_bound: expected 0 or more");
     if (!(o.time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
     if (o.max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
   });

@@ -2,6 +2,7 @@
 // parses, and its table of planner defaults is the code's InstantaneousOptions{}.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -94,6 +95,46 @@ TEST(Docs, DeformDefaultsTableMatchesTheCode) {
   const deform::DeformOptions parsed = parse_deform(ConfigNode(n, "deform"));
   EXPECT_EQ(parsed.nodes, 9);
   EXPECT_EQ(parsed.optimizer, deform::Optimizer::kNloptLbfgs);
+}
+
+TEST(Docs, BbDefaultsTableMatchesTheCode) {
+  const std::string docs = read_docs();
+  const auto section = docs.find("## `bb`");
+  ASSERT_NE(section, std::string::npos);
+  const std::string table = docs.substr(section, docs.find("\n## ", section + 1) - section);
+  const global::BbOptions o;
+  const nlohmann::json defaults{{"samples_per_node", o.subtask.samples_per_node},
+                                {"bound_offset", o.subtask.bound_offset},
+                                {"seeds_per_class", o.subtask.seeds_per_class},
+                                {"subtask_nodes", o.subtask.nodes},
+                                {"complete_nodes_per_subtask", o.complete_nodes_per_subtask},
+                                {"initial_paths_per_class", o.initial_paths_per_class},
+                                {"prime_upper_bound", o.prime_upper_bound},
+                                {"cull", o.cull},
+                                {"time_budget", "none"},
+                                {"max_deformed_classes", o.max_deformed_classes},
+                                {"roadmap_seeds", o.roadmap.search.seeds},
+                                {"progress_interval", o.progress_interval}};
+  EXPECT_FALSE(std::isfinite(o.time_budget));  // "none"
+  const std::regex row("\\| `(\\w+)` \\| `?([^|`]+?)`? \\|");
+  int checked = 0;
+  std::string yaml = "{";
+  for (auto it = std::sregex_iterator(table.begin(), table.end(), row); it != std::sregex_iterator(); ++it) {
+    const std::string key = (*it)[1], value = (*it)[2];
+    ASSERT_TRUE(defaults.contains(key)) << "docs/config.md lists an unknown bb key " << key;
+    const auto& d = defaults[key];
+    if (d.is_number()) EXPECT_DOUBLE_EQ(std::stod(value), d.get<double>()) << key;
+    else if (d.is_boolean()) EXPECT_EQ(value, d.get<bool>() ? "true" : "false") << key;
+    else EXPECT_EQ(value, d.get<std::string>()) << key;
+    if (key != "time_budget") yaml += (checked ? ", " : "") + key + ": " + value;
+    ++checked;
+  }
+  EXPECT_EQ(checked, static_cast<int>(defaults.size()));
+  // every documented key is accepted by the parser, with the documented defaults
+  const global::BbOptions parsed = parse_bb(ConfigNode(YAML::Load(yaml + "}"), "bb"));
+  EXPECT_EQ(parsed.subtask.nodes, o.subtask.nodes);
+  EXPECT_EQ(parsed.prime_upper_bound, o.prime_upper_bound);
+  EXPECT_EQ(parsed.complete_nodes_per_subtask, o.complete_nodes_per_subtask);
 }
 
 }  // namespace
