@@ -165,6 +165,30 @@ class Joiner {
     return path;
   }
 
+  // A chain of sweeps: sub-task 1's optimum, then each coregular sub-task swept in its class from
+  // where the path is to the end of that sub-task's optimum, the last one a free path.
+  std::optional<Samples> sweep_chain(const std::vector<RoadmapEdge>& route) {
+    const int K = p_.subtasks();
+    Samples path;
+    for (int k = 0; k < K; ++k) {
+      const auto& d = data(k, route[static_cast<size_t>(k)]);
+      if (d.optima.empty()) return std::nullopt;
+      if (path.empty()) {
+        path = d.optima.front().path;
+        continue;
+      }
+      const auto& s = p_.subtask(k);
+      std::optional<Samples> seg;
+      if (s.start_condition >= 0 && s.end_condition >= 0)
+        seg = sweep_subtask(p_, k, path.back().q, d.optima.front().path.back().q, d.key.crossings);
+      else if (s.end_condition < 0)
+        seg = free_path(p_, s.t0, path.back().q, s.t1);
+      if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;
+      append(path, *seg);
+    }
+    return path;
+  }
+
   bool unavailable() const { return unavailable_; }  ///< the last build asked for a variant that does not exist
 
  private:
@@ -411,6 +435,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
       // joins of every other optimum (parities alternating, then second-best optima)
       std::optional<Samples> initial;
       if (v == 0) initial = joiner.join_all(route, options.join_fraction);
+      if (v == 0 && !initial) initial = joiner.sweep_chain(route);
       if (v > 0 || !initial) {
         const int w = v == 0 ? 0 : v - 1;
         initial = joiner.build(route, w % 2 == 0 ? preferred_parity : 1 - preferred_parity, w / 2);
