@@ -7,7 +7,6 @@ RESULTS_DIR (out/ch3 of scripts/reproduce) holds task2_surface/surface.csv and t
 when general_solve/ and general_multistart/ exist (BBPLAN_LONG=1 scripts/reproduce) also the
 stroboscopic comparison of Fig. 3.14 and the cost rates of Fig. 3.15.
 """
-import csv
 import json
 import os
 import sys
@@ -18,18 +17,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ch3_figures import read_csv, wrap  # noqa: E402
+
 LINKS = np.array([0.4, 1 / 3, 4 / 15])
 RHO = np.array([1.0, 0.6, 4 / 15])  # transmission ratios (3.15): W = diag(rho^2)
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-
-
-def wrap(a):
-    return (a + np.pi) % (2 * np.pi) - np.pi
 
 
 def cost_rate(p):

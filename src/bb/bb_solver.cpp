@@ -132,11 +132,7 @@ class Joiner {
         if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
       } else {
         const JointVector target = next_start ? *next_start : d.seeds.front().back().q;
-        if (s.start_condition >= 0 && s.end_condition >= 0) {
-          seg = sweep_subtask(p_, k, path.back().q, target, d.key.crossings);
-        } else {
-          seg = connect_subtask(p_, k, path.back().q, target, {}, JointVector());
-        }
+        seg = sweep_subtask(p_, k, path.back().q, target, d.key.crossings);  // an inner sub-task: coregular at both ends
         if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
       }
       if (!seg) return std::nullopt;
@@ -356,7 +352,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   RouteQueue queue(*roadmap.graph, weight);
   Joiner joiner(problem, classes);
   const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask);
-  const int preferred_parity = K % 2 == 1 ? 0 : 0;  // K odd: sub-tasks 1, 3, ..., K use the most optima
+  const int preferred_parity = 0;  // sub-tasks 1, 3, ...: as many optima as the other parity, or one more when K is odd
   std::vector<double> deformed_bounds;
   auto last_report = Clock::now();
   out.stop_reason = "culled: every class left has a lower bound above the best cost";

@@ -11,23 +11,7 @@ selfmotion::TraceOptions trace_options(rikc::Criterion criterion) {
 
 GlobalProblem::GlobalProblem(const rikc::PlanarChain& c, const rikc::TaskManipulationPath& t,
                              const roadmap::BifurcationModel& m, const roadmap::Roadmap& r, rikc::Criterion cr)
-    : chain(c), task(t), model(m), roadmap(r), criterion(cr), tracer(c, t.space(), trace_options(cr)) {
-  for (int k = 0; k < subtasks(); ++k) {
-    const auto& s = subtask(k);
-    std::vector<JointVector> shifts;
-    if (model.connection_paths(s.sheet) > 0) {
-      TaskVector x;
-      const double tm = 0.5 * (s.t0 + s.t1);
-      task.evaluate(tm, x);
-      for (int path = 0; path < model.connection_paths(s.sheet); ++path) {
-        const auto manifold = tracer.trace(x, model.connection_configuration(s.sheet, path, x));
-        if (manifold.closed() && manifold.period_shift().size() > 0 && manifold.period_shift().norm() > 1.0)
-          shifts.push_back(manifold.period_shift());
-      }
-    }
-    shifts_.push_back(std::move(shifts));
-  }
-}
+    : chain(c), task(t), model(m), roadmap(r), criterion(cr), tracer(c, t.space(), trace_options(cr)) {}
 
 roadmap::SubtaskClass GlobalProblem::classify(int k, const Samples& samples) {
   return roadmap::classify_subtask_path(roadmap, k, model, task, tracer, samples);

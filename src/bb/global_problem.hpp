@@ -27,9 +27,6 @@ class GlobalProblem {
   [[nodiscard]] int subtasks() const { return static_cast<int>(roadmap.subtasks.size()); }
   [[nodiscard]] const roadmap::Subtask& subtask(int k) const { return roadmap.subtasks[static_cast<size_t>(k)]; }
   [[nodiscard]] int angles() const { return chain.kinematic_joints(); }
-  /// The whole-turn shifts a self-motion cycle adds in sub-task k (one per connection path's
-  /// manifold; empty where the manifolds are not traced through connection paths).
-  [[nodiscard]] const std::vector<JointVector>& period_shifts(int k) const { return shifts_[static_cast<size_t>(k)]; }
 
   /// The class of a path over sub-task k (samples in task time), see roadmap::classify_subtask_path.
   [[nodiscard]] roadmap::SubtaskClass classify(int k, const Samples& samples);
@@ -41,9 +38,6 @@ class GlobalProblem {
   [[nodiscard]] std::string route_text(const std::vector<RoadmapEdge>& route) const;
 
   selfmotion::SelfMotionTracer tracer;  ///< for orientations and self-motion paths (not thread-safe)
-
- private:
-  std::vector<std::vector<JointVector>> shifts_;
 };
 
 }  // namespace bb::global

@@ -1,24 +1,16 @@
 #include "bb/subtask_classes.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <numbers>
 #include <chrono>
-#include <map>
+#include <cmath>
 #include <limits>
-#include <tuple>
+#include <numbers>
 
 namespace bb::global {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-TaskVector task_point(const rikc::TaskManipulationPath& task, double t) {
-  TaskVector x;
-  task.evaluate(t, x);
-  return x;
-}
 
 // Sample configurations of a node's self-motion path.
 std::vector<JointVector> node_samples(const selfmotion::SelfMotionPath& path, int n, double offset) {
@@ -53,37 +45,6 @@ std::optional<Samples> free_path(GlobalProblem& problem, double t_from, const Jo
   if (!r.completed()) return std::nullopt;
   if (r.samples.front().t > r.samples.back().t) std::reverse(r.samples.begin(), r.samples.end());
   return std::move(r.samples);
-}
-
-std::optional<Samples> connect_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
-                                       const std::vector<int>& vias, const JointVector& end_shift) {
-  const auto& s = problem.subtask(k);
-  instant::BidirectionalOptions bo;
-  bo.criterion = problem.criterion;
-  instant::BidirectionalPlanner planner(problem.chain, problem.task, bo);
-  Samples out;
-  double t = s.t0;
-  JointVector q = qa;
-  const int n = static_cast<int>(vias.size());
-  for (int i = 0; i <= n; ++i) {
-    const double t_next = i < n ? s.t0 + (s.t1 - s.t0) * (i + 1) / (n + 1) : s.t1;
-    const auto predicted = free_path(problem, t, q, t_next);
-    const JointVector ref = predicted ? predicted->back().q : q;
-    JointVector target;
-    if (i < n) {
-      target = lift_near(problem.model.connection_configuration(s.sheet, vias[static_cast<size_t>(i)], task_point(problem.task, t_next)),
-                         ref, problem.angles());
-    } else {
-      target = lift_near(qb, ref, problem.angles());
-      if (end_shift.size() == target.size()) target += end_shift;
-    }
-    const auto r = planner.connect(t, q, t_next, target);
-    if (!r.met) return std::nullopt;
-    append(out, r.samples);
-    t = t_next;
-    q = r.samples.back().q;
-  }
-  return out;
 }
 
 namespace {
@@ -190,10 +151,9 @@ std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointV
       target = lift_near(q2, q, problem.angles());
     } else {
       const double th = th1 + (*th2 - th1) * j / n;
-      const auto cj = circle_at(problem, s.sheet, landmark, tj);
-      if (!cj) return std::nullopt;
-      Circle c = std::move(*cj);
-      target = lift_near(c.at(th), q, problem.angles());
+      const auto c = circle_at(problem, s.sheet, landmark, tj);
+      if (!c) return std::nullopt;
+      target = lift_near(c->at(th), q, problem.angles());
     }
     const auto r = planner.connect(t, q, tj, target);
     if (!r.met) return std::nullopt;

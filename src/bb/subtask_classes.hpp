@@ -9,7 +9,6 @@
 // intermediate points on the singularity connection paths (Sec. 3.5.2), with the end lifted by
 // whole self-motion cycles; a sub-task with a free regular end is seeded by instantaneous paths
 // from the other end's samples. Each path is classified by its end nodes and signed crossings.
-#include <map>
 #include <vector>
 
 #include "bb/global_problem.hpp"
@@ -54,11 +53,6 @@ struct SubtaskSearchStats {
   double seed_seconds = 0.0, deform_seconds = 0.0;
 };
 
-/// A path over sub-task k from qa (at t0) to qb lifted by whole turns near where the planner
-/// arrives plus end_shift, through intermediate points on the connection paths `vias` in order.
-[[nodiscard]] std::optional<Samples> connect_subtask(GlobalProblem& problem, int k, const JointVector& qa,
-                                                     const JointVector& qb, const std::vector<int>& vias,
-                                                     const JointVector& end_shift);
 /// A path over coregular sub-task k from qa (at t0) to qb (at t1) in the class with net crossings
 /// `crossings`, by a sweep over the solution surface: free instantaneous paths leave qa and reach
 /// qb over the first and last `end_fraction` of the sub-task; in between, intermediate

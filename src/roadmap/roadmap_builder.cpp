@@ -19,6 +19,18 @@ std::vector<int> identity(int n) {
   return m;
 }
 
+// The path of `nodes` nearest to q (angles modulo 2 pi), and the distance.
+int nearest_path(const std::vector<selfmotion::SelfMotionPath>& nodes, const JointVector& q, double* distance) {
+  int best = -1;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (size_t b = 0; b < nodes.size(); ++b) {
+    const double d = nodes[b].project(q).distance;
+    if (d < best_d) best_d = d, best = static_cast<int>(b);
+  }
+  if (distance) *distance = best_d;
+  return best;
+}
+
 // The node a free instantaneous path from (t_from, q) reaches at t_to, by nearest node path.
 int carried_to(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, rikc::Criterion criterion,
                double t_from, const JointVector& q, double t_to, const std::vector<selfmotion::SelfMotionPath>& nodes) {
@@ -31,13 +43,7 @@ int carried_to(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   if (!r.completed())
     throw InvalidInput("roadmap: an instantaneous path from t = " + std::to_string(t_from) + " to " + std::to_string(t_to) +
                        " used to match node labels ended early: " + r.message);
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (size_t b = 0; b < nodes.size(); ++b) {
-    const double d = nodes[b].project(r.samples.back().q).distance;
-    if (d < best_d) best_d = d, best = static_cast<int>(b);
-  }
-  return best;
+  return nearest_path(nodes, r.samples.back().q, nullptr);
 }
 
 }  // namespace
@@ -48,15 +54,7 @@ void RoadmapOptions::validate() const {
 }
 
 int nearest_node(const Roadmap& roadmap, int layer, const JointVector& q, double* distance) {
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
-  const auto& nodes = roadmap.node_paths[static_cast<size_t>(layer)];
-  for (size_t b = 0; b < nodes.size(); ++b) {
-    const double d = nodes[b].project(q).distance;
-    if (d < best_d) best_d = d, best = static_cast<int>(b);
-  }
-  if (distance) *distance = best_d;
-  return best;
+  return nearest_path(roadmap.node_paths[static_cast<size_t>(layer)], q, distance);
 }
 
 Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
