@@ -103,6 +103,8 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
   for (const auto& s : r.subtasks)
     subtasks.push_back({{"label", s.label}, {"t0", s.t0}, {"t1", s.t1}, {"classes", s.classes}, {"seeded", s.seeded},
                         {"with_optimum", s.with_optimum}, {"optima", s.optima}, {"best", s.best}});
+  nlohmann::json unsearched = nlohmann::json::array();
+  for (const auto& u : r.unsearched) unsearched.push_back({{"route", u.route}, {"lower_bound", u.lower_bound}});
   const auto& st = r.subtask_stats;
   nlohmann::json summary{
       {"best_cost", r.best_cost},
@@ -110,14 +112,16 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"homotopy_classes", r.homotopy_classes},
       {"homotopy_classes_traversal", r.homotopy_classes_traversal},
       {"promising_classes", r.promising_classes},
+      {"promising_after_window_bounds", r.promising_after_window_bounds},
       {"promising_counted", r.promising_counted},
       {"deformed_classes", r.deformed_classes},
       {"complete_deformations", r.complete_deformations},
       {"initial_path_failures", r.initial_path_failures},
       {"left_class", r.left_class},
-      {"culled_by_pair_bounds", r.culled_by_pair_bounds},
+      {"culled_by_window_bounds", r.culled_by_window_bounds},
       {"unsearched_classes", r.unsearched_classes},
-      {"pair_bounds", {{"computed", r.pair_bounds_computed}, {"failed", r.pair_bounds_failed}}},
+      {"unsearched", unsearched},
+      {"window_bounds", {{"window", o.bound_window}, {"computed", r.window_bounds_computed}, {"failed", r.window_bounds_failed}}},
       {"lower_bound", finite_or_null(r.lower_bound_not_deformed)},
       {"gap", r.gap},
       {"certified", r.certified},
@@ -127,16 +131,18 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"subtask_search", {{"attempts", st.attempts}, {"seeds", st.seeds}, {"cycles", st.cycles},
                           {"deformations", st.deformations}, {"left_class", st.left_class}, {"not_converged", st.not_converged}}},
       {"seconds", {{"roadmap", r.seconds.roadmap}, {"seeds", r.seconds.seeds}, {"subtask_deformation", r.seconds.subtask_deformation},
-                   {"pair_bounds", r.seconds.pair_bounds},
+                   {"window_bounds", r.seconds.window_bounds},
                    {"join", r.seconds.join}, {"deformation", r.seconds.deformation}, {"total", r.seconds.total}}}};
   add_provenance(summary, config, config_path);
   std::vector<std::pair<std::string, std::string>> files{{"best_path.csv", csv(config, r.best_path)}};
   for (size_t i = 0; i < r.local_optima.size() && i < 20; ++i)
     files.push_back({"optimum_" + std::to_string(i + 1) + ".csv", csv(config, r.local_optima[i].path)});
   write_outputs(out_dir, summary, files);
-  std::fprintf(stderr, "bbplan: solve: best cost %.6g (%s), %lu classes, %lu promising, %ld deformed, gap %.3g%s, %.1f s -> %s\n",
+  std::fprintf(stderr,
+               "bbplan: solve: best cost %.6g (%s), %lu classes, %lu promising (%lu after window bounds), %ld deformed, gap %.3g%s, %.1f s -> %s\n",
                r.best_cost, r.best_route.c_str(), static_cast<unsigned long>(r.homotopy_classes),
-               static_cast<unsigned long>(r.promising_classes), r.deformed_classes, r.gap, r.certified ? " (certified)" : "",
+               static_cast<unsigned long>(r.promising_classes), static_cast<unsigned long>(r.promising_after_window_bounds),
+               r.deformed_classes, r.gap, r.certified ? " (certified)" : "",
                r.seconds.total, out_dir.c_str());
   return 0;
 }

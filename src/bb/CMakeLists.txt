@@ -3,6 +3,8 @@ add_library(bbplan_bb
   global_problem.cpp
   subtask_classes.cpp
   route_search.cpp
+  route_joiner.cpp
+  window_bounds.cpp
   bb_solver.cpp
   multistart.cpp
   dynamic_programming.cpp

@@ -25,16 +25,18 @@ struct BbOptions {
   SubtaskSearchOptions subtask;
   deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
   int complete_nodes_per_subtask = 12;   ///< Step 5 nodes in each sub-task, at least (Sec. 3.6 step 1)
-  int initial_paths_per_class = 1;
+  int initial_paths_per_class = 1;       ///< Step 5 initial paths per route: every optimum rejoined, then Step 4's joins (parities, second-best optima)
   double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
-  double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join       ///< Step 4 variants per route: parities, then second-best optima
+  double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join
   double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
   long max_deformed_classes = 0;         ///< 0: no limit
   /// Before Step 5, deform the instantaneous paths from this many equally spaced start configurations
   /// and use the best as the first upper bound (0: start from the cheapest route, as the thesis)
   int prime_upper_bound = 4;
-  bool cull = true;
-  bool pair_bounds = true;               ///< cull by the bounds of consecutive sub-task pairs too (our addition)                      ///< false: deform every class (all local optima of a small task)
+  bool cull = true;                      ///< false: deform every class (all local optima of a small task)
+  /// Sub-tasks per window of the window bounds (bb/window_bounds.hpp, our addition) that cull the
+  /// routes taken from the queue; 1: the sub-task bounds alone (the thesis)
+  int bound_window = 3;
   long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
   bool progress = false;                 ///< report on stderr
   double progress_interval = 2.0;        ///< seconds between reports
@@ -60,7 +62,7 @@ struct SubtaskReport {
 };
 
 struct StepSeconds {
-  double roadmap = 0, seeds = 0, subtask_deformation = 0, pair_bounds = 0, join = 0, deformation = 0, total = 0;
+  double roadmap = 0, seeds = 0, subtask_deformation = 0, window_bounds = 0, join = 0, deformation = 0, total = 0;
 };
 
 struct BbResult {
@@ -69,15 +71,21 @@ struct BbResult {
   std::string best_route;
   std::uint64_t homotopy_classes = 0;            ///< by (3.4)
   std::uint64_t homotopy_classes_traversal = 0;  ///< by traversal of the roadmap
-  std::uint64_t promising_classes = 0;           ///< lower bound below the best cost
+  std::uint64_t promising_classes = 0;           ///< sub-task bound (the thesis's) below the best cost
+  std::uint64_t promising_after_window_bounds = 0;  ///< ... and window bound too (routes never taken: their sub-task bound)
   bool promising_counted = true;                 ///< false when max_counted_routes stopped the count
   long deformed_classes = 0;
   long complete_deformations = 0;
   long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
   long left_class = 0;                           ///< complete deformations that ended in another class
   long unsearched_classes = 0;                   ///< taken from the queue but no deformation converged in them (kept in lower_bound)
-  long culled_by_pair_bounds = 0;                ///< classes taken from the queue and culled by their pair bound
-  long pair_bounds_computed = 0, pair_bounds_failed = 0;  ///< pair optima (failed: the sum of the singles stands)
+  struct UnsearchedClass {
+    std::string route;
+    double lower_bound = 0.0;
+  };
+  std::vector<UnsearchedClass> unsearched;       ///< the first 100 of them
+  long culled_by_window_bounds = 0;              ///< classes taken from the queue and culled by their window bound
+  long window_bounds_computed = 0, window_bounds_failed = 0;  ///< window optima (failed: the sum of the singles stands)
   /// The smallest lower bound of the classes not searched: left in the queue or taken without a
   /// converged deformation (their initial path failed or every deformation left the class).
   double lower_bound_not_deformed = std::numeric_limits<double>::infinity();

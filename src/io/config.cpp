@@ -314,7 +314,7 @@ void validated(F&& f) {
 
 global::BbOptions parse_bb(const ConfigNode& n) {
   n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "complete_nodes_per_subtask",
-                "initial_paths_per_class", "prime_upper_bound", "cull", "time_budget", "max_deformed_classes", "roadmap_seeds",
+                "initial_paths_per_class", "prime_upper_bound", "bound_window", "cull", "time_budget", "max_deformed_classes", "roadmap_seeds",
                 "progress_interval"});
   global::BbOptions o;
   o.subtask.samples_per_node = n.get("samples_per_node", o.subtask.samples_per_node);
@@ -324,6 +324,7 @@ global::BbOptions parse_bb(const ConfigNode& n) {
   o.complete_nodes_per_subtask = n.get("complete_nodes_per_subtask", o.complete_nodes_per_subtask);
   o.initial_paths_per_class = n.get("initial_paths_per_class", o.initial_paths_per_class);
   o.prime_upper_bound = n.get("prime_upper_bound", o.prime_upper_bound);
+  o.bound_window = n.get("bound_window", o.bound_window);
   if (auto c = n.find("cull")) o.cull = c->as_bool();
   o.time_budget = n.get("time_budget", o.time_budget);
   o.max_deformed_classes = n.get("max_deformed_classes", static_cast<int>(o.max_deformed_classes));
@@ -335,6 +336,7 @@ global::BbOptions parse_bb(const ConfigNode& n) {
     if (o.initial_paths_per_class < 1) throw InvalidInput("bb.initial_paths_per_class: expected at least 1");
     if (o.complete_nodes_per_subtask < 2) throw InvalidInput("bb.complete_nodes_per_subtask: expected at least 2");
     if (o.prime_upper_bound < 0) throw InvalidInput("bb.prime_upper_bound: expected 0 or more");
+    if (o.bound_window < 1) throw InvalidInput("bb.bound_window: expected 1 (the sub-task bounds alone) or more sub-tasks");
     if (!(o.time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
     if (o.max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
   });

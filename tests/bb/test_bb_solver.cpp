@@ -127,8 +127,10 @@ TEST_F(TaskTwo, EveryClassIsDeformedAndTwoOptimaShareAClass) {
 }
 
 TEST_F(TaskTwo, LowerBoundsHold) {
-  // the sum of free-end sub-task optima is below every complete path of the class (tolerance: the
-  // deformations converge to 1e-8 relative; 1e-6 covers the quadrature of the two discretisations)
+  // the sum of free-end sub-task optima, and the window bound (here one window spans the whole task,
+  // so it is the class optimum on other nodes, less the discretisation margin optimum_tolerance), is
+  // below every complete path of the class (tolerance: the deformations converge to 1e-8 relative;
+  // 1e-6 covers the quadrature of the two discretisations)
   for (const auto& o : result_->local_optima) EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
 }
 

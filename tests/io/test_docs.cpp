@@ -110,6 +110,7 @@ TEST(Docs, BbDefaultsTableMatchesTheCode) {
                                 {"complete_nodes_per_subtask", o.complete_nodes_per_subtask},
                                 {"initial_paths_per_class", o.initial_paths_per_class},
                                 {"prime_upper_bound", o.prime_upper_bound},
+                                {"bound_window", o.bound_window},
                                 {"cull", o.cull},
                                 {"time_budget", "none"},
                                 {"max_deformed_classes", o.max_deformed_classes},
@@ -134,6 +135,7 @@ TEST(Docs, BbDefaultsTableMatchesTheCode) {
   const global::BbOptions parsed = parse_bb(ConfigNode(YAML::Load(yaml + "}"), "bb"));
   EXPECT_EQ(parsed.subtask.nodes, o.subtask.nodes);
   EXPECT_EQ(parsed.prime_upper_bound, o.prime_upper_bound);
+  EXPECT_EQ(parsed.bound_window, o.bound_window);
   EXPECT_EQ(parsed.complete_nodes_per_subtask, o.complete_nodes_per_subtask);
 }
 

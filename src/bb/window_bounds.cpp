@@ -1,0 +1,110 @@
+#include "bb/window_bounds.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+
+namespace bb::global {
+
+WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, int nodes_per_subtask,
+                           const deform::DeformOptions& base, std::function<double(const RoadmapEdge&)> single,
+                           double fraction, double margin)
+    : p_(problem), joiner_(joiner), window_(window), nodes_per_subtask_(nodes_per_subtask), base_(base),
+      single_(std::move(single)), fraction_(fraction), margin_(margin) {
+  if (window_ < 2) throw InvalidInput("bb.bound_window: window bounds need at least 2 sub-tasks");
+  if (nodes_per_subtask_ < 2) throw InvalidInput("bb.subtask_nodes: expected at least 2");
+  if (!(margin_ >= 0.0 && margin_ < 1.0)) throw InvalidInput("bb.optimum_tolerance: expected a number in [0, 1)");
+  base_.boundary = deform::PathBoundary::kFree;
+  base_.required_times.clear();
+}
+
+double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double cutoff) {
+  const int K = static_cast<int>(route.size());
+  double singles = 0.0;
+  for (const auto& e : route) singles += single_(e);
+  double best = singles;
+  if (K < 2) return best;
+  for (int offset = 0; offset < std::min(window_, K); ++offset) {
+    // pieces [0, offset), then windows of window_ sub-tasks, the last one shorter; the running sum
+    // starts at the singles and each piece replaces its singles by its window bound
+    double sum = singles;
+    int k = 0;
+    while (k < K && sum < cutoff) {
+      const int len = std::min(k == 0 && offset > 0 ? offset : window_, K - k);
+      if (len >= 2) {
+        const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
+        double s = 0.0;
+        for (const auto& e : edges) s += single_(e);
+        sum += piece(k, edges) - s;
+      }
+      k += len;
+    }
+    best = std::max(best, sum);
+    if (best >= cutoff) break;
+  }
+  return best;
+}
+
+double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
+  auto key = std::make_pair(k0, edges);
+  if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+  const auto t_start = std::chrono::steady_clock::now();
+  ++depth_;  // the fallback below recurses; only the outermost call counts time
+  double singles = 0.0;
+  for (const auto& e : edges) singles += single_(e);
+  double bound = std::numeric_limits<double>::infinity();
+  bool any = false;
+  for (int variant = 0; variant < 2; ++variant) {
+    const auto seed = variant == 0 ? joiner_.join_range(edges, k0, fraction_) : joiner_.sweep_range(edges, k0);
+    if (!seed) continue;
+    bool in_class = false;
+    const double c = deform_window(k0, edges, *seed, in_class);
+    if (in_class) bound = std::min(bound, (1.0 - margin_) * c), any = true;
+  }
+  if (!any) {
+    // no window optimum: the best partition of the window into two shorter windows stands
+    ++failed_;
+    bound = singles;
+    const int n = static_cast<int>(edges.size());
+    for (int split = 1; split < n && n > 2; ++split) {
+      const std::vector<RoadmapEdge> a(edges.begin(), edges.begin() + split), b(edges.begin() + split, edges.end());
+      bound = std::max(bound, (a.size() > 1 ? piece(k0, a) : single_(a[0])) + (b.size() > 1 ? piece(k0 + split, b) : single_(b[0])));
+    }
+  }
+  bound = std::max(bound, singles);
+  memo_.emplace(std::move(key), bound);
+  if (--depth_ == 0) seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return bound;
+}
+
+// The window optimum with free ends on task.window(t0, t1), nodes_per_subtask_ - 1 nodes per
+// sub-task (the coregular times among them); its cost in task time.
+double WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed, bool& in_class) {
+  in_class = false;
+  const int n = static_cast<int>(edges.size());
+  const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
+  deform::DeformOptions d = base_;
+  d.node_times.clear();
+  const int per = nodes_per_subtask_ - 1;
+  for (int j = 0; j < n; ++j) {
+    const auto& s = p_.subtask(k0 + j);
+    for (int i = 0; i < per; ++i) d.node_times.push_back((s.t0 - t0 + (s.t1 - s.t0) * i / per) / (t1 - t0));
+  }
+  d.node_times.push_back(1.0);
+  d.nodes = static_cast<int>(d.node_times.size());
+  try {
+    const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d);
+    if (!r.converged || !r.stayed_in_class) return 0.0;
+    const Samples path = from_window(r.path, t0, t1);
+    for (int j = 0; j < n; ++j) {
+      const auto e = p_.edge_of(k0 + j, p_.classify(k0 + j, path));
+      if (!e || *e != edges[static_cast<size_t>(j)]) return 0.0;
+    }
+    in_class = true;
+    return r.cost / (t1 - t0);
+  } catch (const InvalidInput&) {
+    return 0.0;
+  }
+}
+
+}  // namespace bb::global
