@@ -113,8 +113,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   double lowest_unsearched = std::numeric_limits<double>::infinity();
   std::optional<WindowBounds> windows;
   if (options.bound_window >= 2 && K >= 2)
-    windows.emplace(problem, joiner, options.bound_window, options.subtask.nodes, options.deform, weight, options.join_fraction,
-                    options.optimum_tolerance);
+    windows.emplace(problem, joiner, options.bound_window, complete, weight, options.join_fraction, options.optimum_tolerance);
   std::set<std::vector<RoadmapEdge>> primed;  // classes whose optimum the priming found
   if (options.prime_upper_bound > 0) {
     const auto tp = Clock::now();

@@ -6,13 +6,12 @@
 
 namespace bb::global {
 
-WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, int nodes_per_subtask,
-                           const deform::DeformOptions& base, std::function<double(const RoadmapEdge&)> single,
+WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete, std::function<double(const RoadmapEdge&)> single,
                            double fraction, double margin)
-    : p_(problem), joiner_(joiner), window_(window), nodes_per_subtask_(nodes_per_subtask), base_(base),
+    : p_(problem), joiner_(joiner), window_(window), base_(complete),
       single_(std::move(single)), fraction_(fraction), margin_(margin) {
   if (window_ < 2) throw InvalidInput("bb.bound_window: window bounds need at least 2 sub-tasks");
-  if (nodes_per_subtask_ < 2) throw InvalidInput("bb.subtask_nodes: expected at least 2");
+  if (base_.node_times.size() < 2) throw InvalidInput("bb: internal: window bounds need the complete deformation's node times");
   if (!(margin_ >= 0.0 && margin_ < 1.0)) throw InvalidInput("bb.optimum_tolerance: expected a number in [0, 1)");
   base_.boundary = deform::PathBoundary::kFree;
   base_.required_times.clear();
@@ -77,20 +76,19 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   return bound;
 }
 
-// The window optimum with free ends on task.window(t0, t1), nodes_per_subtask_ - 1 nodes per
-// sub-task (the coregular times among them); its cost in task time.
+// The window optimum with free ends on task.window(t0, t1), at the complete deformation's node
+// times inside the window (so the window of a complete path on those nodes is a feasible point:
+// the window optimum is below it up to the refinements either makes); its cost in task time.
 double WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed, bool& in_class) {
   in_class = false;
   const int n = static_cast<int>(edges.size());
   const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
   deform::DeformOptions d = base_;
   d.node_times.clear();
-  const int per = nodes_per_subtask_ - 1;
-  for (int j = 0; j < n; ++j) {
-    const auto& s = p_.subtask(k0 + j);
-    for (int i = 0; i < per; ++i) d.node_times.push_back((s.t0 - t0 + (s.t1 - s.t0) * i / per) / (t1 - t0));
-  }
-  d.node_times.push_back(1.0);
+  for (const double t : base_.node_times)
+    if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+  d.node_times.front() = 0.0;
+  d.node_times.back() = 1.0;
   d.nodes = static_cast<int>(d.node_times.size());
   try {
     const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d);

@@ -24,13 +24,13 @@ namespace bb::global {
 
 class WindowBounds {
  public:
-  /// window >= 2 sub-tasks; single: the Step 3 bound of one edge; fraction: of the joins; margin:
-  /// the relative discretisation error of a deformed cost, taken off every window optimum (the
-  /// window and the complete path have different nodes; their optima in one class differ by up to
-  /// ~1e-4 relative, 2e-5 on Task 2 where the window is the whole task).
-  WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, int nodes_per_subtask,
-               const deform::DeformOptions& base, std::function<double(const RoadmapEdge&)> single, double fraction,
-               double margin);
+  /// window >= 2 sub-tasks; complete: the options of the complete deformations (node times over
+  /// the task, the coregular times among them; a window uses those inside it); single: the Step 3
+  /// bound of one edge; fraction: of the joins; margin: the relative discretisation error of a
+  /// deformed cost, taken off every window optimum (window and complete path refine their nodes
+  /// apart; on Task 2, where one window is the whole task, their optima differ by 2e-5 relative).
+  WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
+               std::function<double(const RoadmapEdge&)> single, double fraction, double margin);
 
   /// The route's bound; stops early (with a value >= cutoff) once a partition reaches cutoff.
   double route_bound(const std::vector<RoadmapEdge>& route, double cutoff);
@@ -46,7 +46,6 @@ class WindowBounds {
   GlobalProblem& p_;
   RouteJoiner& joiner_;
   int window_;
-  int nodes_per_subtask_;
   deform::DeformOptions base_;
   std::function<double(const RoadmapEdge&)> single_;
   double fraction_;
