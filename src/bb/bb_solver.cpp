@@ -230,6 +230,11 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
       }
       in_class.push_back(std::move(o));
     }
+    if (primed.count(route)) {  // the priming found this class before its bound was known
+      const std::string text = problem.route_text(route);
+      for (auto& o : out.local_optima)
+        if (o.route == text) o.lower_bound = std::max(o.lower_bound, lb);
+    }
     for (auto& o : in_class) out.local_optima.push_back(std::move(o));
     if (!searched && !primed.count(route)) {  // not searched: it stays in the certificate
       ++out.unsearched_classes;

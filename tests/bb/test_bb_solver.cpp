@@ -1,6 +1,8 @@
 // The bb-algorithm (Sec. 3.3) and its baselines on the small tasks of Sec. 3.7.2: the sweep seeds
 // every class of Task 3's C1 roadmap (Table 3.2); on Task 2 every class is deformed, two local optima
-// share a class (Fig. 3.12), every lower bound holds, and neither baseline beats the bb-algorithm.
+// share a class (Fig. 3.12), every lower bound holds, and neither baseline beats the bb-algorithm;
+// on the four-crossing task the window bounds cull classes the sub-task bounds leave, hold, and lose
+// no optimum.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -148,6 +150,67 @@ TEST_F(TaskTwo, NeitherBaselineBeatsTheBbAlgorithm) {
   ASSERT_TRUE(d.deformed);
   EXPECT_GE(d.cost, result_->best_cost * (1 - 1e-6));
   EXPECT_LE(d.cost, d.grid_cost * (1 + 0.05));  // deforming the grid path does not make it worse (grid error ~ spacing^2)
+}
+
+// The first four crossings of the 12-crossing task (S1 C2 C1 C2 T1, 90 classes): the small case of
+// what the window bounds do on experiments/ch3_general.yaml (where they cull 4,300 of 4,400 routes).
+class FourCrossings : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    config_ = new io::Config(load("ch3_four_crossings"));
+    model_ = new roadmap::PlanarThreeRBifurcations(*config_->chain, config_->task->space());
+    BbOptions o = config_->bb;
+    o.bound_window = 1;  // the thesis: sub-task bounds alone
+    thesis_ = new BbResult(solve(*config_->chain, *config_->task, *model_, o));
+    o.bound_window = 3;
+    windows_ = new BbResult(solve(*config_->chain, *config_->task, *model_, o));
+  }
+  static void TearDownTestSuite() {
+    delete windows_;
+    delete thesis_;
+    delete model_;
+    delete config_;
+  }
+  static io::Config* config_;
+  static roadmap::PlanarThreeRBifurcations* model_;
+  static BbResult *thesis_, *windows_;
+};
+io::Config* FourCrossings::config_ = nullptr;
+roadmap::PlanarThreeRBifurcations* FourCrossings::model_ = nullptr;
+BbResult* FourCrossings::thesis_ = nullptr;
+BbResult* FourCrossings::windows_ = nullptr;
+
+TEST_F(FourCrossings, WindowBoundsCullWhatSubtaskBoundsLeaveAndLoseNoOptimum) {
+  const BbResult &a = *thesis_, &b = *windows_;
+  EXPECT_EQ(a.homotopy_classes, 90u);  // 2 * 3 * 5 * 3
+  ASSERT_TRUE(a.certified);
+  ASSERT_TRUE(b.certified);
+  EXPECT_EQ(a.culled_by_window_bounds, 0);
+  EXPECT_EQ(a.promising_after_window_bounds, a.promising_classes);
+  // the same global optimum (same class; costs within the deformation's convergence, 1e-6 relative)
+  EXPECT_EQ(b.best_route, a.best_route);
+  EXPECT_NEAR(b.best_cost, a.best_cost, 1e-6 * a.best_cost);
+  // the same sub-task bounds, so the same promising classes by the thesis's count; fewer deformed
+  EXPECT_EQ(b.promising_classes, a.promising_classes);
+  EXPECT_GT(b.culled_by_window_bounds, 0);
+  EXPECT_LT(b.promising_after_window_bounds, b.promising_classes);
+  EXPECT_LT(b.deformed_classes, a.deformed_classes);
+  EXPECT_GT(b.window_bounds_computed, 0);
+}
+
+TEST_F(FourCrossings, WindowBoundsHoldAndAreTighter) {
+  // every deformed class's bound (sub-task or window) is below its optima (tolerance as in Task 2);
+  // the window bound of the optimal class is closer to its cost than the sub-task bound
+  for (const auto* r : {thesis_, windows_})
+    for (const auto& o : r->local_optima) EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+  auto bound_of = [](const BbResult& r, const std::string& route) {
+    for (const auto& o : r.local_optima)
+      if (o.route == route && o.lower_bound > 0.0) return o.lower_bound;
+    return 0.0;
+  };
+  const double sub = bound_of(*thesis_, thesis_->best_route), win = bound_of(*windows_, windows_->best_route);
+  EXPECT_GT(win, sub);
+  EXPECT_LE(win, windows_->best_cost);
 }
 
 }  // namespace
