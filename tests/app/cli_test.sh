@@ -111,6 +111,9 @@ expect_cli_error "unknown bb key" '^bbplan: error: bb.samples_per_nodes: unknown
 printf '%s\ndeform: {boundary: fixed}\n' "$(cat "$t2")" >"$work/fixed.yaml"
 expect_cli_error "solve with fixed ends" '^bbplan: error: deform.boundary: the bb-algorithm supports free task ends' "$bbplan" solve "$work/fixed.yaml" --out "$work/x9"
 [ -e "$work/x9/summary.json" ] && bad "a refused solve wrote a summary" || ok
+printf '%s\nbb: {bound_window: 0}\n' "$(cat "$src/experiments/ch3_task3.yaml")" >"$work/badwindow.yaml"
+expect_cli_error "bb.bound_window out of range" '^bbplan: error: bb.bound_window: expected 1' "$bbplan" solve "$work/badwindow.yaml" --out "$work/x10"
+[ "$(json_get "$work/solve/summary.json" "(d['window_bounds']['window'], d['promising_after_window_bounds'] <= d['promising_classes'], d['unsearched'] == [])")" = "(3, True, True)" ] && ok || bad "solve summary: window bounds"
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
