@@ -4,8 +4,9 @@ usage: ch3_bb_figures.py RESULTS_DIR FIGURES_DIR
 
 RESULTS_DIR (out/ch3 of scripts/reproduce) holds task2_surface/surface.csv and task2_solve/
 (bbplan solve with every class deformed: summary.json, optimum_N.csv) for Fig. 3.12's local optima;
-when general_solve/ and general_multistart/ exist (BBPLAN_LONG=1 scripts/reproduce) also the
-stroboscopic comparison of Fig. 3.14 and the cost rates of Fig. 3.15.
+when general_solve/ and general_multistart/ exist (scripts/reproduce) also the stroboscopic
+comparison of Fig. 3.14, the cost rates of Fig. 3.15 and ch3_general_comparison.md (best cost,
+seconds and classes of bb, multi-start and DP, with the time ratio).
 """
 import json
 import os
@@ -65,7 +66,7 @@ def arm_points(q):
 def general(results, figures):
     runs = [("bb-algorithm", os.path.join(results, "general_solve")), ("multi-start", os.path.join(results, "general_multistart"))]
     if not all(os.path.exists(os.path.join(d, "best_path.csv")) for _, d in runs):
-        print("ch3_bb_figures: no general_solve / general_multistart results (BBPLAN_LONG=1 scripts/reproduce): Figs. 3.14-3.15 skipped")
+        print("ch3_bb_figures: no general_solve / general_multistart results (scripts/reproduce): Figs. 3.14-3.15 skipped")
         return
     paths = [(name, read_csv(os.path.join(d, "best_path.csv")), json.load(open(os.path.join(d, "summary.json")))) for name, d in runs]
     fig, axes = plt.subplots(2, 2, figsize=(10, 10))
@@ -101,6 +102,39 @@ def general(results, figures):
     out = os.path.join(figures, "fig3_15_general_cost_rates.png")
     fig.savefig(out, dpi=120)
     plt.close(fig)
+    print(out)
+    comparison(results, figures)
+
+
+def comparison(results, figures):
+    """The table of the 12-crossing task's methods (best cost, seconds, classes), from the summaries."""
+    rows = []
+    for name, d in [("bb-algorithm", "general_solve"), ("multi-start", "general_multistart"), ("DP", "general_dp")]:
+        f = os.path.join(results, d, "summary.json")
+        if not os.path.exists(f):
+            continue
+        s = json.load(open(f))
+        sec = s["seconds"]["total"] if isinstance(s["seconds"], dict) else s["seconds"]
+        if name == "bb-algorithm":
+            extra = (f"{s['homotopy_classes']} classes, {s['promising_classes']} promising by sub-task bounds, "
+                     f"{s['promising_after_window_bounds']} after window bounds, {s['deformed_classes']} deformed, "
+                     f"certified {s['certified']} (gap {s['gap']:.3g})")
+        elif name == "multi-start":
+            extra = f"{s['seeds']} seeds, {len(s['distinct_optima'])} distinct optima"
+        else:
+            extra = f"grid cost {s['grid_cost']:.4f}"
+        rows.append((name, s["best_cost"], sec, extra))
+    if not rows:
+        return
+    out = os.path.join(figures, "ch3_general_comparison.md")
+    with open(out + ".tmp", "w") as f:
+        f.write("| method | best cost | seconds | |\n|---|---|---|---|\n")
+        for name, cost, sec, extra in rows:
+            f.write(f"| {name} | {cost:.6f} | {sec:.1f} | {extra} |\n")
+        times = {name: sec for name, _, sec, _ in rows}
+        if "bb-algorithm" in times and "multi-start" in times:
+            f.write(f"\nTime ratio bb-algorithm / multi-start: {times['bb-algorithm'] / times['multi-start']:.2f} (thesis: about 6)\n")
+    os.replace(out + ".tmp", out)
     print(out)
 
 
