@@ -6,10 +6,11 @@
 //    route's complete class from below;
 //  4 complete initial paths: the optima of every other sub-task joined by the bi-directional
 //    planner within the route's classes (Sec. 3.5.3);
-//  5 routes taken best-first by lower bound (RouteQueue), each deformed into a locally optimal
-//    complete path; the best cost so far is the upper bound and every class whose lower bound
-//    reaches it is culled. The result certifies optimality when the smallest lower bound of the
-//    classes not deformed is not below the best cost (gap <= 0).
+//  5 routes taken best-first by lower bound (RouteQueue), each bounded again by its window bounds
+//    (bb/window_bounds.hpp, our addition) and, unless that culls it, deformed into a locally
+//    optimal complete path; the best cost so far is the upper bound and every class whose lower
+//    bound reaches it is culled. The result certifies optimality when the smallest lower bound of
+//    the classes not deformed is not below the best cost (gap <= 0).
 #include <cstdint>
 #include <functional>
 #include <limits>
