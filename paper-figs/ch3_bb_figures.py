@@ -133,7 +133,9 @@ def comparison(results, figures):
             f.write(f"| {name} | {cost:.6f} | {sec:.1f} | {extra} |\n")
         times = {name: sec for name, _, sec, _ in rows}
         if "bb-algorithm" in times and "multi-start" in times:
-            f.write(f"\nTime ratio bb-algorithm / multi-start: {times['bb-algorithm'] / times['multi-start']:.2f} (thesis: about 6)\n")
+            seeds = next(extra for name, _, _, extra in rows if name == "multi-start").split()[0]
+            f.write(f"\nTime ratio bb-algorithm / multi-start with {seeds} seeds: {times['bb-algorithm'] / times['multi-start']:.2f}"
+                    " (thesis: about 6 against 1000 seeds; BBPLAN_LONG=1 scripts/reproduce runs 1000)\n")
     os.replace(out + ".tmp", out)
     print(out)
 
