@@ -61,20 +61,21 @@ std::optional<Samples> RouteJoiner::join_range(const std::vector<RoadmapEdge>& e
   return path;
 }
 
-std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0) {
+std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends) {
   const int K = k0 + static_cast<int>(edges.size());
   Samples path;
   for (int k = k0; k < K; ++k) {
     const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
-    if (d.optima.empty()) return std::nullopt;
+    if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return std::nullopt;
+    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
     if (path.empty()) {
-      path = d.optima.front().path;
+      path = target;
       continue;
     }
     const auto& s = p_.subtask(k);
     std::optional<Samples> seg;
     if (s.start_condition >= 0 && s.end_condition >= 0)
-      seg = sweep_subtask(p_, k, path.back().q, d.optima.front().path.back().q, d.key.crossings);
+      seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
     else if (s.end_condition < 0)
       seg = free_path(p_, s.t0, path.back().q, s.t1);
     if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;

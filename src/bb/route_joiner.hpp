@@ -30,9 +30,10 @@ class RouteJoiner {
 
   /// A chain of sweeps over the same sub-tasks: sub-task k0's optimum, then each coregular
   /// sub-task swept in its class from where the path is to the end of that sub-task's optimum, a
-  /// sub-task that ends at the task end by a free instantaneous path. nullopt when a piece misses
-  /// or leaves its class.
-  [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0);
+  /// sub-task that ends at the task end by a free instantaneous path. to_seed_ends: the same with
+  /// the first Step 2 seed of each class in place of its optimum (other ends on the node paths).
+  /// nullopt when a piece misses or leaves its class.
+  [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends = false);
   [[nodiscard]] std::optional<Samples> sweep_chain(const std::vector<RoadmapEdge>& route) { return sweep_range(route, 0); }
 
   /// Step 4 as the thesis states it: the optima of sub-tasks k = parity, parity + 2, ... joined

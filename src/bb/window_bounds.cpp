@@ -53,8 +53,10 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   for (const auto& e : edges) singles += single_(e);
   double bound = std::numeric_limits<double>::infinity();
   bool any = false;
-  for (int variant = 0; variant < 2; ++variant) {
-    const auto seed = variant == 0 ? joiner_.join_range(edges, k0, fraction_) : joiner_.sweep_range(edges, k0);
+  // the joined and the swept initial path; when neither converges in the classes, a sweep to the
+  // ends of the Step 2 seeds
+  for (int variant = 0; variant < 3 && !(variant == 2 && any); ++variant) {
+    const auto seed = variant == 0 ? joiner_.join_range(edges, k0, fraction_) : joiner_.sweep_range(edges, k0, variant == 2);
     if (!seed) continue;
     bool in_class = false;
     const double c = deform_window(k0, edges, *seed, in_class);

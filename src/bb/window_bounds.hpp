@@ -10,7 +10,8 @@
 // route's class. A route's bound is the largest over the w partitions (offsets 0, ..., w - 1; the
 // pieces at the ends may be shorter), and never below the thesis bound. Like the sub-task bounds,
 // a window bound is a local optimum standing for the class minimum (the smaller of two
-// deformations, from the joined and from the swept initial paths). A window without a converged
+// deformations, from the joined and from the swept initial paths; a sweep to the Step 2 seeds' ends
+// when neither converges in the classes). A window without a converged
 // optimum in its classes falls back to its best split into two shorter windows. Window optima are
 // computed when a route first needs them and kept.
 #include <functional>
