@@ -213,5 +213,14 @@ TEST_F(FourCrossings, WindowBoundsHoldAndAreTighter) {
   EXPECT_LE(win, windows_->best_cost);
 }
 
+TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
+  // a class culled by a window bound that held a cheaper optimum would show here
+  MultistartOptions ms;
+  ms.seeds = 8;
+  const auto m = multistart(*config_->chain, *config_->task, *model_, config_->bb, ms);
+  ASSERT_GT(m.deformed, 0);
+  for (const auto& o : m.distinct_optima) EXPECT_GE(o.cost, windows_->best_cost * (1 - 1e-6)) << o.route;
+}
+
 }  // namespace
 }  // namespace bb::global
