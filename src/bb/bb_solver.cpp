@@ -4,15 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <optional>
-#include <tuple>
 #include <set>
 
 #include "bb/route_joiner.hpp"
 #include "bb/route_search.hpp"
 #include "bb/window_bounds.hpp"
-#include "instant/start_projection.hpp"
 
 namespace bb::global {
 namespace {
@@ -178,6 +175,8 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
     }
     ++out.deformed_classes;
     popped_bounds.emplace_back(subtask_bound, lb);
+    const std::string text = problem.route_text(route);
+    const bool was_primed = primed.count(route) > 0;
     std::vector<LocalOptimum> in_class;
     bool searched = false;  // a deformation converged in the class
     for (int v = 0; v < options.initial_paths_per_class; ++v) {
@@ -213,7 +212,6 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
         ++out.left_class;
         continue;
       }
-      const std::string text = problem.route_text(route);
       auto same = [&](const LocalOptimum& o) {
         return o.route == text && std::abs(o.cost - r.cost) <= options.optimum_tolerance * std::max(1.0, r.cost);
       };
@@ -221,7 +219,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
       const bool duplicate = std::any_of(in_class.begin(), in_class.end(), same) ||
                              std::any_of(out.local_optima.begin(), out.local_optima.end(), same);
       if (duplicate) continue;
-      LocalOptimum o{problem.route_text(route), {}, r.cost, lb, r.path};
+      LocalOptimum o{text, {}, r.cost, lb, r.path};
       for (const auto& e : route) o.edges.push_back(roadmap.graph->graph()[e].number);
       if (r.cost < out.best_cost) {
         out.best_cost = r.cost;
@@ -230,16 +228,15 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
       }
       in_class.push_back(std::move(o));
     }
-    if (primed.count(route)) {  // the priming found this class before its bound was known
-      const std::string text = problem.route_text(route);
+    if (was_primed) {  // the priming found this class before its bound was known
       for (auto& o : out.local_optima)
         if (o.route == text) o.lower_bound = std::max(o.lower_bound, lb);
     }
     for (auto& o : in_class) out.local_optima.push_back(std::move(o));
-    if (!searched && !primed.count(route)) {  // not searched: it stays in the certificate
+    if (!searched && !was_primed) {  // not searched: it stays in the certificate
       ++out.unsearched_classes;
       lowest_unsearched = std::min(lowest_unsearched, lb);
-      if (out.unsearched.size() < 100) out.unsearched.push_back({problem.route_text(route), lb});
+      if (out.unsearched.size() < 100) out.unsearched.push_back({text, lb});
     }
     if (options.progress && since(last_report) > options.progress_interval) {
       last_report = Clock::now();

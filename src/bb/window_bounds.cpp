@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
-#include <limits>
+#include <optional>
 
 namespace bb::global {
 
@@ -17,25 +17,24 @@ WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int wind
   base_.required_times.clear();
 }
 
+double WindowBounds::singles(const std::vector<RoadmapEdge>& edges) const {
+  double sum = 0.0;
+  for (const auto& e : edges) sum += single_(e);
+  return sum;
+}
+
 double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double cutoff) {
   const int K = static_cast<int>(route.size());
-  double singles = 0.0;
-  for (const auto& e : route) singles += single_(e);
-  double best = singles;
-  if (K < 2) return best;
-  for (int offset = 0; offset < std::min(window_, K); ++offset) {
+  const double thesis = singles(route);
+  double best = thesis;
+  for (int offset = 0; offset < std::min(window_, K) && K >= 2; ++offset) {
     // pieces [0, offset), then windows of window_ sub-tasks, the last one shorter; the running sum
-    // starts at the singles and each piece replaces its singles by its window bound
-    double sum = singles;
-    int k = 0;
-    while (k < K && sum < cutoff) {
+    // starts at the thesis bound and each piece replaces its singles by its window bound
+    double sum = thesis;
+    for (int k = 0; k < K && sum < cutoff;) {
       const int len = std::min(k == 0 && offset > 0 ? offset : window_, K - k);
-      if (len >= 2) {
-        const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
-        double s = 0.0;
-        for (const auto& e : edges) s += single_(e);
-        sum += piece(k, edges) - s;
-      }
+      const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
+      sum += piece(k, edges) - singles(edges);
       k += len;
     }
     best = std::max(best, sum);
@@ -45,44 +44,39 @@ double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double c
 }
 
 double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
+  if (edges.size() == 1) return single_(edges.front());
   auto key = std::make_pair(k0, edges);
   if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
   const auto t_start = std::chrono::steady_clock::now();
   ++depth_;  // the fallback below recurses; only the outermost call counts time
-  double singles = 0.0;
-  for (const auto& e : edges) singles += single_(e);
-  double bound = std::numeric_limits<double>::infinity();
-  bool any = false;
+  std::optional<double> bound;
   // the joined and the swept initial path; when neither converges in the classes, a sweep to the
   // ends of the Step 2 seeds
-  for (int variant = 0; variant < 3 && !(variant == 2 && any); ++variant) {
+  for (int variant = 0; variant < 3 && !(variant == 2 && bound); ++variant) {
     const auto seed = variant == 0 ? joiner_.join_range(edges, k0, fraction_) : joiner_.sweep_range(edges, k0, variant == 2);
     if (!seed) continue;
-    bool in_class = false;
-    const double c = deform_window(k0, edges, *seed, in_class);
-    if (in_class) bound = std::min(bound, (1.0 - margin_) * c), any = true;
+    if (const auto c = deform_window(k0, edges, *seed)) bound = std::min(bound.value_or(*c), *c);
   }
-  if (!any) {
-    // no window optimum: the best partition of the window into two shorter windows stands
+  double value = singles(edges);
+  if (bound) {
+    value = std::max(value, (1.0 - margin_) * *bound);
+  } else {  // no window optimum: the best split of the window into two shorter windows stands
     ++failed_;
-    bound = singles;
-    const int n = static_cast<int>(edges.size());
-    for (int split = 1; split < n && n > 2; ++split) {
+    for (size_t split = 1; split < edges.size(); ++split) {
       const std::vector<RoadmapEdge> a(edges.begin(), edges.begin() + split), b(edges.begin() + split, edges.end());
-      bound = std::max(bound, (a.size() > 1 ? piece(k0, a) : single_(a[0])) + (b.size() > 1 ? piece(k0 + split, b) : single_(b[0])));
+      value = std::max(value, piece(k0, a) + piece(k0 + static_cast<int>(split), b));
     }
   }
-  bound = std::max(bound, singles);
-  memo_.emplace(std::move(key), bound);
+  memo_.emplace(std::move(key), value);
   if (--depth_ == 0) seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  return bound;
+  return value;
 }
 
 // The window optimum with free ends on task.window(t0, t1), at the complete deformation's node
 // times inside the window (so the window of a complete path on those nodes is a feasible point:
-// the window optimum is below it up to the refinements either makes); its cost in task time.
-double WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed, bool& in_class) {
-  in_class = false;
+// the window optimum is below it up to the refinements either makes); its cost in task time, or
+// nullopt when the deformation does not converge in the window's classes.
+std::optional<double> WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed) {
   const int n = static_cast<int>(edges.size());
   const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
   deform::DeformOptions d = base_;
@@ -94,16 +88,15 @@ double WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges
   d.nodes = static_cast<int>(d.node_times.size());
   try {
     const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d);
-    if (!r.converged || !r.stayed_in_class) return 0.0;
+    if (!r.converged || !r.stayed_in_class) return std::nullopt;
     const Samples path = from_window(r.path, t0, t1);
     for (int j = 0; j < n; ++j) {
       const auto e = p_.edge_of(k0 + j, p_.classify(k0 + j, path));
-      if (!e || *e != edges[static_cast<size_t>(j)]) return 0.0;
+      if (!e || *e != edges[static_cast<size_t>(j)]) return std::nullopt;
     }
-    in_class = true;
     return r.cost / (t1 - t0);
   } catch (const InvalidInput&) {
-    return 0.0;
+    return std::nullopt;
   }
 }
 

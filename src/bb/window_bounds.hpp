@@ -16,6 +16,7 @@
 // computed when a route first needs them and kept.
 #include <functional>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -41,8 +42,9 @@ class WindowBounds {
   [[nodiscard]] double seconds() const { return seconds_; }
 
  private:
-  double piece(int k0, const std::vector<RoadmapEdge>& edges);
-  double deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed, bool& in_class);
+  [[nodiscard]] double singles(const std::vector<RoadmapEdge>& edges) const;  ///< the thesis bound of the edges
+  double piece(int k0, const std::vector<RoadmapEdge>& edges);  ///< the bound of one window (one edge: its single)
+  std::optional<double> deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
 
   GlobalProblem& p_;
   RouteJoiner& joiner_;
