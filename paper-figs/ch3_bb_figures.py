@@ -19,7 +19,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from ch3_figures import read_csv, wrap  # noqa: E402
+from ch3_figures import read_csv, save, wrap  # noqa: E402
 
 LINKS = np.array([0.4, 1 / 3, 4 / 15])
 RHO = np.array([1.0, 0.6, 4 / 15])  # transmission ratios (3.15): W = diag(rho^2)
@@ -49,11 +49,7 @@ def task2_optima(results, figures):
     ax.set_ylabel("q3 (rad, mod 2 pi)")
     ax.set_title("Fig. 3.12: locally optimal paths of Task 2 (every class deformed)", fontsize=10)
     ax.legend(fontsize=6, markerscale=6, loc="lower left")
-    fig.tight_layout()
-    out = os.path.join(figures, "fig3_12_task2_local_optima.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print(out)
+    save(fig, figures, "fig3_12_task2_local_optima")
 
 
 def arm_points(q):
@@ -85,11 +81,7 @@ def general(results, figures):
             ax.set_ylim(-1, 1)
             ax.set_title(f"{name}, cost {summ['best_cost']:.3f}, t in [{a}, {b}]", fontsize=9)
     fig.suptitle("Fig. 3.14: best joint paths of the 12-crossing task")
-    fig.tight_layout()
-    out = os.path.join(figures, "fig3_14_general_stroboscopic.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print(out)
+    save(fig, figures, "fig3_14_general_stroboscopic")
     fig, ax = plt.subplots(figsize=(8, 4))
     for name, p, summ in paths:
         ax.plot(p["t"], cost_rate(p), label=f"{name} ({summ['best_cost']:.3f})")
@@ -98,11 +90,7 @@ def general(results, figures):
     ax.set_yscale("log")
     ax.legend()
     ax.set_title("Fig. 3.15: cost rates of the best paths")
-    fig.tight_layout()
-    out = os.path.join(figures, "fig3_15_general_cost_rates.png")
-    fig.savefig(out, dpi=120)
-    plt.close(fig)
-    print(out)
+    save(fig, figures, "fig3_15_general_cost_rates")
     comparison(results, figures)
 
 

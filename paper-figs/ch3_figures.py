@@ -30,6 +30,15 @@ def read_csv(path):
     return {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
 
 
+def save(fig, figures, name):
+    """Writes figures/name.png and prints its path."""
+    fig.tight_layout()
+    out = os.path.join(figures, name + ".png")
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+    print(out)
+
+
 def wrap(a):
     return (a + np.pi) % (2 * np.pi) - np.pi
 
@@ -61,11 +70,7 @@ def main(results, figures):
         ax3.set_zlabel("t")
         ax3.set_title("trimetric view")
         fig.suptitle(title)
-        fig.tight_layout()
-        out = os.path.join(figures, name + ".png")
-        fig.savefig(out, dpi=120)
-        plt.close(fig)
-        print(out)
+        save(fig, figures, name)
 
 
 if __name__ == "__main__":
