@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <map>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -87,28 +88,30 @@ TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
   EXPECT_EQ(found, 10);  // Table 3.2
 }
 
+// A config of experiments/ with the bifurcation model of its arm (the model refers to the config's chain).
+struct Experiment {
+  explicit Experiment(const std::string& name) : config(load(name)), model(*config.chain, config.task->space()) {}
+  [[nodiscard]] BbResult solve(const BbOptions& o) const { return global::solve(*config.chain, *config.task, model, o); }
+  io::Config config;
+  roadmap::PlanarThreeRBifurcations model;
+};
+
 class TaskTwo : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    config_ = new io::Config(load("ch3_task2"));
-    model_ = new roadmap::PlanarThreeRBifurcations(*config_->chain, config_->task->space());
-    BbOptions o = config_->bb;
+    task_ = std::make_unique<Experiment>("ch3_task2");
+    BbOptions o = task_->config.bb;
     o.cull = false;  // deform every class: all local optima (Fig. 3.12)
     o.initial_paths_per_class = 4;
-    result_ = new BbResult(solve(*config_->chain, *config_->task, *model_, o));
+    result_ = std::make_unique<BbResult>(task_->solve(o));
   }
   static void TearDownTestSuite() {
-    delete result_;
-    delete model_;
-    delete config_;
+    result_.reset();
+    task_.reset();
   }
-  static io::Config* config_;
-  static roadmap::PlanarThreeRBifurcations* model_;
-  static BbResult* result_;
+  static inline std::unique_ptr<Experiment> task_;
+  static inline std::unique_ptr<BbResult> result_;
 };
-io::Config* TaskTwo::config_ = nullptr;
-roadmap::PlanarThreeRBifurcations* TaskTwo::model_ = nullptr;
-BbResult* TaskTwo::result_ = nullptr;
 
 TEST_F(TaskTwo, EveryClassIsDeformedAndTwoOptimaShareAClass) {
   const BbResult& r = *result_;
@@ -139,14 +142,14 @@ TEST_F(TaskTwo, LowerBoundsHold) {
 TEST_F(TaskTwo, NeitherBaselineBeatsTheBbAlgorithm) {
   MultistartOptions ms;
   ms.seeds = 8;
-  const auto m = multistart(*config_->chain, *config_->task, *model_, config_->bb, ms);
+  const auto m = multistart(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, ms);
   ASSERT_GT(m.deformed, 0);
   EXPECT_GE(m.best_cost, result_->best_cost * (1 - 1e-6));
   EXPECT_LE(m.distinct_optima.size(), 8u);
   DpOptions dp;
   dp.times = 41;
   dp.spacing = 0.05;
-  const auto d = dynamic_programming(*config_->chain, *config_->task, *model_, config_->bb, dp);
+  const auto d = dynamic_programming(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, dp);
   ASSERT_TRUE(d.deformed);
   EXPECT_GE(d.cost, result_->best_cost * (1 - 1e-6));
   EXPECT_LE(d.cost, d.grid_cost * (1 + 0.05));  // deforming the grid path does not make it worse (grid error ~ spacing^2)
@@ -157,28 +160,21 @@ TEST_F(TaskTwo, NeitherBaselineBeatsTheBbAlgorithm) {
 class FourCrossings : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    config_ = new io::Config(load("ch3_four_crossings"));
-    model_ = new roadmap::PlanarThreeRBifurcations(*config_->chain, config_->task->space());
-    BbOptions o = config_->bb;
+    task_ = std::make_unique<Experiment>("ch3_four_crossings");
+    BbOptions o = task_->config.bb;
     o.bound_window = 1;  // the thesis: sub-task bounds alone
-    thesis_ = new BbResult(solve(*config_->chain, *config_->task, *model_, o));
+    thesis_ = std::make_unique<BbResult>(task_->solve(o));
     o.bound_window = 3;
-    windows_ = new BbResult(solve(*config_->chain, *config_->task, *model_, o));
+    windows_ = std::make_unique<BbResult>(task_->solve(o));
   }
   static void TearDownTestSuite() {
-    delete windows_;
-    delete thesis_;
-    delete model_;
-    delete config_;
+    windows_.reset();
+    thesis_.reset();
+    task_.reset();
   }
-  static io::Config* config_;
-  static roadmap::PlanarThreeRBifurcations* model_;
-  static BbResult *thesis_, *windows_;
+  static inline std::unique_ptr<Experiment> task_;
+  static inline std::unique_ptr<BbResult> thesis_, windows_;
 };
-io::Config* FourCrossings::config_ = nullptr;
-roadmap::PlanarThreeRBifurcations* FourCrossings::model_ = nullptr;
-BbResult* FourCrossings::thesis_ = nullptr;
-BbResult* FourCrossings::windows_ = nullptr;
 
 TEST_F(FourCrossings, WindowBoundsCullWhatSubtaskBoundsLeaveAndLoseNoOptimum) {
   const BbResult &a = *thesis_, &b = *windows_;
@@ -201,7 +197,7 @@ TEST_F(FourCrossings, WindowBoundsCullWhatSubtaskBoundsLeaveAndLoseNoOptimum) {
 TEST_F(FourCrossings, WindowBoundsHoldAndAreTighter) {
   // every deformed class's bound (sub-task or window) is below its optima (tolerance as in Task 2);
   // the window bound of the optimal class is closer to its cost than the sub-task bound
-  for (const auto* r : {thesis_, windows_})
+  for (const auto* r : {thesis_.get(), windows_.get()})
     for (const auto& o : r->local_optima) EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
   auto bound_of = [](const BbResult& r, const std::string& route) {
     for (const auto& o : r.local_optima)
@@ -217,7 +213,7 @@ TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
   // a class culled by a window bound that held a cheaper optimum would show here
   MultistartOptions ms;
   ms.seeds = 8;
-  const auto m = multistart(*config_->chain, *config_->task, *model_, config_->bb, ms);
+  const auto m = multistart(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, ms);
   ASSERT_GT(m.deformed, 0);
   for (const auto& o : m.distinct_optima) EXPECT_GE(o.cost, windows_->best_cost * (1 - 1e-6)) << o.route;
 }
