@@ -1,5 +1,6 @@
 // bbplan roadmap / solve / multistart / dp: the bb-roadmap (Step 1), the bifurcation branch
 // algorithm (Sec. 3.3) and its two baselines, all with the same cost and the same deformation.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -9,11 +10,20 @@
 #include "bb/multistart.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
+#include "instant/start_projection.hpp"
 #include "rikc/actuator_map.hpp"
 #include "roadmap/planar_three_r_bifurcations.hpp"
 
 namespace bb::app {
 namespace {
+
+// N_h of a sub-task roadmap, or the classes of each start node where they differ (a fixed end).
+nlohmann::json per_start_node(const roadmap::SubtaskRoadmap& r) {
+  std::vector<int> n(static_cast<size_t>(r.start_nodes), 0);
+  for (const auto& e : r.edges) ++n[static_cast<size_t>(e.from)];
+  if (std::all_of(n.begin(), n.end(), [&](int v) { return v == n.front(); })) return n.front();
+  return n;
+}
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
 
@@ -44,12 +54,32 @@ std::string node_paths_csv(const io::Config& config, const roadmap::Roadmap& r) 
   return out.str();
 }
 
+// bb options with the fixed end configurations of deform.boundary, projected onto the task's ends.
+global::BbOptions bb_options(const io::Config& config) {
+  global::BbOptions o = config.bb;
+  const auto boundary = o.deform.boundary;
+  if (deform::holds_end(boundary, 0)) {
+    if (!config.start)
+      throw io::ConfigError(std::string("start: required by deform.boundary ") + deform::to_string(boundary) +
+                            " (the fixed start configuration)");
+    o.fixed_start = instant::project_onto_task(*config.chain, *config.task, 0.0, *config.start, config.projection).q;
+  }
+  if (deform::holds_end(boundary, 1)) {
+    if (!config.end)
+      throw io::ConfigError(std::string("end: required by deform.boundary ") + deform::to_string(boundary) +
+                            " (the fixed end configuration: angles or angles_deg)");
+    o.fixed_end = instant::project_onto_task(*config.chain, *config.task, 1.0, *config.end, config.end_projection).q;
+  }
+  return o;
+}
+
 }  // namespace
 
 int run_roadmap(const std::string& config_path, const std::string& out_dir) {
   const io::Config config = io::load_config(config_path);
   const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
-  const roadmap::Roadmap r = roadmap::build_roadmap(*config.chain, *config.task, *model, config.bb.roadmap);
+  const global::BoundaryTask bt = global::boundary_task(*config.task, *model, bb_options(config));
+  const roadmap::Roadmap r = roadmap::build_roadmap(*config.chain, bt.task, *model, bt.roadmap);
   nlohmann::json times = nlohmann::json::array(), conditions = nlohmann::json::array(), labels = nlohmann::json::array(),
                  details = nlohmann::json::array(), nodes = nlohmann::json::array();
   for (const auto& c : r.coregular_values) times.push_back(c.t), conditions.push_back(c.condition);
@@ -59,7 +89,7 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir) {
     labels.push_back(p.roadmap.label());
     details.push_back({{"label", p.roadmap.label()}, {"t0", s.t0}, {"t1", s.t1}, {"w_sheet", s.sheet + 1},
                        {"manifolds", p.roadmap.manifolds}, {"connection_paths", model->connection_paths(s.sheet)},
-                       {"classes_per_start_node", p.roadmap.classes_per_start_node()}, {"edges", p.roadmap.edges.size()}});
+                       {"classes_per_start_node", per_start_node(p.roadmap)}, {"edges", p.roadmap.edges.size()}});
   }
   const auto& g = r.graph->graph();
   for (const auto v : boost::make_iterator_range(boost::vertices(g))) {
@@ -68,6 +98,9 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir) {
   }
   const auto by_formula = r.graph->count_classes_by_formula(), by_traversal = r.graph->count_classes_by_traversal();
   nlohmann::json summary{{"model", model->name()},
+                         {"boundary", deform::to_string(config.bb.deform.boundary)},
+                         {"time_shift", bt.shift},
+                         {"closed", r.graph->closed()},
                          {"coregular_times", times},
                          {"coregular_conditions", conditions},
                          {"subtasks", labels},
@@ -90,7 +123,7 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir) {
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
   const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
-  global::BbOptions o = config.bb;
+  global::BbOptions o = bb_options(config);
   if (time_budget) o.time_budget = *time_budget;
   o.progress = !quiet;
   const global::BbResult r = global::solve(*config.chain, *config.task, *model, o);
@@ -109,6 +142,8 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
   nlohmann::json summary{
       {"best_cost", r.best_cost},
       {"best_route", r.best_route},
+      {"boundary", deform::to_string(o.deform.boundary)},
+      {"time_shift", r.time_shift},
       {"homotopy_classes", r.homotopy_classes},
       {"homotopy_classes_traversal", r.homotopy_classes_traversal},
       {"promising_classes", r.promising_classes},

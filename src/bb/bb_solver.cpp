@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <numbers>
 #include <set>
+
+#include "instant/start_projection.hpp"
 
 #include "bb/route_joiner.hpp"
 #include "bb/route_search.hpp"
@@ -24,12 +27,71 @@ void BbOptions::validate() const {
   subtask.validate();
   deform.validate();
   if (initial_paths_per_class < 1) throw InvalidInput("bb.initial_paths_per_class: expected at least 1");
+  if (retry_initial_paths < 0) throw InvalidInput("bb.retry_initial_paths: expected 0 or more");
   if (complete_nodes_per_subtask < 2) throw InvalidInput("bb.complete_nodes_per_subtask: expected at least 2");
   if (!(time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
   if (max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
   if (bound_window < 1) throw InvalidInput("bb.bound_window: expected 1 (the sub-task bounds alone) or more sub-tasks");
-  if (deform.boundary != deform::PathBoundary::kFree)
-    throw InvalidInput("deform.boundary: the bb-algorithm supports free task ends (fixed and periodic ends are not implemented yet)");
+}
+
+BoundaryTask boundary_task(const rikc::TaskManipulationPath& task, const roadmap::BifurcationModel& model,
+                           const BbOptions& options) {
+  BoundaryTask out{task, options.roadmap, 0.0};
+  out.roadmap.criterion = options.deform.criterion;
+  const auto boundary = options.deform.boundary;
+  if (boundary == deform::PathBoundary::kPeriodic) {
+    constexpr double kCycle = 1e-6;  // of x and dx/dt: a closed spline or circle meets it to rounding
+    if (const double gap = task.cycle_gap(); gap > kCycle)
+      throw InvalidInput("deform.boundary: periodic ends need a cyclic task (x and dx/dt equal at t = 0 and 1), but they differ by " +
+                         std::to_string(gap));
+    const auto cv = model.coregular_values(task);
+    if (cv.empty())
+      throw InvalidInput("deform.boundary: periodic ends need a task that crosses a coregular value (the roadmap starts on one)");
+    out.shift = cv.front().t;
+    out.task = task.shifted(out.shift);
+    out.roadmap.closed_on_condition = cv.front().condition;
+    return out;
+  }
+  for (const int end : {0, 1}) {
+    if (!deform::holds_end(boundary, end)) continue;
+    const auto& q = end == 0 ? options.fixed_start : options.fixed_end;
+    if (!q)
+      throw InvalidInput(std::string(end == 0 ? "start" : "end") + ": deform.boundary " + deform::to_string(boundary) +
+                         " needs the fixed " + (end == 0 ? "start" : "end") + " configuration");
+    (end == 0 ? out.roadmap.fixed_start : out.roadmap.fixed_end) = q;
+  }
+  return out;
+}
+
+Samples unshift(const Samples& path, double shift, const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task) {
+  if (shift == 0.0 || path.size() < 2) return path;
+  const int angles = chain.kinematic_joints();
+  JointVector turns = JointVector::Zero(path.front().q.size());  // q(1) - q(0): whole turns of the angles
+  for (int i = 0; i < angles; ++i)
+    turns[i] = 2 * std::numbers::pi * std::round((path.back().q[i] - path.front().q[i]) / (2 * std::numbers::pi));
+  // the seam tau = 1 - shift (t = 0 and 1) as a sample, projected onto the task
+  const double seam = 1.0 - shift;
+  TaskVector x;
+  task.evaluate(0.0, x);
+  instant::ProjectionOptions po;
+  po.tolerance = 1e-3;
+  const JointVector q_seam = instant::project_onto_task_point(chain, task.space(), x, interpolate(path, seam), po).q;
+  auto moved = [](instant::PathSample smp, double t, const JointVector& q) {
+    smp.t = t;
+    smp.q = q;
+    return smp;
+  };
+  auto nearest = [&](double tau) {
+    return *std::min_element(path.begin(), path.end(),
+                             [&](const auto& a, const auto& b) { return std::abs(a.t - tau) < std::abs(b.t - tau); });
+  };
+  Samples out{moved(nearest(seam), 0.0, q_seam - turns)};
+  for (const auto& smp : path)
+    if (smp.t > seam + 1e-12) out.push_back(moved(smp, smp.t - seam, smp.q - turns));
+  for (const auto& smp : path)
+    if (smp.t < seam - 1e-12 && smp.t + shift > out.back().t + 1e-12) out.push_back(moved(smp, smp.t + shift, smp.q));
+  out.push_back(moved(nearest(seam), 1.0, q_seam));
+  return out;
 }
 
 deform::DeformOptions complete_deform_options(const deform::DeformOptions& base, const roadmap::Roadmap& roadmap,
@@ -48,16 +110,18 @@ deform::DeformOptions complete_deform_options(const deform::DeformOptions& base,
   return d;
 }
 
-BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task_in,
                const roadmap::BifurcationModel& model, const BbOptions& options) {
   options.validate();
   const auto t_start = Clock::now();
   auto elapsed = [&] { return since(t_start); };
   BbResult out;
-  // Step 1
-  roadmap::RoadmapOptions ro = options.roadmap;
-  ro.criterion = options.deform.criterion;
-  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
+  // Step 1, on the task shifted onto a coregular value for periodic ends
+  const BoundaryTask bt = boundary_task(task_in, model, options);
+  const rikc::TaskManipulationPath& task = bt.task;
+  const bool periodic = options.deform.boundary == deform::PathBoundary::kPeriodic;
+  out.time_shift = bt.shift;
+  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, bt.roadmap);
   out.homotopy_classes = roadmap.graph->count_classes_by_formula();
   out.homotopy_classes_traversal = roadmap.graph->count_classes_by_traversal();
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
@@ -112,14 +176,35 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   if (options.bound_window >= 2 && K >= 2)
     windows.emplace(problem, joiner, options.bound_window, complete, weight, options.join_fraction, options.optimum_tolerance);
   std::set<std::vector<RoadmapEdge>> primed;  // classes whose optimum the priming found
+  // the instantaneous path from start i of the priming: equally spaced on the start nodes, from a
+  // fixed start (one path), backward from a fixed end, or the bi-directional join of both fixed ends
+  auto priming_path = [&](int i) -> std::optional<Samples> {
+    const JointVector* q0 = problem.fixed_end(0, 0);
+    const JointVector* qf = problem.fixed_end(K - 1, 1);
+    if (q0 || qf) {
+      if (i > 0) return std::nullopt;
+      if (!qf) return free_path(problem, 0.0, *q0, 1.0);
+      if (!q0) return free_path(problem, 1.0, *qf, 0.0);
+      instant::BidirectionalOptions bo;
+      bo.criterion = problem.criterion;
+      const auto r = instant::BidirectionalPlanner(chain, task, bo).connect(0.0, *q0, 1.0, *qf);
+      return r.met ? std::optional<Samples>(r.samples) : std::nullopt;
+    }
+    const auto& starts = roadmap.node_paths.front();
+    const auto& start = starts[static_cast<size_t>(i) % starts.size()];
+    const double f = (i / static_cast<int>(starts.size()) + 0.5) /
+                     std::ceil(static_cast<double>(options.prime_upper_bound) / static_cast<double>(starts.size()));
+    auto path = free_path(problem, 0.0, start.configuration(start.lower_bound() + f * start.length()), 1.0);
+    if (path && periodic) {
+      const auto r = problem.route_of(*path);
+      path = r ? joiner.close(*path, *r, options.join_fraction) : std::nullopt;
+    }
+    return path;
+  };
   if (options.prime_upper_bound > 0) {
     const auto tp = Clock::now();
-    const auto& starts = roadmap.node_paths.front();
     for (int i = 0; i < options.prime_upper_bound; ++i) {
-      const auto& start = starts[static_cast<size_t>(i) % starts.size()];
-      const double f = (i / static_cast<int>(starts.size()) + 0.5) /
-                       std::ceil(static_cast<double>(options.prime_upper_bound) / static_cast<double>(starts.size()));
-      const auto initial = free_path(problem, 0.0, start.configuration(start.lower_bound() + f * start.length()), 1.0);
+      const auto initial = priming_path(i);
       if (!initial) continue;
       deform::DeformOutcome r;
       try {
@@ -179,7 +264,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
     const bool was_primed = primed.count(route) > 0;
     std::vector<LocalOptimum> in_class;
     bool searched = false;  // a deformation converged in the class
-    for (int v = 0; v < options.initial_paths_per_class; ++v) {
+    for (int v = 0; v < options.initial_paths_per_class || (!searched && v < options.initial_paths_per_class + options.retry_initial_paths); ++v) {
       const auto tj = Clock::now();
       // variant 0: every sub-task optimum, rejoined around the coregular times; then Step 4's
       // joins of every other optimum (parities alternating, then second-best optima)
@@ -191,6 +276,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
         initial = joiner.build(route, w % 2 == 0 ? preferred_parity : 1 - preferred_parity, w / 2);
         if (v == 0 && !initial) initial = joiner.build(route, 1 - preferred_parity, 0);
       }
+      if (initial && periodic) initial = joiner.close(*initial, route, options.join_fraction);
       out.seconds.join += since(tj);
       if (!initial) {
         if (!joiner.unavailable()) ++out.initial_path_failures;
@@ -271,6 +357,10 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   out.gap = std::isfinite(out.lower_bound_not_deformed) ? out.best_cost - out.lower_bound_not_deformed : 0.0;
   out.certified = std::isfinite(out.best_cost) && out.gap <= 0.0;
   std::sort(out.local_optima.begin(), out.local_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+  if (periodic) {  // back in the task's own time
+    out.best_path = unshift(out.best_path, bt.shift, chain, task_in);
+    for (auto& o : out.local_optima) o.path = unshift(o.path, bt.shift, chain, task_in);
+  }
   out.seconds.total = elapsed();
   report("done", out.stop_reason + "; best cost " + std::to_string(out.best_cost) + ", " +
                      std::to_string(out.deformed_classes) + " classes deformed");

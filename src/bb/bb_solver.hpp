@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,10 @@ struct BbOptions {
   deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
   int complete_nodes_per_subtask = 12;   ///< Step 5 nodes in each sub-task, at least (Sec. 3.6 step 1)
   int initial_paths_per_class = 1;       ///< Step 5 initial paths per route: every optimum rejoined, then Step 4's joins (parities, second-best optima)
+  /// Further initial paths (the next variants) for a route none of whose deformations converged in
+  /// its class yet, before it counts as unsearched (classes that wrap in a short sub-task next to a
+  /// fixed end often leave their class from the first)
+  int retry_initial_paths = 3;
   double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
   double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join
   double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
@@ -41,8 +46,28 @@ struct BbOptions {
   long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
   bool progress = false;                 ///< report on stderr
   double progress_interval = 2.0;        ///< seconds between reports
+  /// The configurations of fixed ends (deform.boundary fixed, fixed_start or fixed_end), on the
+  /// task's start and end points.
+  std::optional<JointVector> fixed_start, fixed_end;
   void validate() const;
 };
+
+/// The task and the roadmap options of a solve with options.deform.boundary: periodic ends shift
+/// a cyclic task to start on its first coregular value (the shift is that time) and close the
+/// roadmap; fixed ends add their configurations. Throws bb::InvalidInput for a task that cannot
+/// have those ends (periodic: not a cycle, or no coregular value; fixed: a configuration missing).
+struct BoundaryTask {
+  rikc::TaskManipulationPath task;
+  roadmap::RoadmapOptions roadmap;
+  double shift = 0.0;  ///< task time of the shifted task's t = 0
+};
+[[nodiscard]] BoundaryTask boundary_task(const rikc::TaskManipulationPath& task, const roadmap::BifurcationModel& model,
+                                         const BbOptions& options);
+/// A cyclic path of the shifted task (time tau, q(1) = q(0) up to whole turns) back in the task's
+/// own time t = tau + shift modulo 1, in increasing t, the part moved across t = 1 = 0 lifted by
+/// the whole turns; t = 0 and 1 are samples, projected onto the task.
+[[nodiscard]] Samples unshift(const Samples& path, double shift, const rikc::PlanarChain& chain,
+                              const rikc::TaskManipulationPath& task);
 
 struct LocalOptimum {
   std::string route;        ///< GlobalProblem::route_text
@@ -68,6 +93,9 @@ struct StepSeconds {
 
 struct BbResult {
   double best_cost = std::numeric_limits<double>::infinity();
+  /// Periodic ends: the time of the task where the shifted task the roadmap was built on starts;
+  /// sub-task times and routes are the shifted task's, paths are in the task's own time.
+  double time_shift = 0.0;
   Samples best_path;
   std::string best_route;
   std::uint64_t homotopy_classes = 0;            ///< by (3.4)
@@ -99,7 +127,7 @@ struct BbResult {
   StepSeconds seconds;
 };
 
-/// Throws bb::InvalidInput for options out of range, fixed or periodic boundaries (not yet), and
+/// Throws bb::InvalidInput for options out of range, ends the task cannot have (boundary_task), and
 /// whatever the roadmap cannot handle.
 [[nodiscard]] BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                              const roadmap::BifurcationModel& model, const BbOptions& options = {});

@@ -22,6 +22,9 @@ void DpOptions::validate() const {
 DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                              const roadmap::BifurcationModel& model, const BbOptions& options, const DpOptions& dp) {
   options.validate();
+  if (options.deform.boundary != deform::PathBoundary::kFree)
+    throw InvalidInput(std::string("deform.boundary: the dynamic-programming baseline supports free task ends, not ") +
+                       deform::to_string(options.deform.boundary) + " (bbplan solve handles all of them)");
   dp.validate();
   const auto t_start = Clock::now();
   DpResult out;

@@ -13,6 +13,20 @@ GlobalProblem::GlobalProblem(const rikc::PlanarChain& c, const rikc::TaskManipul
                              const roadmap::BifurcationModel& m, const roadmap::Roadmap& r, rikc::Criterion cr)
     : chain(c), task(t), model(m), roadmap(r), criterion(cr), tracer(c, t.space(), trace_options(cr)) {}
 
+deform::PathBoundary GlobalProblem::boundary_of(int k0, int k1) const {
+  const bool a = fixed_end(k0, 0) != nullptr, b = fixed_end(k1, 1) != nullptr;
+  return a && b ? deform::PathBoundary::kFixed
+         : a    ? deform::PathBoundary::kFixedStart
+         : b    ? deform::PathBoundary::kFixedEnd
+                : deform::PathBoundary::kFree;
+}
+
+const JointVector* GlobalProblem::fixed_end(int k, int end) const {
+  if (end == 0 && subtask(k).fixed_start) return &*roadmap.fixed_start;
+  if (end == 1 && subtask(k).fixed_end) return &*roadmap.fixed_end;
+  return nullptr;
+}
+
 roadmap::SubtaskClass GlobalProblem::classify(int k, const Samples& samples) {
   return roadmap::classify_subtask_path(roadmap, k, model, task, tracer, samples);
 }

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bb/joint_path.hpp"
+#include "deform/reduced_deformation.hpp"
 #include "roadmap/roadmap_builder.hpp"
 
 namespace bb::global {
@@ -27,6 +28,12 @@ class GlobalProblem {
   [[nodiscard]] int subtasks() const { return static_cast<int>(roadmap.subtasks.size()); }
   [[nodiscard]] const roadmap::Subtask& subtask(int k) const { return roadmap.subtasks[static_cast<size_t>(k)]; }
   [[nodiscard]] int angles() const { return chain.kinematic_joints(); }
+
+  /// The deformation boundary of a path over sub-tasks k0..k1 with free ends where the task has none:
+  /// an end of the range on a fixed task end stays (kFixedStart, kFixedEnd, kFixed), else it moves.
+  [[nodiscard]] deform::PathBoundary boundary_of(int k0, int k1) const;
+  /// The fixed configuration at the start (end = 0) or end (1) of sub-task k, or nullptr.
+  [[nodiscard]] const JointVector* fixed_end(int k, int end) const;
 
   /// The class of a path over sub-task k (samples in task time), see roadmap::classify_subtask_path.
   [[nodiscard]] roadmap::SubtaskClass classify(int k, const Samples& samples);

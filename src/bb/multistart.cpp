@@ -19,6 +19,9 @@ void MultistartOptions::validate() const {
 MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                             const roadmap::BifurcationModel& model, const BbOptions& options, const MultistartOptions& ms) {
   options.validate();
+  if (options.deform.boundary != deform::PathBoundary::kFree)
+    throw InvalidInput(std::string("deform.boundary: the multi-start baseline supports free task ends, not ") +
+                       deform::to_string(options.deform.boundary) + " (bbplan solve handles all of them)");
   ms.validate();
   const auto t_start = Clock::now();
   MultistartResult out;

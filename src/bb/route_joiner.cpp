@@ -6,6 +6,51 @@
 
 namespace bb::global {
 
+JointVector RouteJoiner::on_task(const Samples& path, double t) const {
+  instant::ProjectionOptions po;
+  po.tolerance = 1e-3;
+  TaskVector x;
+  p_.task.evaluate(t, x);
+  return instant::project_onto_task_point(p_.chain, p_.task.space(), x, interpolate(path, t), po).q;
+}
+
+std::optional<Samples> RouteJoiner::close(const Samples& path, const std::vector<RoadmapEdge>& route, double fraction) {
+  instant::BidirectionalOptions bo;
+  bo.criterion = p_.criterion;
+  instant::BidirectionalPlanner planner(p_.chain, p_.task, bo);
+  const int K = p_.subtasks();
+  for (const int end : {1, 0}) {
+    const auto& s = p_.subtask(end == 1 ? K - 1 : 0);
+    const double t_join = end == 1 ? 1.0 - fraction * (s.t1 - s.t0) : fraction * (s.t1 - s.t0);
+    Samples out;
+    try {
+      const JointVector q = on_task(path, t_join);
+      if (end == 1) {
+        const auto r = planner.connect(t_join, q, 1.0, lift_near(path.front().q, q, p_.angles()));
+        if (!r.met) continue;
+        for (const auto& smp : path)
+          if (smp.t < t_join - 1e-12) out.push_back(smp);
+        out.push_back({t_join, q, {}, 0.0, 0.0, 0});
+        append(out, r.samples);
+      } else {
+        const auto r = planner.connect(0.0, lift_near(path.back().q, q, p_.angles()), t_join, q);
+        if (!r.met) continue;
+        out = r.samples;
+        Samples rest{{t_join, q, {}, 0.0, 0.0, 0}};
+        for (const auto& smp : path)
+          if (smp.t > t_join + 1e-12) rest.push_back(smp);
+        lift_path_near(rest, out.back().q, p_.angles());
+        append(out, rest);
+      }
+    } catch (const InvalidInput&) {
+      continue;
+    }
+    const auto closed_route = p_.route_of(out);
+    if (closed_route && *closed_route == route) return out;
+  }
+  return std::nullopt;
+}
+
 const SubtaskClassData& RouteJoiner::data(int k, const RoadmapEdge& e) const {
   for (const auto& c : classes_[static_cast<size_t>(k)])
     if (c.edge == e) return c;
@@ -17,13 +62,6 @@ std::optional<Samples> RouteJoiner::join_range(const std::vector<RoadmapEdge>& e
   instant::BidirectionalOptions bo;
   bo.criterion = p_.criterion;
   instant::BidirectionalPlanner planner(p_.chain, p_.task, bo);
-  instant::ProjectionOptions po;
-  po.tolerance = 1e-3;
-  auto on_task = [&](const Samples& piece, double t) {
-    TaskVector x;
-    p_.task.evaluate(t, x);
-    return instant::project_onto_task_point(p_.chain, p_.task.space(), x, interpolate(piece, t), po).q;
-  };
   Samples path;
   double t_from = p_.subtask(k0).t0;
   for (int k = k0; k < K; ++k) {
@@ -74,7 +112,7 @@ std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& 
     }
     const auto& s = p_.subtask(k);
     std::optional<Samples> seg;
-    if (s.start_condition >= 0 && s.end_condition >= 0)
+    if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
       seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
     else if (s.end_condition < 0)
       seg = free_path(p_, s.t0, path.back().q, s.t1);
@@ -116,12 +154,19 @@ std::optional<Samples> RouteJoiner::build(const std::vector<RoadmapEdge>& route,
     const bool next_used = k + 1 < K && used(k + 1);
     const JointVector* next_start = next_used ? &c[static_cast<size_t>(k + 1)]->optima[choice[static_cast<size_t>(k + 1)]].path.front().q : nullptr;
     std::optional<Samples> seg;
+    const JointVector* fixed_start = p_.fixed_end(k, 0);
+    const JointVector* fixed_end = p_.fixed_end(k, 1);
     if (path.empty()) {
-      if (next_start) {
+      if (next_start && fixed_start) {  // (Sec. 3.5.3) joined to the fixed start
+        seg = sweep_subtask(p_, k, *fixed_start, *next_start, d.key.crossings);
+      } else if (next_start) {
         seg = free_path(p_, s.t1, *next_start, s.t0);
       } else if (!d.seeds.empty()) {
         seg = d.seeds.front();
       }
+      if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+    } else if (k == K - 1 && fixed_end) {  // (Sec. 3.5.3) joined to the fixed end
+      seg = sweep_subtask(p_, k, path.back().q, *fixed_end, d.key.crossings);
       if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
     } else if (k == K - 1) {
       seg = free_path(p_, s.t0, path.back().q, s.t1);

@@ -42,7 +42,15 @@ class RouteJoiner {
   [[nodiscard]] std::optional<Samples> build(const std::vector<RoadmapEdge>& route, int parity, int variant);
   [[nodiscard]] bool unavailable() const { return unavailable_; }
 
+  /// Periodic ends (Sec. 3.5.3: "connect the terminal point of q_C to the starting point of q_A"):
+  /// the path made cyclic, q(1) = q(0) up to whole turns, by a bi-directional join over the last
+  /// `fraction` of the last sub-task to the start configuration lifted near it, or else over the
+  /// first `fraction` of the first sub-task from the end configuration. nullopt when neither meets
+  /// within the route's classes.
+  [[nodiscard]] std::optional<Samples> close(const Samples& path, const std::vector<RoadmapEdge>& route, double fraction);
+
  private:
+  [[nodiscard]] JointVector on_task(const Samples& path, double t) const;  ///< q(t) projected onto x(t)
   GlobalProblem& p_;
   const std::vector<std::vector<SubtaskClassData>>& classes_;
   bool unavailable_ = false;

@@ -10,20 +10,27 @@ RouteQueue::RouteQueue(const roadmap::BbRoadmap& roadmap, std::function<double(c
     : roadmap_(roadmap), weight_(std::move(weight)) {
   const auto& g = roadmap_.graph();
   last_layer_ = roadmap_.subtask_count();
-  to_go_.assign(boost::num_vertices(g), std::numeric_limits<double>::infinity());
-  for (int layer = last_layer_; layer >= 0; --layer)
-    for (int b = 0; b < roadmap_.nodes_in_layer(layer); ++b) {
-      const auto v = roadmap_.vertex(layer, b);
-      if (layer == last_layer_) {
-        to_go_[v] = 0.0;
-        continue;
+  const int groups = roadmap_.closed() ? roadmap_.nodes_in_layer(0) : 1;
+  to_go_.assign(static_cast<size_t>(groups),
+                std::vector<double>(boost::num_vertices(g), std::numeric_limits<double>::infinity()));
+  for (int group = 0; group < groups; ++group) {
+    auto& to_go = to_go_[static_cast<size_t>(group)];
+    for (int layer = last_layer_; layer >= 0; --layer)
+      for (int b = 0; b < roadmap_.nodes_in_layer(layer); ++b) {
+        const auto v = roadmap_.vertex(layer, b);
+        if (layer == last_layer_) {
+          if (!roadmap_.closed() || b == roadmap_.closure(group)) to_go[v] = 0.0;
+          continue;
+        }
+        for (const auto e : boost::make_iterator_range(boost::out_edges(v, g)))
+          to_go[v] = std::min(to_go[v], weight_(e) + to_go[boost::target(e, g)]);
       }
-      for (const auto e : boost::make_iterator_range(boost::out_edges(v, g)))
-        to_go_[v] = std::min(to_go_[v], weight_(e) + to_go_[boost::target(e, g)]);
-    }
+  }
   for (int b = 0; b < roadmap_.nodes_in_layer(0); ++b) {
     const auto v = roadmap_.vertex(0, b);
-    if (std::isfinite(to_go_[v])) heap_.push({to_go_[v], 0.0, v, -1});
+    const int group = roadmap_.closed() ? b : 0;
+    const double h = to_go_[static_cast<size_t>(group)][v];
+    if (std::isfinite(h)) heap_.push({h, 0.0, v, -1, group});
   }
 }
 
@@ -34,10 +41,11 @@ void RouteQueue::settle() {
     heap_.pop();
     for (const auto e : boost::make_iterator_range(boost::out_edges(p.vertex, g))) {
       const auto v = boost::target(e, g);
-      if (!std::isfinite(to_go_[v])) continue;
+      const double h = to_go_[static_cast<size_t>(p.group)][v];
+      if (!std::isfinite(h)) continue;
       tree_.push_back({e, p.node});
       const double gv = p.g + weight_(e);
-      heap_.push({gv + to_go_[v], gv, v, static_cast<long>(tree_.size()) - 1});
+      heap_.push({gv + h, gv, v, static_cast<long>(tree_.size()) - 1, p.group});
     }
   }
 }

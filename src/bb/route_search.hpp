@@ -4,7 +4,8 @@
 // along it. With the exact cost-to-go h(v) (the cheapest completion from v, by dynamic programming
 // backward over the layers) an A* search over partial routes pops complete routes in increasing
 // lower bound, so the work grows with the routes taken, not with the millions that exist (the
-// k-shortest-paths idea for a layered DAG).
+// k-shortest-paths idea for a layered DAG). On a closed roadmap (periodic ends) the routes from each
+// start branch go back to its own end branch, with a cost-to-go of their own.
 #include <functional>
 #include <queue>
 #include <vector>
@@ -31,6 +32,7 @@ class RouteQueue {
     double f = 0.0, g = 0.0;
     roadmap::RoadmapVertex vertex = 0;
     long node = -1;  ///< index into tree_ of the last edge, -1 at a start vertex
+    int group = 0;   ///< which cost-to-go: the start branch on a closed roadmap, else 0
     bool operator<(const Partial& o) const { return f > o.f; }  // min-heap
   };
   struct TreeNode {
@@ -41,7 +43,7 @@ class RouteQueue {
 
   const roadmap::BbRoadmap& roadmap_;
   std::function<double(const RoadmapEdge&)> weight_;
-  std::vector<double> to_go_;
+  std::vector<std::vector<double>> to_go_;  ///< [group][vertex]
   std::priority_queue<Partial> heap_;
   std::vector<TreeNode> tree_;
   int last_layer_ = 0;

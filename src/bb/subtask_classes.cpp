@@ -191,13 +191,18 @@ std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const 
     }
     return &*it;
   };
-  const bool free_start = s.start_condition < 0, free_end = s.end_condition < 0;
+  const bool free_start = s.start_condition < 0 && !s.fixed_start, free_end = s.end_condition < 0 && !s.fixed_end;
+  // the samples of an end: its node's, or the fixed configuration
+  auto samples = [&](int end, const selfmotion::SelfMotionPath& node) {
+    if (const JointVector* q = problem.fixed_end(k, end)) return std::vector<JointVector>{*q};
+    return node_samples(node, options.samples_per_node, options.bound_offset);
+  };
   if (free_start || free_end) {
     // seeded from the samples of the constrained end (or the start of a whole task)
     const bool forward = free_end;
     const auto& nodes = forward ? start_nodes : end_nodes;
     for (const auto& node : nodes)
-      for (const auto& q : node_samples(node, options.samples_per_node, options.bound_offset)) {
+      for (const auto& q : samples(forward ? 0 : 1, node)) {
         ++stats.attempts;
         const auto path = forward ? free_path(problem, s.t0, q, s.t1) : free_path(problem, s.t1, q, s.t0);
         if (path) keep(*path);
@@ -206,10 +211,10 @@ std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const 
     // every roadmap edge between each pair of nodes, by a sweep in its class
     const auto& g = problem.roadmap.graph->graph();
     for (int a = 0; a < static_cast<int>(start_nodes.size()); ++a) {
-      const auto qa_list = node_samples(start_nodes[static_cast<size_t>(a)], options.samples_per_node, options.bound_offset);
+      const auto qa_list = samples(0, start_nodes[static_cast<size_t>(a)]);
       for (const auto e : boost::make_iterator_range(boost::out_edges(problem.roadmap.graph->vertex(k, a), g))) {
         const int b = g[boost::target(e, g)].branch;
-        const auto qb_list = node_samples(end_nodes[static_cast<size_t>(b)], options.samples_per_node, options.bound_offset);
+        const auto qb_list = samples(1, end_nodes[static_cast<size_t>(b)]);
         int found = 0;
         for (const auto& qa : qa_list)
           for (const auto& qb : qb_list) {
@@ -234,7 +239,7 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
   const double dt = s.t1 - s.t0;
   const auto window = problem.task.window(s.t0, s.t1);
   deform::DeformOptions d = deform;
-  d.boundary = deform::PathBoundary::kFree;
+  d.boundary = problem.boundary_of(k, k);  // free, but a fixed task end stays
   d.nodes = options.nodes;
   d.required_times.clear();
   auto deform_seed = [&](SubtaskClassData& c, const Samples& seed) {

@@ -8,7 +8,7 @@
 // joins start and end samples with the bi-directional planner (Sec. 3.5), directly or through
 // intermediate points on the singularity connection paths (Sec. 3.5.2), with the end lifted by
 // whole self-motion cycles; a sub-task with a free regular end is seeded by instantaneous paths
-// from the other end's samples. Each path is classified by its end nodes and signed crossings.
+// from the other end's samples. A fixed task end has one sample, its configuration. Each path is classified by its end nodes and signed crossings.
 #include <vector>
 
 #include "bb/global_problem.hpp"
@@ -70,7 +70,7 @@ struct SubtaskSearchStats {
 /// Step 2 for sub-task k: the classes found, each with up to seeds_per_class seeds.
 [[nodiscard]] std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const SubtaskSearchOptions& options,
                                                          SubtaskSearchStats& stats);
-/// Step 3 for sub-task k: every seed deformed with free ends (deform: the options of the
+/// Step 3 for sub-task k: every seed deformed with free ends, but a fixed task end stays (deform: the options of the
 /// deformation; its boundary, nodes and required times are set here).
 void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>& classes,
                     const SubtaskSearchOptions& options, const deform::DeformOptions& deform, SubtaskSearchStats& stats);

@@ -72,7 +72,7 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   return value;
 }
 
-// The window optimum with free ends on task.window(t0, t1), at the complete deformation's node
+// The window optimum with free ends (a fixed task end stays) on task.window(t0, t1), at the complete deformation's node
 // times inside the window (so the window of a complete path on those nodes is a feasible point:
 // the window optimum is below it up to the refinements either makes); its cost in task time, or
 // nullopt when the deformation does not converge in the window's classes.
@@ -80,6 +80,7 @@ std::optional<double> WindowBounds::deform_window(int k0, const std::vector<Road
   const int n = static_cast<int>(edges.size());
   const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
   deform::DeformOptions d = base_;
+  d.boundary = p_.boundary_of(k0, k0 + n - 1);  // free, but a fixed task end stays
   d.node_times.clear();
   for (const double t : base_.node_times)
     if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));

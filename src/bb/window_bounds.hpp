@@ -13,7 +13,8 @@
 // deformations, from the joined and from the swept initial paths; a sweep to the Step 2 seeds' ends
 // when neither converges in the classes). A window without a converged
 // optimum in its classes falls back to its best split into two shorter windows. Window optima are
-// computed when a route first needs them and kept.
+// computed when a route first needs them and kept. A window at a fixed task end keeps that end
+// fixed (a relaxation otherwise); periodic ends leave the windows inside [0, 1] free.
 #include <functional>
 #include <map>
 #include <optional>

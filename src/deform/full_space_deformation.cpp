@@ -53,7 +53,7 @@ class FullSpaceNlp : public Ipopt::TNLP {
     for (Index i = 0; i < k; ++i)
       for (Index c = 0; c < nq; ++c) {
         const Index v = i * nq + c;
-        const bool fixed = boundary_ == PathBoundary::kFixed && (i == 0 || i == k - 1);
+        const bool fixed = (i == 0 && holds_end(boundary_, 0)) || (i == k - 1 && holds_end(boundary_, 1));
         x_l[v] = fixed ? Y0_(i, c) : std::max(chain_.lower_limit(static_cast<int>(c)), -1e19);
         x_u[v] = fixed ? Y0_(i, c) : std::min(chain_.upper_limit(static_cast<int>(c)), 1e19);
       }

@@ -7,8 +7,15 @@ const char* to_string(PathBoundary boundary) {
     case PathBoundary::kFree: return "free";
     case PathBoundary::kFixed: return "fixed";
     case PathBoundary::kPeriodic: return "periodic";
+    case PathBoundary::kFixedStart: return "fixed_start";
+    case PathBoundary::kFixedEnd: return "fixed_end";
   }
   return "?";
+}
+
+bool holds_end(PathBoundary boundary, int end) {
+  return boundary == PathBoundary::kFixed || (end == 0 && boundary == PathBoundary::kFixedStart) ||
+         (end == 1 && boundary == PathBoundary::kFixedEnd);
 }
 
 ReducedDeformation::ReducedDeformation(const rikc::PlanarChain& chain, rikc::Criterion criterion, std::vector<double> times,
@@ -27,7 +34,7 @@ ReducedDeformation::ReducedDeformation(const rikc::PlanarChain& chain, rikc::Cri
   if (boundary == PathBoundary::kPeriodic && shift_.size() != n) shift_ = Eigen::VectorXd::Zero(n);
   node_variable_.assign(static_cast<size_t>(m), -1);
   for (int i = 0; i < m; ++i) {
-    const bool fixed = boundary == PathBoundary::kFixed && (i == 0 || i == m - 1);
+    const bool fixed = (i == 0 && holds_end(boundary, 0)) || (i == m - 1 && holds_end(boundary, 1));
     if (fixed) continue;
     node_variable_[static_cast<size_t>(i)] = static_cast<int>(variable_node_.size());
     variable_node_.push_back(i);

@@ -2,8 +2,9 @@
 // The reduced deformation problem (3.13): the joint path is the spline through k nodes, node i
 // moving along its bounded self-motion path q_i(psi_i) at task time t_i, so every node realises the
 // task and the variables are the positions u_i in [psi_i,min, psi_i,max]. Free ends: the end nodes
-// move; fixed: they stay at psi = 0; periodic: node k is node 1 shifted by whole turns, with equal
-// end slopes (Sec. 3.2.2, DESIGN.md §4.12).
+// move; fixed: they stay at psi = 0 (3.2) (one of them only: the sub-tasks and windows of a task with
+// fixed ends that touch a fixed end); periodic: node k is node 1 shifted by whole turns, with equal
+// end slopes (3.3, DESIGN.md §4.12).
 #include <Eigen/Core>
 #include <vector>
 
@@ -12,8 +13,10 @@
 
 namespace bb::deform {
 
-enum class PathBoundary { kFree, kFixed, kPeriodic };
+enum class PathBoundary { kFree, kFixed, kPeriodic, kFixedStart, kFixedEnd };
 [[nodiscard]] const char* to_string(PathBoundary boundary);
+/// Whether the boundary holds the first (end = 0) or the last (end = 1) node at the initial path's.
+[[nodiscard]] bool holds_end(PathBoundary boundary, int end);
 
 class ReducedDeformation {
  public:

@@ -278,7 +278,7 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   c.raw = root;
   const ConfigNode top(root, "");  // error paths start at the top-level key: "robot.links[1]"
   if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping with keys robot, task, start, planner");
-  top.allow_keys({"robot", "task", "start", "planner", "deform", "bb", "multistart", "dp", "name", "description"});
+  top.allow_keys({"robot", "task", "start", "end", "planner", "deform", "bb", "multistart", "dp", "name", "description"});
   c.chain.emplace(parse_robot(top.at("robot")));
   c.task.emplace(parse_task(top.at("task")));
   rikc::check_compatible(*c.chain, c.task->space());
@@ -287,6 +287,11 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
     c.start = parse_start(*start, *c.chain);
     c.projection.tolerance = start->get("projection_tolerance", c.projection.tolerance);
     if (!(c.projection.tolerance > 0.0)) start->at("projection_tolerance").fail("expected a positive distance");
+  }
+  if (auto end = top.find("end")) {  // the same keys as start: the configuration of a fixed end
+    c.end = parse_start(*end, *c.chain);
+    c.end_projection.tolerance = end->get("projection_tolerance", c.end_projection.tolerance);
+    if (!(c.end_projection.tolerance > 0.0)) end->at("projection_tolerance").fail("expected a positive distance");
   }
   if (auto planner = top.find("planner")) c.planner = parse_planner(*planner, *c.chain);
   if (auto d = top.find("deform")) c.deform = parse_deform(*d);
@@ -314,7 +319,7 @@ void validated(F&& f) {
 
 global::BbOptions parse_bb(const ConfigNode& n) {
   n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "complete_nodes_per_subtask",
-                "initial_paths_per_class", "prime_upper_bound", "bound_window", "cull", "time_budget", "max_deformed_classes", "roadmap_seeds",
+                "initial_paths_per_class", "retry_initial_paths", "prime_upper_bound", "bound_window", "cull", "time_budget", "max_deformed_classes", "roadmap_seeds",
                 "progress_interval"});
   global::BbOptions o;
   o.subtask.samples_per_node = n.get("samples_per_node", o.subtask.samples_per_node);
@@ -323,6 +328,7 @@ global::BbOptions parse_bb(const ConfigNode& n) {
   o.subtask.nodes = n.get("subtask_nodes", o.subtask.nodes);
   o.complete_nodes_per_subtask = n.get("complete_nodes_per_subtask", o.complete_nodes_per_subtask);
   o.initial_paths_per_class = n.get("initial_paths_per_class", o.initial_paths_per_class);
+  o.retry_initial_paths = n.get("retry_initial_paths", o.retry_initial_paths);
   o.prime_upper_bound = n.get("prime_upper_bound", o.prime_upper_bound);
   o.bound_window = n.get("bound_window", o.bound_window);
   if (auto c = n.find("cull")) o.cull = c->as_bool();
@@ -334,6 +340,7 @@ global::BbOptions parse_bb(const ConfigNode& n) {
     o.roadmap.validate();
     o.subtask.validate();
     if (o.initial_paths_per_class < 1) throw InvalidInput("bb.initial_paths_per_class: expected at least 1");
+    if (o.retry_initial_paths < 0) throw InvalidInput("bb.retry_initial_paths: expected 0 or more");
     if (o.complete_nodes_per_subtask < 2) throw InvalidInput("bb.complete_nodes_per_subtask: expected at least 2");
     if (o.prime_upper_bound < 0) throw InvalidInput("bb.prime_upper_bound: expected 0 or more");
     if (o.bound_window < 1) throw InvalidInput("bb.bound_window: expected 1 (the sub-task bounds alone) or more sub-tasks");
@@ -369,8 +376,10 @@ deform::DeformOptions parse_deform(const ConfigNode& n) {
                 "max_recentrings", "optimizer", "tolerance", "max_iterations", "exact_hessian"});
   deform::DeformOptions o;
   if (auto b = n.find("boundary")) {
-    const auto v = b->as_choice({"free", "fixed", "periodic"});
-    o.boundary = v == "free" ? deform::PathBoundary::kFree : v == "fixed" ? deform::PathBoundary::kFixed : deform::PathBoundary::kPeriodic;
+    const auto v = b->as_choice({"free", "fixed", "periodic", "fixed_start", "fixed_end"});
+    for (const auto boundary : {deform::PathBoundary::kFree, deform::PathBoundary::kFixed, deform::PathBoundary::kPeriodic,
+                                deform::PathBoundary::kFixedStart, deform::PathBoundary::kFixedEnd})
+      if (v == deform::to_string(boundary)) o.boundary = boundary;
   }
   o.nodes = n.get("nodes", o.nodes);
   if (auto r = n.find("required_times")) o.required_times = r->as_doubles();

@@ -22,6 +22,8 @@ struct Config {
   std::optional<rikc::TaskManipulationPath> task;
   std::optional<JointVector> start;  ///< the given start configuration (before projection)
   instant::ProjectionOptions projection;
+  std::optional<JointVector> end;    ///< the `end` section: a fixed end configuration (before projection)
+  instant::ProjectionOptions end_projection;
   instant::InstantaneousOptions planner;
   deform::DeformOptions deform;  ///< the `deform` section (criterion from planner.criterion)
   global::BbOptions bb;          ///< the `bb` section; bb.deform is `deform`

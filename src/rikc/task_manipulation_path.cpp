@@ -1,39 +1,49 @@
 #include "rikc/task_manipulation_path.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cstdio>
 
 namespace bb::rikc {
 namespace {
 
-// x(t0 + tau (t1 - t0)) and its tau-derivative.
+// The time map of a window, t0 + tau dt, or of a shifted cycle, tau + t0 modulo 1.
+struct TimeMap {
+  double t0 = 0.0, dt = 1.0;
+  bool cyclic = false;
+  [[nodiscard]] double operator()(double tau) const {
+    const double t = t0 + tau * dt;
+    return cyclic && t > 1.0 ? t - 1.0 : t;
+  }
+};
+
+// x(map(tau)) and its tau-derivative.
 class WindowMotion final : public MotionPath {
  public:
-  WindowMotion(std::shared_ptr<const MotionPath> base, double t0, double t1) : base_(std::move(base)), t0_(t0), dt_(t1 - t0) {}
+  WindowMotion(std::shared_ptr<const MotionPath> base, TimeMap map) : base_(std::move(base)), map_(map) {}
   [[nodiscard]] int dim() const override { return base_->dim(); }
   void evaluate(double t, TwistVector* x, TwistVector* xdot) const override {
-    base_->evaluate(t0_ + t * dt_, x, xdot);
-    if (xdot) *xdot *= dt_;
+    base_->evaluate(map_(t), x, xdot);
+    if (xdot) *xdot *= map_.dt;
   }
 
  private:
   std::shared_ptr<const MotionPath> base_;
-  double t0_, dt_;
+  TimeMap map_;
 };
 
 class WindowCompliance final : public CompliancePath {
  public:
-  WindowCompliance(std::shared_ptr<const CompliancePath> base, double t0, double t1)
-      : base_(std::move(base)), t0_(t0), dt_(t1 - t0) {}
+  WindowCompliance(std::shared_ptr<const CompliancePath> base, TimeMap map) : base_(std::move(base)), map_(map) {}
   [[nodiscard]] int dim() const override { return base_->dim(); }
   void evaluate(double t, ComplianceMatrix* c, ComplianceMatrix* cdot) const override {
-    base_->evaluate(t0_ + t * dt_, c, cdot);
-    if (cdot) *cdot *= dt_;
+    base_->evaluate(map_(t), c, cdot);
+    if (cdot) *cdot *= map_.dt;
   }
 
  private:
   std::shared_ptr<const CompliancePath> base_;
-  double t0_, dt_;
+  TimeMap map_;
 };
 
 }  // namespace
@@ -41,9 +51,25 @@ class WindowCompliance final : public CompliancePath {
 TaskManipulationPath TaskManipulationPath::window(double t0, double t1) const {
   if (!(t0 >= 0.0 && t0 < t1 && t1 <= 1.0))
     throw InvalidInput("task window [" + std::to_string(t0) + ", " + std::to_string(t1) + "] is not inside [0, 1]");
-  auto compliance = compliance_ ? std::make_shared<WindowCompliance>(compliance_, t0, t1) : nullptr;
+  const TimeMap map{t0, t1 - t0, false};
+  auto compliance = compliance_ ? std::make_shared<WindowCompliance>(compliance_, map) : nullptr;
   TaskSpace space = space_;
-  return TaskManipulationPath(space, std::make_shared<WindowMotion>(motion_, t0, t1), std::move(compliance));
+  return TaskManipulationPath(space, std::make_shared<WindowMotion>(motion_, map), std::move(compliance));
+}
+
+TaskManipulationPath TaskManipulationPath::shifted(double t0) const {
+  if (!(t0 >= 0.0 && t0 < 1.0)) throw InvalidInput("task shift " + std::to_string(t0) + " is not in [0, 1)");
+  const TimeMap map{t0, 1.0, true};
+  auto compliance = compliance_ ? std::make_shared<WindowCompliance>(compliance_, map) : nullptr;
+  TaskSpace space = space_;
+  return TaskManipulationPath(space, std::make_shared<WindowMotion>(motion_, map), std::move(compliance));
+}
+
+double TaskManipulationPath::cycle_gap() const {
+  TaskVector x0, x1, v0, v1;
+  evaluate(0.0, x0, &v0);
+  evaluate(1.0, x1, &v1);
+  return std::max((x1 - x0).cwiseAbs().maxCoeff(), (v1 - v0).cwiseAbs().maxCoeff());
 }
 
 TaskManipulationPath::TaskManipulationPath(TaskSpace space, std::shared_ptr<const MotionPath> motion,

@@ -27,6 +27,11 @@ class TaskManipulationPath {
   /// dy/dtau = (t1 - t0) dx/dt. A joint path's cost (3.2) over the window is the window task's cost
   /// divided by (t1 - t0). Throws bb::InvalidInput unless 0 <= t0 < t1 <= 1.
   [[nodiscard]] TaskManipulationPath window(double t0, double t1) const;
+  /// A cyclic task started at t0: y(tau) = x(tau + t0) for tau + t0 <= 1, else x(tau + t0 - 1).
+  /// Meant for cycles (cycle_gap() ~ 0), where y is as smooth as x. Throws unless 0 <= t0 < 1.
+  [[nodiscard]] TaskManipulationPath shifted(double t0) const;
+  /// How far the path is from a cycle: the largest difference of x and of dx/dt between t = 1 and 0.
+  [[nodiscard]] double cycle_gap() const;
 
  private:
   TaskSpace space_;

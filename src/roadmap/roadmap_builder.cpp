@@ -1,5 +1,7 @@
 #include "roadmap/roadmap_builder.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "selfmotion/singular_branches.hpp"
@@ -46,10 +48,41 @@ int carried_to(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   return nearest_path(nodes, r.samples.back().q, nullptr);
 }
 
+// The local label of a fixed end configuration q on the self-motion at x (subtask_roadmap.hpp): with
+// w = 2 whether it lies on the manifold of connection path A (0) or of B (1); with w = 1 whether it
+// lies on the arc from A to B in the orientation of the trace (0) or on the arc from B to A (1).
+int fixed_end_label(selfmotion::SelfMotionTracer& tracer, const BifurcationModel& model, int sheet, int w,
+                    const TaskVector& x, const JointVector& q, const std::string& key) {
+  const auto m = tracer.trace(x, model.connection_configuration(sheet, 0, x));
+  if (!m.closed())
+    throw InvalidInput(key + ": the self-motion through connection path A at the fixed " + key + " is not closed");
+  constexpr double kOn = 1e-6;
+  const auto pq = m.project(q);
+  if (w == 2) {
+    if (pq.distance < kOn) return 0;
+    const auto mb = tracer.trace(x, model.connection_configuration(sheet, 1, x));
+    if (mb.project(q).distance < kOn) return 1;
+    throw InvalidInput(key + ": the fixed configuration lies on neither self-motion manifold of its task point");
+  }
+  if (pq.distance > kOn) throw InvalidInput(key + ": the fixed configuration does not lie on the self-motion of its task point");
+  const double L = m.length();
+  auto arc = [&](double psi) {
+    const double a = std::fmod(psi - m.lower_bound(), L);
+    return a < 0.0 ? a + L : a;
+  };
+  const double psi_q = arc(pq.psi), psi_b = arc(m.project(model.connection_configuration(sheet, 1, x)).psi);
+  if (std::min({psi_q, L - psi_q, std::abs(psi_q - psi_b)}) < kOn * L)
+    throw InvalidInput(key + ": the fixed configuration lies on a singularity connection path, where its homotopy class "
+                             "is ambiguous; move it off");
+  return psi_q < psi_b ? 0 : 1;
+}
+
 }  // namespace
 
 void RoadmapOptions::validate() const {
   if (!(label_offset > 0.0 && label_offset < 0.5)) throw InvalidInput("roadmap.label_offset: expected a number in (0, 0.5)");
+  if (closed_on_condition >= 0 && (fixed_start || fixed_end))
+    throw InvalidInput("deform.boundary: periodic ends cannot be fixed too");
   if (search.seeds < 1) throw InvalidInput("roadmap.seeds: expected a positive number of seeds");
 }
 
@@ -61,9 +94,24 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
                       const BifurcationModel& model, const RoadmapOptions& options) {
   options.validate();
   Roadmap out;
+  out.fixed_start = options.fixed_start;
+  out.fixed_end = options.fixed_end;
   out.coregular_values = model.coregular_values(task);
+  const bool closed = options.closed_on_condition >= 0;
+  if (closed) {  // a cycle shifted onto a coregular value: its roots at the ends are the end layers
+    constexpr double kEnd = 1e-7;
+    std::vector<CoregularValue> cv{{0.0, options.closed_on_condition}};
+    for (const auto& c : out.coregular_values)
+      if (c.t > kEnd && c.t < 1.0 - kEnd) cv.push_back(c);
+    cv.push_back({1.0, options.closed_on_condition});
+    out.coregular_values = std::move(cv);
+  }
   const auto& cv = out.coregular_values;
   const bool start_on = !cv.empty() && cv.front().t == 0.0, end_on = !cv.empty() && cv.back().t == 1.0;
+  if (options.fixed_start && start_on)
+    throw InvalidInput("start: a fixed start on a coregular value (the task starts on one) is not supported");
+  if (options.fixed_end && end_on)
+    throw InvalidInput("end: a fixed end on a coregular value (the task ends on one) is not supported");
   std::vector<double> times{0.0};
   std::vector<int> conditions{start_on ? cv.front().condition : -1};
   for (const auto& c : cv)
@@ -86,10 +134,16 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
     s.sheet = model.sheet(task_point(task, 0.5 * (s.t0 + s.t1)));
     const bool a = s.start_condition >= 0, b = s.end_condition >= 0;
     s.kind = a && b ? SubtaskKind::kCoregular : b ? SubtaskKind::kStart : a ? SubtaskKind::kTerminal : SubtaskKind::kWhole;
-    if (s.kind == SubtaskKind::kCoregular && model.connection_paths(s.sheet) == 0)
+    s.fixed_start = k == 0 && options.fixed_start.has_value();
+    s.fixed_end = k == K - 1 && options.fixed_end.has_value();
+    if (s.kind == SubtaskKind::kWhole && s.fixed_start != s.fixed_end)
+      throw InvalidInput("deform.boundary: a task without coregular values needs both ends free or both fixed");
+    if (s.counts_crossings() && model.connection_paths(s.sheet) == 0)
       throw InvalidInput("roadmap: sub-task " + std::to_string(k + 1) + " (t in [" + std::to_string(s.t0) + ", " +
-                         std::to_string(s.t1) + "]) runs between coregular values in W-sheet " + std::to_string(s.sheet + 1) +
-                         ", where the " + model.name() + " model has no singularity connection path");
+                         std::to_string(s.t1) + "]) " +
+                         (s.kind == SubtaskKind::kCoregular ? "runs between coregular values" : "has a fixed end") +
+                         " in W-sheet " + std::to_string(s.sheet + 1) + ", where the " + model.name() +
+                         " model has no singularity connection path to count its windings");
     out.subtasks.push_back(s);
   }
 
@@ -109,6 +163,14 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
                            std::to_string(branches.branches.size()) + " bifurcation branches, the sub-task roadmaps need 2");
       out.node_paths.push_back(std::move(branches.branches));
       out.singular_configurations.push_back(q_s);
+    } else if ((layer == 0 && options.fixed_start) || (layer == K && options.fixed_end)) {
+      const JointVector& fixed = layer == 0 ? *options.fixed_start : *options.fixed_end;
+      auto m = tracer.trace(x, fixed);  // the self-motion through the fixed configuration, for its distance
+      if (m.project(fixed).distance > 1e-6)
+        throw InvalidInput(std::string(layer == 0 ? "start" : "end") + ": the fixed configuration does not realise the task's " +
+                           (layer == 0 ? "start" : "end") + " point (project it first)");
+      out.node_paths.push_back({std::move(m)});
+      out.singular_configurations.emplace_back();
     } else {
       const int sheet = out.subtasks[static_cast<size_t>(layer == 0 ? 0 : K - 1)].sheet;
       auto manifolds = selfmotion::find_self_motion_paths(tracer, x, options.search);
@@ -125,14 +187,24 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
   std::vector<SubtaskPlacement> placements;
   for (int k = 0; k < K; ++k) {
     const auto& s = out.subtasks[static_cast<size_t>(k)];
-    SubtaskPlacement p{make_subtask_roadmap(s.kind, model.manifold_count(s.sheet)), {}, {}};
+    const int w = model.manifold_count(s.sheet);
+    auto fixed_label = [&](int end) {
+      if (!(end == 0 ? s.fixed_start : s.fixed_end)) return -1;
+      const double t = end == 0 ? s.t0 : s.t1;
+      return fixed_end_label(tracer, model, s.sheet, w, task_point(task, t), end == 0 ? *options.fixed_start : *options.fixed_end,
+                             end == 0 ? "start" : "end");
+    };
+    SubtaskPlacement p{s.fixed_start || s.fixed_end ? make_fixed_end_roadmap(s.kind, w, fixed_label(0), fixed_label(1))
+                                                    : make_subtask_roadmap(s.kind, w),
+                       {}, {}};
     p.start_map = identity(p.roadmap.start_nodes);
     p.end_map = identity(p.roadmap.end_nodes);
     const double eps = options.label_offset * (s.t1 - s.t0);
     const auto& start_nodes = out.node_paths[static_cast<size_t>(k)];
     const auto& end_nodes = out.node_paths[static_cast<size_t>(k + 1)];
-    if (s.kind == SubtaskKind::kCoregular) {
+    if (s.counts_crossings()) {
       for (const int end : {0, 1}) {
+        if (end == 0 ? s.fixed_start : s.fixed_end) continue;  // the one node of a fixed end
         const double t = end == 0 ? s.t0 + eps : s.t1 - eps;
         const TaskVector x = task_point(task, t);
         std::vector<int> found;
@@ -165,6 +237,12 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
     placements.push_back(std::move(p));
   }
   out.graph = std::make_unique<BbRoadmap>(std::move(placements), times);
+  if (closed) {  // the end layer is the start layer's coregular self-motion again
+    std::vector<int> closure;
+    for (const auto& branch : out.node_paths.front())
+      closure.push_back(nearest_node(out, K, branch.configuration(branch.lower_bound() + 0.5 * branch.length())));
+    out.graph->close(std::move(closure));
+  }
   return out;
 }
 
@@ -183,7 +261,7 @@ SubtaskClass classify_subtask_path(const Roadmap& roadmap, int k, const Bifurcat
   SubtaskClass c;
   c.from = nearest_node(roadmap, k, first->q, &c.start_distance);
   c.to = nearest_node(roadmap, k + 1, last->q, &c.end_distance);
-  if (s.kind == SubtaskKind::kCoregular)
+  if (s.counts_crossings())
     c.crossings = net_crossings(connection_crossings(model, s.sheet, task, tracer, samples, s.t0, s.t1));
   const auto& placement = roadmap.graph->subtasks()[static_cast<size_t>(k)];
   auto local = [](const std::vector<int>& map, int global) {

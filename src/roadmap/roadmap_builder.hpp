@@ -7,7 +7,13 @@
 // sub-task the manifold through connection path A is traced and its arc from A matched to the
 // nearest branch; near a regular end an instantaneous path carries each manifold to the branch it
 // joins. Also the classification of a joint path into a sub-task homotopy class.
+//
+// Boundary conditions (Sec. 3.2.2): free ends give the regular manifolds at the task ends as nodes;
+// a fixed end gives the one node of its configuration (subtask_roadmap.hpp); periodic ends need the
+// task shifted to start and end on a coregular value (bb::global::solve does that), so that every
+// sub-task is R^{C_w} and the routes are the closed ones, from a branch back to the same branch.
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "roadmap/bb_roadmap.hpp"
@@ -22,6 +28,11 @@ struct RoadmapOptions {
   rikc::Criterion criterion = rikc::Criterion::kActuatorVelocity;
   selfmotion::ManifoldSearchOptions search{.seeds = 256};
   double label_offset = 0.01;  ///< fraction of a sub-task's duration at which its ends' labels are matched
+  /// Fixed ends (3.2): the start and end configurations, on the task's end points.
+  std::optional<JointVector> fixed_start, fixed_end;
+  /// Periodic ends (3.3): >= 0 when the task is a cycle that starts and ends on this coregular
+  /// condition of the model; the roadmap is closed (routes return to their start branch).
+  int closed_on_condition = -1;
   void validate() const;
 };
 
@@ -30,6 +41,9 @@ struct Subtask {
   int sheet = 0;
   int start_condition = -1, end_condition = -1;  ///< coregular condition at each end, -1 for a regular task end
   SubtaskKind kind = SubtaskKind::kWhole;
+  bool fixed_start = false, fixed_end = false;  ///< a fixed task end
+  /// Classes told apart by crossings of the connection paths: between coregular values or from a fixed end.
+  [[nodiscard]] bool counts_crossings() const { return kind == SubtaskKind::kCoregular || fixed_start || fixed_end; }
 };
 
 struct Roadmap {
@@ -40,6 +54,7 @@ struct Roadmap {
   std::vector<std::vector<selfmotion::SelfMotionPath>> node_paths;
   /// The singular configuration of each coregular layer (empty at regular task ends).
   std::vector<JointVector> singular_configurations;
+  std::optional<JointVector> fixed_start, fixed_end;  ///< the fixed end configurations, if any
 };
 
 /// Throws bb::InvalidInput when a sub-task needs what the model cannot give (a coregular sub-task in

@@ -6,7 +6,8 @@ namespace bb::roadmap {
 
 std::string SubtaskRoadmap::label() const {
   const char* k = kind == SubtaskKind::kStart ? "S" : kind == SubtaskKind::kTerminal ? "T" : kind == SubtaskKind::kCoregular ? "C" : "W";
-  return k + std::to_string(manifolds);
+  const std::string fixed = fixed_start && fixed_end ? "(q0,qf)" : fixed_start ? "(q0)" : fixed_end ? "(qf)" : "";
+  return k + std::to_string(manifolds) + fixed;
 }
 
 int SubtaskRoadmap::classes_per_start_node() const {
@@ -83,6 +84,33 @@ SubtaskRoadmap make_subtask_roadmap(SubtaskKind kind, int w) {
       }
       break;
   }
+  return r;
+}
+
+}  // namespace bb::roadmap
+
+namespace bb::roadmap {
+
+SubtaskRoadmap make_fixed_end_roadmap(SubtaskKind kind, int w, int start_label, int end_label) {
+  if (kind == SubtaskKind::kCoregular || (start_label < 0 && end_label < 0))
+    throw InvalidInput("roadmap: a fixed-end sub-task roadmap needs a fixed task end");
+  const SubtaskRoadmap c = make_subtask_roadmap(SubtaskKind::kCoregular, w);
+  SubtaskRoadmap r;
+  r.kind = kind;
+  r.manifolds = w;
+  r.fixed_start = start_label >= 0;
+  r.fixed_end = end_label >= 0;
+  r.start_nodes = r.fixed_start ? 1 : c.start_nodes;
+  r.end_nodes = r.fixed_end ? 1 : c.end_nodes;
+  for (auto e : c.edges) {
+    if ((r.fixed_start && e.from != start_label) || (r.fixed_end && e.to != end_label)) continue;
+    if (r.fixed_start) e.from = 0;
+    if (r.fixed_end) e.to = 0;
+    r.edges.push_back(e);
+  }
+  if (r.edges.empty())
+    throw InvalidInput("roadmap: the fixed start and end configurations lie on different self-motion manifolds of a "
+                       "task without coregular values: no joint path joins them");
   return r;
 }
 

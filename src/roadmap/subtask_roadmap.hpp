@@ -13,6 +13,11 @@
 // reads: from branch 0 direct (0,0), (1,1) and (-1,-1) back to branch 0, (0,1) and (-1,0) to
 // branch 1; from branch 1 the same with (1,0) and (0,-1) to branch 0 (the thesis's A+/B- names
 // differ only by the choice of orientation).
+//
+// A fixed task end (3.2) is a point, not a manifold: its sub-task's classes are told apart by their
+// crossings, as between coregular values. The point lies on one arc of its manifold between A and B
+// (w = 1) or on the manifold of A or of B (w = 2), which plays the part of local branch 0 or 1, so
+// the sub-task's roadmap is R^{C_w} restricted to the edges from (or to) that label.
 #include <array>
 #include <string>
 #include <vector>
@@ -33,7 +38,8 @@ struct SubtaskRoadmap {
   int manifolds = 1;  ///< w: self-motion manifolds of the sub-task's W-sheet
   int start_nodes = 1, end_nodes = 1;
   std::vector<SubtaskEdge> edges;
-  /// "S1", "C2", "T1", "W2" (R^{S_1} ...).
+  bool fixed_start = false, fixed_end = false;  ///< a fixed task end: one node, the given configuration
+  /// "S1", "C2", "T1", "W2" (R^{S_1} ...); a fixed end adds "(q0)", "(qf)" or "(q0,qf)".
   [[nodiscard]] std::string label() const;
   /// N_h: homotopy classes per start node (the same for every start node).
   [[nodiscard]] int classes_per_start_node() const;
@@ -43,5 +49,10 @@ struct SubtaskRoadmap {
 
 /// The sub-task roadmap of a kind for w = 1 or 2 closed manifolds; throws bb::InvalidInput otherwise.
 [[nodiscard]] SubtaskRoadmap make_subtask_roadmap(SubtaskKind kind, int manifolds);
+/// The roadmap of a sub-task with fixed ends (kind kStart, kTerminal or kWhole): R^{C_w} restricted to
+/// the edges from local label start_label (-1: the start is a coregular value) and to end_label (-1:
+/// the end is one), the fixed ends relabelled as the single node 0. Throws bb::InvalidInput when no
+/// edge is left (two fixed ends on different manifolds) or neither end is fixed.
+[[nodiscard]] SubtaskRoadmap make_fixed_end_roadmap(SubtaskKind kind, int manifolds, int start_label, int end_label);
 
 }  // namespace bb::roadmap

@@ -109,7 +109,10 @@ expect_cli_error "solve without a bifurcation model" '^bbplan: error: roadmap: n
 printf '%s\nbb: {samples_per_nodes: 3}\n' "$(cat "$src/experiments/ch3_task3.yaml")" >"$work/badbb.yaml"
 expect_cli_error "unknown bb key" '^bbplan: error: bb.samples_per_nodes: unknown key' "$bbplan" solve "$work/badbb.yaml" --out "$work/x8"
 printf '%s\ndeform: {boundary: fixed}\n' "$(cat "$t2")" >"$work/fixed.yaml"
-expect_cli_error "solve with fixed ends" '^bbplan: error: deform.boundary: the bb-algorithm supports free task ends' "$bbplan" solve "$work/fixed.yaml" --out "$work/x9"
+expect_cli_error "solve with fixed ends and no end" '^bbplan: error: end: required by deform.boundary fixed' "$bbplan" solve "$work/fixed.yaml" --out "$work/x9"
+expect_cli_error "multistart with fixed ends" '^bbplan: error: deform.boundary: the multi-start baseline supports free task ends' "$bbplan" multistart "$work/fixed.yaml" --seeds 2 --out "$work/x9"
+printf '%s\ndeform: {boundary: periodic}\n' "$(cat "$t2")" >"$work/periodic.yaml"
+expect_cli_error "solve with periodic ends on an open task" '^bbplan: error: deform.boundary: periodic ends need a cyclic task' "$bbplan" solve "$work/periodic.yaml" --out "$work/x9"
 [ -e "$work/x9/summary.json" ] && bad "a refused solve wrote a summary" || ok
 printf '%s\nbb: {bound_window: 0}\n' "$(cat "$src/experiments/ch3_task3.yaml")" >"$work/badwindow.yaml"
 expect_cli_error "bb.bound_window out of range" '^bbplan: error: bb.bound_window: expected 1' "$bbplan" solve "$work/badwindow.yaml" --out "$work/x10"

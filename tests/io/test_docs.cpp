@@ -109,6 +109,7 @@ TEST(Docs, BbDefaultsTableMatchesTheCode) {
                                 {"subtask_nodes", o.subtask.nodes},
                                 {"complete_nodes_per_subtask", o.complete_nodes_per_subtask},
                                 {"initial_paths_per_class", o.initial_paths_per_class},
+                                {"retry_initial_paths", o.retry_initial_paths},
                                 {"prime_upper_bound", o.prime_upper_bound},
                                 {"bound_window", o.bound_window},
                                 {"cull", o.cull},
