@@ -10,7 +10,6 @@
 #include "bb/multistart.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
-#include "instant/start_projection.hpp"
 #include "rikc/actuator_map.hpp"
 #include "roadmap/planar_three_r_bifurcations.hpp"
 
@@ -54,31 +53,12 @@ std::string node_paths_csv(const io::Config& config, const roadmap::Roadmap& r) 
   return out.str();
 }
 
-// bb options with the fixed end configurations of deform.boundary, projected onto the task's ends.
-global::BbOptions bb_options(const io::Config& config) {
-  global::BbOptions o = config.bb;
-  const auto boundary = o.deform.boundary;
-  if (deform::holds_end(boundary, 0)) {
-    if (!config.start)
-      throw io::ConfigError(std::string("start: required by deform.boundary ") + deform::to_string(boundary) +
-                            " (the fixed start configuration)");
-    o.fixed_start = instant::project_onto_task(*config.chain, *config.task, 0.0, *config.start, config.projection).q;
-  }
-  if (deform::holds_end(boundary, 1)) {
-    if (!config.end)
-      throw io::ConfigError(std::string("end: required by deform.boundary ") + deform::to_string(boundary) +
-                            " (the fixed end configuration: angles or angles_deg)");
-    o.fixed_end = instant::project_onto_task(*config.chain, *config.task, 1.0, *config.end, config.end_projection).q;
-  }
-  return o;
-}
-
 }  // namespace
 
 int run_roadmap(const std::string& config_path, const std::string& out_dir) {
   const io::Config config = io::load_config(config_path);
   const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
-  const global::BoundaryTask bt = global::boundary_task(*config.task, *model, bb_options(config));
+  const global::BoundaryTask bt = global::boundary_task(*config.task, *model, io::bb_options_with_ends(config));
   const roadmap::Roadmap r = roadmap::build_roadmap(*config.chain, bt.task, *model, bt.roadmap);
   nlohmann::json times = nlohmann::json::array(), conditions = nlohmann::json::array(), labels = nlohmann::json::array(),
                  details = nlohmann::json::array(), nodes = nlohmann::json::array();
@@ -123,7 +103,7 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir) {
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
   const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
-  global::BbOptions o = bb_options(config);
+  global::BbOptions o = io::bb_options_with_ends(config);
   if (time_budget) o.time_budget = *time_budget;
   o.progress = !quiet;
   const global::BbResult r = global::solve(*config.chain, *config.task, *model, o);

@@ -6,6 +6,7 @@
 #include <sstream>
 #include <numbers>
 
+#include "instant/start_projection.hpp"
 #include "rikc/forward_map.hpp"
 
 namespace bb::io {
@@ -316,6 +317,24 @@ void validated(F&& f) {
   }
 }
 }  // namespace
+
+global::BbOptions bb_options_with_ends(const Config& config) {
+  global::BbOptions o = config.bb;
+  const auto boundary = o.deform.boundary;
+  if (deform::holds_end(boundary, 0)) {
+    if (!config.start)
+      throw ConfigError(std::string("start: required by deform.boundary ") + deform::to_string(boundary) +
+                        " (the fixed start configuration)");
+    o.fixed_start = instant::project_onto_task(*config.chain, *config.task, 0.0, *config.start, config.projection).q;
+  }
+  if (deform::holds_end(boundary, 1)) {
+    if (!config.end)
+      throw ConfigError(std::string("end: required by deform.boundary ") + deform::to_string(boundary) +
+                        " (the fixed end configuration: angles or angles_deg)");
+    o.fixed_end = instant::project_onto_task(*config.chain, *config.task, 1.0, *config.end, config.end_projection).q;
+  }
+  return o;
+}
 
 global::BbOptions parse_bb(const ConfigNode& n) {
   n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "complete_nodes_per_subtask",

@@ -34,6 +34,9 @@ struct Config {
 
 /// Parses and validates a whole config; throws ConfigError / bb::InvalidInput with the key path.
 [[nodiscard]] Config parse_config(const YAML::Node& root, const std::string& source);
+/// config.bb with the fixed end configurations deform.boundary asks for: `start` projected onto the
+/// task at t = 0, `end` at t = 1. Throws ConfigError when one is missing.
+[[nodiscard]] global::BbOptions bb_options_with_ends(const Config& config);
 /// Reads a file; a missing file or a YAML syntax error is a ConfigError naming the file and line.
 [[nodiscard]] Config load_config(const std::string& path);
 

@@ -2,11 +2,14 @@
 // every class of Task 3's C1 roadmap (Table 3.2); on Task 2 every class is deformed, two local optima
 // share a class (Fig. 3.12), every lower bound holds, and neither baseline beats the bb-algorithm;
 // on the four-crossing task the window bounds cull classes the sub-task bounds leave, hold, and lose
-// no optimum.
+// no optimum; fixed ends on Task 1 and periodic ends on a circle give certified optima that keep
+// their boundary conditions.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <numbers>
 #include <memory>
 #include <random>
 #include <set>
@@ -216,6 +219,107 @@ TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
   const auto m = multistart(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, ms);
   ASSERT_GT(m.deformed, 0);
   for (const auto& o : m.distinct_optima) EXPECT_GE(o.cost, windows_->best_cost * (1 - 1e-6)) << o.route;
+}
+
+// Fixed ends (3.2) on Task 1 (experiments/ch3_task1_fixed.yaml): 9 classes where free ends have 2;
+// the solve certifies an optimum whose path runs from the fixed start to the fixed end, and freeing
+// the ends (the same task with free ends, a relaxation) can only lower the cost.
+class TaskOneFixed : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    task_ = std::make_unique<Experiment>("ch3_task1_fixed");
+    options_ = std::make_unique<BbOptions>(io::bb_options_with_ends(task_->config));
+    result_ = std::make_unique<BbResult>(task_->solve(*options_));
+  }
+  static void TearDownTestSuite() {
+    result_.reset();
+    options_.reset();
+    task_.reset();
+  }
+  static inline std::unique_ptr<Experiment> task_;
+  static inline std::unique_ptr<BbOptions> options_;
+  static inline std::unique_ptr<BbResult> result_;
+};
+
+TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
+  const BbResult& r = *result_;
+  EXPECT_EQ(r.homotopy_classes, 9u);
+  EXPECT_EQ(r.homotopy_classes_traversal, 9u);
+  EXPECT_TRUE(r.certified) << r.stop_reason << ", gap " << r.gap;
+  ASSERT_FALSE(r.local_optima.empty());
+  // the deformation holds a fixed end exactly where the initial path has it, and every initial
+  // path starts and ends at the fixed configurations: equal to rounding
+  for (const auto& o : r.local_optima) {
+    EXPECT_EQ(o.route.substr(0, 3), "q0 ") << o.route;
+    EXPECT_EQ(o.route.substr(o.route.size() - 3), " qf") << o.route;
+    EXPECT_LT((o.path.front().q - *options_->fixed_start).norm(), 1e-9) << o.route;
+    EXPECT_LT((o.path.back().q - *options_->fixed_end).norm(), 1e-9) << o.route;
+    EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+  }
+}
+
+TEST_F(TaskOneFixed, FreeEndsCostNoMore) {
+  BbOptions free = task_->config.bb;
+  free.deform.boundary = deform::PathBoundary::kFree;
+  const BbResult f = task_->solve(free);
+  EXPECT_EQ(f.homotopy_classes, 2u);
+  ASSERT_TRUE(f.certified);
+  EXPECT_LE(f.best_cost, result_->best_cost * (1 + 1e-6));
+  RecordProperty("fixed_cost", std::to_string(result_->best_cost));
+  RecordProperty("free_cost", std::to_string(f.best_cost));
+}
+
+// Periodic ends (3.3) on a circle that crosses d3 twice (experiments/ch3_periodic_circle.yaml):
+// 18 closed classes; the certified optimum is a cycle in the task's own time, and deforming it
+// there again with periodic ends (other node times, no shift) finds the same cost.
+class PeriodicCircle : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    task_ = std::make_unique<Experiment>("ch3_periodic_circle");
+    result_ = std::make_unique<BbResult>(task_->solve(task_->config.bb));
+  }
+  static void TearDownTestSuite() {
+    result_.reset();
+    task_.reset();
+  }
+  static inline std::unique_ptr<Experiment> task_;
+  static inline std::unique_ptr<BbResult> result_;
+};
+
+TEST_F(PeriodicCircle, TheCertifiedOptimumIsACycle) {
+  const BbResult& r = *result_;
+  EXPECT_EQ(r.homotopy_classes, 18u);
+  EXPECT_EQ(r.homotopy_classes_traversal, 18u);
+  EXPECT_TRUE(r.certified) << r.stop_reason << ", gap " << r.gap;
+  EXPECT_GT(r.time_shift, 0.0);
+  ASSERT_GE(r.local_optima.size(), 2u);
+  for (const auto& o : r.local_optima) {
+    EXPECT_EQ(o.route.substr(0, 2), o.route.substr(o.route.size() - 2)) << o.route;  // a closed route
+    ASSERT_NEAR(o.path.front().t, 0.0, 1e-12);
+    ASSERT_NEAR(o.path.back().t, 1.0, 1e-12);
+    const JointVector d = o.path.back().q - o.path.front().q;
+    for (int i = 0; i < d.size(); ++i)  // whole turns, to rounding
+      EXPECT_NEAR(d[i], 2 * std::numbers::pi * std::round(d[i] / (2 * std::numbers::pi)), 1e-9) << o.route;
+    EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+  }
+  // the circle is symmetric about the x axis, so the optimum has a mirror image in another class
+  // (costs within the discretisation's 1e-4, the solver's optimum_tolerance is 1e-3)
+  EXPECT_NE(r.local_optima[0].route, r.local_optima[1].route);
+  EXPECT_NEAR(r.local_optima[1].cost, r.local_optima[0].cost, 1e-4 * r.local_optima[0].cost);
+}
+
+TEST_F(PeriodicCircle, TheOptimumIsLocallyOptimalInTheTasksOwnTime) {
+  deform::DeformOptions d = task_->config.deform;
+  ASSERT_EQ(d.boundary, deform::PathBoundary::kPeriodic);
+  const auto again = deform::deform_path(*task_->config.chain, *task_->config.task, result_->best_path, d);
+  ASSERT_TRUE(again.converged) << again.status;
+  EXPECT_TRUE(again.stayed_in_class);
+  EXPECT_LE(again.task_error, d.task_error_threshold);
+  // other nodes, the same optimum: within the solver's optimum_tolerance (1e-3), which covers the
+  // ~1e-4 discretisation differences between node placements
+  EXPECT_NEAR(again.cost, result_->best_cost, 1e-3 * result_->best_cost);
+  RecordProperty("shifted_cost", std::to_string(result_->best_cost));
+  RecordProperty("unshifted_cost", std::to_string(again.cost));
 }
 
 }  // namespace

@@ -58,6 +58,34 @@ TEST(PathDeformer, FreeEndsDeformTheInstantaneousPathAndMeetTheTaskErrorThreshol
   RecordProperty("refinements", std::to_string(fixed_ends.refinements));
 }
 
+// One fixed end: that end stays where the initial path has it, the other moves, and the cost lies
+// between the free and the fixed optimum (each problem relaxes the next).
+TEST(PathDeformer, OneFixedEndStaysAndTheOtherMoves) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = circle(0.25);
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start_configuration());
+  ASSERT_TRUE(initial.completed());
+  DeformOptions o;
+  double cost[4];
+  const PathBoundary order[4] = {PathBoundary::kFree, PathBoundary::kFixedStart, PathBoundary::kFixedEnd, PathBoundary::kFixed};
+  for (int i = 0; i < 4; ++i) {
+    o.boundary = order[i];
+    const DeformOutcome r = deform_path(chain, task, initial.samples, o);
+    ASSERT_TRUE(r.converged) << to_string(order[i]) << ": " << r.status;
+    cost[i] = r.cost;
+    const double start_moved = (r.path.front().q - initial.samples.front().q).norm();
+    const double end_moved = (r.path.back().q - initial.samples.back().q).norm();
+    EXPECT_EQ(start_moved < 1e-9, holds_end(order[i], 0)) << to_string(order[i]) << " start moved " << start_moved;
+    EXPECT_EQ(end_moved < 1e-9, holds_end(order[i], 1)) << to_string(order[i]) << " end moved " << end_moved;
+  }
+  // optimiser tolerance (relative 1e-8 of Ipopt's) on costs of about 1
+  for (const int one_end : {1, 2}) {
+    EXPECT_LE(cost[0], cost[one_end] + 1e-7);
+    EXPECT_LE(cost[one_end], cost[3] + 1e-7);
+  }
+}
+
 TEST(PathDeformer, NloptFindsTheSameOptimumAsIpopt) {
   const rikc::PlanarChain chain = rikc::chapter3_arm();
   const auto task = circle(0.25);

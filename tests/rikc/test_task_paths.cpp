@@ -64,6 +64,27 @@ TEST(TaskPaths, AnalyticDerivativesMatchFiniteDifferences) {
   expect_derivative_matches(circle, "rigid circle");
 }
 
+// A cycle started elsewhere (periodic ends, bb::global::boundary_task): the same points and
+// velocities at the wrapped times, a smooth derivative across the old t = 1 = 0, and cycle_gap()
+// tells a cycle (the crank, rounding only) from an open path.
+TEST(TaskPaths, AShiftedCycleIsTheSameCycle) {
+  const TaskManipulationPath crank = crank_task(2.0);
+  EXPECT_LT(crank.cycle_gap(), 1e-12);
+  EXPECT_GT(five_r_task(TaskKind::kParticlePlanar).cycle_gap(), 0.1);
+  const double shift = 0.3;
+  const TaskManipulationPath shifted = crank.shifted(shift);
+  for (double tau : {0.0, 0.2, 0.69, 0.7, 0.71, 0.95, 1.0}) {
+    TaskVector a, va, b, vb;
+    shifted.evaluate(tau, a, &va);
+    const double t = tau + shift > 1.0 ? tau + shift - 1.0 : tau + shift;
+    crank.evaluate(t, b, &vb);
+    EXPECT_LT((a - b).cwiseAbs().maxCoeff(), 1e-12) << tau;
+    EXPECT_LT((va - vb).cwiseAbs().maxCoeff(), 1e-12) << tau;
+  }
+  expect_derivative_matches(shifted, "shifted crank");  // across tau = 0.7, the crank's t = 1 = 0
+  EXPECT_THROW((void)crank.shifted(1.0), InvalidInput);
+}
+
 TEST(TaskPaths, BlockSlidingIsEquations2_37To2_40) {
   const auto task = block_sliding_task();
   for (double t : {0.0, 0.3, 1.0}) {

@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "instant/start_projection.hpp"
 #include "io/config.hpp"
 #include "roadmap/planar_three_r_bifurcations.hpp"
 #include "roadmap/roadmap_builder.hpp"
@@ -99,6 +100,95 @@ TEST(PlanarThreeRBifurcations, CoregularValuesByRootFinding) {
     EXPECT_EQ(c.condition, 2);
     EXPECT_NEAR(x.head<2>().norm(), 7.0 / 15.0, 1e-12);  // toms748 to 50 bits in t
   }
+}
+
+std::vector<int> identity(int n) {
+  std::vector<int> m(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) m[static_cast<size_t>(i)] = i;
+  return m;
+}
+
+SubtaskPlacement placed(SubtaskRoadmap r) {
+  const int a = r.start_nodes, b = r.end_nodes;
+  return {std::move(r), identity(a), identity(b)};
+}
+
+// Counts checked by hand: the transfer matrices are C2 = 3 I and C1 = [[3, 2], [2, 3]] (Tables
+// 3.1-3.2); a fixed start on arc 0 has the C1 row (3, 2), a fixed end on arc 1 the C1 column (2, 3).
+TEST(BbRoadmap, FixedEndsAndClosedRoutesAgreeByMatricesAndTraversal) {
+  EXPECT_EQ(make_fixed_end_roadmap(SubtaskKind::kStart, 1, 0, -1).edges.size(), 5u);
+  EXPECT_EQ(make_fixed_end_roadmap(SubtaskKind::kStart, 2, 1, -1).edges.size(), 3u);
+  EXPECT_EQ(make_fixed_end_roadmap(SubtaskKind::kWhole, 1, 0, 0).edges.size(), 3u);  // direct and one turn either way
+  EXPECT_EQ(make_fixed_end_roadmap(SubtaskKind::kTerminal, 1, -1, 1).label(), "T1(qf)");
+  EXPECT_THROW((void)make_fixed_end_roadmap(SubtaskKind::kWhole, 2, 0, 1), InvalidInput);  // two manifolds: no path
+  EXPECT_THROW((void)make_fixed_end_roadmap(SubtaskKind::kStart, 1, -1, -1), InvalidInput);
+  // q0 -> C2 -> C1 -> C2 -> qf: (3, 2) 3I [[3,2],[2,3]] 3I (2, 3)^T = (117, 108) . (2, 3) = 558
+  std::vector<SubtaskPlacement> fixed{placed(make_fixed_end_roadmap(SubtaskKind::kStart, 1, 0, -1)),
+                                      placed(make_subtask_roadmap(SubtaskKind::kCoregular, 2)),
+                                      placed(make_subtask_roadmap(SubtaskKind::kCoregular, 1)),
+                                      placed(make_subtask_roadmap(SubtaskKind::kCoregular, 2)),
+                                      placed(make_fixed_end_roadmap(SubtaskKind::kTerminal, 1, -1, 1))};
+  const BbRoadmap f(fixed, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
+  EXPECT_EQ(f.count_classes_by_formula(), 558u);
+  EXPECT_EQ(f.count_classes_by_traversal(), 558u);
+  EXPECT_EQ(f.graph()[f.vertex(0, 0)].name, "q0");
+  EXPECT_EQ(f.graph()[f.vertex(5, 0)].name, "qf");
+  // closed C2 C1 C2 C1: trace(([[9, 6], [6, 9]])^2) = 2 (81 + 36) = 234; closed the other way round
+  // (each branch to the other one's end) the off-diagonal sum 2 * 108 = 216
+  std::vector<SubtaskPlacement> cycle;
+  for (const int w : {2, 1, 2, 1}) cycle.push_back(placed(make_subtask_roadmap(SubtaskKind::kCoregular, w)));
+  for (const auto& [closure, classes] : std::vector<std::pair<std::vector<int>, std::uint64_t>>{{{0, 1}, 234u}, {{1, 0}, 216u}}) {
+    BbRoadmap c(cycle, {0.0, 0.25, 0.5, 0.75, 1.0});
+    EXPECT_EQ(c.count_classes_by_formula(), 450u);  // open: E(C2) N_h(C1) N_h(C2) N_h(C1) = 6 * 5 * 3 * 5 by (3.4)
+    EXPECT_EQ(c.count_classes_by_traversal(), 450u);
+    c.close(closure);
+    EXPECT_TRUE(c.closed());
+    EXPECT_EQ(c.count_classes_by_formula(), classes);
+    EXPECT_EQ(c.count_classes_by_traversal(), classes);
+    EXPECT_EQ(c.graph()[c.vertex(4, closure[0])].name, c.graph()[c.vertex(0, 0)].name);  // the same branch again
+  }
+  EXPECT_THROW(BbRoadmap(cycle, {0.0, 0.25, 0.5, 0.75, 1.0}).close({0, 0}), InvalidInput);
+}
+
+// Task 1 with fixed ends (experiments/ch3_task1_fixed.yaml): the fixed start's 5 classes to the two
+// branches (R^{C1} from its arc), 3 from its branch to the fixed end (R^{C2}): 9 classes.
+TEST(Roadmap, FixedEndsOfTaskOneGiveNineClasses) {
+  const auto config = load("ch3_task1_fixed");
+  const PlanarThreeRBifurcations model(*config.chain, config.task->space());
+  RoadmapOptions o;
+  o.fixed_start = instant::project_onto_task(*config.chain, *config.task, 0.0, *config.start, config.projection).q;
+  o.fixed_end = instant::project_onto_task(*config.chain, *config.task, 1.0, *config.end, config.end_projection).q;
+  const Roadmap r = build_roadmap(*config.chain, *config.task, model, o);
+  ASSERT_EQ(r.subtasks.size(), 2u);
+  EXPECT_EQ(r.graph->subtasks()[0].roadmap.label() + " " + r.graph->subtasks()[1].roadmap.label(), "S1(q0) T2(qf)");
+  EXPECT_EQ(r.graph->count_classes_by_formula(), 9u);
+  EXPECT_EQ(r.graph->count_classes_by_traversal(), 9u);
+  EXPECT_EQ(r.graph->nodes_in_layer(0), 1);
+  EXPECT_EQ(r.graph->nodes_in_layer(2), 1);
+  // a fixed end in a W-sheet without connection paths (Task 2 starts in W-sheet 2) is refused
+  const auto task2 = load("ch3_task2");
+  RoadmapOptions o2;
+  o2.fixed_start = instant::project_onto_task(*task2.chain, *task2.task, 0.0, *task2.start, task2.projection).q;
+  EXPECT_THROW((void)build_roadmap(*task2.chain, *task2.task, model, o2), InvalidInput);
+}
+
+// Periodic ends (experiments/ch3_periodic_circle.yaml): the circle crosses d3 twice; shifted onto
+// the first crossing, the sub-tasks are C2 and C1, and the closed routes number
+// tr(3I [[3, 2], [2, 3]]) = 18.
+TEST(Roadmap, ThePeriodicCircleHasEighteenClosedClasses) {
+  const auto config = load("ch3_periodic_circle");
+  const PlanarThreeRBifurcations model(*config.chain, config.task->space());
+  const auto cv = model.coregular_values(*config.task);
+  ASSERT_EQ(cv.size(), 2u);
+  RoadmapOptions o;
+  o.closed_on_condition = cv.front().condition;
+  const Roadmap r = build_roadmap(*config.chain, config.task->shifted(cv.front().t), model, o);
+  ASSERT_EQ(r.subtasks.size(), 2u);
+  EXPECT_EQ(r.graph->subtasks()[0].roadmap.label() + " " + r.graph->subtasks()[1].roadmap.label(), "C2 C1");
+  EXPECT_TRUE(r.graph->closed());
+  EXPECT_NEAR(r.subtasks[0].t1, cv[1].t - cv[0].t, 1e-9);
+  EXPECT_EQ(r.graph->count_classes_by_formula(), 18u);
+  EXPECT_EQ(r.graph->count_classes_by_traversal(), 18u);
 }
 
 TEST(Roadmap, TheTwelveCrossingTaskHas4556250Classes) {
