@@ -117,7 +117,7 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
     subtasks.push_back({{"label", s.label}, {"t0", s.t0}, {"t1", s.t1}, {"classes", s.classes}, {"seeded", s.seeded},
                         {"with_optimum", s.with_optimum}, {"optima", s.optima}, {"best", s.best}});
   nlohmann::json unsearched = nlohmann::json::array();
-  for (const auto& u : r.unsearched) unsearched.push_back({{"route", u.route}, {"lower_bound", u.lower_bound}});
+  for (const auto& u : r.unsearched) unsearched.push_back({{"route", u.route}, {"lower_bound", u.lower_bound}, {"reason", u.reason}});
   const auto& st = r.subtask_stats;
   nlohmann::json summary{
       {"best_cost", r.best_cost},

@@ -3,7 +3,9 @@
 usage: ch3_bb_figures.py RESULTS_DIR FIGURES_DIR
 
 RESULTS_DIR (out/ch3 of scripts/reproduce) holds task2_surface/surface.csv and task2_solve/
-(bbplan solve with every class deformed: summary.json, optimum_N.csv) for Fig. 3.12's local optima;
+(bbplan solve with every class deformed: summary.json, optimum_N.csv) for Fig. 3.12's local optima,
+task1_surface/ with task1_fixed_solve/ and periodic_circle_surface/ with periodic_circle_solve/ for
+the optima with fixed and periodic ends;
 when general_solve/ and general_multistart/ exist (scripts/reproduce) also the stroboscopic
 comparison of Fig. 3.14, the cost rates of Fig. 3.15 and ch3_general_comparison.md (best cost,
 seconds and classes of bb, multi-start and DP, with the time ratio).
@@ -32,9 +34,10 @@ def cost_rate(p):
     return 0.5 * np.sum((RHO**2) * qd**2, axis=1)
 
 
-def task2_optima(results, figures):
-    surface = os.path.join(results, "task2_surface", "surface.csv")
-    summary = os.path.join(results, "task2_solve", "summary.json")
+def optima_on_surface(results, figures, surface_dir, solve_dir, title, name, mark_ends=False):
+    """The locally optimal paths of a solve (optimum_N.csv) over the solution surface in (q1, q3)."""
+    surface = os.path.join(results, surface_dir, "surface.csv")
+    summary = os.path.join(results, solve_dir, "summary.json")
     for p in (surface, summary):
         if not os.path.exists(p):
             sys.exit(f"ch3_bb_figures: {p} is missing: run scripts/reproduce first")
@@ -42,14 +45,29 @@ def task2_optima(results, figures):
     optima = json.load(open(summary))["local_optima"]
     fig, ax = plt.subplots(figsize=(7, 5.5))
     ax.scatter(wrap(s["q1"]), wrap(s["q3"]), c="0.8", s=2)
-    for i, o in enumerate(optima):
-        p = read_csv(os.path.join(results, "task2_solve", f"optimum_{i + 1}.csv"))
-        ax.plot(wrap(p["q1"]), wrap(p["q3"]), ".", ms=1.5, label=f"{o['cost']:.4f}  {o['route']}")
+    for i, o in enumerate(optima[:20]):
+        p = read_csv(os.path.join(results, solve_dir, f"optimum_{i + 1}.csv"))
+        line, = ax.plot(wrap(p["q1"]), wrap(p["q3"]), ".", ms=1.5, label=f"{o['cost']:.4f}  {o['route']}")
+        if mark_ends:
+            ax.plot(wrap(p["q1"][[0, -1]]), wrap(p["q3"][[0, -1]]), "ko", ms=4)
     ax.set_xlabel("q1 (rad, mod 2 pi)")
     ax.set_ylabel("q3 (rad, mod 2 pi)")
-    ax.set_title("Fig. 3.12: locally optimal paths of Task 2 (every class deformed)", fontsize=10)
+    ax.set_title(title, fontsize=10)
     ax.legend(fontsize=6, markerscale=6, loc="lower left")
-    save(fig, figures, "fig3_12_task2_local_optima")
+    save(fig, figures, name)
+
+
+def task2_optima(results, figures):
+    optima_on_surface(results, figures, "task2_surface", "task2_solve",
+                      "Fig. 3.12: locally optimal paths of Task 2 (every class deformed)", "fig3_12_task2_local_optima")
+
+
+def boundary_conditions(results, figures):
+    """Fixed ends on Task 1 and periodic ends on a circle across d3 (Sec. 3.2.2)."""
+    optima_on_surface(results, figures, "task1_surface", "task1_fixed_solve",
+                      "Task 1 with fixed ends (black: q0, qf): the optima found", "ch3_task1_fixed_optima", mark_ends=True)
+    optima_on_surface(results, figures, "periodic_circle_surface", "periodic_circle_solve",
+                      "Periodic ends on a circle across d3: the locally optimal cycles found", "ch3_periodic_circle_optima")
 
 
 def arm_points(q):
@@ -133,4 +151,5 @@ if __name__ == "__main__":
         sys.exit(__doc__)
     os.makedirs(sys.argv[2], exist_ok=True)
     task2_optima(sys.argv[1], sys.argv[2])
+    boundary_conditions(sys.argv[1], sys.argv[2])
     general(sys.argv[1], sys.argv[2])

@@ -156,11 +156,21 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   out.seconds.subtask_deformation = out.subtask_stats.deform_seconds;
 
   // Step 5 (with Step 4 inside): best-first over routes by lower bound
+  // the sub-task bound of a class: its cheapest optimum; for a class whose deformations all left
+  // it (their infimum lies on its boundary, in the closure of another class of the sub-task) the
+  // sub-task's cheapest optimum; else 0 (no bound keeps the certificate valid)
+  std::vector<double> cheapest(static_cast<size_t>(K), 0.0);
+  for (int k = 0; k < K; ++k) {
+    double m = std::numeric_limits<double>::infinity();
+    for (const auto& c : classes[static_cast<size_t>(k)])
+      if (!c.optima.empty()) m = std::min(m, c.lower_bound());
+    if (std::isfinite(m)) cheapest[static_cast<size_t>(k)] = m;
+  }
   auto weight = [&](const RoadmapEdge& e) {
     const int k = roadmap.graph->graph()[e].subtask;
     for (const auto& c : classes[static_cast<size_t>(k)])
-      if (c.edge == e) return c.lower_bound();
-    return 0.0;  // a class without an optimum: no bound (0 keeps the certificate valid)
+      if (c.edge == e) return !c.optima.empty() ? c.lower_bound() : c.left ? cheapest[static_cast<size_t>(k)] : 0.0;
+    return 0.0;
   };
   RouteQueue queue(*roadmap.graph, weight);
   RouteJoiner joiner(problem, classes);
@@ -264,6 +274,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
     const bool was_primed = primed.count(route) > 0;
     std::vector<LocalOptimum> in_class;
     bool searched = false;  // a deformation converged in the class
+    bool left = false, not_converged = false;  // why not, if not
     for (int v = 0; v < options.initial_paths_per_class || (!searched && v < options.initial_paths_per_class + options.retry_initial_paths); ++v) {
       const auto tj = Clock::now();
       // variant 0: every sub-task optimum, rejoined around the coregular times; then Step 4's
@@ -288,14 +299,19 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
         r = deform::deform_path(chain, task, *initial, complete);
       } catch (const InvalidInput&) {
         out.seconds.deformation += since(td);
+        not_converged = true;
         continue;
       }
       out.seconds.deformation += since(td);
       ++out.complete_deformations;
-      if (!r.converged) continue;
+      if (!r.converged) {
+        not_converged = true;
+        continue;
+      }
       const auto deformed_route = problem.route_of(r.path);
       if (!r.stayed_in_class || !deformed_route || *deformed_route != route) {
         ++out.left_class;
+        left = true;
         continue;
       }
       auto same = [&](const LocalOptimum& o) {
@@ -322,7 +338,8 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
     if (!searched && !was_primed) {  // not searched: it stays in the certificate
       ++out.unsearched_classes;
       lowest_unsearched = std::min(lowest_unsearched, lb);
-      if (out.unsearched.size() < 100) out.unsearched.push_back({text, lb});
+      if (out.unsearched.size() < 100)
+        out.unsearched.push_back({text, lb, left ? "left its class" : not_converged ? "not converged" : "no initial path"});
     }
     if (options.progress && since(last_report) > options.progress_interval) {
       last_report = Clock::now();

@@ -111,6 +111,7 @@ struct BbResult {
   struct UnsearchedClass {
     std::string route;
     double lower_bound = 0.0;
+    std::string reason;  ///< "left its class" (some deformation did), "not converged" or "no initial path"
   };
   std::vector<UnsearchedClass> unsearched;       ///< the first 100 of them
   long culled_by_window_bounds = 0;              ///< classes taken from the queue and culled by their window bound

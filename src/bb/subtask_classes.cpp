@@ -258,6 +258,7 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
     Samples path = from_window(r.path, s.t0, s.t1);
     if (!r.stayed_in_class || !(problem.classify(k, path) == c.key)) {
       ++stats.left_class;
+      c.left = true;
       return;
     }
     const double cost = r.cost / dt;  // (3.2) over [t0, t1] from the window's time

@@ -27,6 +27,7 @@ struct SubtaskClassData {
   RoadmapEdge edge;
   std::vector<Samples> seeds;
   std::vector<SubtaskOptimum> optima;  ///< distinct local optima, increasing cost
+  bool left = false;                   ///< a Step 3 deformation of one of its seeds ended in another class
   [[nodiscard]] double lower_bound() const { return optima.empty() ? 0.0 : optima.front().cost; }
 };
 
