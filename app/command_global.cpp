@@ -140,6 +140,8 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"lower_bound", finite_or_null(r.lower_bound_not_deformed)},
       {"gap", r.gap},
       {"certified", r.certified},
+      {"lower_bound_without_left", finite_or_null(r.lower_bound_without_left)},
+      {"certified_without_left", r.certified_without_left},
       {"stop_reason", r.stop_reason},
       {"local_optima", optima},
       {"subtasks", subtasks},
@@ -157,7 +159,8 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
                "bbplan: solve: best cost %.6g (%s), %lu classes, %lu promising (%lu after window bounds), %ld deformed, gap %.3g%s, %.1f s -> %s\n",
                r.best_cost, r.best_route.c_str(), static_cast<unsigned long>(r.homotopy_classes),
                static_cast<unsigned long>(r.promising_classes), static_cast<unsigned long>(r.promising_after_window_bounds),
-               r.deformed_classes, r.gap, r.certified ? " (certified)" : "",
+               r.deformed_classes, r.gap,
+               r.certified ? " (certified)" : r.certified_without_left ? " (certified without the classes every deformation left)" : "",
                r.seconds.total, out_dir.c_str());
   return 0;
 }

@@ -182,6 +182,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   std::vector<RoadmapEdge> route;
   double lb = 0.0;
   double lowest_unsearched = std::numeric_limits<double>::infinity();
+  double lowest_unsearched_not_left = std::numeric_limits<double>::infinity();  // ... but those that only left
   std::optional<WindowBounds> windows;
   if (options.bound_window >= 2 && K >= 2)
     windows.emplace(problem, joiner, options.bound_window, complete, weight, options.join_fraction, options.optimum_tolerance);
@@ -338,6 +339,7 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
     if (!searched && !was_primed) {  // not searched: it stays in the certificate
       ++out.unsearched_classes;
       lowest_unsearched = std::min(lowest_unsearched, lb);
+      if (!left || not_converged) lowest_unsearched_not_left = std::min(lowest_unsearched_not_left, lb);
       if (out.unsearched.size() < 100)
         out.unsearched.push_back({text, lb, left ? "left its class" : not_converged ? "not converged" : "no initial path"});
     }
@@ -373,6 +375,8 @@ BbResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
   }
   out.gap = std::isfinite(out.lower_bound_not_deformed) ? out.best_cost - out.lower_bound_not_deformed : 0.0;
   out.certified = std::isfinite(out.best_cost) && out.gap <= 0.0;
+  out.lower_bound_without_left = std::min(queue.peek_lower_bound(), lowest_unsearched_not_left);
+  out.certified_without_left = std::isfinite(out.best_cost) && out.best_cost <= out.lower_bound_without_left;
   std::sort(out.local_optima.begin(), out.local_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
   if (periodic) {  // back in the task's own time
     out.best_path = unshift(out.best_path, bt.shift, chain, task_in);

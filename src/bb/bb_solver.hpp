@@ -121,6 +121,12 @@ struct BbResult {
   double lower_bound_not_deformed = std::numeric_limits<double>::infinity();
   double gap = 0.0;                              ///< best_cost - lower_bound_not_deformed
   bool certified = false;                        ///< gap <= 0: no class left can beat best_cost
+  /// The same certificate without the unsearched classes whose every deformation converged outside
+  /// them ("left its class"): a class without an interior local minimum has its infimum on its
+  /// boundary, in the closure of a class the certificate keeps (docs/reproduction.md, "Boundary
+  /// conditions"). Weaker than `certified`: it takes the deformations' exits as that evidence.
+  double lower_bound_without_left = std::numeric_limits<double>::infinity();
+  bool certified_without_left = false;
   std::string stop_reason;
   std::vector<LocalOptimum> local_optima;        ///< distinct, increasing cost
   std::vector<SubtaskReport> subtasks;
