@@ -258,6 +258,23 @@ TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
   }
 }
 
+// Without retries the class q0 1a[-1,-1] qf (a whole turn next to the fixed start) is left by its
+// one deformation: the strict certificate fails, the one without such classes holds, and the
+// retries of the default run deform it in its class (the strict certificate above).
+TEST_F(TaskOneFixed, RetriesTurnTheWeakCertificateIntoTheStrictOne) {
+  BbOptions o = *options_;
+  o.retry_initial_paths = 0;
+  const BbResult r = task_->solve(o);
+  EXPECT_NEAR(r.best_cost, result_->best_cost, 1e-9 * result_->best_cost);
+  ASSERT_EQ(r.unsearched.size(), 1u);
+  EXPECT_EQ(r.unsearched.front().route, "q0 1a[-1,-1] qf");
+  EXPECT_EQ(r.unsearched.front().reason, "left its class");
+  EXPECT_FALSE(r.certified);
+  EXPECT_TRUE(r.certified_without_left);
+  EXPECT_TRUE(result_->unsearched.empty());
+  EXPECT_TRUE(result_->certified_without_left);  // implied by the strict one
+}
+
 TEST_F(TaskOneFixed, FreeEndsCostNoMore) {
   BbOptions free = task_->config.bb;
   free.deform.boundary = deform::PathBoundary::kFree;
