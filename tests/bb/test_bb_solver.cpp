@@ -275,15 +275,27 @@ TEST_F(TaskOneFixed, RetriesTurnTheWeakCertificateIntoTheStrictOne) {
   EXPECT_TRUE(result_->certified_without_left);  // implied by the strict one
 }
 
-TEST_F(TaskOneFixed, FreeEndsCostNoMore) {
-  BbOptions free = task_->config.bb;
-  free.deform.boundary = deform::PathBoundary::kFree;
-  const BbResult f = task_->solve(free);
-  EXPECT_EQ(f.homotopy_classes, 2u);
-  ASSERT_TRUE(f.certified);
-  EXPECT_LE(f.best_cost, result_->best_cost * (1 + 1e-6));
-  RecordProperty("fixed_cost", std::to_string(result_->best_cost));
-  RecordProperty("free_cost", std::to_string(f.best_cost));
+// Each problem relaxes the next: free ends, one end fixed, both fixed. The classes: 2, then 5 from
+// the fixed start (R^{C1} from its arc), 3 to the fixed end (R^{C2} to its manifold), then 9.
+TEST_F(TaskOneFixed, FreeEndsCostNoMoreThanOneFixedEndAndThatNoMoreThanTwo) {
+  double cost[3];
+  const std::pair<deform::PathBoundary, std::uint64_t> cases[3] = {
+      {deform::PathBoundary::kFree, 2u}, {deform::PathBoundary::kFixedStart, 5u}, {deform::PathBoundary::kFixedEnd, 3u}};
+  for (int i = 0; i < 3; ++i) {
+    BbOptions o = *options_;
+    o.deform.boundary = cases[i].first;
+    const BbResult r = task_->solve(o);
+    EXPECT_EQ(r.homotopy_classes, cases[i].second) << deform::to_string(cases[i].first);
+    EXPECT_TRUE(r.certified) << deform::to_string(cases[i].first);
+    cost[i] = r.best_cost;
+    RecordProperty(std::string(deform::to_string(cases[i].first)) + "_cost", std::to_string(r.best_cost));
+  }
+  // tolerance: the solver's optimum_tolerance (1e-3), since the optima lie in different classes
+  // deformed on different nodes
+  for (const int one : {1, 2}) {
+    EXPECT_LE(cost[0], cost[one] * (1 + 1e-3));
+    EXPECT_LE(cost[one], result_->best_cost * (1 + 1e-3));
+  }
 }
 
 // Periodic ends (3.3) on a circle that crosses d3 twice (experiments/ch3_periodic_circle.yaml):
