@@ -112,8 +112,12 @@ ConfigNode ConfigNode::operator[](size_t i) const {
 void ConfigNode::allow_keys(std::initializer_list<const char*> allowed) const {
   expect_map();
   const std::set<std::string> ok(allowed.begin(), allowed.end());
+  std::set<std::string> seen;
   for (const auto& kv : node_) {
     const auto key = kv.first.as<std::string>();
+    // yaml-cpp keeps every pair of a mapping, and lookups find the first: a repeated key would
+    // silently drop the later value
+    if (!seen.insert(key).second) throw ConfigError(child_path(key) + ": duplicate key (give it once)");
     if (!ok.count(key)) {
       std::string list;
       for (const auto* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);

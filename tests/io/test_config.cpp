@@ -85,6 +85,9 @@ TEST(Config, RejectsBadInputNamingTheKey) {
   };
   const std::vector<Case> cases = {
       {with("links:", "linkz:"), "robot.linkz: unknown key"},
+      {with("planner:\n", "planner:\n  criterion: joint\n"), "planner.criterion: duplicate key (give it once)"},
+      {with("start:\n", "end:\n  angles: [1, 1, 1]\nstart:\n"), "end.compliances: required key is missing"},
+      {with("start:\n", "end:\n  angles: [1, 1, 1]\n  compliances: [0.1, 0.1, 1]\nstart:\n"), ""},  // an end section, as start
       {with("[0.46, 0.43, 0.11]", "abc"), "robot.links: expected a list of numbers"},
       {with("[0.46, 0.43, 0.11]", "[0.46, -0.43, 0.11]"), "robot.links[1]"},
       {with("lambda2: 0.1", "lambda2: -0.1"), "task.compliance: not positive definite"},
