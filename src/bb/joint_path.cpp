@@ -47,15 +47,6 @@ Samples from_window(const Samples& path, double t0, double t1) {
   return out;
 }
 
-JointVector interpolate(const Samples& path, double t) {
-  if (t <= path.front().t) return path.front().q;
-  if (t >= path.back().t) return path.back().q;
-  const auto it = std::lower_bound(path.begin(), path.end(), t, [](const auto& s, double v) { return s.t < v; });
-  const size_t i = static_cast<size_t>(it - path.begin());
-  const double a = (t - path[i - 1].t) / (path[i].t - path[i - 1].t);
-  return (1 - a) * path[i - 1].q + a * path[i].q;
-}
-
 double path_distance(const Samples& a, const Samples& b, double t0, double t1, int angles, int checks) {
   double d = 0.0;
   for (int i = 0; i < checks; ++i) {

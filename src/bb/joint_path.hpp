@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "instant/instantaneous_planner.hpp"
+#include "instant/sample_interpolation.hpp"
 #include "rikc/planar_chain.hpp"
 
 namespace bb::global {
@@ -21,7 +22,7 @@ void append(Samples& dst, const Samples& src);
 [[nodiscard]] Samples to_window(const Samples& path, double t0, double t1);
 [[nodiscard]] Samples from_window(const Samples& path, double t0, double t1);
 /// q(t) by linear interpolation of the samples (clamped to their time span).
-[[nodiscard]] JointVector interpolate(const Samples& path, double t);
+using instant::interpolate;
 /// The largest joint-space distance between two paths at `checks` uniform times of [t0, t1], angles
 /// compared modulo 2 pi.
 [[nodiscard]] double path_distance(const Samples& a, const Samples& b, double t0, double t1, int angles, int checks = 21);

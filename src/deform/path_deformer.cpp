@@ -7,19 +7,13 @@
 #include <numbers>
 
 #include "deform/nlopt_deformation.hpp"
+#include "instant/sample_interpolation.hpp"
 #include "instant/start_projection.hpp"
 #include "rikc/forward_map.hpp"
 #include "selfmotion/self_motion_tracer.hpp"
 
 namespace bb::deform {
 namespace {
-
-JointVector interpolate(const std::vector<instant::PathSample>& path, double t) {
-  size_t i = 1;
-  while (i + 1 < path.size() && path[i].t < t) ++i;
-  const double a = std::clamp((t - path[i - 1].t) / (path[i].t - path[i - 1].t), 0.0, 1.0);
-  return (1 - a) * path[i - 1].q + a * path[i].q;
-}
 
 JointVector on_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t, const JointVector& guess) {
   TaskVector x;
@@ -82,7 +76,7 @@ PathNodes discretise_initial_path_at(const rikc::PlanarChain& chain, const rikc:
   for (int i = 0; i < nodes; ++i) {
     const double t = out.times[static_cast<size_t>(i)];
     const JointVector q = i == 0 ? initial.front().q : i == nodes - 1 ? initial.back().q
-                                                                      : on_task(chain, task, t, interpolate(initial, t));
+                                                                      : on_task(chain, task, t, instant::interpolate(initial, t));
     out.configurations.row(i) = q.transpose();
   }
   return out;

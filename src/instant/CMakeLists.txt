@@ -5,6 +5,7 @@ add_library(bbplan_instant
   start_projection.cpp
   bidirectional_planner.cpp
   boundary_edge_planner.cpp
+  sample_interpolation.cpp
 )
 add_library(bbplan::instant ALIAS bbplan_instant)
 target_link_libraries(bbplan_instant PUBLIC bbplan::rikc PRIVATE bbplan_warnings)
