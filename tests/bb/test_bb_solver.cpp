@@ -99,21 +99,35 @@ struct Experiment {
   roadmap::PlanarThreeRBifurcations model;
 };
 
-class TaskTwo : public ::testing::Test {
+// A fixture that solves one experiment once for all its tests; Derived names the experiment
+// (kExperiment) and gives the options of the solve (options).
+template <class Derived>
+class SolvedOnce : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    task_ = std::make_unique<Experiment>("ch3_task2");
-    BbOptions o = task_->config.bb;
-    o.cull = false;  // deform every class: all local optima (Fig. 3.12)
-    o.initial_paths_per_class = 4;
-    result_ = std::make_unique<BbResult>(task_->solve(o));
+    task_ = std::make_unique<Experiment>(Derived::kExperiment);
+    options_ = std::make_unique<BbOptions>(Derived::options(*task_));
+    result_ = std::make_unique<BbResult>(task_->solve(*options_));
   }
   static void TearDownTestSuite() {
     result_.reset();
+    options_.reset();
     task_.reset();
   }
   static inline std::unique_ptr<Experiment> task_;
+  static inline std::unique_ptr<BbOptions> options_;
   static inline std::unique_ptr<BbResult> result_;
+};
+
+class TaskTwo : public SolvedOnce<TaskTwo> {
+ public:
+  static constexpr const char* kExperiment = "ch3_task2";
+  static BbOptions options(const Experiment& e) {
+    BbOptions o = e.config.bb;
+    o.cull = false;  // deform every class: all local optima (Fig. 3.12)
+    o.initial_paths_per_class = 4;
+    return o;
+  }
 };
 
 TEST_F(TaskTwo, EveryClassIsDeformedAndTwoOptimaShareAClass) {
@@ -224,21 +238,10 @@ TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
 // Fixed ends (3.2) on Task 1 (experiments/ch3_task1_fixed.yaml): 9 classes where free ends have 2;
 // the solve certifies an optimum whose path runs from the fixed start to the fixed end, and freeing
 // the ends (the same task with free ends, a relaxation) can only lower the cost.
-class TaskOneFixed : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    task_ = std::make_unique<Experiment>("ch3_task1_fixed");
-    options_ = std::make_unique<BbOptions>(io::bb_options_with_ends(task_->config));
-    result_ = std::make_unique<BbResult>(task_->solve(*options_));
-  }
-  static void TearDownTestSuite() {
-    result_.reset();
-    options_.reset();
-    task_.reset();
-  }
-  static inline std::unique_ptr<Experiment> task_;
-  static inline std::unique_ptr<BbOptions> options_;
-  static inline std::unique_ptr<BbResult> result_;
+class TaskOneFixed : public SolvedOnce<TaskOneFixed> {
+ public:
+  static constexpr const char* kExperiment = "ch3_task1_fixed";
+  static BbOptions options(const Experiment& e) { return io::bb_options_with_ends(e.config); }
 };
 
 TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
@@ -301,18 +304,10 @@ TEST_F(TaskOneFixed, FreeEndsCostNoMoreThanOneFixedEndAndThatNoMoreThanTwo) {
 // Periodic ends (3.3) on a circle that crosses d3 twice (experiments/ch3_periodic_circle.yaml):
 // 18 closed classes; the certified optimum is a cycle in the task's own time, and deforming it
 // there again with periodic ends (other node times, no shift) finds the same cost.
-class PeriodicCircle : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    task_ = std::make_unique<Experiment>("ch3_periodic_circle");
-    result_ = std::make_unique<BbResult>(task_->solve(task_->config.bb));
-  }
-  static void TearDownTestSuite() {
-    result_.reset();
-    task_.reset();
-  }
-  static inline std::unique_ptr<Experiment> task_;
-  static inline std::unique_ptr<BbResult> result_;
+class PeriodicCircle : public SolvedOnce<PeriodicCircle> {
+ public:
+  static constexpr const char* kExperiment = "ch3_periodic_circle";
+  static BbOptions options(const Experiment& e) { return e.config.bb; }
 };
 
 TEST_F(PeriodicCircle, TheCertifiedOptimumIsACycle) {

@@ -31,11 +31,17 @@ JointVector start_configuration() {
   return q;
 }
 
+// The Ch. 3 arm turning a quarter circle, and the instantaneous path from the start: the initial
+// path of most tests here.
+struct QuarterTurn {
+  rikc::PlanarChain chain = rikc::chapter3_arm();
+  rikc::TaskManipulationPath task = circle(0.25);
+  instant::InstantaneousResult initial = instant::InstantaneousPlanner(chain, task, {}).plan(start_configuration());
+};
+
 TEST(PathDeformer, FreeEndsDeformTheInstantaneousPathAndMeetTheTaskErrorThreshold) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const auto task = circle(0.25);
-  instant::InstantaneousPlanner planner(chain, task, {});
-  const auto initial = planner.plan(start_configuration());
+  const QuarterTurn q;
+  const auto& [chain, task, initial] = q;
   ASSERT_TRUE(initial.completed());
   DeformOptions o;
   o.boundary = PathBoundary::kFree;
@@ -61,10 +67,8 @@ TEST(PathDeformer, FreeEndsDeformTheInstantaneousPathAndMeetTheTaskErrorThreshol
 // One fixed end: that end stays where the initial path has it, the other moves, and the cost lies
 // between the free and the fixed optimum (each problem relaxes the next).
 TEST(PathDeformer, OneFixedEndStaysAndTheOtherMoves) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const auto task = circle(0.25);
-  instant::InstantaneousPlanner planner(chain, task, {});
-  const auto initial = planner.plan(start_configuration());
+  const QuarterTurn q;
+  const auto& [chain, task, initial] = q;
   ASSERT_TRUE(initial.completed());
   DeformOptions o;
   double cost[4];
@@ -87,10 +91,8 @@ TEST(PathDeformer, OneFixedEndStaysAndTheOtherMoves) {
 }
 
 TEST(PathDeformer, NloptFindsTheSameOptimumAsIpopt) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const auto task = circle(0.25);
-  instant::InstantaneousPlanner planner(chain, task, {});
-  const auto initial = planner.plan(start_configuration());
+  const QuarterTurn q;
+  const auto& [chain, task, initial] = q;
   DeformOptions o;
   o.boundary = PathBoundary::kFixed;
   o.max_refinements = 0;
@@ -105,10 +107,8 @@ TEST(PathDeformer, NloptFindsTheSameOptimumAsIpopt) {
 // for the task-error threshold force refinement; required times become nodes. Each reaches the
 // optimum of the plain run.
 TEST(PathDeformer, RecentresRefinesAndKeepsRequiredNodes) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const auto task = circle(0.25);
-  instant::InstantaneousPlanner planner(chain, task, {});
-  const auto initial = planner.plan(start_configuration());
+  const QuarterTurn q;
+  const auto& [chain, task, initial] = q;
   DeformOptions o;
   o.boundary = PathBoundary::kFixed;
   const DeformOutcome plain = deform_path(chain, task, initial.samples, o);
@@ -137,10 +137,8 @@ TEST(PathDeformer, RecentresRefinesAndKeepsRequiredNodes) {
 // The full-space method on the same spline, nodes and cost reaches the same optimum from the same
 // initial nodes, with every node on the task (constraints to 1e-8).
 TEST(FullSpaceDeformation, AgreesWithTheReducedMethodInsideOneWSheet) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const auto task = circle(0.25);
-  instant::InstantaneousPlanner planner(chain, task, {});
-  const auto initial = planner.plan(start_configuration());
+  const QuarterTurn q;
+  const auto& [chain, task, initial] = q;
   DeformOptions o;
   o.boundary = PathBoundary::kFixed;
   o.max_refinements = 0;
@@ -242,10 +240,8 @@ bool checker_passed(const std::string& file) {
 }
 
 TEST(IpoptDerivativeChecker, ReducedAndFullSpaceProblems) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const auto task = circle(0.25);
-  instant::InstantaneousPlanner planner(chain, task, {});
-  const auto initial = planner.plan(start_configuration());
+  const QuarterTurn q;
+  const auto& [chain, task, initial] = q;
   DeformOptions o;
   o.boundary = PathBoundary::kFixed;
   o.max_refinements = 0;
