@@ -1,6 +1,5 @@
 // bbplan roadmap / solve / multistart / dp: the bb-roadmap (Step 1), the bifurcation branch
 // algorithm (Sec. 3.3) and its two baselines, all with the same cost and the same deformation.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -18,10 +17,8 @@ namespace {
 
 // N_h of a sub-task roadmap, or the classes of each start node where they differ (a fixed end).
 nlohmann::json per_start_node(const roadmap::SubtaskRoadmap& r) {
-  std::vector<int> n(static_cast<size_t>(r.start_nodes), 0);
-  for (const auto& e : r.edges) ++n[static_cast<size_t>(e.from)];
-  if (std::all_of(n.begin(), n.end(), [&](int v) { return v == n.front(); })) return n.front();
-  return n;
+  if (r.symmetric()) return r.classes_per_start_node();
+  return r.classes_per_node();
 }
 
 nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }

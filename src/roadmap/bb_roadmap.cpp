@@ -85,12 +85,7 @@ void BbRoadmap::close(std::vector<int> end_of_start) {
 
 std::uint64_t BbRoadmap::count_classes_by_formula() const {
   bool symmetric = !closed();
-  for (size_t k = 1; symmetric && k < subtasks_.size(); ++k) {
-    const auto& r = subtasks_[k].roadmap;
-    std::vector<int> per(static_cast<size_t>(r.start_nodes), 0);
-    for (const auto& e : r.edges) ++per[static_cast<size_t>(e.from)];
-    symmetric = std::all_of(per.begin(), per.end(), [&](int n) { return n == per.front(); });
-  }
+  for (size_t k = 1; symmetric && k < subtasks_.size(); ++k) symmetric = subtasks_[k].roadmap.symmetric();
   if (symmetric) {  // (3.4)
     std::uint64_t n = subtasks_.front().roadmap.edges.size();
     for (size_t k = 1; k < subtasks_.size(); ++k)

@@ -1,5 +1,7 @@
 #include "roadmap/subtask_roadmap.hpp"
 
+#include <algorithm>
+
 #include "rikc/types.hpp"
 
 namespace bb::roadmap {
@@ -10,12 +12,20 @@ std::string SubtaskRoadmap::label() const {
   return k + std::to_string(manifolds) + fixed;
 }
 
-int SubtaskRoadmap::classes_per_start_node() const {
+std::vector<int> SubtaskRoadmap::classes_per_node() const {
   std::vector<int> out(static_cast<size_t>(start_nodes), 0);
   for (const auto& e : edges) ++out[static_cast<size_t>(e.from)];
-  for (const int n : out)
-    if (n != out.front()) throw InvalidInput("roadmap: sub-task " + label() + " is not symmetric in its start nodes");
-  return out.front();
+  return out;
+}
+
+bool SubtaskRoadmap::symmetric() const {
+  const auto n = classes_per_node();
+  return std::all_of(n.begin(), n.end(), [&](int v) { return v == n.front(); });
+}
+
+int SubtaskRoadmap::classes_per_start_node() const {
+  if (!symmetric()) throw InvalidInput("roadmap: sub-task " + label() + " is not symmetric in its start nodes");
+  return classes_per_node().front();
 }
 
 const SubtaskEdge* SubtaskRoadmap::find(int from, int to, const std::array<int, 2>& crossings) const {

@@ -41,7 +41,11 @@ struct SubtaskRoadmap {
   bool fixed_start = false, fixed_end = false;  ///< a fixed task end: one node, the given configuration
   /// "S1", "C2", "T1", "W2" (R^{S_1} ...); a fixed end adds "(q0)", "(qf)" or "(q0,qf)".
   [[nodiscard]] std::string label() const;
-  /// N_h: homotopy classes per start node (the same for every start node).
+  /// The homotopy classes (edges) from each start node.
+  [[nodiscard]] std::vector<int> classes_per_node() const;
+  /// Whether every start node has as many classes (N_h is defined; a fixed end can break it).
+  [[nodiscard]] bool symmetric() const;
+  /// N_h: homotopy classes per start node; throws bb::InvalidInput unless symmetric().
   [[nodiscard]] int classes_per_start_node() const;
   /// The edge with these ends and crossings, or nullptr (a class with a self-motion cycle).
   [[nodiscard]] const SubtaskEdge* find(int from, int to, const std::array<int, 2>& crossings) const;
