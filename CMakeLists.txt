@@ -8,6 +8,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+include(GNUInstallDirs)  # before the targets: their install include directory uses it
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -25,12 +26,14 @@ target_compile_options(bbplan_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
   $<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,13>>:-Wno-restrict>)
 target_compile_features(bbplan_warnings INTERFACE cxx_std_20)
 
+add_subdirectory(src/core)
 add_subdirectory(src/rikc)
 add_subdirectory(src/instant)
 add_subdirectory(src/selfmotion)
 add_subdirectory(src/deform)
 add_subdirectory(src/roadmap)
-add_subdirectory(src/bb)
+add_subdirectory(src/arms)
+add_subdirectory(src/global)
 add_subdirectory(src/io)
 add_subdirectory(app)
 
@@ -44,13 +47,23 @@ endif()
 
 set_target_properties(bbplan_rikc PROPERTIES EXPORT_NAME rikc)
 set_target_properties(bbplan_instant PROPERTIES EXPORT_NAME instant)
-include(GNUInstallDirs)
+set_target_properties(bbplan_io PROPERTIES EXPORT_NAME io)
+set_target_properties(bbplan_warnings PROPERTIES EXPORT_NAME warnings)
+
+# The CMake package: find_package(bbplan) and link bbplan::global (or any lower module). The
+# libraries are static, so their private dependencies (Ipopt, NLopt) travel with the package:
+# bbplanConfig.cmake finds them again. tests/consumer builds a project against an installed tree.
 include(CMakePackageConfigHelpers)
-install(TARGETS bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_deform bbplan_roadmap bbplan_bb bbplan_warnings EXPORT bbplanTargets
+set(BBPLAN_LIBRARIES bbplan_core bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_deform bbplan_roadmap bbplan_arms
+    bbplan_global bbplan_io)
+install(TARGETS ${BBPLAN_LIBRARIES} bbplan_warnings EXPORT bbplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS bbplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/rikc src/instant src/selfmotion src/deform src/roadmap src/bb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bbplan FILES_MATCHING PATTERN "*.hpp")
+install(DIRECTORY src/core src/rikc src/instant src/selfmotion src/deform src/roadmap src/arms src/global src/io
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bbplan FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bbplanTargets NAMESPACE bbplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
 configure_package_config_file(cmake/bbplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake
                               INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/bbplanConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)

@@ -4,13 +4,13 @@
 #include <cstdio>
 #include <sstream>
 
-#include "bb/bb_solver.hpp"
-#include "bb/dynamic_programming.hpp"
-#include "bb/multistart.hpp"
+#include "global/solver.hpp"
+#include "global/dynamic_programming.hpp"
+#include "global/multistart.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 #include "rikc/actuator_map.hpp"
-#include "roadmap/planar_three_r_bifurcations.hpp"
+#include "arms/arm_factory.hpp"
 
 namespace bb::app {
 namespace {
@@ -54,7 +54,7 @@ std::string node_paths_csv(const io::Config& config, const roadmap::Roadmap& r) 
 
 int run_roadmap(const std::string& config_path, const std::string& out_dir) {
   const io::Config config = io::load_config(config_path);
-  const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
+  const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   const global::BoundaryTask bt = global::boundary_task(*config.task, *model, io::bb_options_with_ends(config));
   const roadmap::Roadmap r = roadmap::build_roadmap(*config.chain, bt.task, *model, bt.roadmap);
   nlohmann::json times = nlohmann::json::array(), conditions = nlohmann::json::array(), labels = nlohmann::json::array(),
@@ -99,11 +99,11 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir) {
 
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
-  const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
-  global::BbOptions o = io::bb_options_with_ends(config);
+  const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
+  global::SolveOptions o = io::bb_options_with_ends(config);
   if (time_budget) o.time_budget = *time_budget;
   o.progress = !quiet;
-  const global::BbResult r = global::solve(*config.chain, *config.task, *model, o);
+  const global::SolveResult r = global::solve(*config.chain, *config.task, *model, o);
   if (!std::isfinite(r.best_cost))
     throw InvalidInput("solve: no complete path was found (" + std::to_string(r.initial_path_failures) +
                        " initial paths failed, " + std::to_string(r.deformed_classes) + " classes tried; " + r.stop_reason + ")");
@@ -164,7 +164,7 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
 
 int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds, bool quiet) {
   const io::Config config = io::load_config(config_path);
-  const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
+  const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   global::MultistartOptions ms = config.multistart;
   if (seeds) ms.seeds = *seeds;
   ms.progress = !quiet;
@@ -193,7 +193,7 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
 
 int run_dp(const std::string& config_path, const std::string& out_dir) {
   const io::Config config = io::load_config(config_path);
-  const auto model = roadmap::bifurcation_model_for(*config.chain, config.task->space());
+  const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   const auto r = global::dynamic_programming(*config.chain, *config.task, *model, config.bb, config.dp);
   if (!r.deformed) throw InvalidInput("dp: the deformation of the best grid path did not converge");
   nlohmann::json summary{{"best_cost", r.cost},

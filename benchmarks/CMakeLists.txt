@@ -8,8 +8,8 @@ target_link_libraries(bench_selfmotion PRIVATE bbplan::selfmotion bbplan::io ben
 target_compile_definitions(bench_selfmotion PRIVATE BBPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(bench_deform bench_deform.cpp)
-target_link_libraries(bench_deform PRIVATE bbplan::deform benchmark::benchmark bbplan_warnings)
+target_link_libraries(bench_deform PRIVATE bbplan::deform bbplan::arms benchmark::benchmark bbplan_warnings)
 
 add_executable(bench_bb bench_bb.cpp)
-target_link_libraries(bench_bb PRIVATE bbplan::bb bbplan::io benchmark::benchmark bbplan_warnings)
+target_link_libraries(bench_bb PRIVATE bbplan::global bbplan::arms bbplan::io benchmark::benchmark bbplan_warnings)
 target_compile_definitions(bench_bb PRIVATE BBPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,9 +7,9 @@
 #include <map>
 #include <random>
 
-#include "bb/route_search.hpp"
+#include "global/route_search.hpp"
 #include "io/config.hpp"
-#include "roadmap/planar_three_r_bifurcations.hpp"
+#include "arms/planar_3r/planar_three_r_bifurcations.hpp"
 
 namespace {
 
@@ -22,7 +22,7 @@ const io::Config& general() {
 
 void BM_BuildRoadmap(benchmark::State& state) {
   const auto& c = general();
-  const roadmap::PlanarThreeRBifurcations model(*c.chain, c.task->space());
+  const arms::PlanarThreeRBifurcations model(*c.chain, c.task->space());
   for (auto _ : state) {
     const auto r = roadmap::build_roadmap(*c.chain, *c.task, model);
     benchmark::DoNotOptimize(r.graph->count_classes_by_formula());
@@ -31,7 +31,7 @@ void BM_BuildRoadmap(benchmark::State& state) {
 
 void BM_RouteQueue(benchmark::State& state) {
   const auto& c = general();
-  const roadmap::PlanarThreeRBifurcations model(*c.chain, c.task->space());
+  const arms::PlanarThreeRBifurcations model(*c.chain, c.task->space());
   const auto r = roadmap::build_roadmap(*c.chain, *c.task, model);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(0.5, 5.0);

@@ -10,7 +10,7 @@
 #include "deform/full_space_deformation.hpp"
 #include "deform/path_deformer.hpp"
 #include "rikc/thesis_models.hpp"
-#include "selfmotion/planar_three_r.hpp"
+#include "arms/planar_3r/four_bar_self_motion.hpp"
 
 namespace {
 
@@ -22,7 +22,7 @@ rikc::TaskManipulationPath quarter_turn() {
 }
 
 JointVector start() {
-  const selfmotion::PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
+  const arms::FourBarSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
   JointVector q(3);
   q = analytic.configuration(0, 1.0);
   return q;

@@ -318,8 +318,8 @@ void validated(F&& f) {
 }
 }  // namespace
 
-global::BbOptions bb_options_with_ends(const Config& config) {
-  global::BbOptions o = config.bb;
+global::SolveOptions bb_options_with_ends(const Config& config) {
+  global::SolveOptions o = config.bb;
   const auto boundary = o.deform.boundary;
   if (deform::holds_end(boundary, 0)) {
     if (!config.start)
@@ -336,11 +336,11 @@ global::BbOptions bb_options_with_ends(const Config& config) {
   return o;
 }
 
-global::BbOptions parse_bb(const ConfigNode& n) {
+global::SolveOptions parse_bb(const ConfigNode& n) {
   n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "complete_nodes_per_subtask",
                 "initial_paths_per_class", "retry_initial_paths", "prime_upper_bound", "bound_window", "cull", "time_budget", "max_deformed_classes", "roadmap_seeds",
                 "progress_interval"});
-  global::BbOptions o;
+  global::SolveOptions o;
   o.subtask.samples_per_node = n.get("samples_per_node", o.subtask.samples_per_node);
   o.subtask.bound_offset = n.get("bound_offset", o.subtask.bound_offset);
   o.subtask.seeds_per_class = n.get("seeds_per_class", o.subtask.seeds_per_class);

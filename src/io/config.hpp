@@ -4,9 +4,9 @@
 #include <optional>
 #include <string>
 
-#include "bb/bb_solver.hpp"
-#include "bb/dynamic_programming.hpp"
-#include "bb/multistart.hpp"
+#include "global/solver.hpp"
+#include "global/dynamic_programming.hpp"
+#include "global/multistart.hpp"
 #include "deform/path_deformer.hpp"
 #include "instant/instantaneous_planner.hpp"
 #include "instant/start_projection.hpp"
@@ -26,7 +26,7 @@ struct Config {
   instant::ProjectionOptions end_projection;
   instant::InstantaneousOptions planner;
   deform::DeformOptions deform;  ///< the `deform` section (criterion from planner.criterion)
-  global::BbOptions bb;          ///< the `bb` section; bb.deform is `deform`
+  global::SolveOptions bb;          ///< the `bb` section; bb.deform is `deform`
   global::MultistartOptions multistart;
   global::DpOptions dp;
   YAML::Node raw;  ///< the parsed document, echoed into outputs
@@ -36,7 +36,7 @@ struct Config {
 [[nodiscard]] Config parse_config(const YAML::Node& root, const std::string& source);
 /// config.bb with the fixed end configurations deform.boundary asks for: `start` projected onto the
 /// task at t = 0, `end` at t = 1. Throws ConfigError when one is missing.
-[[nodiscard]] global::BbOptions bb_options_with_ends(const Config& config);
+[[nodiscard]] global::SolveOptions bb_options_with_ends(const Config& config);
 /// Reads a file; a missing file or a YAML syntax error is a ConfigError naming the file and line.
 [[nodiscard]] Config load_config(const std::string& path);
 
@@ -48,7 +48,7 @@ struct Config {
 [[nodiscard]] JointVector parse_start(const ConfigNode& node, const rikc::PlanarChain& chain);
 [[nodiscard]] instant::InstantaneousOptions parse_planner(const ConfigNode& node, const rikc::PlanarChain& chain);
 [[nodiscard]] deform::DeformOptions parse_deform(const ConfigNode& node);
-[[nodiscard]] global::BbOptions parse_bb(const ConfigNode& node);
+[[nodiscard]] global::SolveOptions parse_bb(const ConfigNode& node);
 [[nodiscard]] global::MultistartOptions parse_multistart(const ConfigNode& node);
 [[nodiscard]] global::DpOptions parse_dp(const ConfigNode& node);
 

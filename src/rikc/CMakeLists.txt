@@ -14,5 +14,5 @@ add_library(bbplan_rikc
 add_library(bbplan::rikc ALIAS bbplan_rikc)
 target_include_directories(bbplan_rikc PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/bbplan>)
-target_link_libraries(bbplan_rikc PUBLIC Eigen3::Eigen PRIVATE bbplan_warnings)
+target_link_libraries(bbplan_rikc PUBLIC bbplan::core Eigen3::Eigen PRIVATE bbplan_warnings)
 target_compile_features(bbplan_rikc PUBLIC cxx_std_20)

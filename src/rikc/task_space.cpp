@@ -19,12 +19,6 @@ std::string TaskSpace::name() const {
   return kind == TaskKind::kParticlePlanar ? "particle_planar" : "general_planar";
 }
 
-double wrap_angle(double a) {
-  constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  a = std::remainder(a, kTwoPi);  // [-pi, pi]
-  return a <= -std::numbers::pi ? a + kTwoPi : a;
-}
-
 void task_difference(const TaskSpace& space, const TaskVector& a, const TaskVector& b, TaskVector& out) {
   out = a - b;
   const int io = space.orientation_index();

@@ -49,7 +49,5 @@ ComplianceMatrix unsort_upper(const In& in, int mp) {
 /// The task difference f(q) - x(t) with orientation taken modulo 2 pi, into (-pi, pi].
 void task_difference(const TaskSpace& space, const TaskVector& a, const TaskVector& b, TaskVector& out);
 
-/// Wraps an angle into (-pi, pi].
-double wrap_angle(double a);
 
 }  // namespace bb::rikc

@@ -3,8 +3,10 @@
 // but bounded at compile time, so these live on the stack and never touch the heap: the per-step
 // kernels of the planners allocate nothing.
 #include <Eigen/Core>
-#include <stdexcept>
 #include <string>
+
+#include "core/angles.hpp"
+#include "core/error.hpp"
 
 namespace bb {
 
@@ -27,12 +29,5 @@ using KinematicMatrix = BoundedMatrix<kMaxKinematicJoints, kMaxKinematicJoints>;
 using ComplianceMatrix = BoundedMatrix<kMaxKinematicTask, kMaxKinematicTask>;   // C_x (m_p x m_p)
 using TwistVector = BoundedVector<kMaxKinematicTask>;                          // t_i (m_p)
 using Vector2 = Eigen::Vector2d;
-
-/// Bad input or misuse at a public entry point. The message names the value, what was expected
-/// and what came.
-class InvalidInput : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
 
 }  // namespace bb

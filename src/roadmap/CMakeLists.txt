@@ -1,7 +1,6 @@
 add_library(bbplan_roadmap
-  planar_three_r_bifurcations.cpp
   subtask_roadmap.cpp
-  bb_roadmap.cpp
+  bifurcation_branch_roadmap.cpp
   connection_crossings.cpp
   roadmap_builder.cpp
 )

@@ -236,7 +236,7 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
     }
     placements.push_back(std::move(p));
   }
-  out.graph = std::make_unique<BbRoadmap>(std::move(placements), times);
+  out.graph = std::make_unique<BifurcationBranchRoadmap>(std::move(placements), times);
   if (closed) {  // the end layer is the start layer's coregular self-motion again
     std::vector<int> closure;
     for (const auto& branch : out.node_paths.front())

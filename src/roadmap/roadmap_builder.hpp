@@ -16,7 +16,7 @@
 #include <optional>
 #include <vector>
 
-#include "roadmap/bb_roadmap.hpp"
+#include "roadmap/bifurcation_branch_roadmap.hpp"
 #include "roadmap/bifurcation_model.hpp"
 #include "roadmap/connection_crossings.hpp"
 #include "selfmotion/manifold_search.hpp"
@@ -49,7 +49,7 @@ struct Subtask {
 struct Roadmap {
   std::vector<CoregularValue> coregular_values;
   std::vector<Subtask> subtasks;
-  std::unique_ptr<BbRoadmap> graph;
+  std::unique_ptr<BifurcationBranchRoadmap> graph;
   /// The self-motion paths of the nodes: [layer][global branch].
   std::vector<std::vector<selfmotion::SelfMotionPath>> node_paths;
   /// The singular configuration of each coregular layer (empty at regular task ends).

@@ -1,7 +1,6 @@
 add_library(bbplan_selfmotion
   self_motion_path.cpp
   self_motion_tracer.cpp
-  planar_three_r.cpp
   manifold_search.cpp
   singular_branches.cpp
 )

@@ -20,7 +20,7 @@ const char* to_string(StopReason reason) {
 
 JointVector wrapped_difference(const JointVector& a, const JointVector& b, int angle_coordinates) {
   JointVector d = a - b;
-  for (int i = 0; i < angle_coordinates; ++i) d[i] = rikc::wrap_angle(d[i]);
+  for (int i = 0; i < angle_coordinates; ++i) d[i] = wrap_angle(d[i]);
   return d;
 }
 

@@ -12,7 +12,7 @@
 #include "instant/bidirectional_planner.hpp"
 #include "io/config.hpp"
 #include "rikc/thesis_models.hpp"
-#include "selfmotion/planar_three_r.hpp"
+#include "arms/planar_3r/four_bar_self_motion.hpp"
 
 namespace bb::deform {
 namespace {
@@ -25,7 +25,7 @@ rikc::TaskManipulationPath circle(double turns) {
 }
 
 JointVector start_configuration() {
-  const selfmotion::PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
+  const arms::FourBarSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
   JointVector q(3);
   q = analytic.configuration(0, 1.0);
   return q;

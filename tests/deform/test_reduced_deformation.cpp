@@ -10,7 +10,7 @@
 #include "instant/start_projection.hpp"
 #include "rikc/forward_map.hpp"
 #include "rikc/thesis_models.hpp"
-#include "selfmotion/planar_three_r.hpp"
+#include "arms/planar_3r/four_bar_self_motion.hpp"
 #include "selfmotion/self_motion_tracer.hpp"
 
 namespace bb::deform {
@@ -32,7 +32,7 @@ struct QuarterTurnCase {
 
 QuarterTurnCase make_setup() {
   QuarterTurnCase s;
-  const selfmotion::PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
+  const arms::FourBarSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(0.7, 0.0));
   JointVector q0(3);
   q0 = analytic.configuration(0, 1.0);
   instant::InstantaneousPlanner planner(s.chain, s.task, {});

@@ -102,7 +102,7 @@ TEST(Docs, BbDefaultsTableMatchesTheCode) {
   const auto section = docs.find("## `bb`");
   ASSERT_NE(section, std::string::npos);
   const std::string table = docs.substr(section, docs.find("\n## ", section + 1) - section);
-  const global::BbOptions o;
+  const global::SolveOptions o;
   const nlohmann::json defaults{{"samples_per_node", o.subtask.samples_per_node},
                                 {"bound_offset", o.subtask.bound_offset},
                                 {"seeds_per_class", o.subtask.seeds_per_class},
@@ -133,7 +133,7 @@ TEST(Docs, BbDefaultsTableMatchesTheCode) {
   }
   EXPECT_EQ(checked, static_cast<int>(defaults.size()));
   // every documented key is accepted by the parser, with the documented defaults
-  const global::BbOptions parsed = parse_bb(ConfigNode(YAML::Load(yaml + "}"), "bb"));
+  const global::SolveOptions parsed = parse_bb(ConfigNode(YAML::Load(yaml + "}"), "bb"));
   EXPECT_EQ(parsed.subtask.nodes, o.subtask.nodes);
   EXPECT_EQ(parsed.prime_upper_bound, o.prime_upper_bound);
   EXPECT_EQ(parsed.bound_window, o.bound_window);

@@ -8,11 +8,12 @@
 
 #include "instant/start_projection.hpp"
 #include "io/config.hpp"
-#include "roadmap/planar_three_r_bifurcations.hpp"
+#include "arms/planar_3r/planar_three_r_bifurcations.hpp"
 #include "roadmap/roadmap_builder.hpp"
 
 namespace bb::roadmap {
 namespace {
+using arms::PlanarThreeRBifurcations;
 
 io::Config load(const std::string& name) {
   return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/" + name + ".yaml");
@@ -32,7 +33,7 @@ TEST(SubtaskRoadmap, TablesGiveThreeAndFiveClassesPerStartNode) {
     EXPECT_LE(std::abs(e.crossings[0]) + std::abs(e.crossings[1]), 2);
 }
 
-TEST(BbRoadmap, FormulaAndTraversalAgreeOnHandBuiltSequences) {
+TEST(BifurcationBranchRoadmap, FormulaAndTraversalAgreeOnHandBuiltSequences) {
   // S1, C2, C1, C2, T1: 2 * 3 * 5 * 3 = 90
   std::vector<SubtaskPlacement> s;
   for (const auto& [kind, w] : std::vector<std::pair<SubtaskKind, int>>{
@@ -44,7 +45,7 @@ TEST(BbRoadmap, FormulaAndTraversalAgreeOnHandBuiltSequences) {
     for (size_t i = 0; i < b.size(); ++i) b[i] = static_cast<int>(i);
     s.push_back({r, a, b});
   }
-  const BbRoadmap g(s, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
+  const BifurcationBranchRoadmap g(s, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
   EXPECT_EQ(g.count_classes_by_formula(), 90u);
   EXPECT_EQ(g.count_classes_by_traversal(), 90u);
   std::ostringstream dot;
@@ -54,7 +55,7 @@ TEST(BbRoadmap, FormulaAndTraversalAgreeOnHandBuiltSequences) {
   // mismatched neighbours are refused
   s[1].roadmap = make_subtask_roadmap(SubtaskKind::kWhole, 1);
   s[1].start_map = s[1].end_map = {0};
-  EXPECT_THROW(BbRoadmap(s, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}), InvalidInput);
+  EXPECT_THROW(BifurcationBranchRoadmap(s, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0}), InvalidInput);
 }
 
 TEST(PlanarThreeRBifurcations, SheetsManifoldsAndConnectionFamiliesOfTheChapterThreeArm) {
@@ -115,7 +116,7 @@ SubtaskPlacement placed(SubtaskRoadmap r) {
 
 // Counts checked by hand: the transfer matrices are C2 = 3 I and C1 = [[3, 2], [2, 3]] (Tables
 // 3.1-3.2); a fixed start on arc 0 has the C1 row (3, 2), a fixed end on arc 1 the C1 column (2, 3).
-TEST(BbRoadmap, FixedEndsAndClosedRoutesAgreeByMatricesAndTraversal) {
+TEST(BifurcationBranchRoadmap, FixedEndsAndClosedRoutesAgreeByMatricesAndTraversal) {
   EXPECT_EQ(make_fixed_end_roadmap(SubtaskKind::kStart, 1, 0, -1).edges.size(), 5u);
   EXPECT_EQ(make_fixed_end_roadmap(SubtaskKind::kStart, 2, 1, -1).edges.size(), 3u);
   EXPECT_EQ(make_fixed_end_roadmap(SubtaskKind::kWhole, 1, 0, 0).edges.size(), 3u);  // direct and one turn either way
@@ -128,7 +129,7 @@ TEST(BbRoadmap, FixedEndsAndClosedRoutesAgreeByMatricesAndTraversal) {
                                       placed(make_subtask_roadmap(SubtaskKind::kCoregular, 1)),
                                       placed(make_subtask_roadmap(SubtaskKind::kCoregular, 2)),
                                       placed(make_fixed_end_roadmap(SubtaskKind::kTerminal, 1, -1, 1))};
-  const BbRoadmap f(fixed, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
+  const BifurcationBranchRoadmap f(fixed, {0.0, 0.2, 0.4, 0.6, 0.8, 1.0});
   EXPECT_EQ(f.count_classes_by_formula(), 558u);
   EXPECT_EQ(f.count_classes_by_traversal(), 558u);
   EXPECT_EQ(f.graph()[f.vertex(0, 0)].name, "q0");
@@ -138,7 +139,7 @@ TEST(BbRoadmap, FixedEndsAndClosedRoutesAgreeByMatricesAndTraversal) {
   std::vector<SubtaskPlacement> cycle;
   for (const int w : {2, 1, 2, 1}) cycle.push_back(placed(make_subtask_roadmap(SubtaskKind::kCoregular, w)));
   for (const auto& [closure, classes] : std::vector<std::pair<std::vector<int>, std::uint64_t>>{{{0, 1}, 234u}, {{1, 0}, 216u}}) {
-    BbRoadmap c(cycle, {0.0, 0.25, 0.5, 0.75, 1.0});
+    BifurcationBranchRoadmap c(cycle, {0.0, 0.25, 0.5, 0.75, 1.0});
     EXPECT_EQ(c.count_classes_by_formula(), 450u);  // open: E(C2) N_h(C1) N_h(C2) N_h(C1) = 6 * 5 * 3 * 5 by (3.4)
     EXPECT_EQ(c.count_classes_by_traversal(), 450u);
     c.close(closure);
@@ -147,7 +148,7 @@ TEST(BbRoadmap, FixedEndsAndClosedRoutesAgreeByMatricesAndTraversal) {
     EXPECT_EQ(c.count_classes_by_traversal(), classes);
     EXPECT_EQ(c.graph()[c.vertex(4, closure[0])].name, c.graph()[c.vertex(0, 0)].name);  // the same branch again
   }
-  EXPECT_THROW(BbRoadmap(cycle, {0.0, 0.25, 0.5, 0.75, 1.0}).close({0, 0}), InvalidInput);
+  EXPECT_THROW(BifurcationBranchRoadmap(cycle, {0.0, 0.25, 0.5, 0.75, 1.0}).close({0, 0}), InvalidInput);
 }
 
 // Task 1 with fixed ends (experiments/ch3_task1_fixed.yaml): the fixed start's 5 classes to the two

@@ -29,10 +29,10 @@ Crossings count_crossings(const rikc::TaskManipulationPath& task, const std::vec
   for (size_t i = 0; i < samples.size(); ++i) {
     TaskVector x;
     task.evaluate(samples[i].t, x);
-    const double beta = rikc::wrap_angle(samples[i].q[0] - std::atan2(x[1], x[0]));
+    const double beta = wrap_angle(samples[i].q[0] - std::atan2(x[1], x[0]));
     if (i > 0 && std::abs(beta - prev) < 1.0 && ((beta > 0) != (prev > 0))) {
       const int sign = beta > prev ? 1 : -1;
-      (rikc::wrap_angle(samples[i].q[2]) > 0 ? c.up : c.down) += sign;
+      (wrap_angle(samples[i].q[2]) > 0 ? c.up : c.down) += sign;
     }
     prev = beta;
   }

@@ -10,7 +10,7 @@
 #include "rikc/forward_map.hpp"
 #include "rikc/thesis_models.hpp"
 #include "selfmotion/manifold_search.hpp"
-#include "selfmotion/planar_three_r.hpp"
+#include "arms/planar_3r/four_bar_self_motion.hpp"
 #include "selfmotion/singular_branches.hpp"
 
 namespace bb::selfmotion {
@@ -44,7 +44,7 @@ TEST(SelfMotionTracer, CountsAndLengthsOfTheManifoldsInEachWSheetMatchTheFourBar
   const std::vector<std::pair<double, int>> sheets = {{0.1, 2}, {0.28, 1}, {0.4, 2}, {0.7, 1}};
   for (const auto& [r, expected] : sheets) {
     const TaskVector x = point(r, 0.3);
-    const PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(x[0], x[1]));
+    const arms::FourBarSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(x[0], x[1]));
     ASSERT_EQ(static_cast<int>(analytic.manifolds().size()), expected) << "r = " << r;
     const auto found = find_self_motion_paths(tracer, x);
     ASSERT_EQ(static_cast<int>(found.size()), expected) << "r = " << r;
@@ -98,7 +98,7 @@ TEST(SelfMotionTracer, PathInterpolatesTheManifoldWithUnitSpeed) {
 
 TEST(SelfMotionTracer, StopsAtAJointLimitNamingTheCoordinate) {
   const TaskVector x = point(0.7, 0.3);
-  const PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(x[0], x[1]));
+  const arms::FourBarSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(x[0], x[1]));
   double widest = 0.0;  // the largest |q2| on the manifold; the limit cuts it at half of that
   for (int i = 0; i < 256; ++i) widest = std::max(widest, std::abs(analytic.configuration(0, 2 * kPi * i / 256)[1]));
   const double limit = 0.5 * widest;
@@ -137,7 +137,7 @@ TEST(SelfMotionTracer, CoregularSelfMotionIsAFigureEightThroughTheLocatedSingula
   rikc::forward_map(chain, kPosition, q_s, x);
   ASSERT_NEAR(x.norm(), 7.0 / 15.0, 1e-15);
 
-  const PlanarThreeRSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(x[0], x[1]));
+  const arms::FourBarSelfMotion analytic(0.4, 1.0 / 3.0, 4.0 / 15.0, Vector2(x[0], x[1]));
   const JointVector regular = joint(analytic.configuration(0, 0.3 + 1.0));  // away from the singular orientation
   const SelfMotionPath path = tracer.trace(x, regular);
   for (const SelfMotionStop* stop : {&path.lower_stop(), &path.upper_stop()}) EXPECT_EQ(stop->reason, StopReason::kSingularity);

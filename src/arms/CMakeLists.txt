@@ -1,0 +1,8 @@
+add_library(bbplan_arms
+  planar_3r/four_bar_self_motion.cpp
+  planar_3r/planar_three_r_bifurcations.cpp
+  arm_factory.cpp
+)
+add_library(bbplan::arms ALIAS bbplan_arms)
+target_link_libraries(bbplan_arms PUBLIC bbplan::roadmap PRIVATE bbplan_warnings)
+set_target_properties(bbplan_arms PROPERTIES EXPORT_NAME arms)

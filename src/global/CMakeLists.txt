@@ -1,0 +1,14 @@
+add_library(bbplan_global
+  joint_path.cpp
+  global_problem.cpp
+  subtask_classes.cpp
+  route_search.cpp
+  route_joiner.cpp
+  window_bounds.cpp
+  solver.cpp
+  multistart.cpp
+  dynamic_programming.cpp
+)
+add_library(bbplan::global ALIAS bbplan_global)
+target_link_libraries(bbplan_global PUBLIC bbplan::roadmap bbplan::deform PRIVATE bbplan_warnings)
+set_target_properties(bbplan_global PROPERTIES EXPORT_NAME global)

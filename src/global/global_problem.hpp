@@ -1,0 +1,50 @@
+#pragma once
+// The pieces every step of the bb-algorithm and its baselines share: the arm, the task, the arm's
+// bifurcation model, the bb-roadmap (Step 1) and the classification of sub-task joint paths into
+// roadmap edges.
+#include <optional>
+#include <vector>
+
+#include "global/joint_path.hpp"
+#include "deform/reduced_deformation.hpp"
+#include "roadmap/roadmap_builder.hpp"
+
+namespace bb::global {
+
+using RoadmapEdge = roadmap::RoadmapGraph::edge_descriptor;
+
+class GlobalProblem {
+ public:
+  /// Keeps references to all four; they must outlive the problem.
+  GlobalProblem(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                const roadmap::BifurcationModel& model, const roadmap::Roadmap& roadmap, rikc::Criterion criterion);
+
+  const rikc::PlanarChain& chain;
+  const rikc::TaskManipulationPath& task;
+  const roadmap::BifurcationModel& model;
+  const roadmap::Roadmap& roadmap;
+  rikc::Criterion criterion;
+
+  [[nodiscard]] int subtasks() const { return static_cast<int>(roadmap.subtasks.size()); }
+  [[nodiscard]] const roadmap::Subtask& subtask(int k) const { return roadmap.subtasks[static_cast<size_t>(k)]; }
+  [[nodiscard]] int angles() const { return chain.kinematic_joints(); }
+
+  /// The deformation boundary of a path over sub-tasks k0..k1 with free ends where the task has none:
+  /// an end of the range on a fixed task end stays (kFixedStart, kFixedEnd, kFixed), else it moves.
+  [[nodiscard]] deform::PathBoundary boundary_of(int k0, int k1) const;
+  /// The fixed configuration at the start (end = 0) or end (1) of sub-task k, or nullptr.
+  [[nodiscard]] const JointVector* fixed_end(int k, int end) const;
+
+  /// The class of a path over sub-task k (samples in task time), see roadmap::classify_subtask_path.
+  [[nodiscard]] roadmap::SubtaskClass classify(int k, const Samples& samples);
+  /// The roadmap edge of a class, if it is one.
+  [[nodiscard]] std::optional<RoadmapEdge> edge_of(int k, const roadmap::SubtaskClass& c) const;
+  /// The route of a complete path: one edge per sub-task, or nullopt if a segment is no edge.
+  [[nodiscard]] std::optional<std::vector<RoadmapEdge>> route_of(const Samples& path);
+  /// "S 1a 2a[+1,0] 3b ... T": the nodes of a route with the crossings of each edge.
+  [[nodiscard]] std::string route_text(const std::vector<RoadmapEdge>& route) const;
+
+  selfmotion::SelfMotionTracer tracer;  ///< for orientations and self-motion paths (not thread-safe)
+};
+
+}  // namespace bb::global

@@ -1,0 +1,92 @@
+#include "global/multistart.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+
+namespace bb::global {
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+void MultistartOptions::validate() const {
+  if (seeds < 1) throw InvalidInput("multistart --seeds: expected at least 1");
+  if (!(optimum_tolerance > 0.0)) throw InvalidInput("multistart optimum_tolerance: expected a positive number");
+  if (!(time_budget > 0.0)) throw InvalidInput("multistart time_budget: expected a positive number of seconds");
+}
+
+MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                            const roadmap::BifurcationModel& model, const SolveOptions& options, const MultistartOptions& ms) {
+  options.validate();
+  if (options.deform.boundary != deform::PathBoundary::kFree)
+    throw InvalidInput(std::string("deform.boundary: the multi-start baseline supports free task ends, not ") +
+                       deform::to_string(options.deform.boundary) + " (bbplan solve handles all of them)");
+  ms.validate();
+  const auto t_start = Clock::now();
+  MultistartResult out;
+  roadmap::RoadmapOptions ro = options.roadmap;
+  ro.criterion = options.deform.criterion;
+  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
+  GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
+  const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask);
+  out.seconds_roadmap = since(t_start);
+  // equally spaced by arc length over the start node paths
+  const auto& starts = roadmap.node_paths.front();
+  double total = 0.0;
+  for (const auto& p : starts) total += p.length();
+  out.stop_reason = "all seeds";
+  for (int i = 0; i < ms.seeds; ++i) {
+    if (since(t_start) > ms.time_budget) {
+      out.stop_reason = "time budget";
+      break;
+    }
+    ++out.seeds;
+    double s = total * (i + 0.5) / ms.seeds;
+    size_t m = 0;
+    while (m + 1 < starts.size() && s > starts[m].length()) s -= starts[m++].length();
+    const JointVector q0 = starts[m].configuration(starts[m].lower_bound() + s);
+    const auto ti = Clock::now();
+    instant::InstantaneousOptions io;
+    io.criterion = options.deform.criterion;
+    instant::InstantaneousPlanner planner(chain, task, io);
+    const auto r = planner.plan(q0);
+    out.seconds_instantaneous += since(ti);
+    if (!r.completed()) continue;
+    ++out.completed;
+    out.initial_cost_min = std::min(out.initial_cost_min, r.cost);
+    out.initial_cost_max = std::max(out.initial_cost_max, r.cost);
+    const auto td = Clock::now();
+    deform::DeformOutcome d;
+    try {
+      d = deform::deform_path(chain, task, r.samples, complete);
+    } catch (const InvalidInput&) {
+      out.seconds_deformation += since(td);
+      continue;
+    }
+    out.seconds_deformation += since(td);
+    if (!d.converged) continue;
+    ++out.deformed;
+    out.costs.push_back(d.cost);
+    const auto route = problem.route_of(d.path);
+    const std::string text = route ? problem.route_text(*route) : "";
+    auto it = std::find_if(out.distinct_optima.begin(), out.distinct_optima.end(), [&](const auto& o) {
+      return o.route == text && std::abs(o.cost - d.cost) <= ms.optimum_tolerance * std::max(1.0, d.cost);
+    });
+    if (it == out.distinct_optima.end()) out.distinct_optima.push_back({text, d.cost, 1, d.path});
+    else ++it->seeds;
+    if (d.cost < out.best_cost) {
+      out.best_cost = d.cost;
+      out.best_path = d.path;
+      out.best_route = text;
+    }
+    if (ms.progress && (i + 1) % 50 == 0)
+      std::fprintf(stderr, "bbplan multistart: [%7.1f s] %d/%d seeds, %zu distinct optima, best cost %.6g\n", since(t_start),
+                   i + 1, ms.seeds, out.distinct_optima.size(), out.best_cost);
+  }
+  std::sort(out.distinct_optima.begin(), out.distinct_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+  out.seconds_total = since(t_start);
+  return out;
+}
+
+}  // namespace bb::global

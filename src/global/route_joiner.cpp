@@ -1,0 +1,185 @@
+#include "global/route_joiner.hpp"
+
+#include <algorithm>
+
+#include "instant/start_projection.hpp"
+
+namespace bb::global {
+
+JointVector RouteJoiner::on_task(const Samples& path, double t) const {
+  instant::ProjectionOptions po;
+  po.tolerance = 1e-3;
+  TaskVector x;
+  p_.task.evaluate(t, x);
+  return instant::project_onto_task_point(p_.chain, p_.task.space(), x, interpolate(path, t), po).q;
+}
+
+std::optional<Samples> RouteJoiner::close(const Samples& path, const std::vector<RoadmapEdge>& route, double fraction) {
+  instant::BidirectionalOptions bo;
+  bo.criterion = p_.criterion;
+  instant::BidirectionalPlanner planner(p_.chain, p_.task, bo);
+  const int K = p_.subtasks();
+  for (const int end : {1, 0}) {
+    const auto& s = p_.subtask(end == 1 ? K - 1 : 0);
+    const double t_join = end == 1 ? 1.0 - fraction * (s.t1 - s.t0) : fraction * (s.t1 - s.t0);
+    Samples out;
+    try {
+      const JointVector q = on_task(path, t_join);
+      if (end == 1) {
+        const auto r = planner.connect(t_join, q, 1.0, lift_near(path.front().q, q, p_.angles()));
+        if (!r.met) continue;
+        for (const auto& smp : path)
+          if (smp.t < t_join - 1e-12) out.push_back(smp);
+        out.push_back({t_join, q, {}, 0.0, 0.0, 0});
+        append(out, r.samples);
+      } else {
+        const auto r = planner.connect(0.0, lift_near(path.back().q, q, p_.angles()), t_join, q);
+        if (!r.met) continue;
+        out = r.samples;
+        Samples rest{{t_join, q, {}, 0.0, 0.0, 0}};
+        for (const auto& smp : path)
+          if (smp.t > t_join + 1e-12) rest.push_back(smp);
+        lift_path_near(rest, out.back().q, p_.angles());
+        append(out, rest);
+      }
+    } catch (const InvalidInput&) {
+      continue;
+    }
+    const auto closed_route = p_.route_of(out);
+    if (closed_route && *closed_route == route) return out;
+  }
+  return std::nullopt;
+}
+
+const SubtaskClassData& RouteJoiner::data(int k, const RoadmapEdge& e) const {
+  for (const auto& c : classes_[static_cast<size_t>(k)])
+    if (c.edge == e) return c;
+  throw InvalidInput("bb: internal: a route edge without class data");
+}
+
+std::optional<Samples> RouteJoiner::join_range(const std::vector<RoadmapEdge>& edges, int k0, double fraction) {
+  const int K = k0 + static_cast<int>(edges.size());
+  instant::BidirectionalOptions bo;
+  bo.criterion = p_.criterion;
+  instant::BidirectionalPlanner planner(p_.chain, p_.task, bo);
+  Samples path;
+  double t_from = p_.subtask(k0).t0;
+  for (int k = k0; k < K; ++k) {
+    const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
+    if (d.optima.empty()) return std::nullopt;
+    Samples piece = d.optima.front().path;
+    const auto& s = p_.subtask(k);
+    const double t_to =
+        k + 1 < K ? s.t1 - fraction * std::min(s.t1 - s.t0, p_.subtask(k + 1).t1 - p_.subtask(k + 1).t0) : s.t1;
+    try {
+      if (!path.empty()) {  // the join from the previous piece across the coregular time s.t0
+        lift_path_near(piece, path.back().q, p_.angles());
+        const auto r = planner.connect(path.back().t, path.back().q, t_from, on_task(piece, t_from));
+        if (!r.met) return std::nullopt;
+        append(path, r.samples);
+      }
+      Samples kept;
+      if (path.empty()) kept.push_back(piece.front());
+      else kept.push_back({t_from, path.back().q, {}, 0.0, 0.0, 0});
+      for (const auto& smp : piece)
+        if (smp.t > t_from + 1e-12 && smp.t < t_to - 1e-12) kept.push_back(smp);
+      instant::PathSample last = piece.back();
+      if (k + 1 < K) last = {t_to, on_task(piece, t_to), {}, 0.0, 0.0, 0};
+      kept.push_back(last);
+      append(path, kept);
+    } catch (const InvalidInput&) {
+      return std::nullopt;
+    }
+    if (k + 1 < K) t_from = s.t1 + fraction * std::min(s.t1 - s.t0, p_.subtask(k + 1).t1 - p_.subtask(k + 1).t0);
+  }
+  for (int k = k0; k < K; ++k) {
+    const auto e = p_.edge_of(k, p_.classify(k, path));
+    if (!e || *e != edges[static_cast<size_t>(k - k0)]) return std::nullopt;
+  }
+  return path;
+}
+
+std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends) {
+  const int K = k0 + static_cast<int>(edges.size());
+  Samples path;
+  for (int k = k0; k < K; ++k) {
+    const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
+    if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return std::nullopt;
+    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
+    if (path.empty()) {
+      path = target;
+      continue;
+    }
+    const auto& s = p_.subtask(k);
+    std::optional<Samples> seg;
+    if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
+      seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
+    else if (s.end_condition < 0)
+      seg = free_path(p_, s.t0, path.back().q, s.t1);
+    if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;
+    append(path, *seg);
+  }
+  return path;
+}
+
+std::optional<Samples> RouteJoiner::build(const std::vector<RoadmapEdge>& route, int parity, int variant) {
+  unavailable_ = false;
+  const int K = p_.subtasks();
+  std::vector<const SubtaskClassData*> c(static_cast<size_t>(K));
+  for (int k = 0; k < K; ++k) c[static_cast<size_t>(k)] = &data(k, route[static_cast<size_t>(k)]);
+  auto used = [&](int k) { return k % 2 == parity && !c[static_cast<size_t>(k)]->optima.empty(); };
+  std::vector<size_t> choice(static_cast<size_t>(K), 0);
+  if (variant > 0) {
+    int seen = 0;
+    for (int k = 0; k < K; ++k)
+      if (used(k) && c[static_cast<size_t>(k)]->optima.size() > 1 && ++seen == variant) choice[static_cast<size_t>(k)] = 1;
+    if (seen < variant) {
+      unavailable_ = true;
+      return std::nullopt;
+    }
+  }
+  Samples path;
+  for (int k = 0; k < K; ++k) {
+    const auto& d = *c[static_cast<size_t>(k)];
+    if (used(k)) {
+      Samples seg = d.optima[choice[static_cast<size_t>(k)]].path;
+      if (!path.empty()) {
+        lift_path_near(seg, path.back().q, p_.angles());
+        if ((seg.front().q - path.back().q).norm() > 1e-6) return std::nullopt;
+      }
+      append(path, seg);
+      continue;
+    }
+    const auto& s = p_.subtask(k);
+    const bool next_used = k + 1 < K && used(k + 1);
+    const JointVector* next_start = next_used ? &c[static_cast<size_t>(k + 1)]->optima[choice[static_cast<size_t>(k + 1)]].path.front().q : nullptr;
+    std::optional<Samples> seg;
+    const JointVector* fixed_start = p_.fixed_end(k, 0);
+    const JointVector* fixed_end = p_.fixed_end(k, 1);
+    if (path.empty()) {
+      if (next_start && fixed_start) {  // (Sec. 3.5.3) joined to the fixed start
+        seg = sweep_subtask(p_, k, *fixed_start, *next_start, d.key.crossings);
+      } else if (next_start) {
+        seg = free_path(p_, s.t1, *next_start, s.t0);
+      } else if (!d.seeds.empty()) {
+        seg = d.seeds.front();
+      }
+      if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+    } else if (k == K - 1 && fixed_end) {  // (Sec. 3.5.3) joined to the fixed end
+      seg = sweep_subtask(p_, k, path.back().q, *fixed_end, d.key.crossings);
+      if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+    } else if (k == K - 1) {
+      seg = free_path(p_, s.t0, path.back().q, s.t1);
+      if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+    } else {
+      const JointVector target = next_start ? *next_start : d.seeds.front().back().q;
+      seg = sweep_subtask(p_, k, path.back().q, target, d.key.crossings);  // an inner sub-task: coregular at both ends
+      if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+    }
+    if (!seg) return std::nullopt;
+    append(path, *seg);
+  }
+  return path;
+}
+
+}  // namespace bb::global

@@ -1,0 +1,59 @@
+#pragma once
+// Step 4 of the bb-algorithm (Sec. 3.3, Sec. 3.5.3): initial joint paths in one route's classes,
+// built from the sub-task optima of Step 3, over the whole task or over a window of consecutive
+// sub-tasks (whose ends are then free).
+#include <optional>
+#include <vector>
+
+#include "global/subtask_classes.hpp"
+
+namespace bb::global {
+
+class RouteJoiner {
+ public:
+  /// classes[k]: Step 3's data of sub-task k. Keeps references; they must outlive the joiner.
+  RouteJoiner(GlobalProblem& problem, const std::vector<std::vector<SubtaskClassData>>& classes)
+      : p_(problem), classes_(classes) {}
+
+  /// The data of edge e of sub-task k. Throws bb::InvalidInput when Step 2 did not seed it.
+  [[nodiscard]] const SubtaskClassData& data(int k, const RoadmapEdge& e) const;
+
+  /// Every sub-task optimum of the sub-tasks k0, ..., k0 + edges.size() - 1, each trimmed by
+  /// `fraction` of the shorter neighbouring sub-task around every coregular time between them and
+  /// rejoined there by a short bi-directional path across the bifurcation branch they share: a
+  /// smooth path next to the class optimum, so its deformation converges in few iterations.
+  /// nullopt when a join misses or leaves the classes.
+  [[nodiscard]] std::optional<Samples> join_range(const std::vector<RoadmapEdge>& edges, int k0, double fraction);
+  [[nodiscard]] std::optional<Samples> join_all(const std::vector<RoadmapEdge>& route, double fraction) {
+    return join_range(route, 0, fraction);
+  }
+
+  /// A chain of sweeps over the same sub-tasks: sub-task k0's optimum, then each coregular
+  /// sub-task swept in its class from where the path is to the end of that sub-task's optimum, a
+  /// sub-task that ends at the task end by a free instantaneous path. to_seed_ends: the same with
+  /// the first Step 2 seed of each class in place of its optimum (other ends on the node paths).
+  /// nullopt when a piece misses or leaves its class.
+  [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends = false);
+  [[nodiscard]] std::optional<Samples> sweep_chain(const std::vector<RoadmapEdge>& route) { return sweep_range(route, 0); }
+
+  /// Step 4 as the thesis states it: the optima of sub-tasks k = parity, parity + 2, ... joined
+  /// within the route's classes; `variant` > 0 takes the second-best optimum of the variant-th
+  /// used sub-task that has one (unavailable() tells when there is no such variant).
+  [[nodiscard]] std::optional<Samples> build(const std::vector<RoadmapEdge>& route, int parity, int variant);
+  [[nodiscard]] bool unavailable() const { return unavailable_; }
+
+  /// Periodic ends (Sec. 3.5.3: "connect the terminal point of q_C to the starting point of q_A"):
+  /// the path made cyclic, q(1) = q(0) up to whole turns, by a bi-directional join over the last
+  /// `fraction` of the last sub-task to the start configuration lifted near it, or else over the
+  /// first `fraction` of the first sub-task from the end configuration. nullopt when neither meets
+  /// within the route's classes.
+  [[nodiscard]] std::optional<Samples> close(const Samples& path, const std::vector<RoadmapEdge>& route, double fraction);
+
+ private:
+  [[nodiscard]] JointVector on_task(const Samples& path, double t) const;  ///< q(t) projected onto x(t)
+  GlobalProblem& p_;
+  const std::vector<std::vector<SubtaskClassData>>& classes_;
+  bool unavailable_ = false;
+};
+
+}  // namespace bb::global

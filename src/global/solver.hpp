@@ -1,0 +1,148 @@
+#pragma once
+// The bifurcation branch algorithm (Sec. 3.3) for one degree of redundancy and free task ends:
+//  1 the bb-roadmap (src/roadmap);
+//  2 initial paths of every sub-task homotopy class between sampled node configurations;
+//  3 their deformation with free ends: sub-task optima, whose costs summed along a route bound the
+//    route's complete class from below;
+//  4 complete initial paths: the optima of every other sub-task joined by the bi-directional
+//    planner within the route's classes (Sec. 3.5.3);
+//  5 routes taken best-first by lower bound (RouteQueue), each bounded again by its window bounds
+//    (global/window_bounds.hpp, our addition) and, unless that culls it, deformed into a locally
+//    optimal complete path; the best cost so far is the upper bound and every class whose lower
+//    bound reaches it is culled. The result certifies optimality when the smallest lower bound of
+//    the classes not deformed is not below the best cost (gap <= 0).
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "global/subtask_classes.hpp"
+
+namespace bb::global {
+
+struct SolveOptions {
+  roadmap::RoadmapOptions roadmap;
+  SubtaskSearchOptions subtask;
+  deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
+  int complete_nodes_per_subtask = 12;   ///< Step 5 nodes in each sub-task, at least (Sec. 3.6 step 1)
+  int initial_paths_per_class = 1;       ///< Step 5 initial paths per route: every optimum rejoined, then Step 4's joins (parities, second-best optima)
+  /// Further initial paths (the next variants) for a route none of whose deformations converged in
+  /// its class yet, before it counts as unsearched (classes that wrap in a short sub-task next to a
+  /// fixed end often leave their class from the first)
+  int retry_initial_paths = 3;
+  double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
+  double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join
+  double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
+  long max_deformed_classes = 0;         ///< 0: no limit
+  /// Before Step 5, deform the instantaneous paths from this many equally spaced start configurations
+  /// and use the best as the first upper bound (0: start from the cheapest route, as the thesis)
+  int prime_upper_bound = 4;
+  bool cull = true;                      ///< false: deform every class (all local optima of a small task)
+  /// Sub-tasks per window of the window bounds (global/window_bounds.hpp, our addition) that cull the
+  /// routes taken from the queue; 1: the sub-task bounds alone (the thesis)
+  int bound_window = 3;
+  long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
+  bool progress = false;                 ///< report on stderr
+  double progress_interval = 2.0;        ///< seconds between reports
+  /// The configurations of fixed ends (deform.boundary fixed, fixed_start or fixed_end), on the
+  /// task's start and end points.
+  std::optional<JointVector> fixed_start, fixed_end;
+  void validate() const;
+};
+
+/// The task and the roadmap options of a solve with options.deform.boundary: periodic ends shift
+/// a cyclic task to start on its first coregular value (the shift is that time) and close the
+/// roadmap; fixed ends add their configurations. Throws bb::InvalidInput for a task that cannot
+/// have those ends (periodic: not a cycle, or no coregular value; fixed: a configuration missing).
+struct BoundaryTask {
+  rikc::TaskManipulationPath task;
+  roadmap::RoadmapOptions roadmap;
+  double shift = 0.0;  ///< task time of the shifted task's t = 0
+};
+[[nodiscard]] BoundaryTask boundary_task(const rikc::TaskManipulationPath& task, const roadmap::BifurcationModel& model,
+                                         const SolveOptions& options);
+/// A cyclic path of the shifted task (time tau, q(1) = q(0) up to whole turns) back in the task's
+/// own time t = tau + shift modulo 1, in increasing t, the part moved across t = 1 = 0 lifted by
+/// the whole turns; t = 0 and 1 are samples, projected onto the task.
+[[nodiscard]] Samples unshift(const Samples& path, double shift, const rikc::PlanarChain& chain,
+                              const rikc::TaskManipulationPath& task);
+
+struct LocalOptimum {
+  std::string route;        ///< GlobalProblem::route_text
+  std::vector<int> edges;   ///< edge number of each sub-task
+  double cost = 0.0;
+  double lower_bound = 0.0; ///< of its class
+  Samples path;
+};
+
+struct SubtaskReport {
+  std::string label;
+  double t0 = 0.0, t1 = 0.0;
+  int classes = 0;          ///< roadmap edges of the sub-task
+  int seeded = 0;           ///< classes with an initial path
+  int with_optimum = 0;     ///< classes with a sub-task optimum
+  int optima = 0;           ///< distinct sub-task optima, all classes
+  double best = 0.0;        ///< cheapest sub-task optimum
+};
+
+struct StepSeconds {
+  double roadmap = 0, seeds = 0, subtask_deformation = 0, window_bounds = 0, join = 0, deformation = 0, total = 0;
+};
+
+struct SolveResult {
+  double best_cost = std::numeric_limits<double>::infinity();
+  /// Periodic ends: the time of the task where the shifted task the roadmap was built on starts;
+  /// sub-task times and routes are the shifted task's, paths are in the task's own time.
+  double time_shift = 0.0;
+  Samples best_path;
+  std::string best_route;
+  std::uint64_t homotopy_classes = 0;            ///< by (3.4)
+  std::uint64_t homotopy_classes_traversal = 0;  ///< by traversal of the roadmap
+  std::uint64_t promising_classes = 0;           ///< sub-task bound (the thesis's) below the best cost
+  std::uint64_t promising_after_window_bounds = 0;  ///< ... and window bound too (routes never taken: their sub-task bound)
+  bool promising_counted = true;                 ///< false when max_counted_routes stopped the count
+  long deformed_classes = 0;
+  long complete_deformations = 0;
+  long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
+  long left_class = 0;                           ///< complete deformations that ended in another class
+  long unsearched_classes = 0;                   ///< taken from the queue but no deformation converged in them (kept in lower_bound)
+  struct UnsearchedClass {
+    std::string route;
+    double lower_bound = 0.0;
+    std::string reason;  ///< "left its class" (some deformation did), "not converged" or "no initial path"
+  };
+  std::vector<UnsearchedClass> unsearched;       ///< the first 100 of them
+  long culled_by_window_bounds = 0;              ///< classes taken from the queue and culled by their window bound
+  long window_bounds_computed = 0, window_bounds_failed = 0;  ///< window optima (failed: the sum of the singles stands)
+  /// The smallest lower bound of the classes not searched: left in the queue or taken without a
+  /// converged deformation (their initial path failed or every deformation left the class).
+  double lower_bound_not_deformed = std::numeric_limits<double>::infinity();
+  double gap = 0.0;                              ///< best_cost - lower_bound_not_deformed
+  bool certified = false;                        ///< gap <= 0: no class left can beat best_cost
+  /// The same certificate without the unsearched classes whose every deformation converged outside
+  /// them ("left its class"): a class without an interior local minimum has its infimum on its
+  /// boundary, in the closure of a class the certificate keeps (docs/reproduction.md, "Boundary
+  /// conditions"). Weaker than `certified`: it takes the deformations' exits as that evidence.
+  double lower_bound_without_left = std::numeric_limits<double>::infinity();
+  bool certified_without_left = false;
+  std::string stop_reason;
+  std::vector<LocalOptimum> local_optima;        ///< distinct, increasing cost
+  std::vector<SubtaskReport> subtasks;
+  SubtaskSearchStats subtask_stats;
+  StepSeconds seconds;
+};
+
+/// Throws bb::InvalidInput for options out of range, ends the task cannot have (boundary_task), and
+/// whatever the roadmap cannot handle.
+[[nodiscard]] SolveResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                             const roadmap::BifurcationModel& model, const SolveOptions& options = {});
+
+/// The deformation options for complete paths (shared with the baselines): node times uniform
+/// within each sub-task, the coregular times among them, at least nodes_per_subtask per sub-task
+/// and base.nodes over the whole task in proportion to the durations.
+[[nodiscard]] deform::DeformOptions complete_deform_options(const deform::DeformOptions& base,
+                                                            const roadmap::Roadmap& roadmap, int nodes_per_subtask);
+
+}  // namespace bb::global

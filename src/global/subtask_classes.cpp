@@ -1,0 +1,291 @@
+#include "global/subtask_classes.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace bb::global {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Sample configurations of a node's self-motion path.
+std::vector<JointVector> node_samples(const selfmotion::SelfMotionPath& path, int n, double offset) {
+  std::vector<JointVector> out;
+  for (int i = 0; i < n; ++i) {
+    const double f = path.closed() ? static_cast<double>(i) / n
+                     : n == 1      ? 0.5
+                                   : offset + (1.0 - 2.0 * offset) * i / (n - 1);
+    out.push_back(path.configuration(path.lower_bound() + f * path.length()));
+  }
+  return out;
+}
+
+}  // namespace
+
+void SubtaskSearchOptions::validate() const {
+  if (samples_per_node < 1) throw InvalidInput("bb.samples_per_node: expected at least 1");
+  if (!(bound_offset > 0.0 && bound_offset < 0.5)) throw InvalidInput("bb.bound_offset: expected a number in (0, 0.5)");
+  if (seeds_per_class < 1) throw InvalidInput("bb.seeds_per_class: expected at least 1");
+  if (nodes < 3) throw InvalidInput("bb.subtask_nodes: expected at least 3");
+  if (!(extra_seed_factor >= 1.0)) throw InvalidInput("bb.extra_seed_factor: expected a number >= 1");
+  if (!(optimum_tolerance > 0.0)) throw InvalidInput("bb.optimum_tolerance: expected a positive number");
+}
+
+std::optional<Samples> free_path(GlobalProblem& problem, double t_from, const JointVector& q, double t_to) {
+  instant::InstantaneousOptions o;
+  o.criterion = problem.criterion;
+  o.t_start = t_from;
+  o.t_stop = t_to;
+  instant::InstantaneousPlanner planner(problem.chain, problem.task, o);
+  auto r = planner.plan(q);
+  if (!r.completed()) return std::nullopt;
+  if (r.samples.front().t > r.samples.back().t) std::reverse(r.samples.begin(), r.samples.end());
+  return std::move(r.samples);
+}
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+// The self-motion manifold at t traced from connection path `landmark` in the positive orientation,
+// with the arc length at which it passes the other connection path (C1) and a circle coordinate.
+struct Circle {
+  selfmotion::SelfMotionPath path;
+  double psi_other = -1.0;  ///< where the other connection path lies on it (-1: another manifold)
+  [[nodiscard]] double theta(const JointVector& q) const {
+    const double L = path.length();
+    double psi = std::fmod(path.project(q).psi - path.lower_bound(), L);
+    if (psi < 0) psi += L;
+    if (psi_other < 0) return 2 * kPi * psi / L;
+    return psi < psi_other ? kPi * psi / psi_other : kPi + kPi * (psi - psi_other) / (L - psi_other);
+  }
+  [[nodiscard]] JointVector at(double theta) const {
+    const double L = path.length();
+    double th = std::fmod(theta, 2 * kPi);
+    if (th < 0) th += 2 * kPi;
+    double psi = 0.0;
+    if (psi_other < 0) psi = th / (2 * kPi) * L;
+    else psi = th < kPi ? th / kPi * psi_other : psi_other + (th - kPi) / kPi * (L - psi_other);
+    return path.configuration(path.lower_bound() + psi);
+  }
+};
+
+std::optional<Circle> circle_at(GlobalProblem& problem, int sheet, int landmark, double t) {
+  TaskVector x;
+  problem.task.evaluate(t, x);
+  auto path = problem.tracer.trace(x, problem.model.connection_configuration(sheet, landmark, x));
+  if (!path.closed()) return std::nullopt;
+  Circle c{std::move(path), -1.0};
+  if (problem.model.connection_paths(sheet) >= 2) {
+    const JointVector other = problem.model.connection_configuration(sheet, 1 - landmark, x);
+    const auto pr = c.path.project(other);
+    if (pr.distance < 1e-6) {
+      c.psi_other = std::fmod(pr.psi - c.path.lower_bound() + c.path.length(), c.path.length());
+    }
+  }
+  return c;
+}
+
+// Signed count of the points a + 2 pi n strictly passed going from th0 to th1.
+int passes(double th0, double th1, double a) {
+  auto below = [&](double th) { return static_cast<int>(std::floor((th - a) / (2 * kPi))); };
+  return below(th1) - below(th0);
+}
+
+}  // namespace
+
+std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
+                                     const std::array<int, 2>& crossings, double end_fraction) {
+  const auto& s = problem.subtask(k);
+  if (problem.model.connection_paths(s.sheet) == 0) return std::nullopt;
+  const double dt = s.t1 - s.t0;
+  const double t_a = s.t0 + end_fraction * dt, t_b = s.t1 - end_fraction * dt;
+  const auto head = free_path(problem, s.t0, qa, t_a);
+  auto tail = free_path(problem, s.t1, qb, t_b);
+  if (!head || !tail) return std::nullopt;
+  const JointVector q1 = head->back().q, q2 = tail->front().q;
+  // the circle both free ends lie on: in C2 one per connection path (cylinder), in C1 one for both
+  const int paths = problem.model.connection_paths(s.sheet);
+  int landmark = 0;
+  std::optional<Circle> c1, c2;
+  for (int j = 0; j < (paths >= 2 && problem.model.manifold_count(s.sheet) == 2 ? 2 : 1); ++j) {
+    auto a = circle_at(problem, s.sheet, j, t_a);
+    auto b = circle_at(problem, s.sheet, j, t_b);
+    if (!a || !b) return std::nullopt;
+    if (a->path.project(q1).distance < 1e-5 && b->path.project(q2).distance < 1e-5) {
+      landmark = j;
+      c1 = std::move(a);
+      c2 = std::move(b);
+      break;
+    }
+  }
+  if (!c1) return std::nullopt;  // the ends lie on different cylinders
+  const bool two_landmarks = c1->psi_other >= 0 && c2->psi_other >= 0;
+  const double th1 = c1->theta(q1);
+  const double th2_base = c2->theta(q2);
+  // whole turns m so that the sweep from th1 to th2 + 2 pi m makes the class's crossings
+  std::optional<double> th2;
+  for (int m = -3; m <= 3 && !th2; ++m) {
+    const double th = th2_base + 2 * kPi * m;
+    std::array<int, 2> h{};
+    h[static_cast<size_t>(landmark)] = passes(th1, th, 0.0);
+    if (two_landmarks) h[static_cast<size_t>(1 - landmark)] = passes(th1, th, kPi);
+    if (h == crossings) th2 = th;
+  }
+  if (!th2) return std::nullopt;
+  const int n = std::max(2, static_cast<int>(std::ceil(std::abs(*th2 - th1) / (kPi / 6))));
+  instant::BidirectionalOptions bo;
+  bo.criterion = problem.criterion;
+  instant::BidirectionalPlanner planner(problem.chain, problem.task, bo);
+  Samples out = *head;
+  JointVector q = q1;
+  double t = t_a;
+  for (int j = 1; j <= n; ++j) {
+    const double tj = t_a + (t_b - t_a) * j / n;
+    JointVector target;
+    if (j == n) {
+      target = lift_near(q2, q, problem.angles());
+    } else {
+      const double th = th1 + (*th2 - th1) * j / n;
+      const auto c = circle_at(problem, s.sheet, landmark, tj);
+      if (!c) return std::nullopt;
+      target = lift_near(c->at(th), q, problem.angles());
+    }
+    const auto r = planner.connect(t, q, tj, target);
+    if (!r.met) return std::nullopt;
+    append(out, r.samples);
+    q = r.samples.back().q;
+    t = tj;
+  }
+  lift_path_near(*tail, q, problem.angles());
+  append(out, *tail);
+  return out;
+}
+
+std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const SubtaskSearchOptions& options,
+                                           SubtaskSearchStats& stats) {
+  const auto start_time = Clock::now();
+  const auto& s = problem.subtask(k);
+  const auto& start_nodes = problem.roadmap.node_paths[static_cast<size_t>(k)];
+  const auto& end_nodes = problem.roadmap.node_paths[static_cast<size_t>(k + 1)];
+  std::vector<SubtaskClassData> classes;
+  auto keep = [&](const Samples& path) -> const SubtaskClassData* {
+    const auto c = problem.classify(k, path);
+    const auto edge = problem.edge_of(k, c);
+    if (!edge) {
+      ++stats.cycles;
+      return nullptr;
+    }
+    auto it = std::find_if(classes.begin(), classes.end(), [&](const auto& d) { return d.key == c; });
+    if (it == classes.end()) {
+      classes.push_back({c, *edge, {}, {}});
+      it = classes.end() - 1;
+    }
+    if (static_cast<int>(it->seeds.size()) < options.seeds_per_class) {
+      it->seeds.push_back(path);
+      ++stats.seeds;
+    }
+    return &*it;
+  };
+  const bool free_start = s.start_condition < 0 && !s.fixed_start, free_end = s.end_condition < 0 && !s.fixed_end;
+  // the samples of an end: its node's, or the fixed configuration
+  auto samples = [&](int end, const selfmotion::SelfMotionPath& node) {
+    if (const JointVector* q = problem.fixed_end(k, end)) return std::vector<JointVector>{*q};
+    return node_samples(node, options.samples_per_node, options.bound_offset);
+  };
+  if (free_start || free_end) {
+    // seeded from the samples of the constrained end (or the start of a whole task)
+    const bool forward = free_end;
+    const auto& nodes = forward ? start_nodes : end_nodes;
+    for (const auto& node : nodes)
+      for (const auto& q : samples(forward ? 0 : 1, node)) {
+        ++stats.attempts;
+        const auto path = forward ? free_path(problem, s.t0, q, s.t1) : free_path(problem, s.t1, q, s.t0);
+        if (path) keep(*path);
+      }
+  } else {
+    // every roadmap edge between each pair of nodes, by a sweep in its class
+    const auto& g = problem.roadmap.graph->graph();
+    for (int a = 0; a < static_cast<int>(start_nodes.size()); ++a) {
+      const auto qa_list = samples(0, start_nodes[static_cast<size_t>(a)]);
+      for (const auto e : boost::make_iterator_range(boost::out_edges(problem.roadmap.graph->vertex(k, a), g))) {
+        const int b = g[boost::target(e, g)].branch;
+        const auto qb_list = samples(1, end_nodes[static_cast<size_t>(b)]);
+        int found = 0;
+        for (const auto& qa : qa_list)
+          for (const auto& qb : qb_list) {
+            if (found >= options.seeds_per_class) break;
+            ++stats.attempts;
+            const auto path = sweep_subtask(problem, k, qa, qb, g[e].crossings);
+            if (!path) continue;
+            const auto* d = keep(*path);
+            if (d && d->edge == e) ++found;
+          }
+      }
+    }
+  }
+  stats.seed_seconds += since(start_time);
+  return classes;
+}
+
+void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>& classes,
+                    const SubtaskSearchOptions& options, const deform::DeformOptions& deform, SubtaskSearchStats& stats) {
+  const auto start_time = Clock::now();
+  const auto& s = problem.subtask(k);
+  const double dt = s.t1 - s.t0;
+  const auto window = problem.task.window(s.t0, s.t1);
+  deform::DeformOptions d = deform;
+  d.boundary = problem.boundary_of(k, k);  // free, but a fixed task end stays
+  d.nodes = options.nodes;
+  d.required_times.clear();
+  auto deform_seed = [&](SubtaskClassData& c, const Samples& seed) {
+    ++stats.deformations;
+    deform::DeformOutcome r;
+    try {
+      r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d);
+    } catch (const InvalidInput&) {
+      ++stats.not_converged;
+      return;
+    }
+    if (!r.converged) {
+      ++stats.not_converged;
+      return;
+    }
+    Samples path = from_window(r.path, s.t0, s.t1);
+    if (!r.stayed_in_class || !(problem.classify(k, path) == c.key)) {
+      ++stats.left_class;
+      c.left = true;
+      return;
+    }
+    const double cost = r.cost / dt;  // (3.2) over [t0, t1] from the window's time
+    bool duplicate = false;
+    for (auto& o : c.optima)
+      if (std::abs(o.cost - cost) <= options.optimum_tolerance * std::max(1.0, cost) ||
+          path_distance(o.path, path, s.t0, s.t1, problem.angles()) < options.optimum_distance) {
+        duplicate = true;
+        if (cost < o.cost) o = {std::move(path), cost};
+        break;
+      }
+    if (!duplicate) c.optima.push_back({std::move(path), cost});
+  };
+  // pass 1: the first seed of every class; pass 2: the other seeds of the classes whose optimum is
+  // within extra_seed_factor of the sub-task's cheapest (a class far above it cannot matter)
+  for (auto& c : classes)
+    if (!c.seeds.empty()) deform_seed(c, c.seeds.front());
+  double cheapest = std::numeric_limits<double>::infinity();
+  for (const auto& c : classes)
+    if (!c.optima.empty()) cheapest = std::min(cheapest, c.optima.front().cost);
+  for (auto& c : classes) {
+    if (!c.optima.empty() && c.optima.front().cost > options.extra_seed_factor * cheapest) continue;
+    for (size_t i = 1; i < c.seeds.size(); ++i) deform_seed(c, c.seeds[i]);
+  }
+  for (auto& c : classes)
+    std::sort(c.optima.begin(), c.optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+  stats.deform_seconds += since(start_time);
+}
+
+}  // namespace bb::global

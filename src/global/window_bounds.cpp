@@ -1,0 +1,104 @@
+#include "global/window_bounds.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+
+namespace bb::global {
+
+WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete, std::function<double(const RoadmapEdge&)> single,
+                           double fraction, double margin)
+    : p_(problem), joiner_(joiner), window_(window), base_(complete),
+      single_(std::move(single)), fraction_(fraction), margin_(margin) {
+  if (window_ < 2) throw InvalidInput("bb.bound_window: window bounds need at least 2 sub-tasks");
+  if (base_.node_times.size() < 2) throw InvalidInput("bb: internal: window bounds need the complete deformation's node times");
+  if (!(margin_ >= 0.0 && margin_ < 1.0)) throw InvalidInput("bb.optimum_tolerance: expected a number in [0, 1)");
+  base_.boundary = deform::PathBoundary::kFree;
+  base_.required_times.clear();
+}
+
+double WindowBounds::singles(const std::vector<RoadmapEdge>& edges) const {
+  double sum = 0.0;
+  for (const auto& e : edges) sum += single_(e);
+  return sum;
+}
+
+double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double cutoff) {
+  const int K = static_cast<int>(route.size());
+  const double thesis = singles(route);
+  double best = thesis;
+  for (int offset = 0; offset < std::min(window_, K) && K >= 2; ++offset) {
+    // pieces [0, offset), then windows of window_ sub-tasks, the last one shorter; the running sum
+    // starts at the thesis bound and each piece replaces its singles by its window bound
+    double sum = thesis;
+    for (int k = 0; k < K && sum < cutoff;) {
+      const int len = std::min(k == 0 && offset > 0 ? offset : window_, K - k);
+      const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
+      sum += piece(k, edges) - singles(edges);
+      k += len;
+    }
+    best = std::max(best, sum);
+    if (best >= cutoff) break;
+  }
+  return best;
+}
+
+double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
+  if (edges.size() == 1) return single_(edges.front());
+  auto key = std::make_pair(k0, edges);
+  if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+  const auto t_start = std::chrono::steady_clock::now();
+  ++depth_;  // the fallback below recurses; only the outermost call counts time
+  std::optional<double> bound;
+  // the joined and the swept initial path; when neither converges in the classes, a sweep to the
+  // ends of the Step 2 seeds
+  for (int variant = 0; variant < 3 && !(variant == 2 && bound); ++variant) {
+    const auto seed = variant == 0 ? joiner_.join_range(edges, k0, fraction_) : joiner_.sweep_range(edges, k0, variant == 2);
+    if (!seed) continue;
+    if (const auto c = deform_window(k0, edges, *seed)) bound = std::min(bound.value_or(*c), *c);
+  }
+  double value = singles(edges);
+  if (bound) {
+    value = std::max(value, (1.0 - margin_) * *bound);
+  } else {  // no window optimum: the best split of the window into two shorter windows stands
+    ++failed_;
+    for (size_t split = 1; split < edges.size(); ++split) {
+      const std::vector<RoadmapEdge> a(edges.begin(), edges.begin() + split), b(edges.begin() + split, edges.end());
+      value = std::max(value, piece(k0, a) + piece(k0 + static_cast<int>(split), b));
+    }
+  }
+  memo_.emplace(std::move(key), value);
+  if (--depth_ == 0) seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return value;
+}
+
+// The window optimum with free ends (a fixed task end stays) on task.window(t0, t1), at the complete deformation's node
+// times inside the window (so the window of a complete path on those nodes is a feasible point:
+// the window optimum is below it up to the refinements either makes); its cost in task time, or
+// nullopt when the deformation does not converge in the window's classes.
+std::optional<double> WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed) {
+  const int n = static_cast<int>(edges.size());
+  const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
+  deform::DeformOptions d = base_;
+  d.boundary = p_.boundary_of(k0, k0 + n - 1);  // free, but a fixed task end stays
+  d.node_times.clear();
+  for (const double t : base_.node_times)
+    if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+  d.node_times.front() = 0.0;
+  d.node_times.back() = 1.0;
+  d.nodes = static_cast<int>(d.node_times.size());
+  try {
+    const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d);
+    if (!r.converged || !r.stayed_in_class) return std::nullopt;
+    const Samples path = from_window(r.path, t0, t1);
+    for (int j = 0; j < n; ++j) {
+      const auto e = p_.edge_of(k0 + j, p_.classify(k0 + j, path));
+      if (!e || *e != edges[static_cast<size_t>(j)]) return std::nullopt;
+    }
+    return r.cost / (t1 - t0);
+  } catch (const InvalidInput&) {
+    return std::nullopt;
+  }
+}
+
+}  // namespace bb::global

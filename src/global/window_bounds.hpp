@@ -1,0 +1,63 @@
+#pragma once
+// Lower bounds of complete classes from windows of consecutive sub-tasks (our addition to Step 3
+// of Sec. 3.3). The thesis bounds a route by the sum of its sub-task optima, each with free ends;
+// a free-end sub-task optimum can hug the pinch of a bifurcation branch at either end, where a
+// class that wraps once around a self-motion manifold costs little (the C2 classes with h = +-1),
+// while a complete path cannot pinch at every coregular time. The optimum over a window of w
+// sub-tasks [t_k, t_{k+w}] in the classes (e_k, ..., e_{k+w-1}), with free ends, is continuous at
+// the w - 1 coregular times inside it; since the cost (3.2) is an integral of a non-negative rate,
+// the window optima of any partition of the sub-tasks into windows sum to a lower bound of the
+// route's class. A route's bound is the largest over the w partitions (offsets 0, ..., w - 1; the
+// pieces at the ends may be shorter), and never below the thesis bound. Like the sub-task bounds,
+// a window bound is a local optimum standing for the class minimum (the smaller of two
+// deformations, from the joined and from the swept initial paths; a sweep to the Step 2 seeds' ends
+// when neither converges in the classes). A window without a converged
+// optimum in its classes falls back to its best split into two shorter windows. Window optima are
+// computed when a route first needs them and kept. A window at a fixed task end keeps that end
+// fixed (a relaxation otherwise); periodic ends leave the windows inside [0, 1] free.
+#include <functional>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "global/route_joiner.hpp"
+
+namespace bb::global {
+
+class WindowBounds {
+ public:
+  /// window >= 2 sub-tasks; complete: the options of the complete deformations (node times over
+  /// the task, the coregular times among them; a window uses those inside it); single: the Step 3
+  /// bound of one edge; fraction: of the joins; margin: the relative discretisation error of a
+  /// deformed cost, taken off every window optimum (window and complete path refine their nodes
+  /// apart; on Task 2, where one window is the whole task, their optima differ by 2e-5 relative).
+  WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
+               std::function<double(const RoadmapEdge&)> single, double fraction, double margin);
+
+  /// The route's bound; stops early (with a value >= cutoff) once a partition reaches cutoff.
+  double route_bound(const std::vector<RoadmapEdge>& route, double cutoff);
+
+  [[nodiscard]] long computed() const { return static_cast<long>(memo_.size()); }
+  [[nodiscard]] long failed() const { return failed_; }  ///< windows left at the sum of their single bounds
+  [[nodiscard]] double seconds() const { return seconds_; }
+
+ private:
+  [[nodiscard]] double singles(const std::vector<RoadmapEdge>& edges) const;  ///< the thesis bound of the edges
+  double piece(int k0, const std::vector<RoadmapEdge>& edges);  ///< the bound of one window (one edge: its single)
+  std::optional<double> deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
+
+  GlobalProblem& p_;
+  RouteJoiner& joiner_;
+  int window_;
+  deform::DeformOptions base_;
+  std::function<double(const RoadmapEdge&)> single_;
+  double fraction_;
+  double margin_;
+  std::map<std::pair<int, std::vector<RoadmapEdge>>, double> memo_;
+  long failed_ = 0;
+  double seconds_ = 0.0;
+  int depth_ = 0;
+};
+
+}  // namespace bb::global

@@ -1,0 +1,350 @@
+// The bb-algorithm (Sec. 3.3) and its baselines on the small tasks of Sec. 3.7.2: the sweep seeds
+// every class of Task 3's C1 roadmap (Table 3.2); on Task 2 every class is deformed, two local optima
+// share a class (Fig. 3.12), every lower bound holds, and neither baseline beats the bb-algorithm;
+// on the four-crossing task the window bounds cull classes the sub-task bounds leave, hold, and lose
+// no optimum; fixed ends on Task 1 and periodic ends on a circle give certified optima that keep
+// their boundary conditions.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <memory>
+#include <random>
+#include <set>
+
+#include "global/solver.hpp"
+#include "global/dynamic_programming.hpp"
+#include "global/multistart.hpp"
+#include "global/route_search.hpp"
+#include "io/config.hpp"
+#include "arms/planar_3r/planar_three_r_bifurcations.hpp"
+
+namespace bb::global {
+namespace {
+
+io::Config load(const std::string& name) {
+  return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/" + name + ".yaml");
+}
+
+TEST(RouteQueue, PopsEveryRouteOnceInIncreasingLowerBound) {
+  std::vector<roadmap::SubtaskPlacement> s;
+  for (const auto& [kind, w] : std::vector<std::pair<roadmap::SubtaskKind, int>>{
+           {roadmap::SubtaskKind::kStart, 1}, {roadmap::SubtaskKind::kCoregular, 2}, {roadmap::SubtaskKind::kCoregular, 1},
+           {roadmap::SubtaskKind::kTerminal, 1}}) {
+    auto r = roadmap::make_subtask_roadmap(kind, w);
+    std::vector<int> a(static_cast<size_t>(r.start_nodes)), b(static_cast<size_t>(r.end_nodes));
+    for (size_t i = 0; i < a.size(); ++i) a[i] = static_cast<int>(i);
+    for (size_t i = 0; i < b.size(); ++i) b[i] = static_cast<int>(i);
+    s.push_back({r, a, b});
+  }
+  const roadmap::BifurcationBranchRoadmap g(s, {0.0, 0.25, 0.5, 0.75, 1.0});
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::map<RoadmapEdge, double> w;
+  for (const auto e : boost::make_iterator_range(boost::edges(g.graph()))) w[e] = u(rng);
+  RouteQueue q(g, [&](const RoadmapEdge& e) { return w.at(e); });
+  std::vector<RoadmapEdge> route;
+  double lb = 0.0, previous = -1.0;
+  std::set<std::vector<RoadmapEdge>> seen;
+  while (q.next(route, lb)) {
+    ASSERT_EQ(route.size(), 4u);
+    double sum = 0.0;
+    for (const auto& e : route) sum += w.at(e);
+    EXPECT_NEAR(lb, sum, 1e-12);
+    EXPECT_GE(lb, previous - 1e-12);
+    previous = lb;
+    EXPECT_TRUE(seen.insert(route).second);
+  }
+  EXPECT_EQ(seen.size(), g.count_classes_by_traversal());  // 2 * 3 * 5 = 30
+  EXPECT_EQ(seen.size(), 30u);
+}
+
+TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
+  const auto config = load("ch3_task3");
+  const arms::PlanarThreeRBifurcations model(*config.chain, config.task->space());
+  const auto rm = roadmap::build_roadmap(*config.chain, *config.task, model);
+  ASSERT_EQ(rm.subtasks.size(), 1u);
+  ASSERT_EQ(rm.graph->subtasks()[0].roadmap.label(), "C1");
+  GlobalProblem p(*config.chain, *config.task, model, rm, config.planner.criterion);
+  const auto& g = rm.graph->graph();
+  int found = 0;
+  for (int a = 0; a < 2; ++a) {
+    const auto& start = rm.node_paths[0][static_cast<size_t>(a)];
+    const JointVector qa = start.configuration(start.lower_bound() + 0.5 * start.length());
+    for (const auto e : boost::make_iterator_range(boost::out_edges(rm.graph->vertex(0, a), g))) {
+      const int b = g[boost::target(e, g)].branch;
+      const auto& end = rm.node_paths[1][static_cast<size_t>(b)];
+      const JointVector qb = end.configuration(end.lower_bound() + 0.5 * end.length());
+      const auto path = sweep_subtask(p, 0, qa, qb, g[e].crossings);
+      ASSERT_TRUE(path.has_value()) << "edge " << g[e].number;
+      const auto c = p.classify(0, *path);
+      EXPECT_EQ(c.from, a);
+      EXPECT_EQ(c.to, b);
+      EXPECT_EQ(c.crossings, g[e].crossings) << "edge " << g[e].number;
+      EXPECT_LT(c.start_distance, 1e-6);
+      EXPECT_LT(c.end_distance, 1e-5);
+      ++found;
+    }
+  }
+  EXPECT_EQ(found, 10);  // Table 3.2
+}
+
+// A config of experiments/ with the bifurcation model of its arm (the model refers to the config's chain).
+struct Experiment {
+  explicit Experiment(const std::string& name) : config(load(name)), model(*config.chain, config.task->space()) {}
+  [[nodiscard]] SolveResult solve(const SolveOptions& o) const { return global::solve(*config.chain, *config.task, model, o); }
+  io::Config config;
+  arms::PlanarThreeRBifurcations model;
+};
+
+// A fixture that solves one experiment once for all its tests; Derived names the experiment
+// (kExperiment) and gives the options of the solve (options).
+template <class Derived>
+class SolvedOnce : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    task_ = std::make_unique<Experiment>(Derived::kExperiment);
+    options_ = std::make_unique<SolveOptions>(Derived::options(*task_));
+    result_ = std::make_unique<SolveResult>(task_->solve(*options_));
+  }
+  static void TearDownTestSuite() {
+    result_.reset();
+    options_.reset();
+    task_.reset();
+  }
+  static inline std::unique_ptr<Experiment> task_;
+  static inline std::unique_ptr<SolveOptions> options_;
+  static inline std::unique_ptr<SolveResult> result_;
+};
+
+class TaskTwo : public SolvedOnce<TaskTwo> {
+ public:
+  static constexpr const char* kExperiment = "ch3_task2";
+  static SolveOptions options(const Experiment& e) {
+    SolveOptions o = e.config.bb;
+    o.cull = false;  // deform every class: all local optima (Fig. 3.12)
+    o.initial_paths_per_class = 4;
+    return o;
+  }
+};
+
+TEST_F(TaskTwo, EveryClassIsDeformedAndTwoOptimaShareAClass) {
+  const SolveResult& r = *result_;
+  EXPECT_EQ(r.homotopy_classes, 6u);  // S1 (2 routes) x C2 (3 per node) x T1
+  EXPECT_EQ(r.homotopy_classes_traversal, 6u);
+  EXPECT_EQ(r.deformed_classes, 6);
+  EXPECT_EQ(r.initial_path_failures, 0);
+  EXPECT_EQ(r.left_class, 0);
+  EXPECT_EQ(r.unsearched_classes, 0);
+  for (const auto& s : r.subtasks) EXPECT_EQ(s.with_optimum, s.classes) << s.label;
+  std::map<std::string, int> per_class;
+  for (const auto& o : r.local_optima) ++per_class[o.route];
+  EXPECT_EQ(per_class.size(), 6u);  // an optimum in every class
+  EXPECT_TRUE(std::any_of(per_class.begin(), per_class.end(), [](const auto& c) { return c.second >= 2; }))
+      << "Fig. 3.12: two locally optimal paths in one class";
+  EXPECT_TRUE(r.certified);
+  EXPECT_DOUBLE_EQ(r.best_cost, r.local_optima.front().cost);
+}
+
+TEST_F(TaskTwo, LowerBoundsHold) {
+  // the sum of free-end sub-task optima, and the window bound (here one window spans the whole task,
+  // so it is the class optimum on other nodes, less the discretisation margin optimum_tolerance), is
+  // below every complete path of the class (tolerance: the deformations converge to 1e-8 relative;
+  // 1e-6 covers the quadrature of the two discretisations)
+  for (const auto& o : result_->local_optima) EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+}
+
+TEST_F(TaskTwo, NeitherBaselineBeatsTheBbAlgorithm) {
+  MultistartOptions ms;
+  ms.seeds = 8;
+  const auto m = multistart(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, ms);
+  ASSERT_GT(m.deformed, 0);
+  EXPECT_GE(m.best_cost, result_->best_cost * (1 - 1e-6));
+  EXPECT_LE(m.distinct_optima.size(), 8u);
+  DpOptions dp;
+  dp.times = 41;
+  dp.spacing = 0.05;
+  const auto d = dynamic_programming(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, dp);
+  ASSERT_TRUE(d.deformed);
+  EXPECT_GE(d.cost, result_->best_cost * (1 - 1e-6));
+  EXPECT_LE(d.cost, d.grid_cost * (1 + 0.05));  // deforming the grid path does not make it worse (grid error ~ spacing^2)
+}
+
+// The first four crossings of the 12-crossing task (S1 C2 C1 C2 T1, 90 classes): the small case of
+// what the window bounds do on experiments/ch3_general.yaml (where they cull 4,300 of 4,400 routes).
+class FourCrossings : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    task_ = std::make_unique<Experiment>("ch3_four_crossings");
+    SolveOptions o = task_->config.bb;
+    o.bound_window = 1;  // the thesis: sub-task bounds alone
+    thesis_ = std::make_unique<SolveResult>(task_->solve(o));
+    o.bound_window = 3;
+    windows_ = std::make_unique<SolveResult>(task_->solve(o));
+  }
+  static void TearDownTestSuite() {
+    windows_.reset();
+    thesis_.reset();
+    task_.reset();
+  }
+  static inline std::unique_ptr<Experiment> task_;
+  static inline std::unique_ptr<SolveResult> thesis_, windows_;
+};
+
+TEST_F(FourCrossings, WindowBoundsCullWhatSubtaskBoundsLeaveAndLoseNoOptimum) {
+  const SolveResult &a = *thesis_, &b = *windows_;
+  EXPECT_EQ(a.homotopy_classes, 90u);  // 2 * 3 * 5 * 3
+  ASSERT_TRUE(a.certified);
+  ASSERT_TRUE(b.certified);
+  EXPECT_EQ(a.culled_by_window_bounds, 0);
+  EXPECT_EQ(a.promising_after_window_bounds, a.promising_classes);
+  // the same global optimum (same class; costs within the deformation's convergence, 1e-6 relative)
+  EXPECT_EQ(b.best_route, a.best_route);
+  EXPECT_NEAR(b.best_cost, a.best_cost, 1e-6 * a.best_cost);
+  // the same sub-task bounds, so the same promising classes by the thesis's count; fewer deformed
+  EXPECT_EQ(b.promising_classes, a.promising_classes);
+  EXPECT_GT(b.culled_by_window_bounds, 0);
+  EXPECT_LT(b.promising_after_window_bounds, b.promising_classes);
+  EXPECT_LT(b.deformed_classes, a.deformed_classes);
+  EXPECT_GT(b.window_bounds_computed, 0);
+}
+
+TEST_F(FourCrossings, WindowBoundsHoldAndAreTighter) {
+  // every deformed class's bound (sub-task or window) is below its optima (tolerance as in Task 2);
+  // the window bound of the optimal class is closer to its cost than the sub-task bound
+  for (const auto* r : {thesis_.get(), windows_.get()})
+    for (const auto& o : r->local_optima) EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+  auto bound_of = [](const SolveResult& r, const std::string& route) {
+    for (const auto& o : r.local_optima)
+      if (o.route == route && o.lower_bound > 0.0) return o.lower_bound;
+    return 0.0;
+  };
+  const double sub = bound_of(*thesis_, thesis_->best_route), win = bound_of(*windows_, windows_->best_route);
+  EXPECT_GT(win, sub);
+  EXPECT_LE(win, windows_->best_cost);
+}
+
+TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
+  // a class culled by a window bound that held a cheaper optimum would show here
+  MultistartOptions ms;
+  ms.seeds = 8;
+  const auto m = multistart(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, ms);
+  ASSERT_GT(m.deformed, 0);
+  for (const auto& o : m.distinct_optima) EXPECT_GE(o.cost, windows_->best_cost * (1 - 1e-6)) << o.route;
+}
+
+// Fixed ends (3.2) on Task 1 (experiments/ch3_task1_fixed.yaml): 9 classes where free ends have 2;
+// the solve certifies an optimum whose path runs from the fixed start to the fixed end, and freeing
+// the ends (the same task with free ends, a relaxation) can only lower the cost.
+class TaskOneFixed : public SolvedOnce<TaskOneFixed> {
+ public:
+  static constexpr const char* kExperiment = "ch3_task1_fixed";
+  static SolveOptions options(const Experiment& e) { return io::bb_options_with_ends(e.config); }
+};
+
+TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
+  const SolveResult& r = *result_;
+  EXPECT_EQ(r.homotopy_classes, 9u);
+  EXPECT_EQ(r.homotopy_classes_traversal, 9u);
+  EXPECT_TRUE(r.certified) << r.stop_reason << ", gap " << r.gap;
+  ASSERT_FALSE(r.local_optima.empty());
+  // the deformation holds a fixed end exactly where the initial path has it, and every initial
+  // path starts and ends at the fixed configurations: equal to rounding
+  for (const auto& o : r.local_optima) {
+    EXPECT_EQ(o.route.substr(0, 3), "q0 ") << o.route;
+    EXPECT_EQ(o.route.substr(o.route.size() - 3), " qf") << o.route;
+    EXPECT_LT((o.path.front().q - *options_->fixed_start).norm(), 1e-9) << o.route;
+    EXPECT_LT((o.path.back().q - *options_->fixed_end).norm(), 1e-9) << o.route;
+    EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+  }
+}
+
+// Without retries the class q0 1a[-1,-1] qf (a whole turn next to the fixed start) is left by its
+// one deformation: the strict certificate fails, the one without such classes holds, and the
+// retries of the default run deform it in its class (the strict certificate above).
+TEST_F(TaskOneFixed, RetriesTurnTheWeakCertificateIntoTheStrictOne) {
+  SolveOptions o = *options_;
+  o.retry_initial_paths = 0;
+  const SolveResult r = task_->solve(o);
+  EXPECT_NEAR(r.best_cost, result_->best_cost, 1e-9 * result_->best_cost);
+  ASSERT_EQ(r.unsearched.size(), 1u);
+  EXPECT_EQ(r.unsearched.front().route, "q0 1a[-1,-1] qf");
+  EXPECT_EQ(r.unsearched.front().reason, "left its class");
+  EXPECT_FALSE(r.certified);
+  EXPECT_TRUE(r.certified_without_left);
+  EXPECT_TRUE(result_->unsearched.empty());
+  EXPECT_TRUE(result_->certified_without_left);  // implied by the strict one
+}
+
+// Each problem relaxes the next: free ends, one end fixed, both fixed. The classes: 2, then 5 from
+// the fixed start (R^{C1} from its arc), 3 to the fixed end (R^{C2} to its manifold), then 9.
+TEST_F(TaskOneFixed, FreeEndsCostNoMoreThanOneFixedEndAndThatNoMoreThanTwo) {
+  double cost[3];
+  const std::pair<deform::PathBoundary, std::uint64_t> cases[3] = {
+      {deform::PathBoundary::kFree, 2u}, {deform::PathBoundary::kFixedStart, 5u}, {deform::PathBoundary::kFixedEnd, 3u}};
+  for (int i = 0; i < 3; ++i) {
+    SolveOptions o = *options_;
+    o.deform.boundary = cases[i].first;
+    const SolveResult r = task_->solve(o);
+    EXPECT_EQ(r.homotopy_classes, cases[i].second) << deform::to_string(cases[i].first);
+    EXPECT_TRUE(r.certified) << deform::to_string(cases[i].first);
+    cost[i] = r.best_cost;
+    RecordProperty(std::string(deform::to_string(cases[i].first)) + "_cost", std::to_string(r.best_cost));
+  }
+  // tolerance: the solver's optimum_tolerance (1e-3), since the optima lie in different classes
+  // deformed on different nodes
+  for (const int one : {1, 2}) {
+    EXPECT_LE(cost[0], cost[one] * (1 + 1e-3));
+    EXPECT_LE(cost[one], result_->best_cost * (1 + 1e-3));
+  }
+}
+
+// Periodic ends (3.3) on a circle that crosses d3 twice (experiments/ch3_periodic_circle.yaml):
+// 18 closed classes; the certified optimum is a cycle in the task's own time, and deforming it
+// there again with periodic ends (other node times, no shift) finds the same cost.
+class PeriodicCircle : public SolvedOnce<PeriodicCircle> {
+ public:
+  static constexpr const char* kExperiment = "ch3_periodic_circle";
+  static SolveOptions options(const Experiment& e) { return e.config.bb; }
+};
+
+TEST_F(PeriodicCircle, TheCertifiedOptimumIsACycle) {
+  const SolveResult& r = *result_;
+  EXPECT_EQ(r.homotopy_classes, 18u);
+  EXPECT_EQ(r.homotopy_classes_traversal, 18u);
+  EXPECT_TRUE(r.certified) << r.stop_reason << ", gap " << r.gap;
+  EXPECT_GT(r.time_shift, 0.0);
+  ASSERT_GE(r.local_optima.size(), 2u);
+  for (const auto& o : r.local_optima) {
+    EXPECT_EQ(o.route.substr(0, 2), o.route.substr(o.route.size() - 2)) << o.route;  // a closed route
+    ASSERT_NEAR(o.path.front().t, 0.0, 1e-12);
+    ASSERT_NEAR(o.path.back().t, 1.0, 1e-12);
+    const JointVector d = o.path.back().q - o.path.front().q;
+    for (int i = 0; i < d.size(); ++i)  // whole turns, to rounding
+      EXPECT_NEAR(d[i], 2 * std::numbers::pi * std::round(d[i] / (2 * std::numbers::pi)), 1e-9) << o.route;
+    EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
+  }
+  // the circle is symmetric about the x axis, so the optimum has a mirror image in another class
+  // (costs within the discretisation's 1e-4, the solver's optimum_tolerance is 1e-3)
+  EXPECT_NE(r.local_optima[0].route, r.local_optima[1].route);
+  EXPECT_NEAR(r.local_optima[1].cost, r.local_optima[0].cost, 1e-4 * r.local_optima[0].cost);
+}
+
+TEST_F(PeriodicCircle, TheOptimumIsLocallyOptimalInTheTasksOwnTime) {
+  deform::DeformOptions d = task_->config.deform;
+  ASSERT_EQ(d.boundary, deform::PathBoundary::kPeriodic);
+  const auto again = deform::deform_path(*task_->config.chain, *task_->config.task, result_->best_path, d);
+  ASSERT_TRUE(again.converged) << again.status;
+  EXPECT_TRUE(again.stayed_in_class);
+  EXPECT_LE(again.task_error, d.task_error_threshold);
+  // other nodes, the same optimum: within the solver's optimum_tolerance (1e-3), which covers the
+  // ~1e-4 discretisation differences between node placements
+  EXPECT_NEAR(again.cost, result_->best_cost, 1e-3 * result_->best_cost);
+  RecordProperty("shifted_cost", std::to_string(result_->best_cost));
+  RecordProperty("unshifted_cost", std::to_string(again.cost));
+}
+
+}  // namespace
+}  // namespace bb::global
