@@ -30,6 +30,9 @@ int run_connect(const std::string& config_path, const std::string& from, const s
   } else {
     r = planner.connect(tA, qA, tB, qB);
   }
+  // the configurations were projected onto the task above: an end the planner refuses is singular
+  if (r.status == instant::ConnectStatus::kEndOffTask || r.status == instant::ConnectStatus::kEndSingular)
+    throw InvalidInput(r.message);
   nlohmann::json summary{{"met", r.met},        {"gap", r.gap},   {"t_meet", r.t_meet}, {"max_task_error", r.max_task_error},
                          {"cost", r.cost},      {"message", r.message}, {"samples", r.samples.size()},
                          {"t_from", tA},        {"t_to", tB}};

@@ -14,6 +14,8 @@ int run_deform(const std::string& config_path, const std::string& initial_path, 
   const auto& task = *config.task;
   const auto initial = io::read_path_csv(initial_path, chain);
   const deform::DeformOutcome r = deform::deform_path(chain, task, initial, config.deform);
+  // the user's initial path: a node that cannot be put on the task is bad input
+  if (!deform::reached_optimiser(r.status)) throw InvalidInput("--initial: " + r.message);
   nlohmann::json at_bound = nlohmann::json::array();
   for (double t : r.nodes_at_bound) at_bound.push_back(t);
   nlohmann::json summary{{"cost_initial", r.cost_initial},
@@ -23,7 +25,8 @@ int run_deform(const std::string& config_path, const std::string& initial_path, 
                          {"max_task_error", r.max_task_error},
                          {"task_error", r.task_error},
                          {"converged", r.converged},
-                         {"status", r.status},
+                         {"status", deform::to_string(r.status)},
+                         {"optimizer_status", r.optimizer_status},
                          {"at_bound", at_bound},
                          {"recentrings", r.recentrings},
                          {"refinements", r.refinements},

@@ -29,3 +29,8 @@ target_link_libraries(test_global PRIVATE bbplan::global)
 
 # find_package(bbplan) from an installed tree, by a project outside it (tests/consumer).
 add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+# Expected numerical outcomes are statuses, not exceptions (STYLE.md 5): outside io, whose catch
+# sites only rethrow with the config key, no catch in src.
+add_test(NAME no_catch_in_algorithms COMMAND sh -c "! grep -rn 'catch *(' src --include=*.cpp --include=*.hpp | grep -v '^src/io/'"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -17,8 +17,9 @@ using Ipopt::Number;
 // The adapter: raw Ipopt arrays in, Eigen maps to our problem; evaluations cached on new_x.
 class DeformationNlp : public Ipopt::TNLP {
  public:
-  DeformationNlp(const ReducedDeformation& problem, DeformationResult& result, bool exact_hessian)
-      : problem_(problem), result_(result), exact_hessian_(exact_hessian) {}
+  DeformationNlp(const ReducedDeformation& problem, DeformationResult& result, bool exact_hessian,
+                 const TerminationCondition& stop)
+      : problem_(problem), result_(result), exact_hessian_(exact_hessian), stop_(stop) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = problem_.variables();
@@ -63,6 +64,10 @@ class DeformationNlp : public Ipopt::TNLP {
       for (Index j = 0; j <= i; ++j) values[e++] = obj_factor * H(i, j);
     return true;
   }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number, Number,
+                             Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return !stop_.should_stop();  // false: Ipopt ends with User_Requested_Stop at this iterate
+  }
   bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
   bool eval_jac_g(Index, const Number*, bool, Index, Index, Index*, Index*, Number*) override { return true; }
   void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*, const Number*, Index,
@@ -71,6 +76,7 @@ class DeformationNlp : public Ipopt::TNLP {
     result_.u = Eigen::Map<const Eigen::VectorXd>(x, n);
     result_.cost = obj_value;
     result_.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+    result_.terminated = status == Ipopt::USER_REQUESTED_STOP;
   }
 
  private:
@@ -86,11 +92,13 @@ class DeformationNlp : public Ipopt::TNLP {
   Eigen::VectorXd g_;
   bool evaluated_ = false;
   bool exact_hessian_ = false;
+  const TerminationCondition& stop_;
 };
 
 }  // namespace
 
-DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options) {
+DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options,
+                                    const TerminationCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   DeformationResult result;
   result.cost_initial = problem.cost(problem.initial());
@@ -99,7 +107,7 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
     Eigen::MatrixXd H;
     o.exact_hessian = problem.hessian(problem.initial(), H);
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result, o.exact_hessian);
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result, o.exact_hessian, stop);
   const IpoptRun run = run_ipopt(nlp, o, "deformation");
   result.status = run.status;
   result.iterations = run.iterations;
@@ -125,6 +133,7 @@ const char* status_text(Ipopt::ApplicationReturnStatus s) {
     case Ipopt::Restoration_Failed: return "restoration_failed";
     case Ipopt::Error_In_Step_Computation: return "error_in_step_computation";
     case Ipopt::Invalid_Number_Detected: return "invalid_number_detected";
+    case Ipopt::User_Requested_Stop: return "user_requested_stop";
     default: return "failed";
   }
 }

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "deform/reduced_deformation.hpp"
 
 namespace bb::deform {
@@ -23,11 +24,14 @@ struct DeformationResult {
   double cost = 0.0;
   int iterations = 0;
   bool converged = false;
-  std::string status;         ///< Ipopt's return status, as text
+  bool terminated = false;    ///< the termination condition stopped the optimiser (u: its last iterate)
+  std::string status;         ///< the optimiser's return status, as text
   double seconds = 0.0;
   std::vector<int> at_bound;  ///< variables that ended on their self-motion bounds
 };
 
-[[nodiscard]] DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options = {});
+/// `stop` is polled after every Ipopt iteration; when it fires, the result is the last iterate.
+[[nodiscard]] DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options = {},
+                                                  const TerminationCondition& stop = {});
 
 }  // namespace bb::deform

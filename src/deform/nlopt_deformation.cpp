@@ -1,52 +1,77 @@
 #include "deform/nlopt_deformation.hpp"
 
-#include <nlopt.hpp>
+#include <nlopt.h>
 
 #include <chrono>
-
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace bb::deform {
+namespace {
+
+struct Evaluation {
+  const ReducedDeformation* problem;
+  const TerminationCondition* stop;
+  nlopt_opt opt;
+  int evaluations = 0;
+  Eigen::VectorXd g;
+};
+
+double objective(unsigned n, const double* x, double* grad, void* data) {
+  auto* e = static_cast<Evaluation*>(data);
+  ++e->evaluations;
+  if (e->stop->should_stop()) nlopt_force_stop(e->opt);
+  const Eigen::Map<const Eigen::VectorXd> u(x, n);
+  if (!grad) return e->problem->cost(u);
+  const double f = e->problem->cost(u, &e->g);
+  Eigen::Map<Eigen::VectorXd>(grad, n) = e->g;
+  return f;
+}
+
+const char* status_text(nlopt_result r) {
+  switch (r) {
+    case NLOPT_SUCCESS: return "success";
+    case NLOPT_STOPVAL_REACHED: return "stopval_reached";
+    case NLOPT_FTOL_REACHED: return "ftol_reached";
+    case NLOPT_XTOL_REACHED: return "xtol_reached";
+    case NLOPT_MAXEVAL_REACHED: return "maxeval_reached";
+    case NLOPT_MAXTIME_REACHED: return "maxtime_reached";
+    case NLOPT_FORCED_STOP: return "forced_stop";
+    case NLOPT_ROUNDOFF_LIMITED: return "failed: roundoff limited";
+    case NLOPT_OUT_OF_MEMORY: return "failed: out of memory";
+    case NLOPT_INVALID_ARGS: return "failed: invalid arguments";
+    default: return "failed";
+  }
+}
+
+}  // namespace
 
 DeformationResult deform_with_nlopt(const ReducedDeformation& problem, Optimizer optimizer, double relative_tolerance,
-                                    int max_evaluations) {
+                                    int max_evaluations, const TerminationCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   const int nv = problem.variables();
-  nlopt::opt opt(optimizer == Optimizer::kNloptSlsqp ? nlopt::LD_SLSQP : nlopt::LD_LBFGS, static_cast<unsigned>(nv));
+  const std::unique_ptr<nlopt_opt_s, decltype(&nlopt_destroy)> opt(
+      nlopt_create(optimizer == Optimizer::kNloptSlsqp ? NLOPT_LD_SLSQP : NLOPT_LD_LBFGS, static_cast<unsigned>(nv)),
+      &nlopt_destroy);
   Eigen::VectorXd lo, hi;
   problem.bounds(lo, hi);
-  opt.set_lower_bounds(std::vector<double>(lo.data(), lo.data() + nv));
-  opt.set_upper_bounds(std::vector<double>(hi.data(), hi.data() + nv));
-  struct Data {
-    const ReducedDeformation* problem;
-    int evaluations = 0;
-  } data{&problem};
-  opt.set_min_objective(
-      [](unsigned n, const double* x, double* grad, void* d) {
-        auto* state = static_cast<Data*>(d);
-        ++state->evaluations;
-        const Eigen::Map<const Eigen::VectorXd> u(x, n);
-        if (!grad) return state->problem->cost(u);
-        Eigen::VectorXd g;
-        const double f = state->problem->cost(u, &g);
-        Eigen::Map<Eigen::VectorXd>(grad, n) = g;
-        return f;
-      },
-      &data);
-  opt.set_ftol_rel(relative_tolerance);
-  opt.set_xtol_rel(1e-10);
-  opt.set_maxeval(max_evaluations);
+  nlopt_set_lower_bounds(opt.get(), lo.data());
+  nlopt_set_upper_bounds(opt.get(), hi.data());
+  Evaluation data{&problem, &stop, opt.get()};
+  nlopt_set_min_objective(opt.get(), objective, &data);
+  nlopt_set_ftol_rel(opt.get(), relative_tolerance);
+  nlopt_set_xtol_rel(opt.get(), 1e-10);
+  nlopt_set_maxeval(opt.get(), max_evaluations);
+  if (stop.has_deadline()) nlopt_set_maxtime(opt.get(), std::max(stop.seconds_left(), 1e-3));
   DeformationResult result;
   result.cost_initial = problem.cost(problem.initial());
   std::vector<double> x(static_cast<size_t>(nv), 0.0);
   double f = result.cost_initial;
-  try {
-    const nlopt::result r = opt.optimize(x, f);
-    result.converged = r > 0;
-    result.status = r == nlopt::FTOL_REACHED ? "ftol_reached" : r == nlopt::XTOL_REACHED ? "xtol_reached" : "success";
-  } catch (const std::exception& e) {
-    result.converged = false;
-    result.status = std::string("failed: ") + e.what();
-  }
+  const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &f);
+  result.terminated = r == NLOPT_FORCED_STOP || r == NLOPT_MAXTIME_REACHED;
+  result.converged = r > 0 && !result.terminated;
+  result.status = status_text(r);
   result.u = Eigen::Map<Eigen::VectorXd>(x.data(), nv);
   result.cost = problem.cost(result.u);
   result.iterations = data.evaluations;

@@ -7,7 +7,9 @@
 namespace bb::deform {
 
 /// optimizer: Optimizer::kNloptLbfgs or Optimizer::kNloptSlsqp.
+/// `stop`: its deadline is NLopt's time limit, its cancel flag is polled at every evaluation.
 [[nodiscard]] DeformationResult deform_with_nlopt(const ReducedDeformation& problem, Optimizer optimizer,
-                                                  double relative_tolerance = 1e-12, int max_evaluations = 20000);
+                                                  double relative_tolerance = 1e-12, int max_evaluations = 20000,
+                                                  const TerminationCondition& stop = {});
 
 }  // namespace bb::deform

@@ -15,15 +15,27 @@
 namespace bb::deform {
 namespace {
 
-JointVector on_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t, const JointVector& guess) {
+instant::StartProjection on_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t,
+                                 const JointVector& guess) {
   TaskVector x;
   task.evaluate(t, x);
   instant::ProjectionOptions p;
   p.tolerance = 1.0;
-  return instant::project_onto_task_point(chain, task.space(), x, guess, p, "t = " + std::to_string(t)).q;
+  return instant::project_onto_task_point(chain, task.space(), x, guess, p, "t = " + std::to_string(t));
 }
 
 }  // namespace
+
+const char* to_string(DeformStatus status) {
+  switch (status) {
+    case DeformStatus::kConverged: return "converged";
+    case DeformStatus::kNotConverged: return "not_converged";
+    case DeformStatus::kNodeOffTask: return "node_off_task";
+    case DeformStatus::kNodeSingular: return "node_singular";
+    case DeformStatus::kTerminated: return "terminated";
+  }
+  return "?";
+}
 
 const char* to_string(Optimizer optimizer) {
   switch (optimizer) {
@@ -75,15 +87,24 @@ PathNodes discretise_initial_path_at(const rikc::PlanarChain& chain, const rikc:
   out.configurations.resize(nodes, chain.joint_coordinates());
   for (int i = 0; i < nodes; ++i) {
     const double t = out.times[static_cast<size_t>(i)];
-    const JointVector q = i == 0 ? initial.front().q : i == nodes - 1 ? initial.back().q
-                                                                      : on_task(chain, task, t, instant::interpolate(initial, t));
-    out.configurations.row(i) = q.transpose();
+    if (i == 0 || i == nodes - 1) {
+      out.configurations.row(i) = (i == 0 ? initial.front().q : initial.back().q).transpose();
+      continue;
+    }
+    const auto p = on_task(chain, task, t, instant::interpolate(initial, t));
+    if (!p.ok()) {
+      out.projected = false;
+      out.message = "deform: node " + std::to_string(i) + " at t = " + std::to_string(t) + ": " + p.message;
+      return out;
+    }
+    out.configurations.row(i) = p.q.transpose();
   }
   return out;
 }
 
 DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                          const std::vector<instant::PathSample>& initial, const DeformOptions& options) {
+                          const std::vector<instant::PathSample>& initial, const DeformOptions& options,
+                          const TerminationCondition& stop) {
   options.validate();
   const auto t_start = std::chrono::steady_clock::now();
   if (initial.size() < 2 || std::abs(initial.front().t) > 1e-9 || std::abs(initial.back().t - 1.0) > 1e-9)
@@ -109,6 +130,12 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   PathNodes discretised = options.node_times.empty()
                               ? discretise_initial_path(chain, task, initial, options.nodes, options.required_times)
                               : discretise_initial_path_at(chain, task, initial, options.node_times);
+  if (!discretised.projected) {
+    out.status = DeformStatus::kNodeOffTask;
+    out.message = discretised.message;
+    out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+    return out;
+  }
   std::vector<double> times = std::move(discretised.times);
   int k = static_cast<int>(times.size());
   std::vector<JointVector> node_q;
@@ -120,16 +147,27 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     for (int i = 0; i < m; ++i) {
       TaskVector x;
       task.evaluate(times[static_cast<size_t>(i)], x);
-      paths.push_back(tracer.trace(x, node_q[static_cast<size_t>(i)]));
+      auto traced = tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
+      if (!traced.path) {
+        out.status = DeformStatus::kNodeSingular;
+        out.message = "deform: node " + std::to_string(i) + " at t = " + std::to_string(times[static_cast<size_t>(i)]) +
+                      ": " + traced.message;
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+        return out;
+      }
+      paths.push_back(std::move(*traced.path));
     }
     const ReducedDeformation problem(chain, options.criterion, times, paths, options.boundary, shift);
     if (first) out.cost_initial = problem.cost(problem.initial());
     first = false;
     const DeformationResult r =
-        options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, options.ipopt) : deform_with_nlopt(problem, options.optimizer);
+        options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, options.ipopt, stop)
+                                               : deform_with_nlopt(problem, options.optimizer, 1e-12, 20000, stop);
     out.iterations += r.iterations;
     out.converged = r.converged;
-    out.status = r.status;
+    out.status = r.converged ? DeformStatus::kConverged : r.terminated ? DeformStatus::kTerminated : DeformStatus::kNotConverged;
+    out.optimizer_status = r.status;
+    const bool stopped = r.terminated || stop.should_stop();  // no re-centring or refinement after this round
     out.cost = r.cost;
     const Eigen::MatrixXd Y = problem.nodes(r.u);
     for (int i = 0; i < m; ++i) node_q[static_cast<size_t>(i)] = Y.row(i).transpose();
@@ -154,7 +192,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       }
       if (stop.reason == selfmotion::StopReason::kSingularity) at_bifurcation = true;
     }
-    if (touched_s && out.recentrings < options.max_recentrings) {
+    if (touched_s && out.recentrings < options.max_recentrings && !stopped) {
       ++out.recentrings;
       continue;
     }
@@ -197,7 +235,11 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       out.path.push_back(s);
     }
     out.stayed_in_class = !at_bifurcation && out.min_relative_singular > 1e-5;
-    if (out.task_error <= options.task_error_threshold || out.refinements >= options.max_refinements) {
+    if (out.task_error <= options.task_error_threshold || out.refinements >= options.max_refinements || stopped) {
+      if (stopped && out.status == DeformStatus::kConverged && out.task_error > options.task_error_threshold) {
+        out.status = DeformStatus::kTerminated;  // converged, but its task error was never refined below the threshold
+        out.converged = false;
+      }
       out.nodes = k;
       out.node_configurations.clear();
       for (int i = 0; i < k; ++i) {
@@ -221,12 +263,22 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       JointVector q = (b.transpose() * Y).transpose();
       if (periodic) q += c * shift;
       t2.push_back(tm);
-      q2.push_back(on_task(chain, task, tm, q));
+      const auto p = on_task(chain, task, tm, q);
+      if (!p.ok()) {
+        out.status = DeformStatus::kNodeOffTask;
+        out.converged = false;
+        out.message = "deform: refining at t = " + std::to_string(tm) + ": " + p.message;
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+        return out;
+      }
+      q2.push_back(p.q);
     }
     times = std::move(t2);
     node_q = std::move(q2);
     k = static_cast<int>(times.size());
   }
+  if (out.status != DeformStatus::kConverged && out.message.empty())
+    out.message = std::string("deform: ") + to_string(out.status) + " (" + out.optimizer_status + ")";
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return out;
 }

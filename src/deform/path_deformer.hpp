@@ -32,7 +32,24 @@ struct DeformOptions {
   void validate() const;
 };
 
+/// How a deformation ended. Only kConverged is a local optimum of the class; the others still
+/// return the path as far as it got (the last iterate) where there is one.
+enum class DeformStatus {
+  kConverged,       ///< the optimiser converged (and the task error met its threshold or the refinements ran out)
+  kNotConverged,    ///< the optimiser stopped without converging (iterations, restoration failure)
+  kNodeOffTask,     ///< a node of the initial path or of a refinement could not be projected onto the task
+  kNodeSingular,    ///< a node's self-motion path could not be traced (a singular node)
+  kTerminated,      ///< the termination condition stopped it; path: the last iterate
+};
+[[nodiscard]] const char* to_string(DeformStatus status);
+/// False when the deformation stopped before its optimiser ran (a node off the task or singular).
+[[nodiscard]] inline bool reached_optimiser(DeformStatus status) {
+  return status != DeformStatus::kNodeOffTask && status != DeformStatus::kNodeSingular;
+}
+
 struct DeformOutcome {
+  DeformStatus status = DeformStatus::kNotConverged;
+  std::string message;                    ///< why not kConverged, naming the node where it applies
   std::vector<instant::PathSample> path;  ///< the deformed path on the dense mesh
   std::vector<instant::PathSample> node_configurations;  ///< its nodes
   double cost_initial = 0.0;              ///< of the spline through the initial nodes
@@ -52,7 +69,7 @@ struct DeformOutcome {
   /// path that passes both checks crossed no bifurcation branch it did not cross before.
   bool stayed_in_class = true;
   double seconds = 0.0;
-  std::string status;
+  std::string optimizer_status;           ///< the optimiser's own return status, as text
 };
 
 /// Step 1 of Sec. 3.6: `nodes` uniform node times (each required time replaces the nearest inner
@@ -60,18 +77,23 @@ struct DeformOutcome {
 struct PathNodes {
   std::vector<double> times;
   Eigen::MatrixXd configurations;
+  bool projected = true;   ///< false: a node could not be projected onto the task (message says which)
+  std::string message;
 };
 [[nodiscard]] PathNodes discretise_initial_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                                                 const std::vector<instant::PathSample>& initial, int nodes,
                                                 const std::vector<double>& required_times = {});
 
 /// Deforms `initial` (samples with t from 0 to 1 realising the task) into a locally optimal path in
-/// its homotopy class. Throws bb::InvalidInput for an initial path that does not span [0, 1].
+/// its homotopy class. Throws bb::InvalidInput for misuse (options out of range, an initial path
+/// that does not span [0, 1], periodic ends on a path that is not cyclic); every numerical outcome
+/// is the status of the result. `stop` ends it early (kTerminated, the last iterate as the path).
 /// The same at explicit node times (increasing, the first 0 and the last 1).
 [[nodiscard]] PathNodes discretise_initial_path_at(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                                                    const std::vector<instant::PathSample>& initial, std::vector<double> times);
 
 [[nodiscard]] DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                                        const std::vector<instant::PathSample>& initial, const DeformOptions& options = {});
+                                        const std::vector<instant::PathSample>& initial, const DeformOptions& options = {},
+                                        const TerminationCondition& stop = {});
 
 }  // namespace bb::deform

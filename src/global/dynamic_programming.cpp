@@ -107,17 +107,13 @@ DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskMan
   ro.criterion = options.deform.criterion;
   const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
-  try {
-    const auto r = deform::deform_path(chain, task, out.grid_path, complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask));
-    out.deformed = r.converged;
-    if (r.converged) {
-      out.cost = r.cost;
-      out.path = r.path;
-      const auto route = problem.route_of(r.path);
-      out.route = route ? problem.route_text(*route) : "";
-    }
-  } catch (const InvalidInput&) {
-    out.deformed = false;
+  const auto r = deform::deform_path(chain, task, out.grid_path, complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask));
+  out.deformed = r.converged;
+  if (r.converged) {
+    out.cost = r.cost;
+    out.path = r.path;
+    const auto route = problem.route_of(r.path);
+    out.route = route ? problem.route_text(*route) : "";
   }
   out.seconds_deformation = since(t_def);
   out.seconds_total = since(t_start);

@@ -57,13 +57,7 @@ MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskMani
     out.initial_cost_min = std::min(out.initial_cost_min, r.cost);
     out.initial_cost_max = std::max(out.initial_cost_max, r.cost);
     const auto td = Clock::now();
-    deform::DeformOutcome d;
-    try {
-      d = deform::deform_path(chain, task, r.samples, complete);
-    } catch (const InvalidInput&) {
-      out.seconds_deformation += since(td);
-      continue;
-    }
+    const deform::DeformOutcome d = deform::deform_path(chain, task, r.samples, complete);
     out.seconds_deformation += since(td);
     if (!d.converged) continue;
     ++out.deformed;

@@ -6,12 +6,14 @@
 
 namespace bb::global {
 
-JointVector RouteJoiner::on_task(const Samples& path, double t) const {
+std::optional<JointVector> RouteJoiner::on_task(const Samples& path, double t) const {
   instant::ProjectionOptions po;
   po.tolerance = 1e-3;
   TaskVector x;
   p_.task.evaluate(t, x);
-  return instant::project_onto_task_point(p_.chain, p_.task.space(), x, interpolate(path, t), po).q;
+  auto p = instant::project_onto_task_point(p_.chain, p_.task.space(), x, interpolate(path, t), po);
+  if (!p.ok()) return std::nullopt;
+  return p.q;
 }
 
 std::optional<Samples> RouteJoiner::close(const Samples& path, const std::vector<RoadmapEdge>& route, double fraction) {
@@ -23,8 +25,10 @@ std::optional<Samples> RouteJoiner::close(const Samples& path, const std::vector
     const auto& s = p_.subtask(end == 1 ? K - 1 : 0);
     const double t_join = end == 1 ? 1.0 - fraction * (s.t1 - s.t0) : fraction * (s.t1 - s.t0);
     Samples out;
-    try {
-      const JointVector q = on_task(path, t_join);
+    {
+      const auto projected = on_task(path, t_join);
+      if (!projected) continue;
+      const JointVector& q = *projected;
       if (end == 1) {
         const auto r = planner.connect(t_join, q, 1.0, lift_near(path.front().q, q, p_.angles()));
         if (!r.met) continue;
@@ -42,8 +46,6 @@ std::optional<Samples> RouteJoiner::close(const Samples& path, const std::vector
         lift_path_near(rest, out.back().q, p_.angles());
         append(out, rest);
       }
-    } catch (const InvalidInput&) {
-      continue;
     }
     const auto closed_route = p_.route_of(out);
     if (closed_route && *closed_route == route) return out;
@@ -71,25 +73,27 @@ std::optional<Samples> RouteJoiner::join_range(const std::vector<RoadmapEdge>& e
     const auto& s = p_.subtask(k);
     const double t_to =
         k + 1 < K ? s.t1 - fraction * std::min(s.t1 - s.t0, p_.subtask(k + 1).t1 - p_.subtask(k + 1).t0) : s.t1;
-    try {
-      if (!path.empty()) {  // the join from the previous piece across the coregular time s.t0
-        lift_path_near(piece, path.back().q, p_.angles());
-        const auto r = planner.connect(path.back().t, path.back().q, t_from, on_task(piece, t_from));
-        if (!r.met) return std::nullopt;
-        append(path, r.samples);
-      }
-      Samples kept;
-      if (path.empty()) kept.push_back(piece.front());
-      else kept.push_back({t_from, path.back().q, {}, 0.0, 0.0, 0});
-      for (const auto& smp : piece)
-        if (smp.t > t_from + 1e-12 && smp.t < t_to - 1e-12) kept.push_back(smp);
-      instant::PathSample last = piece.back();
-      if (k + 1 < K) last = {t_to, on_task(piece, t_to), {}, 0.0, 0.0, 0};
-      kept.push_back(last);
-      append(path, kept);
-    } catch (const InvalidInput&) {
-      return std::nullopt;
+    if (!path.empty()) {  // the join from the previous piece across the coregular time s.t0
+      lift_path_near(piece, path.back().q, p_.angles());
+      const auto q_from = on_task(piece, t_from);
+      if (!q_from) return std::nullopt;
+      const auto r = planner.connect(path.back().t, path.back().q, t_from, *q_from);
+      if (!r.met) return std::nullopt;
+      append(path, r.samples);
     }
+    Samples kept;
+    if (path.empty()) kept.push_back(piece.front());
+    else kept.push_back({t_from, path.back().q, {}, 0.0, 0.0, 0});
+    for (const auto& smp : piece)
+      if (smp.t > t_from + 1e-12 && smp.t < t_to - 1e-12) kept.push_back(smp);
+    instant::PathSample last = piece.back();
+    if (k + 1 < K) {
+      const auto q_to = on_task(piece, t_to);
+      if (!q_to) return std::nullopt;
+      last = {t_to, *q_to, {}, 0.0, 0.0, 0};
+    }
+    kept.push_back(last);
+    append(path, kept);
     if (k + 1 < K) t_from = s.t1 + fraction * std::min(s.t1 - s.t0, p_.subtask(k + 1).t1 - p_.subtask(k + 1).t0);
   }
   for (int k = k0; k < K; ++k) {

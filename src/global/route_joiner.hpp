@@ -50,7 +50,8 @@ class RouteJoiner {
   [[nodiscard]] std::optional<Samples> close(const Samples& path, const std::vector<RoadmapEdge>& route, double fraction);
 
  private:
-  [[nodiscard]] JointVector on_task(const Samples& path, double t) const;  ///< q(t) projected onto x(t)
+  /// q(t) projected onto x(t), or nullopt when the projection fails
+  [[nodiscard]] std::optional<JointVector> on_task(const Samples& path, double t) const;
   GlobalProblem& p_;
   const std::vector<std::vector<SubtaskClassData>>& classes_;
   bool unavailable_ = false;

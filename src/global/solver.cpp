@@ -75,7 +75,9 @@ Samples unshift(const Samples& path, double shift, const rikc::PlanarChain& chai
   task.evaluate(0.0, x);
   instant::ProjectionOptions po;
   po.tolerance = 1e-3;
-  const JointVector q_seam = instant::project_onto_task_point(chain, task.space(), x, interpolate(path, seam), po).q;
+  const JointVector q_near = interpolate(path, seam);
+  const auto projected = instant::project_onto_task_point(chain, task.space(), x, q_near, po);
+  const JointVector q_seam = projected.ok() ? projected.q : q_near;  // a cycle's samples lie on the task: the interpolation is off it by its error only
   auto moved = [](instant::PathSample smp, double t, const JointVector& q) {
     smp.t = t;
     smp.q = q;
@@ -217,12 +219,8 @@ SolveResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPa
     for (int i = 0; i < options.prime_upper_bound; ++i) {
       const auto initial = priming_path(i);
       if (!initial) continue;
-      deform::DeformOutcome r;
-      try {
-        r = deform::deform_path(chain, task, *initial, complete);
-      } catch (const InvalidInput&) {
-        continue;
-      }
+      const deform::DeformOutcome r = deform::deform_path(chain, task, *initial, complete);
+      if (!deform::reached_optimiser(r.status)) continue;
       ++out.complete_deformations;
       const auto deformed_route = r.converged && r.stayed_in_class ? problem.route_of(r.path) : std::nullopt;
       if (!deformed_route) continue;
@@ -295,15 +293,12 @@ SolveResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPa
         continue;
       }
       const auto td = Clock::now();
-      deform::DeformOutcome r;
-      try {
-        r = deform::deform_path(chain, task, *initial, complete);
-      } catch (const InvalidInput&) {
-        out.seconds.deformation += since(td);
+      const deform::DeformOutcome r = deform::deform_path(chain, task, *initial, complete);
+      out.seconds.deformation += since(td);
+      if (!deform::reached_optimiser(r.status)) {
         not_converged = true;
         continue;
       }
-      out.seconds.deformation += since(td);
       ++out.complete_deformations;
       if (!r.converged) {
         not_converged = true;

@@ -87,18 +87,14 @@ std::optional<double> WindowBounds::deform_window(int k0, const std::vector<Road
   d.node_times.front() = 0.0;
   d.node_times.back() = 1.0;
   d.nodes = static_cast<int>(d.node_times.size());
-  try {
-    const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d);
-    if (!r.converged || !r.stayed_in_class) return std::nullopt;
-    const Samples path = from_window(r.path, t0, t1);
-    for (int j = 0; j < n; ++j) {
-      const auto e = p_.edge_of(k0 + j, p_.classify(k0 + j, path));
-      if (!e || *e != edges[static_cast<size_t>(j)]) return std::nullopt;
-    }
-    return r.cost / (t1 - t0);
-  } catch (const InvalidInput&) {
-    return std::nullopt;
+  const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d);
+  if (!r.converged || !r.stayed_in_class) return std::nullopt;
+  const Samples path = from_window(r.path, t0, t1);
+  for (int j = 0; j < n; ++j) {
+    const auto e = p_.edge_of(k0 + j, p_.classify(k0 + j, path));
+    if (!e || *e != edges[static_cast<size_t>(j)]) return std::nullopt;
   }
+  return r.cost / (t1 - t0);
 }
 
 }  // namespace bb::global

@@ -88,22 +88,44 @@ PathSample BidirectionalPlanner::sample(double t, const JointVector& q, double r
   return s;
 }
 
-BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector& q_A, double t_B, const JointVector& q_B) {
+const char* to_string(ConnectStatus status) {
+  switch (status) {
+    case ConnectStatus::kMet: return "met";
+    case ConnectStatus::kMissed: return "missed";
+    case ConnectStatus::kLeftLimits: return "left limits";
+    case ConnectStatus::kStepFailed: return "step failed";
+    case ConnectStatus::kMaxSteps: return "max steps";
+    case ConnectStatus::kEndOffTask: return "end off task";
+    case ConnectStatus::kEndSingular: return "end singular";
+    case ConnectStatus::kTerminated: return "terminated";
+  }
+  return "?";
+}
+
+BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector& q_A, double t_B, const JointVector& q_B,
+                                                  const TerminationCondition& stop) {
   const int n = chain_.joint_coordinates();
   if (!(t_A < t_B) || t_A < 0.0 || t_B > 1.0)
     throw InvalidInput("connect: expected 0 <= t_A < t_B <= 1, got t_A = " + format("%.6g", t_A) + ", t_B = " + format("%.6g", t_B));
   for (const auto* q : {&q_A, &q_B})
     if (q->size() != n) throw InvalidInput("connect: expected configurations of " + std::to_string(n) + " coordinates");
   JointVector a = q_A, b = q_B;
-  for (auto [q, t, name] : {std::tuple{&a, t_A, "--from"}, std::tuple{&b, t_B, "--to"}}) {
+  BidirectionalResult result;
+  for (auto [q, t, name] : {std::tuple{&a, t_A, "start"}, std::tuple{&b, t_B, "end"}}) {
     const double e = task_error(t, *q);
-    if (!(e <= 1e-6))
-      throw InvalidInput(std::string("connect: the ") + name + " configuration misses the task at t = " + format("%.6g", t) +
-                         " by " + format("%.3g", e) + " (more than 1e-6)");
-    if (!correct(t, *q)) throw InvalidInput(std::string("connect: the ") + name + " configuration is singular");
+    if (!(e <= 1e-6)) {
+      result.status = ConnectStatus::kEndOffTask;
+      result.message = std::string("connect: the ") + name + " configuration misses the task at t = " + format("%.6g", t) +
+                       " by " + format("%.3g", e) + " (more than 1e-6)";
+      return result;
+    }
+    if (!correct(t, *q)) {
+      result.status = ConnectStatus::kEndSingular;
+      result.message = std::string("connect: the ") + name + " configuration is singular";
+      return result;
+    }
   }
   const double T = t_B - t_A, half = 0.5 * T, tau_end = half * (1.0 - options_.end_fraction);
-  BidirectionalResult result;
   result.t_meet = t_A + half;
   std::vector<PathSample> forward, backward;
   JointVector ua, ub, pref;
@@ -135,11 +157,18 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
   double tau = 0.0, h = options_.initial_step, cost = 0.0;
   for (int step = 0; tau < tau_end; ++step) {
     if (step >= options_.max_steps) {
+      result.status = ConnectStatus::kMaxSteps;
       result.message = "stopped after connect.max_steps steps";
+      break;
+    }
+    if (stop.should_stop()) {
+      result.status = ConnectStatus::kTerminated;
+      result.message = "stopped by the termination condition at tau = " + format("%.6g", tau);
       break;
     }
     h = std::min({h, options_.max_step, tau_end - tau});
     if (h < options_.min_step) {
+      result.status = ConnectStatus::kStepFailed;
       result.message = "no step above the minimum keeps the error within tolerance at tau = " + format("%.6g", tau);
       break;
     }
@@ -173,6 +202,7 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
     for (int i = 0; i < n; ++i)
       for (const auto* q : {&qa, &qb})
         if ((*q)[i] < chain_.lower_limit(i) || (*q)[i] > chain_.upper_limit(i)) {
+          result.status = ConnectStatus::kLeftLimits;
           result.message = "a half left the limits of " + chain_.coordinate_name(i) + " at tau = " + format("%.6g", tau);
           tau = tau_end + 1.0;  // stop
         }
@@ -192,6 +222,7 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
   }
   result.gap = (qb - qa).norm();
   result.met = result.message.empty() && result.gap <= options_.meet_tolerance;
+  if (result.message.empty()) result.status = result.met ? ConnectStatus::kMet : ConnectStatus::kMissed;
   if (result.message.empty())
     result.message = result.met ? "the halves met at t = " + format("%.6g", result.t_meet)
                                 : "the halves missed each other by " + format("%.3g", result.gap) + " at t = " +
@@ -209,6 +240,7 @@ BidirectionalResult BidirectionalPlanner::connect_via(double t_A, const JointVec
   BidirectionalResult second = connect(t_via, q_via, t_B, q_B);
   BidirectionalResult out;
   out.met = first.met && second.met;
+  out.status = !first.met ? first.status : second.status;
   out.gap = std::max(first.gap, second.gap);
   out.t_meet = first.t_meet;
   out.cost = first.cost + second.cost;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "instant/dormand_prince.hpp"
 #include "instant/instantaneous_planner.hpp"
 #include "instant/weighted_pseudoinverse.hpp"
@@ -29,8 +30,22 @@ struct BidirectionalOptions {
   void validate() const;
 };
 
+/// How a connection ended; only kMet joins the two configurations.
+enum class ConnectStatus {
+  kMet,            ///< the halves met within meet_tolerance
+  kMissed,         ///< they reached the middle time apart
+  kLeftLimits,     ///< a half left the joint or compliance limits
+  kStepFailed,     ///< no step above the minimum kept the error within tolerance
+  kMaxSteps,       ///< connect.max_steps ran out
+  kEndOffTask,     ///< an end configuration misses its task point by more than 1e-6
+  kEndSingular,    ///< an end configuration cannot be corrected onto the task (singular)
+  kTerminated,     ///< the termination condition stopped it
+};
+[[nodiscard]] const char* to_string(ConnectStatus status);
+
 struct BidirectionalResult {
-  bool met = false;            ///< the two halves ended at the same configuration (within meet_tolerance)
+  ConnectStatus status = ConnectStatus::kMissed;
+  bool met = false;            ///< status == kMet: the two halves ended at the same configuration
   double gap = 0.0;            ///< |q_b - q_a| at the middle time
   double t_meet = 0.0;         ///< (t_A + t_B) / 2
   double max_task_error = 0.0;
@@ -44,8 +59,11 @@ class BidirectionalPlanner {
   /// Keeps references to the chain and the task.
   BidirectionalPlanner(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, BidirectionalOptions options);
 
-  /// The joined path from (t_A, q_A) to (t_B, q_B), t_A < t_B; both must realise the task within 1e-6.
-  [[nodiscard]] BidirectionalResult connect(double t_A, const JointVector& q_A, double t_B, const JointVector& q_B);
+  /// The joined path from (t_A, q_A) to (t_B, q_B), t_A < t_B; ends that miss the task by more
+  /// than 1e-6 or are singular are statuses (kEndOffTask, kEndSingular), so are `stop`'s. Throws
+  /// bb::InvalidInput for times out of order or configurations of the wrong size.
+  [[nodiscard]] BidirectionalResult connect(double t_A, const JointVector& q_A, double t_B, const JointVector& q_B,
+                                            const TerminationCondition& stop = {});
   /// Through an intermediate configuration (Sec. 3.5.2): connect A to the via point, then to B.
   [[nodiscard]] BidirectionalResult connect_via(double t_A, const JointVector& q_A, double t_via, const JointVector& q_via,
                                                 double t_B, const JointVector& q_B);

@@ -14,13 +14,33 @@ std::string format(const char* fmt, double a, double b = 0.0, double c = 0.0, do
   std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
   return buf;
 }
+StartProjection failed(StartProjection out, ProjectionStatus status, std::string message) {
+  out.status = status;
+  out.message = std::move(message);
+  return out;
+}
+
 }  // namespace
+
+const char* to_string(ProjectionStatus status) {
+  switch (status) {
+    case ProjectionStatus::kProjected: return "projected";
+    case ProjectionStatus::kGuessOutsideLimits: return "guess outside limits";
+    case ProjectionStatus::kNotConverged: return "not converged";
+    case ProjectionStatus::kStalled: return "stalled";
+    case ProjectionStatus::kLeftLimits: return "left limits";
+    case ProjectionStatus::kTooFar: return "too far";
+  }
+  return "?";
+}
 
 StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t,
                                   const JointVector& q_guess, const ProjectionOptions& options) {
   TaskVector xt;
   task.evaluate(t, xt, nullptr);
-  return project_onto_task_point(chain, task.space(), xt, q_guess, options, "t = " + format("%.6g", t));
+  StartProjection p = project_onto_task_point(chain, task.space(), xt, q_guess, options, "t = " + format("%.6g", t));
+  if (!p.ok()) throw InvalidInput(p.message);
+  return p;
 }
 
 StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
@@ -30,25 +50,27 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
   if (q_guess.size() != n)
     throw InvalidInput("start: expected " + std::to_string(n) + " joint coordinates, got " +
                        std::to_string(q_guess.size()));
+  rikc::check_compatible(chain, space);
+  StartProjection out;
   for (int i = 0; i < n; ++i)
     if (q_guess[i] < chain.lower_limit(i) || q_guess[i] > chain.upper_limit(i))
-      throw InvalidInput("start: " + chain.coordinate_name(i) + " = " + format("%.6g", q_guess[i]) +
-                         " is outside its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
-  rikc::check_compatible(chain, space);
+      return failed(out, ProjectionStatus::kGuessOutsideLimits,
+                    "start: " + chain.coordinate_name(i) + " = " + format("%.6g", q_guess[i]) + " is outside its limits [" +
+                        format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
   TaskVector x, e;
   TaskJacobian J;
   const JointMatrix I = JointMatrix::Identity(n, n);
   WeightedPseudoinverse pinv;
   JointVector q = q_guess, delta;
-  StartProjection out;
   rikc::forward_map(chain, space, q, x, &J);
   rikc::task_difference(space, x, xt, e);
   out.initial_task_error = e.norm();
   for (int it = 0; e.lpNorm<Eigen::Infinity>() > options.task_tolerance; ++it) {
     if (it == options.max_iterations)
-      throw InvalidInput("start: the projection onto the task at " + where + " does not converge (task error " +
-                         format("%.3g", e.norm()) + " after " + std::to_string(it) +
-                         " Newton steps): the task point is unreachable from this start or the start is singular");
+      return failed(out, ProjectionStatus::kNotConverged,
+                    "start: the projection onto the task at " + where + " does not converge (task error " +
+                        format("%.3g", e.norm()) + " after " + std::to_string(it) +
+                        " Newton steps): the task point is unreachable from this start or the start is singular");
     pinv.factor(J, I);
     TaskVector minus_e = -e;
     pinv.solve(minus_e, delta);  // minimum-norm Newton step
@@ -67,8 +89,9 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
       rikc::forward_map(chain, space, q, x, &J);
       rikc::task_difference(space, x, xt, e);
       if (before <= 1e-10) break;
-      throw InvalidInput("start: the projection onto the task at " + where + " stalls at task error " +
-                         format("%.3g", before) + ": the task point is unreachable from this start or the start is singular");
+      return failed(out, ProjectionStatus::kStalled,
+                    "start: the projection onto the task at " + where + " stalls at task error " + format("%.3g", before) +
+                        ": the task point is unreachable from this start or the start is singular");
     }
     q = trial;
     rikc::forward_map(chain, space, q, x, &J);
@@ -80,12 +103,14 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
   out.distance = (q - q_guess).norm();
   for (int i = 0; i < n; ++i)
     if (q[i] < chain.lower_limit(i) || q[i] > chain.upper_limit(i))
-      throw InvalidInput("start: projected onto the task, " + chain.coordinate_name(i) + " = " + format("%.6g", q[i]) +
-                         " leaves its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
+      return failed(out, ProjectionStatus::kLeftLimits,
+                    "start: projected onto the task, " + chain.coordinate_name(i) + " = " + format("%.6g", q[i]) +
+                        " leaves its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
   if (out.distance > options.tolerance)
-    throw InvalidInput("start: the configuration is " + format("%.4g", out.distance) +
-                       " from the task at " + where + " (start.projection_tolerance is " +
-                       format("%.4g", options.tolerance) + "): give a start configuration on or near the task");
+    return failed(out, ProjectionStatus::kTooFar,
+                  "start: the configuration is " + format("%.4g", out.distance) + " from the task at " + where +
+                      " (start.projection_tolerance is " + format("%.4g", options.tolerance) +
+                      "): give a start configuration on or near the task");
   return out;
 }
 

@@ -16,23 +16,40 @@ struct ProjectionOptions {
   int max_iterations = 50;
 };
 
+/// The outcome of a projection. Only kProjected puts q on the task; the others name why not.
+enum class ProjectionStatus {
+  kProjected,
+  kGuessOutsideLimits,  ///< the configuration to project is outside the limits
+  kNotConverged,        ///< no convergence within max_iterations (unreachable point, singular guess)
+  kStalled,             ///< no Newton step decreases the task error
+  kLeftLimits,          ///< the projected configuration is outside the limits
+  kTooFar,              ///< it moved farther than the tolerance
+};
+[[nodiscard]] const char* to_string(ProjectionStatus status);
+
 struct StartProjection {
-  JointVector q;                 ///< the projected configuration, on the task
+  ProjectionStatus status = ProjectionStatus::kProjected;
+  std::string message;           ///< why not kProjected, naming the values ("" when projected)
+  [[nodiscard]] bool ok() const { return status == ProjectionStatus::kProjected; }
+  JointVector q;                 ///< the projected configuration, on the task (when ok())
   double distance = 0.0;         ///< |q - q_guess|
   double initial_task_error = 0; ///< |f(q_guess) - x(t)|
   double task_error = 0;         ///< |f(q) - x(t)| after the projection
   int iterations = 0;
 };
 
-/// The same onto one task point x of a task space (used for seeds of self-motion manifolds).
+/// The same onto one task point x of a task space (seeds of self-motion manifolds, the nodes of a
+/// deformation, joins): every numerical outcome is a status, the message saying why; throws
+/// bb::InvalidInput only for a configuration of the wrong size.
 [[nodiscard]] StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
                                                       const TaskVector& x, const JointVector& q_guess,
                                                       const ProjectionOptions& options = {},
                                                       const std::string& where = "t = 0");
 
-/// Throws bb::InvalidInput when the iteration does not converge (unreachable task point or
-/// singular start), when the projection leaves the limits, or when the distance moved exceeds the
-/// tolerance; each message names the values.
+/// A configuration given by the user (a start or end) onto x(t): throws bb::InvalidInput with the
+/// status's message when the projection is not kProjected (the iteration does not converge: an
+/// unreachable task point or a singular start; the projection leaves the limits; the distance
+/// moved exceeds the tolerance).
 [[nodiscard]] StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                                                 double t, const JointVector& q_guess,
                                                 const ProjectionOptions& options = {});

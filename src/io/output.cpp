@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <fstream>
 #include <random>
@@ -140,11 +142,11 @@ nlohmann::json yaml_to_json(const YAML::Node& node) {
   if (!node || node.IsNull()) return nullptr;
   if (node.IsScalar()) {
     const auto& s = node.Scalar();
-    try {
-      size_t used = 0;
-      const double v = std::stod(s, &used);
-      if (used == s.size() && std::isfinite(v)) return v;
-    } catch (const std::exception&) {
+    if (!s.empty()) {  // a number when the whole scalar is one (strtod: no exception on text)
+      char* end = nullptr;
+      errno = 0;
+      const double v = std::strtod(s.c_str(), &end);
+      if (end == s.c_str() + s.size() && errno != ERANGE && std::isfinite(v)) return v;
     }
     if (s == "true") return true;
     if (s == "false") return false;

@@ -9,7 +9,7 @@
 namespace bb::selfmotion {
 
 std::vector<SelfMotionPath> find_self_motion_paths(SelfMotionTracer& tracer, const TaskVector& x,
-                                                   const ManifoldSearchOptions& options) {
+                                                   const ManifoldSearchOptions& options, const TerminationCondition& stop) {
   const auto& chain = tracer.chain();
   const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
   std::mt19937 rng(options.random_seed);
@@ -17,7 +17,7 @@ std::vector<SelfMotionPath> find_self_motion_paths(SelfMotionTracer& tracer, con
   std::vector<SelfMotionPath> found;
   instant::ProjectionOptions projection;
   projection.tolerance = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < options.seeds; ++k) {
+  for (int k = 0; k < options.seeds && !stop.should_stop(); ++k) {
     JointVector q(n);
     for (int i = 0; i < n; ++i) {
       const double lo = chain.lower_limit(i), hi = chain.upper_limit(i);
@@ -27,21 +27,15 @@ std::vector<SelfMotionPath> find_self_motion_paths(SelfMotionTracer& tracer, con
         q[i] = std::isfinite(lo) && std::isfinite(hi) ? lo + (hi - lo) * unit(rng) : angle(rng);
       }
     }
-    JointVector on_task;
-    try {
-      on_task = instant::project_onto_task_point(chain, tracer.space(), x, q, projection).q;
-    } catch (const InvalidInput&) {
-      continue;  // this seed did not converge, or left the limits
-    }
+    const auto projected = instant::project_onto_task_point(chain, tracer.space(), x, q, projection);
+    if (!projected.ok()) continue;  // this seed did not converge, or left the limits
+    const JointVector& on_task = projected.q;
     bool known = false;
     for (const auto& path : found)
       if (path.project(on_task).distance < options.duplicate_tolerance) known = true;
     if (known) continue;
-    try {
-      found.push_back(tracer.trace(x, on_task));
-    } catch (const InvalidInput&) {
-      continue;  // singular seed
-    }
+    auto traced = tracer.try_trace(x, on_task, nullptr, stop);
+    if (traced.path) found.push_back(std::move(*traced.path));  // else a singular seed
   }
   return found;
 }

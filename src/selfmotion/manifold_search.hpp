@@ -15,8 +15,11 @@ struct ManifoldSearchOptions {
   double duplicate_tolerance = 1e-5;  ///< a seed this close to a found path lies on it
 };
 
-/// Every distinct feasible self-motion path through the projected seeds, in the order found.
+/// Every distinct feasible self-motion path through the projected seeds, in the order found. A seed
+/// whose projection fails or that cannot be traced (singular) is skipped; `stop` ends the search
+/// early with the paths found so far.
 [[nodiscard]] std::vector<SelfMotionPath> find_self_motion_paths(SelfMotionTracer& tracer, const TaskVector& x,
-                                                                 const ManifoldSearchOptions& options = {});
+                                                                 const ManifoldSearchOptions& options = {},
+                                                                 const TerminationCondition& stop = {});
 
 }  // namespace bb::selfmotion

@@ -14,6 +14,7 @@ const char* to_string(StopReason reason) {
     case StopReason::kClosed: return "closed";
     case StopReason::kMaxArcLength: return "max_arc_length";
     case StopReason::kFailed: return "failed";
+    case StopReason::kTerminated: return "terminated";
   }
   return "?";
 }

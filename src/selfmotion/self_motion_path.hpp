@@ -17,6 +17,7 @@ enum class StopReason {
   kClosed,        ///< the path returned to its start: a closed manifold
   kMaxArcLength,  ///< the prescribed arc length was reached
   kFailed,        ///< the tracer could not continue (no step above the minimum converged)
+  kTerminated,    ///< the termination condition stopped the trace here (a partial path)
 };
 [[nodiscard]] const char* to_string(StopReason reason);
 

@@ -166,7 +166,8 @@ SelfMotionTracer::Step SelfMotionTracer::advance(const TaskVector& x, const Join
   return s;
 }
 
-SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0) {
+SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0,
+                                                   const TerminationCondition& stop) {
   const int np = chain_.kinematic_joints();
   Half out;
   out.shift.setZero(q0.size());
@@ -200,6 +201,10 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
   };
 
   for (int step = 0;; ++step) {
+    if (stop.should_stop()) {
+      out.stop.reason = StopReason::kTerminated;
+      break;
+    }
     const double remaining = options_.max_arc_length - psi;
     if (remaining <= 1e-15 || step >= options_.max_steps) {
       out.stop.reason = StopReason::kMaxArcLength;
@@ -328,32 +333,63 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
   return out;
 }
 
-SelfMotionPath SelfMotionTracer::trace(const TaskVector& x, const JointVector& q0, const JointVector* direction) {
+const char* to_string(TraceStatus status) {
+  switch (status) {
+    case TraceStatus::kTraced: return "traced";
+    case TraceStatus::kStartOutsideLimits: return "start outside limits";
+    case TraceStatus::kStartOffTask: return "start off task";
+    case TraceStatus::kStartSingular: return "start singular";
+    case TraceStatus::kTerminated: return "terminated";
+  }
+  return "?";
+}
+
+SelfMotionPath SelfMotionTracer::trace(const TaskVector& x, const JointVector& q0, const JointVector* direction,
+                                       const TerminationCondition& stop) {
+  TraceOutcome r = try_trace(x, q0, direction, stop);
+  if (r.status != TraceStatus::kTraced) throw InvalidInput(r.message);
+  return std::move(*r.path);
+}
+
+TraceOutcome SelfMotionTracer::try_trace(const TaskVector& x, const JointVector& q0, const JointVector* direction,
+                                         const TerminationCondition& stop) {
   const int n = chain_.joint_coordinates(), np = chain_.kinematic_joints();
   if (q0.size() != n)
     throw InvalidInput("selfmotion: expected " + std::to_string(n) + " joint coordinates, got " + std::to_string(q0.size()));
   if (x.size() != space_.dim())
     throw InvalidInput("selfmotion: expected a task point of " + std::to_string(space_.dim()) + " coordinates");
+  TraceOutcome out;
+  auto failed = [&](TraceStatus status, std::string message) {
+    out.status = status;
+    out.message = std::move(message);
+    return out;
+  };
   for (int i = 0; i < n; ++i)
     if (q0[i] < chain_.lower_limit(i) || q0[i] > chain_.upper_limit(i))
-      throw InvalidInput("selfmotion: the start's " + chain_.coordinate_name(i) + " = " + std::to_string(q0[i]) +
-                         " is outside its limits");
+      return failed(TraceStatus::kStartOutsideLimits, "selfmotion: the start's " + chain_.coordinate_name(i) + " = " +
+                                                          std::to_string(q0[i]) + " is outside its limits [" +
+                                                          std::to_string(chain_.lower_limit(i)) + ", " +
+                                                          std::to_string(chain_.upper_limit(i)) + "]");
   JointVector q = q0;
-  if (!correct(x, q)) throw InvalidInput("selfmotion: the start does not converge onto the task point");
+  if (!correct(x, q)) return failed(TraceStatus::kStartOffTask, "selfmotion: the start does not converge onto the task point");
   if ((q - q0).norm() > 1e-6)
-    throw InvalidInput("selfmotion: the start is " + std::to_string((q - q0).norm()) +
-                       " off the task point (project it first)");
+    return failed(TraceStatus::kStartOffTask, "selfmotion: the start is " + std::to_string((q - q0).norm()) +
+                                                  " off the task point (project it first)");
   JointVector t0;
-  if (!tangent(q, direction, t0)) throw InvalidInput("selfmotion: the start is singular (no unique tangent)");
-  Half forward = trace_one(x, q, t0);
+  if (!tangent(q, direction, t0)) return failed(TraceStatus::kStartSingular, "selfmotion: the start is singular (no unique tangent)");
+  Half forward = trace_one(x, q, t0, stop);
+  if (forward.psi.size() < 2 && forward.stop.reason == StopReason::kTerminated)
+    return failed(TraceStatus::kTerminated, "selfmotion: terminated before the first step");
   if (forward.stop.reason == StopReason::kClosed || !options_.both_directions) {
+    if (forward.psi.size() < 2) return failed(TraceStatus::kStartSingular, "selfmotion: no step from the start converges");
     SelfMotionStop start{StopReason::kMaxArcLength, 0.0, -1, false, 0.0};
     if (forward.stop.reason == StopReason::kClosed) start = SelfMotionStop{StopReason::kClosed, 0.0, -1, false, 0.0};
-    return SelfMotionPath(std::move(forward.psi), std::move(forward.q), std::move(forward.dq), start, forward.stop, np,
-                          forward.stop.reason == StopReason::kClosed, forward.shift);
+    out.path.emplace(std::move(forward.psi), std::move(forward.q), std::move(forward.dq), start, forward.stop, np,
+                     forward.stop.reason == StopReason::kClosed, forward.shift);
+    return out;
   }
   const JointVector back_dir = -t0;
-  Half backward = trace_one(x, q, back_dir);
+  Half backward = trace_one(x, q, back_dir, stop);
   std::vector<double> psi;
   std::vector<JointVector> qs, dqs;
   for (size_t i = backward.psi.size(); i-- > 1;) {
@@ -366,9 +402,11 @@ SelfMotionPath SelfMotionTracer::trace(const TaskVector& x, const JointVector& q
     qs.push_back(forward.q[i]);
     dqs.push_back(forward.dq[i]);
   }
+  if (psi.size() < 2) return failed(TraceStatus::kStartSingular, "selfmotion: no step from the start converges");
   SelfMotionStop lower = backward.stop;
   lower.psi = -lower.psi;
-  return SelfMotionPath(std::move(psi), std::move(qs), std::move(dqs), lower, forward.stop, np);
+  out.path.emplace(std::move(psi), std::move(qs), std::move(dqs), lower, forward.stop, np);
+  return out;
 }
 
 }  // namespace bb::selfmotion

@@ -11,8 +11,11 @@
 // a singularity is therefore detected as a local minimum of sigma_min(J) / sigma_max(J) below
 // `singular_tolerance` (or a sign change of the determinant), and the singular configuration is
 // then refined by Gauss-Newton on f(q) = x, J(q)^T u = 0, |u| = 1 to 1e-10.
+#include <optional>
+#include <string>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "instant/dormand_prince.hpp"
 #include "instant/weighted_pseudoinverse.hpp"
 #include "rikc/actuator_map.hpp"
@@ -43,6 +46,22 @@ struct TraceOptions {
   void validate() const;
 };
 
+/// Why a trace could not start (kTraced: it did). Numerical outcomes, not misuse.
+enum class TraceStatus {
+  kTraced,
+  kStartOutsideLimits,  ///< the start configuration is outside the limits
+  kStartOffTask,        ///< the start does not converge onto the task point, or lies more than 1e-6 off it
+  kStartSingular,       ///< no unique tangent at the start (a singular configuration)
+  kTerminated,          ///< the termination condition stopped it before the first step
+};
+[[nodiscard]] const char* to_string(TraceStatus status);
+
+struct TraceOutcome {
+  TraceStatus status = TraceStatus::kTraced;
+  std::string message;                ///< why not traced, naming the values
+  std::optional<SelfMotionPath> path; ///< when traced (its ends may be kTerminated)
+};
+
 class SelfMotionTracer {
  public:
   /// The chain and the task space must fit with one degree of redundancy (n - m = 1).
@@ -50,8 +69,14 @@ class SelfMotionTracer {
 
   /// The self-motion path through q0 (first Newton-corrected onto x) at task point x, forward along
   /// `direction` (or the orientation with det[J W^-1/2; n^T] > 0) and, unless it closes, backward.
-  /// psi = 0 at q0. Throws bb::InvalidInput for a q0 outside the limits or off the task.
-  [[nodiscard]] SelfMotionPath trace(const TaskVector& x, const JointVector& q0, const JointVector* direction = nullptr);
+  /// psi = 0 at q0. A direction that `stop` ends is a partial path with a kTerminated stop. Throws
+  /// bb::InvalidInput only for misuse (sizes); a start that cannot be traced is a status.
+  [[nodiscard]] TraceOutcome try_trace(const TaskVector& x, const JointVector& q0, const JointVector* direction = nullptr,
+                                       const TerminationCondition& stop = {});
+  /// The same for a start given by the caller as on the task: throws bb::InvalidInput with the
+  /// status's message when it cannot be traced (outside the limits, off the task, singular).
+  [[nodiscard]] SelfMotionPath trace(const TaskVector& x, const JointVector& q0, const JointVector* direction = nullptr,
+                                     const TerminationCondition& stop = {});
 
   /// The unit-W-speed tangent at q, oriented along ref (or det > 0 without ref); test receives
   /// det[J W^-1/2; n^T] for that orientation. False where J W^-1/2 has rank < m.
@@ -80,7 +105,7 @@ class SelfMotionTracer {
     double test = 0.0;
     bool ok = false;
   };
-  Half trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0);
+  Half trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0, const TerminationCondition& stop);
   Step advance(const TaskVector& x, const JointVector& q, const JointVector& ref, double h, double* err_norm);
   double limit_violation(const JointVector& q, int* coordinate, bool* upper) const;
 

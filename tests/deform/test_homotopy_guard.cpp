@@ -62,7 +62,7 @@ TEST(HomotopyGuard, ReducedDeformationKeepsTheClassOfAPathGrazingABifurcation) {
   d.boundary = PathBoundary::kFree;
   d.max_refinements = 0;
   const DeformOutcome reduced = deform_path(chain, task, initial, d);
-  EXPECT_TRUE(reduced.converged) << reduced.status;
+  EXPECT_TRUE(reduced.converged) << reduced.message;
   EXPECT_GT(reduced.path.back().q[1] * initial_elbow, 0.0) << "the reduced deformation changed the elbow: a class jump";
   EXPECT_LE(reduced.cost, reduced.cost_initial);
   EXPECT_TRUE(reduced.stayed_in_class);

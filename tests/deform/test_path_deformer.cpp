@@ -46,7 +46,7 @@ TEST(PathDeformer, FreeEndsDeformTheInstantaneousPathAndMeetTheTaskErrorThreshol
   DeformOptions o;
   o.boundary = PathBoundary::kFree;
   const DeformOutcome free_ends = deform_path(chain, task, initial.samples, o);
-  EXPECT_TRUE(free_ends.converged) << free_ends.status;
+  EXPECT_TRUE(free_ends.converged) << free_ends.message;
   EXPECT_LE(free_ends.cost, free_ends.cost_initial);
   EXPECT_LE(free_ends.task_error, o.task_error_threshold);
   EXPECT_LT(free_ends.max_task_error, 1e-4);
@@ -76,7 +76,7 @@ TEST(PathDeformer, OneFixedEndStaysAndTheOtherMoves) {
   for (int i = 0; i < 4; ++i) {
     o.boundary = order[i];
     const DeformOutcome r = deform_path(chain, task, initial.samples, o);
-    ASSERT_TRUE(r.converged) << to_string(order[i]) << ": " << r.status;
+    ASSERT_TRUE(r.converged) << to_string(order[i]) << ": " << r.message;
     cost[i] = r.cost;
     const double start_moved = (r.path.front().q - initial.samples.front().q).norm();
     const double end_moved = (r.path.back().q - initial.samples.back().q).norm();
@@ -99,7 +99,7 @@ TEST(PathDeformer, NloptFindsTheSameOptimumAsIpopt) {
   const DeformOutcome a = deform_path(chain, task, initial.samples, o);
   o.optimizer = Optimizer::kNloptLbfgs;
   const DeformOutcome b = deform_path(chain, task, initial.samples, o);
-  EXPECT_TRUE(b.converged) << b.status;
+  EXPECT_TRUE(b.converged) << b.message;
   EXPECT_NEAR(a.cost, b.cost, 1e-6 * a.cost);  // both stop at their tolerance on the same smooth problem
 }
 
@@ -174,7 +174,7 @@ TEST(PathDeformer, PeriodicEndsOnACyclicTask) {
   o.boundary = PathBoundary::kPeriodic;
   o.nodes = 25;
   const DeformOutcome r = deform_path(chain, task, initial.samples, o);
-  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_TRUE(r.converged) << r.message;
   EXPECT_LE(r.cost, r.cost_initial);
   const auto& first = r.path.front();
   const auto& last = r.path.back();
@@ -209,7 +209,7 @@ TEST(PathDeformer, PeriodicCrankOfTheThreeRVsa) {
   o.nodes = 25;
   o.arc_half_width = 0.5;
   const DeformOutcome r = deform_path(chain, task, initial.samples, o);
-  EXPECT_TRUE(r.converged) << r.status;
+  EXPECT_TRUE(r.converged) << r.message;
   EXPECT_LE(r.cost, r.cost_initial);
   EXPECT_LT((r.path.back().q - r.path.front().q).norm(), 1e-9);
   EXPECT_LE(r.task_error, o.task_error_threshold);

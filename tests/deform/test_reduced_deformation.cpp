@@ -49,7 +49,9 @@ JointVector on_initial_path(const QuarterTurnCase& s, double t) {
   const JointVector guess = (1 - a) * samples[i - 1].q + a * samples[i].q;
   TaskVector x;
   s.task.evaluate(t, x);
-  return instant::project_onto_task_point(s.chain, s.task.space(), x, guess, {.tolerance = 1e-2}).q;
+  const auto p = instant::project_onto_task_point(s.chain, s.task.space(), x, guess, {.tolerance = 1e-2});
+  EXPECT_TRUE(p.ok()) << p.message;
+  return p.q;
 }
 
 ReducedDeformation make_problem(const QuarterTurnCase& s, int k, PathBoundary boundary, double arc) {

@@ -336,7 +336,7 @@ TEST_F(PeriodicCircle, TheOptimumIsLocallyOptimalInTheTasksOwnTime) {
   deform::DeformOptions d = task_->config.deform;
   ASSERT_EQ(d.boundary, deform::PathBoundary::kPeriodic);
   const auto again = deform::deform_path(*task_->config.chain, *task_->config.task, result_->best_path, d);
-  ASSERT_TRUE(again.converged) << again.status;
+  ASSERT_TRUE(again.converged) << again.message;
   EXPECT_TRUE(again.stayed_in_class);
   EXPECT_LE(again.task_error, d.task_error_threshold);
   // other nodes, the same optimum: within the solver's optimum_tolerance (1e-3), which covers the
