@@ -1,6 +1,7 @@
 add_executable(bbplan
   bbplan.cpp
   cli_common.cpp
+  run_control.cpp
   self_motion_output.cpp
   command_instantaneous.cpp
   command_eval.cpp

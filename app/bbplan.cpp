@@ -75,10 +75,13 @@ int main(int argc, char** argv) {
   ms->add_option("config", config_path, "YAML config")->required();
   ms->add_option("--seeds", ms_seeds, "equally spaced starts on the start self-motion (default multistart.seeds: 1000)");
   ms->add_option("--out", out_dir, "output folder for summary.json and best_path.csv")->required();
+  ms->add_option("--time-budget", budget, "seconds (default multistart.time_budget: none)");
   ms->add_flag("--quiet", quiet, "no progress on stderr");
   auto* dp = app.add_subcommand("dp", "the dynamic-programming baseline over a (t, self-motion) grid, then deformed");
   dp->add_option("config", config_path, "YAML config (its dp section)")->required();
   dp->add_option("--out", out_dir, "output folder for summary.json, grid_path.csv and best_path.csv")->required();
+  dp->add_option("--time-budget", budget, "seconds (default: none)");
+  dp->add_flag("--quiet", quiet, "no progress on stderr");
 
   try {
     app.parse(argc, argv);
@@ -95,8 +98,8 @@ int main(int argc, char** argv) {
     if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir);
     if (*rm) return bb::app::run_roadmap(config_path, out_dir);
     if (*solve) return bb::app::run_solve(config_path, out_dir, budget, quiet);
-    if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, quiet);
-    if (*dp) return bb::app::run_dp(config_path, out_dir);
+    if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, budget, quiet);
+    if (*dp) return bb::app::run_dp(config_path, out_dir, budget, quiet);
   } catch (const bb::InvalidInput& e) {
     std::fprintf(stderr, "bbplan: error: %s\n", e.what());
     return 2;

@@ -8,6 +8,7 @@
 #include "global/dynamic_programming.hpp"
 #include "global/multistart.hpp"
 #include "cli_common.hpp"
+#include "run_control.hpp"
 #include "commands.hpp"
 #include "rikc/actuator_map.hpp"
 #include "arms/arm_factory.hpp"
@@ -101,12 +102,11 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
   const io::Config config = io::load_config(config_path);
   const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   global::SolveOptions o = io::bb_options_with_ends(config);
-  if (time_budget) o.time_budget = *time_budget;
-  o.progress = !quiet;
-  const global::SolveResult r = global::solve(*config.chain, *config.task, *model, o);
-  if (!std::isfinite(r.best_cost))
-    throw InvalidInput("solve: no complete path was found (" + std::to_string(r.initial_path_failures) +
-                       " initial paths failed, " + std::to_string(r.deformed_classes) + " classes tried; " + r.stop_reason + ")");
+  if (time_budget) {
+    if (!(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
+    o.time_budget = *time_budget;
+  }
+  const global::SolveResult r = global::solve(*config.chain, *config.task, *model, o, command_line_control(std::nullopt, quiet));
   nlohmann::json optima = nlohmann::json::array(), subtasks = nlohmann::json::array();
   for (const auto& l : r.local_optima)
     optima.push_back({{"route", l.route}, {"edges", l.edges}, {"cost", l.cost}, {"lower_bound", l.lower_bound}});
@@ -117,7 +117,7 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
   for (const auto& u : r.unsearched) unsearched.push_back({{"route", u.route}, {"lower_bound", u.lower_bound}, {"reason", u.reason}});
   const auto& st = r.subtask_stats;
   nlohmann::json summary{
-      {"best_cost", r.best_cost},
+      {"best_cost", finite_or_null(r.best_cost)},
       {"best_route", r.best_route},
       {"boundary", deform::to_string(o.deform.boundary)},
       {"time_shift", r.time_shift},
@@ -139,7 +139,8 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"certified", r.certified},
       {"lower_bound_without_left", finite_or_null(r.lower_bound_without_left)},
       {"certified_without_left", r.certified_without_left},
-      {"stop_reason", r.stop_reason},
+      {"stop_reason", global::to_string(r.stop)},
+      {"terminated_in", r.terminated_in},
       {"local_optima", optima},
       {"subtasks", subtasks},
       {"subtask_search", {{"attempts", st.attempts}, {"seeds", st.seeds}, {"cycles", st.cycles},
@@ -159,20 +160,28 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
                r.deformed_classes, r.gap,
                r.certified ? " (certified)" : r.certified_without_left ? " (certified without the classes every deformation left)" : "",
                r.seconds.total, out_dir.c_str());
+  if (!std::isfinite(r.best_cost)) {  // an outcome, not bad input: the summary says what was tried
+    std::fprintf(stderr, "bbplan: solve: no complete path was found (%ld initial paths failed, %ld classes tried; %s)\n",
+                 r.initial_path_failures, r.deformed_classes, global::to_string(r.stop));
+    return 3;
+  }
   return 0;
 }
 
-int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds, bool quiet) {
+int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds,
+                   std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
   const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   global::MultistartOptions ms = config.multistart;
   if (seeds) ms.seeds = *seeds;
-  ms.progress = !quiet;
-  const auto r = global::multistart(*config.chain, *config.task, *model, config.bb, ms);
-  if (!std::isfinite(r.best_cost)) throw InvalidInput("multistart: no seed gave a complete deformed path");
+  if (time_budget) {
+    if (!(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
+    ms.time_budget = *time_budget;
+  }
+  const auto r = global::multistart(*config.chain, *config.task, *model, config.bb, ms, command_line_control(std::nullopt, quiet));
   nlohmann::json optima = nlohmann::json::array();
   for (const auto& o : r.distinct_optima) optima.push_back({{"route", o.route}, {"cost", o.cost}, {"seeds", o.seeds}});
-  nlohmann::json summary{{"best_cost", r.best_cost},
+  nlohmann::json summary{{"best_cost", finite_or_null(r.best_cost)},
                          {"best_route", r.best_route},
                          {"distinct_optima", optima},
                          {"costs", r.costs},
@@ -181,24 +190,31 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
                          {"deformed", r.deformed},
                          {"initial_cost_min", finite_or_null(r.initial_cost_min)},
                          {"initial_cost_max", r.initial_cost_max},
-                         {"stop_reason", r.stop_reason},
+                         {"stop_reason", r.stop_reason()},
                          {"seconds", {{"roadmap", r.seconds_roadmap}, {"instantaneous", r.seconds_instantaneous},
                                       {"deformation", r.seconds_deformation}, {"total", r.seconds_total}}}};
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"best_path.csv", csv(config, r.best_path)}});
   std::fprintf(stderr, "bbplan: multistart: %d seeds, %zu distinct optima, best cost %.6g, %.1f s -> %s\n", r.seeds,
                r.distinct_optima.size(), r.best_cost, r.seconds_total, out_dir.c_str());
+  if (!std::isfinite(r.best_cost)) {  // an outcome, not bad input
+    std::fprintf(stderr, "bbplan: multistart: no seed gave a complete deformed path (%s)\n", r.stop_reason());
+    return 3;
+  }
   return 0;
 }
 
-int run_dp(const std::string& config_path, const std::string& out_dir) {
+int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
   const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
-  const auto r = global::dynamic_programming(*config.chain, *config.task, *model, config.bb, config.dp);
-  if (!r.deformed) throw InvalidInput("dp: the deformation of the best grid path did not converge");
-  nlohmann::json summary{{"best_cost", r.cost},
-                         {"grid_cost", r.grid_cost},
-                         {"costs", {{"grid", r.grid_cost}, {"deformed", r.cost}}},
+  if (time_budget && !(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
+  const auto r = global::dynamic_programming(*config.chain, *config.task, *model, config.bb, config.dp,
+                                             command_line_control(time_budget, quiet));
+  nlohmann::json summary{{"best_cost", finite_or_null(r.cost)},
+                         {"grid_cost", finite_or_null(r.grid_cost)},
+                         {"costs", {{"grid", finite_or_null(r.grid_cost)}, {"deformed", finite_or_null(r.cost)}}},
+                         {"deformed", r.deformed},
+                         {"terminated", r.terminated},
                          {"route", r.route},
                          {"states", r.states},
                          {"times", config.dp.times},
@@ -207,8 +223,13 @@ int run_dp(const std::string& config_path, const std::string& out_dir) {
                                       {"total", r.seconds_total}}}};
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"grid_path.csv", csv(config, r.grid_path)}, {"best_path.csv", csv(config, r.path)}});
-  std::fprintf(stderr, "bbplan: dp: grid cost %.6g, deformed %.6g, %ld states, %.1f s -> %s\n", r.grid_cost, r.cost, r.states,
-               r.seconds_total, out_dir.c_str());
+  std::fprintf(stderr, "bbplan: dp: grid cost %.6g, deformed %.6g, %ld states, %.1f s%s -> %s\n", r.grid_cost, r.cost, r.states,
+               r.seconds_total, r.terminated ? " (terminated)" : "", out_dir.c_str());
+  if (!r.deformed) {  // an outcome, not bad input
+    std::fprintf(stderr, "bbplan: dp: %s\n", r.terminated ? "terminated before the deformed path was complete"
+                                                           : "the deformation of the best grid path did not converge");
+    return 3;
+  }
   return 0;
 }
 

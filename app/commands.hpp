@@ -1,5 +1,6 @@
 #pragma once
-// The bbplan commands. Each returns the process exit code; bad input throws bb::InvalidInput.
+// The bbplan commands. Each returns the process exit code (0: done; 3: no path found, which the
+// summary records); bad input throws bb::InvalidInput (exit 2).
 #include <optional>
 #include <string>
 
@@ -17,7 +18,8 @@ int run_boundary(const std::string& config_path, const std::string& out_dir, std
 
 int run_roadmap(const std::string& config_path, const std::string& out_dir);
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet);
-int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds, bool quiet);
-int run_dp(const std::string& config_path, const std::string& out_dir);
+int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds,
+                   std::optional<double> time_budget, bool quiet);
+int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet);
 
 }  // namespace bb::app

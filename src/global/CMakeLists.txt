@@ -5,6 +5,7 @@ add_library(bbplan_global
   route_search.cpp
   route_joiner.cpp
   window_bounds.cpp
+  boundary_task.cpp
   solver.cpp
   multistart.cpp
   dynamic_programming.cpp

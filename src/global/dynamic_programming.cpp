@@ -20,7 +20,8 @@ void DpOptions::validate() const {
 }
 
 DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                             const roadmap::BifurcationModel& model, const SolveOptions& options, const DpOptions& dp) {
+                             const roadmap::BifurcationModel& model, const SolveOptions& options, const DpOptions& dp,
+                             const RunControl& control) {
   options.validate();
   if (options.deform.boundary != deform::PathBoundary::kFree)
     throw InvalidInput(std::string("deform.boundary: the dynamic-programming baseline supports free task ends, not ") +
@@ -34,17 +35,26 @@ DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskMan
   selfmotion::SelfMotionTracer tracer(chain, task.space(), trace);
   // the grid
   std::vector<std::vector<JointVector>> grid(static_cast<size_t>(dp.times));
+  auto finish_stopped = [&] {
+    out.terminated = true;
+    out.seconds_total = since(t_start);
+    return out;
+  };
   for (int i = 0; i < dp.times; ++i) {
+    if (control.stop.should_stop()) return finish_stopped();
+    if (i % 20 == 0) control.report({"dp", "grid", "self-motion manifolds at each time", static_cast<double>(i),
+                                     static_cast<double>(dp.times), since(t_start)});
     const double t = static_cast<double>(i) / (dp.times - 1);
     TaskVector x;
     task.evaluate(t, x);
     selfmotion::ManifoldSearchOptions so;
     so.seeds = dp.search_seeds;
-    for (const auto& p : selfmotion::find_self_motion_paths(tracer, x, so)) {
+    for (const auto& p : selfmotion::find_self_motion_paths(tracer, x, so, control.stop)) {
       const int n = std::max(4, static_cast<int>(std::ceil(p.length() / dp.spacing)));
       for (int m = 0; m < (p.closed() ? n : n + 1); ++m)
         grid[static_cast<size_t>(i)].push_back(p.configuration(p.lower_bound() + p.length() * m / n));
     }
+    if (control.stop.should_stop()) return finish_stopped();  // a search cut short: no verdict on it
     if (grid[static_cast<size_t>(i)].empty())
       throw InvalidInput("dp: no self-motion found at t = " + std::to_string(t) + " (raise dp.search_seeds)");
     out.states += static_cast<long>(grid[static_cast<size_t>(i)].size());
@@ -60,6 +70,7 @@ DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskMan
   JointMatrix W;
   JointVector d;
   for (int i = 1; i < dp.times; ++i) {
+    if (control.stop.should_stop()) return finish_stopped();
     const auto& prev = grid[static_cast<size_t>(i - 1)];
     const auto& cur = grid[static_cast<size_t>(i)];
     auto& v = value[static_cast<size_t>(i)];
@@ -105,9 +116,14 @@ DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskMan
   const auto t_def = Clock::now();
   roadmap::RoadmapOptions ro = options.roadmap;
   ro.criterion = options.deform.criterion;
-  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
+  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro, control.stop);
+  if (!roadmap.complete) return finish_stopped();
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
-  const auto r = deform::deform_path(chain, task, out.grid_path, complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask));
+  control.report({"dp", "deformation", "the grid path (grid cost " + std::to_string(out.grid_cost) + ")", 0.0,
+                  std::numeric_limits<double>::quiet_NaN(), since(t_start)});
+  const auto r = deform::deform_path(chain, task, out.grid_path,
+                                     complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask), control.stop);
+  out.terminated = r.status == deform::DeformStatus::kTerminated;
   out.deformed = r.converged;
   if (r.converged) {
     out.cost = r.cost;

@@ -9,6 +9,7 @@
 #include <limits>
 #include <string>
 
+#include "core/run_control.hpp"
 #include "global/solver.hpp"
 
 namespace bb::global {
@@ -28,11 +29,14 @@ struct DpResult {
   std::string route;   ///< of the deformed path ("" when not a roadmap route)
   Samples grid_path, path;
   long states = 0;     ///< grid samples, all times
+  /// The termination condition ended it: in the grid or the DP (no grid path), or in the deformation
+  /// (the grid path stands, `deformed` false)
+  bool terminated = false;
   double seconds_grid = 0, seconds_dp = 0, seconds_deformation = 0, seconds_total = 0;
 };
 
 [[nodiscard]] DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                                            const roadmap::BifurcationModel& model, const SolveOptions& options,
-                                           const DpOptions& dp);
+                                           const DpOptions& dp, const RunControl& control = {});
 
 }  // namespace bb::global

@@ -45,6 +45,9 @@ class GlobalProblem {
   [[nodiscard]] std::string route_text(const std::vector<RoadmapEdge>& route) const;
 
   selfmotion::SelfMotionTracer tracer;  ///< for orientations and self-motion paths (not thread-safe)
+  /// The solve's termination condition: every deformation and connection of its steps polls it, so
+  /// a budget ends the solve inside the step it is in (their results then count as not converged).
+  TerminationCondition stop;
 };
 
 }  // namespace bb::global

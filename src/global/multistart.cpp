@@ -17,17 +17,24 @@ void MultistartOptions::validate() const {
 }
 
 MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                            const roadmap::BifurcationModel& model, const SolveOptions& options, const MultistartOptions& ms) {
+                            const roadmap::BifurcationModel& model, const SolveOptions& options, const MultistartOptions& ms,
+                            const RunControl& control) {
   options.validate();
   if (options.deform.boundary != deform::PathBoundary::kFree)
     throw InvalidInput(std::string("deform.boundary: the multi-start baseline supports free task ends, not ") +
                        deform::to_string(options.deform.boundary) + " (bbplan solve handles all of them)");
   ms.validate();
   const auto t_start = Clock::now();
+  const TerminationCondition stop = control.stop.within(ms.time_budget);
   MultistartResult out;
   roadmap::RoadmapOptions ro = options.roadmap;
   ro.criterion = options.deform.criterion;
-  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro);
+  const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro, stop);
+  if (!roadmap.complete) {
+    out.terminated = true;
+    out.seconds_roadmap = out.seconds_total = since(t_start);
+    return out;
+  }
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
   const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask);
   out.seconds_roadmap = since(t_start);
@@ -35,10 +42,9 @@ MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskMani
   const auto& starts = roadmap.node_paths.front();
   double total = 0.0;
   for (const auto& p : starts) total += p.length();
-  out.stop_reason = "all seeds";
   for (int i = 0; i < ms.seeds; ++i) {
-    if (since(t_start) > ms.time_budget) {
-      out.stop_reason = "time budget";
+    if (stop.should_stop()) {
+      out.terminated = true;
       break;
     }
     ++out.seeds;
@@ -57,8 +63,9 @@ MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskMani
     out.initial_cost_min = std::min(out.initial_cost_min, r.cost);
     out.initial_cost_max = std::max(out.initial_cost_max, r.cost);
     const auto td = Clock::now();
-    const deform::DeformOutcome d = deform::deform_path(chain, task, r.samples, complete);
+    const deform::DeformOutcome d = deform::deform_path(chain, task, r.samples, complete, stop);
     out.seconds_deformation += since(td);
+    if (d.status == deform::DeformStatus::kTerminated) out.terminated = true;
     if (!d.converged) continue;
     ++out.deformed;
     out.costs.push_back(d.cost);
@@ -74,9 +81,11 @@ MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskMani
       out.best_path = d.path;
       out.best_route = text;
     }
-    if (ms.progress && (i + 1) % 50 == 0)
-      std::fprintf(stderr, "bbplan multistart: [%7.1f s] %d/%d seeds, %zu distinct optima, best cost %.6g\n", since(t_start),
-                   i + 1, ms.seeds, out.distinct_optima.size(), out.best_cost);
+    if ((i + 1) % 50 == 0) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%zu distinct optima, best cost %.6g", out.distinct_optima.size(), out.best_cost);
+      control.report({"multistart", "seeds", line, static_cast<double>(i + 1), static_cast<double>(ms.seeds), since(t_start)});
+    }
   }
   std::sort(out.distinct_optima.begin(), out.distinct_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
   out.seconds_total = since(t_start);

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/run_control.hpp"
 #include "global/solver.hpp"
 
 namespace bb::global {
@@ -15,7 +16,6 @@ struct MultistartOptions {
   int seeds = 1000;
   double optimum_tolerance = 1e-3;  ///< relative cost difference of two optima in one class (the deformation's discretisation moves costs by ~1e-4)
   double time_budget = std::numeric_limits<double>::infinity();
-  bool progress = false;
   void validate() const;
 };
 
@@ -37,12 +37,15 @@ struct MultistartResult {
   std::vector<double> costs;    ///< the deformed cost of every converged seed, in seed order
   std::vector<MultistartOptimum> distinct_optima;  ///< increasing cost
   double seconds_roadmap = 0, seconds_instantaneous = 0, seconds_deformation = 0, seconds_total = 0;
-  std::string stop_reason;
+  bool terminated = false;      ///< the time budget or the termination condition ended it before every seed ran
+  [[nodiscard]] const char* stop_reason() const { return terminated ? "time budget" : "all seeds"; }
 };
 
-/// roadmap: its nodes at t = 0 give the start manifolds, its routes the classes.
+/// roadmap: its nodes at t = 0 give the start manifolds, its routes the classes. control.stop (with
+/// ms.time_budget) ends it after the seeds done so far (their deformations stop with it);
+/// control.progress hears of every 50th seed.
 [[nodiscard]] MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                                           const roadmap::BifurcationModel& model, const SolveOptions& options,
-                                          const MultistartOptions& ms);
+                                          const MultistartOptions& ms, const RunControl& control = {});
 
 }  // namespace bb::global

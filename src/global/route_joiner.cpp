@@ -126,8 +126,7 @@ std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& 
   return path;
 }
 
-std::optional<Samples> RouteJoiner::build(const std::vector<RoadmapEdge>& route, int parity, int variant) {
-  unavailable_ = false;
+BuiltPath RouteJoiner::build(const std::vector<RoadmapEdge>& route, int parity, int variant) {
   const int K = p_.subtasks();
   std::vector<const SubtaskClassData*> c(static_cast<size_t>(K));
   for (int k = 0; k < K; ++k) c[static_cast<size_t>(k)] = &data(k, route[static_cast<size_t>(k)]);
@@ -138,8 +137,7 @@ std::optional<Samples> RouteJoiner::build(const std::vector<RoadmapEdge>& route,
     for (int k = 0; k < K; ++k)
       if (used(k) && c[static_cast<size_t>(k)]->optima.size() > 1 && ++seen == variant) choice[static_cast<size_t>(k)] = 1;
     if (seen < variant) {
-      unavailable_ = true;
-      return std::nullopt;
+      return {JoinStatus::kNoSuchVariant, std::nullopt};
     }
   }
   Samples path;
@@ -149,7 +147,7 @@ std::optional<Samples> RouteJoiner::build(const std::vector<RoadmapEdge>& route,
       Samples seg = d.optima[choice[static_cast<size_t>(k)]].path;
       if (!path.empty()) {
         lift_path_near(seg, path.back().q, p_.angles());
-        if ((seg.front().q - path.back().q).norm() > 1e-6) return std::nullopt;
+        if ((seg.front().q - path.back().q).norm() > 1e-6) return {};
       }
       append(path, seg);
       continue;
@@ -180,10 +178,10 @@ std::optional<Samples> RouteJoiner::build(const std::vector<RoadmapEdge>& route,
       seg = sweep_subtask(p_, k, path.back().q, target, d.key.crossings);  // an inner sub-task: coregular at both ends
       if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
     }
-    if (!seg) return std::nullopt;
+    if (!seg) return {};
     append(path, *seg);
   }
-  return path;
+  return {JoinStatus::kJoined, std::move(path)};
 }
 
 }  // namespace bb::global

@@ -9,6 +9,13 @@
 
 namespace bb::global {
 
+/// Step 4's outcome: a path, a failure, or no such variant to build.
+enum class JoinStatus { kJoined, kFailed, kNoSuchVariant };
+struct BuiltPath {
+  JoinStatus status = JoinStatus::kFailed;
+  std::optional<Samples> path;  ///< when kJoined
+};
+
 class RouteJoiner {
  public:
   /// classes[k]: Step 3's data of sub-task k. Keeps references; they must outlive the joiner.
@@ -38,9 +45,8 @@ class RouteJoiner {
 
   /// Step 4 as the thesis states it: the optima of sub-tasks k = parity, parity + 2, ... joined
   /// within the route's classes; `variant` > 0 takes the second-best optimum of the variant-th
-  /// used sub-task that has one (unavailable() tells when there is no such variant).
-  [[nodiscard]] std::optional<Samples> build(const std::vector<RoadmapEdge>& route, int parity, int variant);
-  [[nodiscard]] bool unavailable() const { return unavailable_; }
+  /// used sub-task that has one (kNoSuchVariant when there is none).
+  [[nodiscard]] BuiltPath build(const std::vector<RoadmapEdge>& route, int parity, int variant);
 
   /// Periodic ends (Sec. 3.5.3: "connect the terminal point of q_C to the starting point of q_A"):
   /// the path made cyclic, q(1) = q(0) up to whole turns, by a bi-directional join over the last
@@ -54,7 +60,6 @@ class RouteJoiner {
   [[nodiscard]] std::optional<JointVector> on_task(const Samples& path, double t) const;
   GlobalProblem& p_;
   const std::vector<std::vector<SubtaskClassData>>& classes_;
-  bool unavailable_ = false;
 };
 
 }  // namespace bb::global

@@ -18,56 +18,11 @@
 #include <string>
 #include <vector>
 
-#include "global/subtask_classes.hpp"
+#include "core/run_control.hpp"
+#include "global/boundary_task.hpp"
+#include "global/solve_options.hpp"
 
 namespace bb::global {
-
-struct SolveOptions {
-  roadmap::RoadmapOptions roadmap;
-  SubtaskSearchOptions subtask;
-  deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
-  int complete_nodes_per_subtask = 12;   ///< Step 5 nodes in each sub-task, at least (Sec. 3.6 step 1)
-  int initial_paths_per_class = 1;       ///< Step 5 initial paths per route: every optimum rejoined, then Step 4's joins (parities, second-best optima)
-  /// Further initial paths (the next variants) for a route none of whose deformations converged in
-  /// its class yet, before it counts as unsearched (classes that wrap in a short sub-task next to a
-  /// fixed end often leave their class from the first)
-  int retry_initial_paths = 3;
-  double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
-  double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join
-  double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
-  long max_deformed_classes = 0;         ///< 0: no limit
-  /// Before Step 5, deform the instantaneous paths from this many equally spaced start configurations
-  /// and use the best as the first upper bound (0: start from the cheapest route, as the thesis)
-  int prime_upper_bound = 4;
-  bool cull = true;                      ///< false: deform every class (all local optima of a small task)
-  /// Sub-tasks per window of the window bounds (global/window_bounds.hpp, our addition) that cull the
-  /// routes taken from the queue; 1: the sub-task bounds alone (the thesis)
-  int bound_window = 3;
-  long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
-  bool progress = false;                 ///< report on stderr
-  double progress_interval = 2.0;        ///< seconds between reports
-  /// The configurations of fixed ends (deform.boundary fixed, fixed_start or fixed_end), on the
-  /// task's start and end points.
-  std::optional<JointVector> fixed_start, fixed_end;
-  void validate() const;
-};
-
-/// The task and the roadmap options of a solve with options.deform.boundary: periodic ends shift
-/// a cyclic task to start on its first coregular value (the shift is that time) and close the
-/// roadmap; fixed ends add their configurations. Throws bb::InvalidInput for a task that cannot
-/// have those ends (periodic: not a cycle, or no coregular value; fixed: a configuration missing).
-struct BoundaryTask {
-  rikc::TaskManipulationPath task;
-  roadmap::RoadmapOptions roadmap;
-  double shift = 0.0;  ///< task time of the shifted task's t = 0
-};
-[[nodiscard]] BoundaryTask boundary_task(const rikc::TaskManipulationPath& task, const roadmap::BifurcationModel& model,
-                                         const SolveOptions& options);
-/// A cyclic path of the shifted task (time tau, q(1) = q(0) up to whole turns) back in the task's
-/// own time t = tau + shift modulo 1, in increasing t, the part moved across t = 1 = 0 lifted by
-/// the whole turns; t = 0 and 1 are samples, projected onto the task.
-[[nodiscard]] Samples unshift(const Samples& path, double shift, const rikc::PlanarChain& chain,
-                              const rikc::TaskManipulationPath& task);
 
 struct LocalOptimum {
   std::string route;        ///< GlobalProblem::route_text
@@ -91,7 +46,20 @@ struct StepSeconds {
   double roadmap = 0, seeds = 0, subtask_deformation = 0, window_bounds = 0, join = 0, deformation = 0, total = 0;
 };
 
+/// Why a solve ended.
+enum class SolveStop {
+  kCulled,              ///< every class left has a lower bound at or above the best cost
+  kExhausted,           ///< every class was taken from the queue
+  kTerminated,          ///< the time budget or the caller's termination condition: a partial result
+  kMaxDeformedClasses,  ///< bb.max_deformed_classes
+};
+/// The stop as summary.json's stop_reason writes it.
+[[nodiscard]] const char* to_string(SolveStop stop);
+
 struct SolveResult {
+  SolveStop stop = SolveStop::kCulled;
+  /// Where the solve stopped when terminated ("step 1", "steps 2-3", "step 5"); "" otherwise.
+  std::string terminated_in;
   double best_cost = std::numeric_limits<double>::infinity();
   /// Periodic ends: the time of the task where the shifted task the roadmap was built on starts;
   /// sub-task times and routes are the shifted task's, paths are in the task's own time.
@@ -127,7 +95,6 @@ struct SolveResult {
   /// conditions"). Weaker than `certified`: it takes the deformations' exits as that evidence.
   double lower_bound_without_left = std::numeric_limits<double>::infinity();
   bool certified_without_left = false;
-  std::string stop_reason;
   std::vector<LocalOptimum> local_optima;        ///< distinct, increasing cost
   std::vector<SubtaskReport> subtasks;
   SubtaskSearchStats subtask_stats;
@@ -135,9 +102,13 @@ struct SolveResult {
 };
 
 /// Throws bb::InvalidInput for options out of range, ends the task cannot have (boundary_task), and
-/// whatever the roadmap cannot handle.
+/// whatever the roadmap cannot handle. control.stop (with options.time_budget) ends it early with a
+/// labelled partial result (stop kTerminated: the best path so far and the bounds as they are; the
+/// certificate only if it holds); control.progress receives one event per sub-task of Steps 2-3,
+/// the priming, and Step 5 every progress_interval seconds.
 [[nodiscard]] SolveResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                             const roadmap::BifurcationModel& model, const SolveOptions& options = {});
+                                const roadmap::BifurcationModel& model, const SolveOptions& options = {},
+                                const RunControl& control = {});
 
 /// The deformation options for complete paths (shared with the baselines): node times uniform
 /// within each sub-task, the coregular times among them, at least nodes_per_subtask per sub-task

@@ -244,7 +244,7 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
   d.required_times.clear();
   auto deform_seed = [&](SubtaskClassData& c, const Samples& seed) {
     ++stats.deformations;
-    const deform::DeformOutcome r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d);
+    const deform::DeformOutcome r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d, problem.stop);
     if (!r.converged) {
       ++stats.not_converged;
       return;

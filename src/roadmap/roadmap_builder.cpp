@@ -91,7 +91,7 @@ int nearest_node(const Roadmap& roadmap, int layer, const JointVector& q, double
 }
 
 Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                      const BifurcationModel& model, const RoadmapOptions& options) {
+                      const BifurcationModel& model, const RoadmapOptions& options, const TerminationCondition& stop) {
   options.validate();
   Roadmap out;
   out.fixed_start = options.fixed_start;
@@ -149,6 +149,10 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
 
   // nodes: bifurcation branches at coregular layers, regular manifolds at free task ends
   for (int layer = 0; layer <= K; ++layer) {
+    if (stop.should_stop()) {
+      out.complete = false;
+      return out;
+    }
     const double t = times[static_cast<size_t>(layer)];
     const TaskVector x = task_point(task, t);
     const int condition = conditions[static_cast<size_t>(layer)];
@@ -173,7 +177,11 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
       out.singular_configurations.emplace_back();
     } else {
       const int sheet = out.subtasks[static_cast<size_t>(layer == 0 ? 0 : K - 1)].sheet;
-      auto manifolds = selfmotion::find_self_motion_paths(tracer, x, options.search);
+      auto manifolds = selfmotion::find_self_motion_paths(tracer, x, options.search, stop);
+      if (stop.should_stop()) {  // a search cut short finds too few manifolds: no verdict on them
+        out.complete = false;
+        return out;
+      }
       if (static_cast<int>(manifolds.size()) != model.manifold_count(sheet))
         throw InvalidInput("roadmap: found " + std::to_string(manifolds.size()) + " self-motion manifolds at t = " +
                            std::to_string(t) + ", W-sheet " + std::to_string(sheet + 1) + " has " +
@@ -186,6 +194,10 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
   // sub-task roadmaps and their label maps
   std::vector<SubtaskPlacement> placements;
   for (int k = 0; k < K; ++k) {
+    if (stop.should_stop()) {
+      out.complete = false;
+      return out;
+    }
     const auto& s = out.subtasks[static_cast<size_t>(k)];
     const int w = model.manifold_count(s.sheet);
     auto fixed_label = [&](int end) {

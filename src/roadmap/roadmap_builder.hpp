@@ -47,6 +47,9 @@ struct Subtask {
 };
 
 struct Roadmap {
+  /// false: the termination condition stopped the construction (the nodes of the first layers only,
+  /// no graph); nothing else may be used then
+  bool complete = true;
   std::vector<CoregularValue> coregular_values;
   std::vector<Subtask> subtasks;
   std::unique_ptr<BifurcationBranchRoadmap> graph;
@@ -59,9 +62,11 @@ struct Roadmap {
 
 /// Throws bb::InvalidInput when a sub-task needs what the model cannot give (a coregular sub-task in
 /// a W-sheet without connection paths), when the nodes found disagree with the model (manifold
-/// counts, two branches per coregular self-motion), or when the labels cannot be matched.
+/// counts, two branches per coregular self-motion), or when the labels cannot be matched. `stop` is
+/// polled at every layer and every node trace: when it fires the result is incomplete (complete = false).
 [[nodiscard]] Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                                    const BifurcationModel& model, const RoadmapOptions& options = {});
+                                    const BifurcationModel& model, const RoadmapOptions& options = {},
+                                    const TerminationCondition& stop = {});
 
 /// The sub-task homotopy class of a joint path over sub-task k: its end nodes (global branches,
 /// the nearest node path), net crossings, and the roadmap edge, if it is one without a cycle.

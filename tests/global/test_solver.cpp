@@ -248,7 +248,7 @@ TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
   const SolveResult& r = *result_;
   EXPECT_EQ(r.homotopy_classes, 9u);
   EXPECT_EQ(r.homotopy_classes_traversal, 9u);
-  EXPECT_TRUE(r.certified) << r.stop_reason << ", gap " << r.gap;
+  EXPECT_TRUE(r.certified) << to_string(r.stop) << ", gap " << r.gap;
   ASSERT_FALSE(r.local_optima.empty());
   // the deformation holds a fixed end exactly where the initial path has it, and every initial
   // path starts and ends at the fixed configurations: equal to rounding
@@ -314,7 +314,7 @@ TEST_F(PeriodicCircle, TheCertifiedOptimumIsACycle) {
   const SolveResult& r = *result_;
   EXPECT_EQ(r.homotopy_classes, 18u);
   EXPECT_EQ(r.homotopy_classes_traversal, 18u);
-  EXPECT_TRUE(r.certified) << r.stop_reason << ", gap " << r.gap;
+  EXPECT_TRUE(r.certified) << to_string(r.stop) << ", gap " << r.gap;
   EXPECT_GT(r.time_shift, 0.0);
   ASSERT_GE(r.local_optima.size(), 2u);
   for (const auto& o : r.local_optima) {

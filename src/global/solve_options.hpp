@@ -1,0 +1,39 @@
+#pragma once
+// The options of the bifurcation branch algorithm (the `bb` section of a config, docs/config.md).
+#include <limits>
+#include <optional>
+
+#include "global/subtask_classes.hpp"
+
+namespace bb::global {
+
+struct SolveOptions {
+  roadmap::RoadmapOptions roadmap;
+  SubtaskSearchOptions subtask;
+  deform::DeformOptions deform;          ///< of complete paths (nodes: at least 4 per sub-task)
+  int complete_nodes_per_subtask = 12;   ///< Step 5 nodes in each sub-task, at least (Sec. 3.6 step 1)
+  int initial_paths_per_class = 1;       ///< Step 5 initial paths per route: every optimum rejoined, then Step 4's joins (parities, second-best optima)
+  /// Further initial paths (the next variants) for a route none of whose deformations converged in
+  /// its class yet, before it counts as unsearched (classes that wrap in a short sub-task next to a
+  /// fixed end often leave their class from the first)
+  int retry_initial_paths = 3;
+  double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
+  double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join
+  double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve
+  long max_deformed_classes = 0;         ///< 0: no limit
+  /// Before Step 5, deform the instantaneous paths from this many equally spaced start configurations
+  /// and use the best as the first upper bound (0: start from the cheapest route, as the thesis)
+  int prime_upper_bound = 4;
+  bool cull = true;                      ///< false: deform every class (all local optima of a small task)
+  /// Sub-tasks per window of the window bounds (global/window_bounds.hpp, our addition) that cull the
+  /// routes taken from the queue; 1: the sub-task bounds alone (the thesis)
+  int bound_window = 3;
+  long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
+  double progress_interval = 2.0;        ///< seconds between Step 5's progress reports
+  /// The configurations of fixed ends (deform.boundary fixed, fixed_start or fixed_end), on the
+  /// task's start and end points.
+  std::optional<JointVector> fixed_start, fixed_end;
+  void validate() const;
+};
+
+}  // namespace bb::global
