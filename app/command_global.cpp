@@ -135,7 +135,7 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
       {"unsearched", unsearched},
       {"window_bounds", {{"window", o.bound_window}, {"computed", r.window_bounds_computed}, {"failed", r.window_bounds_failed}}},
       {"lower_bound", finite_or_null(r.lower_bound_not_deformed)},
-      {"gap", r.gap},
+      {"gap", finite_or_null(r.gap)},
       {"certified", r.certified},
       {"lower_bound_without_left", finite_or_null(r.lower_bound_without_left)},
       {"certified_without_left", r.certified_without_left},

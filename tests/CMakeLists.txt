@@ -9,6 +9,7 @@ function(bbplan_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+bbplan_test(test_core core/test_termination.cpp)
 bbplan_test(test_rikc rikc/test_forward_map.cpp rikc/test_actuator_map.cpp rikc/test_task_paths.cpp)
 bbplan_test(test_instant instant/test_weighted_pseudoinverse.cpp instant/test_sns.cpp
             instant/test_instantaneous_planner.cpp)
@@ -24,7 +25,7 @@ bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformatio
 target_link_libraries(test_deform PRIVATE bbplan::deform)
 bbplan_test(test_roadmap roadmap/test_roadmap.cpp)
 target_link_libraries(test_roadmap PRIVATE bbplan::roadmap)
-bbplan_test(test_global global/test_solver.cpp)
+bbplan_test(test_global global/test_solver.cpp global/test_termination.cpp)
 target_link_libraries(test_global PRIVATE bbplan::global)
 
 # find_package(bbplan) from an installed tree, by a project outside it (tests/consumer).

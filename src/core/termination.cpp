@@ -18,6 +18,13 @@ TerminationCondition TerminationCondition::on_cancel(const std::atomic<bool>* fl
   return c;
 }
 
+TerminationCondition TerminationCondition::after_polls(long n) {
+  if (n < 1) throw InvalidInput("after_polls: expected at least 1 poll, got " + std::to_string(n));
+  TerminationCondition c;
+  c.polls_left_ = std::make_shared<std::atomic<long>>(n);
+  return c;
+}
+
 TerminationCondition TerminationCondition::within(double seconds) const {
   TerminationCondition c = *this;
   // beyond ~30 years a deadline is no deadline (and would overflow the clock's representation)
@@ -28,6 +35,7 @@ TerminationCondition TerminationCondition::within(double seconds) const {
 }
 
 bool TerminationCondition::should_stop() const {
+  if (polls_left_ && polls_left_->fetch_sub(1, std::memory_order_relaxed) <= 1) return true;
   if (cancel_ && cancel_->load(std::memory_order_relaxed)) return true;
   return deadline_ && Clock::now() >= *deadline_;
 }

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <chrono>
 #include <limits>
+#include <memory>
 #include <optional>
 
 namespace bb {
@@ -21,6 +22,9 @@ class TerminationCondition {
   [[nodiscard]] static TerminationCondition after_seconds(double seconds);
   /// Stops when *flag becomes true; the flag must outlive the condition and every copy of it.
   [[nodiscard]] static TerminationCondition on_cancel(const std::atomic<bool>* flag);
+  /// Stops from the n-th poll of should_stop() on, counted over this condition and all its copies:
+  /// a deterministic budget of work (tests stop an operation at a chosen point with it).
+  [[nodiscard]] static TerminationCondition after_polls(long n);
 
   /// This condition, stopping at the latest `seconds` from now as well.
   [[nodiscard]] TerminationCondition within(double seconds) const;
@@ -34,6 +38,7 @@ class TerminationCondition {
  private:
   std::optional<Clock::time_point> deadline_;
   const std::atomic<bool>* cancel_ = nullptr;
+  std::shared_ptr<std::atomic<long>> polls_left_;  ///< after_polls: shared by the copies
 };
 
 }  // namespace bb

@@ -343,7 +343,7 @@ class Solve {
   }
 
   // routes never taken with a sub-task bound below the best cost (up to max_counted_routes; a
-  // stopped solve counts only what it can within its margin)
+  // terminated solve counts the first 4096 only, to stay within its budget's margin)
   void count_untaken_promising() {
     if (!queue_) {
       out_.promising_counted = false;
@@ -353,8 +353,7 @@ class Solve {
     double lb = 0.0;
     long counted = 0;
     while (queue_->peek_lower_bound() < out_.best_cost) {
-      if (++counted > options_.max_counted_routes || (counted % 4096 == 0 && out_.stop == SolveStop::kTerminated &&
-                                                      control_.stop.should_stop())) {
+      if (++counted > options_.max_counted_routes || (out_.stop == SolveStop::kTerminated && counted % 4096 == 0)) {
         out_.promising_counted = false;
         break;
       }
