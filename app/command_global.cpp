@@ -56,7 +56,8 @@ std::string node_paths_csv(const io::Config& config, const roadmap::Roadmap& r) 
 int run_roadmap(const std::string& config_path, const std::string& out_dir) {
   const io::Config config = io::load_config(config_path);
   const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
-  const global::BoundaryTask bt = global::boundary_task(*config.task, *model, io::bb_options_with_ends(config));
+  const rikc::Problem problem = io::make_problem(config);
+  const global::BoundaryTask bt = global::boundary_task(problem, *model, global::for_problem(config.bb, problem));
   const roadmap::Roadmap r = roadmap::build_roadmap(*config.chain, bt.task, *model, bt.roadmap);
   nlohmann::json times = nlohmann::json::array(), conditions = nlohmann::json::array(), labels = nlohmann::json::array(),
                  details = nlohmann::json::array(), nodes = nlohmann::json::array();
@@ -100,13 +101,12 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir) {
 
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
-  const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
-  global::SolveOptions o = io::bb_options_with_ends(config);
+  global::SolveOptions o = config.bb;
   if (time_budget) {
     if (!(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
     o.time_budget = *time_budget;
   }
-  const global::SolveResult r = global::solve(*config.chain, *config.task, *model, o, command_line_control(std::nullopt, quiet));
+  const global::SolveResult r = global::solve(io::make_problem(config), o, command_line_control(std::nullopt, quiet));
   nlohmann::json optima = nlohmann::json::array(), subtasks = nlohmann::json::array();
   for (const auto& l : r.local_optima)
     optima.push_back({{"route", l.route}, {"edges", l.edges}, {"cost", l.cost}, {"lower_bound", l.lower_bound}});
@@ -171,14 +171,13 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
 int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds,
                    std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
-  const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   global::MultistartOptions ms = config.multistart;
   if (seeds) ms.seeds = *seeds;
   if (time_budget) {
     if (!(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
     ms.time_budget = *time_budget;
   }
-  const auto r = global::multistart(*config.chain, *config.task, *model, config.bb, ms, command_line_control(std::nullopt, quiet));
+  const auto r = global::multistart(io::make_problem(config), config.bb, ms, command_line_control(std::nullopt, quiet));
   nlohmann::json optima = nlohmann::json::array();
   for (const auto& o : r.distinct_optima) optima.push_back({{"route", o.route}, {"cost", o.cost}, {"seeds", o.seeds}});
   nlohmann::json summary{{"best_cost", finite_or_null(r.best_cost)},
@@ -206,10 +205,8 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
 
 int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
-  const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   if (time_budget && !(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
-  const auto r = global::dynamic_programming(*config.chain, *config.task, *model, config.bb, config.dp,
-                                             command_line_control(time_budget, quiet));
+  const auto r = global::dynamic_programming(io::make_problem(config), config.bb, config.dp, command_line_control(time_budget, quiet));
   nlohmann::json summary{{"best_cost", finite_or_null(r.cost)},
                          {"grid_cost", finite_or_null(r.grid_cost)},
                          {"costs", {{"grid", finite_or_null(r.grid_cost)}, {"deformed", finite_or_null(r.cost)}}},

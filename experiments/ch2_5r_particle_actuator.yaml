@@ -1,7 +1,7 @@
 name: ch2_5r_particle_actuator
 description: >
   Sec. 2.6, Fig. 2.7: 5R-VSA in the horizontal plane, particle planar task (r = 5), minimum
-  actuator-velocity norm. Task vectors as corrected in DESIGN.md §4.10; the printed start q0 is
+  actuator-velocity norm. Task vectors as corrected in docs/errata.md §10; the printed start q0 is
   projected onto the task first.
 robot:
   links: [0.4, 0.3, 0.15, 0.1, 0.05]

@@ -1,7 +1,7 @@
 name: ch3_general
 description: >
   Sec. 3.7.3, the general task (Figs. 3.14-3.15): the thesis only draws its cubic spline. This one
-  keeps the property that matters (DESIGN.md §4.13): its distance from the base oscillates across
+  keeps the property that matters (docs/errata.md §13): its distance from the base oscillates across
   d3 = 7/15 six times, starting and ending outside (W-sheet 4) and staying above d2 = 1/3, so it
   crosses 12 coregular values with the sub-task pattern S1, C2, C1, ..., C2, T1 and has
   2 * 3^6 * 5^5 = 4,556,250 homotopy classes by (3.4). Waypoints at 25 degree steps with radii

@@ -2,7 +2,7 @@ name: ch4_crank_gamma2
 description: >
   Sec. 4.6, Fig. 4.9: the 3R-VSA (horizontal plane) turns a crank (4.16)-(4.18) with aspect ratio
   gamma = 2: the small compliance lambda2 / gamma is tangential (the lambda1 axis turns with the
-  crank, angle pi/2 + 2 pi t), the large one, lambda2 = 0.1, radial (DESIGN.md §4.11).
+  crank, angle pi/2 + 2 pi t), the large one, lambda2 = 0.1, radial (docs/errata.md §11).
 robot:
   links: [0.46, 0.43, 0.11]
   vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}

@@ -4,7 +4,7 @@
 // as basis weights: q(t) = sum_i b_i(t) q_i and dq/dt = sum_i b'_i(t) q_i, which make the gradient
 // of the path cost with respect to the nodes exact. End conditions: not-a-knot (default), natural,
 // or periodic, where q_k = q_1 + shift (revolute angles may end whole turns apart) and the end
-// slopes agree (DESIGN.md §4.12).
+// slopes agree (docs/errata.md §12).
 #include <Eigen/Core>
 #include <vector>
 

@@ -58,7 +58,7 @@ DeformationResult deform_with_nlopt(const ReducedDeformation& problem, Optimizer
   problem.bounds(lo, hi);
   nlopt_set_lower_bounds(opt.get(), lo.data());
   nlopt_set_upper_bounds(opt.get(), hi.data());
-  Evaluation data{&problem, &stop, opt.get()};
+  Evaluation data{&problem, &stop, opt.get(), 0, {}};
   nlopt_set_min_objective(opt.get(), objective, &data);
   nlopt_set_ftol_rel(opt.get(), relative_tolerance);
   nlopt_set_xtol_rel(opt.get(), 1e-10);

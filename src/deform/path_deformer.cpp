@@ -180,8 +180,8 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       const int i = problem.node_of_variable(v);
       const auto& p = problem.node_path(i);
       const bool upper = std::abs(r.u[v] - p.upper_bound()) < std::abs(r.u[v] - p.lower_bound());
-      const auto& stop = upper ? p.upper_stop() : p.lower_stop();
-      if (stop.reason == selfmotion::StopReason::kMaxArcLength) {
+      const auto& bound = upper ? p.upper_stop() : p.lower_stop();
+      if (bound.reason == selfmotion::StopReason::kMaxArcLength) {
         touched_s = true;
       } else {
         out.nodes_at_bound.push_back(times[static_cast<size_t>(i)]);
@@ -190,7 +190,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
         const double inside = 1e-6 * p.length();
         node_q[static_cast<size_t>(i)] = p.configuration(upper ? r.u[v] - inside : r.u[v] + inside);
       }
-      if (stop.reason == selfmotion::StopReason::kSingularity) at_bifurcation = true;
+      if (bound.reason == selfmotion::StopReason::kSingularity) at_bifurcation = true;
     }
     if (touched_s && out.recentrings < options.max_recentrings && !stopped) {
       ++out.recentrings;

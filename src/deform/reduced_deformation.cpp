@@ -2,22 +2,6 @@
 
 namespace bb::deform {
 
-const char* to_string(PathBoundary boundary) {
-  switch (boundary) {
-    case PathBoundary::kFree: return "free";
-    case PathBoundary::kFixed: return "fixed";
-    case PathBoundary::kPeriodic: return "periodic";
-    case PathBoundary::kFixedStart: return "fixed_start";
-    case PathBoundary::kFixedEnd: return "fixed_end";
-  }
-  return "?";
-}
-
-bool holds_end(PathBoundary boundary, int end) {
-  return boundary == PathBoundary::kFixed || (end == 0 && boundary == PathBoundary::kFixedStart) ||
-         (end == 1 && boundary == PathBoundary::kFixedEnd);
-}
-
 ReducedDeformation::ReducedDeformation(const rikc::PlanarChain& chain, rikc::Criterion criterion, std::vector<double> times,
                                        std::vector<selfmotion::SelfMotionPath> node_paths, PathBoundary boundary,
                                        Eigen::VectorXd shift)

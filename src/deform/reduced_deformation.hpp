@@ -4,19 +4,20 @@
 // task and the variables are the positions u_i in [psi_i,min, psi_i,max]. Free ends: the end nodes
 // move; fixed: they stay at psi = 0 (3.2) (one of them only: the sub-tasks and windows of a task with
 // fixed ends that touch a fixed end); periodic: node k is node 1 shifted by whole turns, with equal
-// end slopes (3.3, DESIGN.md §4.12).
+// end slopes (3.3, docs/errata.md §12).
 #include <Eigen/Core>
 #include <vector>
 
 #include "deform/path_cost.hpp"
+#include "rikc/end_conditions.hpp"
 #include "selfmotion/self_motion_path.hpp"
 
 namespace bb::deform {
 
-enum class PathBoundary { kFree, kFixed, kPeriodic, kFixedStart, kFixedEnd };
-[[nodiscard]] const char* to_string(PathBoundary boundary);
-/// Whether the boundary holds the first (end = 0) or the last (end = 1) node at the initial path's.
-[[nodiscard]] bool holds_end(PathBoundary boundary, int end);
+// The boundary conditions belong to the problem (rikc/end_conditions.hpp); the deformation uses them.
+using rikc::holds_end;
+using rikc::PathBoundary;
+using rikc::to_string;
 
 class ReducedDeformation {
  public:

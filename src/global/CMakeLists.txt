@@ -11,5 +11,5 @@ add_library(bbplan_global
   dynamic_programming.cpp
 )
 add_library(bbplan::global ALIAS bbplan_global)
-target_link_libraries(bbplan_global PUBLIC bbplan::roadmap bbplan::deform PRIVATE bbplan_warnings)
+target_link_libraries(bbplan_global PUBLIC bbplan::arms bbplan::roadmap bbplan::deform PRIVATE bbplan_warnings)
 set_target_properties(bbplan_global PROPERTIES EXPORT_NAME global)

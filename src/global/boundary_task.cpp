@@ -9,11 +9,12 @@
 
 namespace bb::global {
 
-BoundaryTask boundary_task(const rikc::TaskManipulationPath& task, const roadmap::BifurcationModel& model,
+BoundaryTask boundary_task(const rikc::Problem& problem, const roadmap::BifurcationModel& model,
                            const SolveOptions& options) {
+  const rikc::TaskManipulationPath& task = problem.task();
   BoundaryTask out{task, options.roadmap, 0.0};
-  out.roadmap.criterion = options.deform.criterion;
-  const auto boundary = options.deform.boundary;
+  out.roadmap.criterion = problem.criterion();
+  const auto boundary = problem.boundary();
   if (boundary == deform::PathBoundary::kPeriodic) {
     constexpr double kCycle = 1e-6;  // of x and dx/dt: a closed spline or circle meets it to rounding
     if (const double gap = task.cycle_gap(); gap > kCycle)
@@ -27,14 +28,8 @@ BoundaryTask boundary_task(const rikc::TaskManipulationPath& task, const roadmap
     out.roadmap.closed_on_condition = cv.front().condition;
     return out;
   }
-  for (const int end : {0, 1}) {
-    if (!deform::holds_end(boundary, end)) continue;
-    const auto& q = end == 0 ? options.fixed_start : options.fixed_end;
-    if (!q)
-      throw InvalidInput(std::string(end == 0 ? "start" : "end") + ": deform.boundary " + deform::to_string(boundary) +
-                         " needs the fixed " + (end == 0 ? "start" : "end") + " configuration");
-    (end == 0 ? out.roadmap.fixed_start : out.roadmap.fixed_end) = q;
-  }
+  out.roadmap.fixed_start = problem.ends().start;  // the problem holds them exactly where the boundary does
+  out.roadmap.fixed_end = problem.ends().end;
   return out;
 }
 

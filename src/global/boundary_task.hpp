@@ -15,7 +15,7 @@ struct BoundaryTask {
   roadmap::RoadmapOptions roadmap;
   double shift = 0.0;  ///< task time of the shifted task's t = 0
 };
-[[nodiscard]] BoundaryTask boundary_task(const rikc::TaskManipulationPath& task, const roadmap::BifurcationModel& model,
+[[nodiscard]] BoundaryTask boundary_task(const rikc::Problem& problem, const roadmap::BifurcationModel& model,
                                          const SolveOptions& options);
 /// A cyclic path of the shifted task (time tau, q(1) = q(0) up to whole turns) back in the task's
 /// own time t = tau + shift modulo 1, in increasing t, the part moved across t = 1 = 0 lifted by

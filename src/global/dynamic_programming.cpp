@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "arms/arm_factory.hpp"
 #include "rikc/actuator_map.hpp"
 #include "rikc/task_space.hpp"
 
@@ -19,9 +20,13 @@ void DpOptions::validate() const {
   if (search_seeds < 1) throw InvalidInput("dp.search_seeds: expected at least 1");
 }
 
-DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                             const roadmap::BifurcationModel& model, const SolveOptions& options, const DpOptions& dp,
+DpResult dynamic_programming(const rikc::Problem& problem_in, const SolveOptions& options_in, const DpOptions& dp,
                              const RunControl& control) {
+  const SolveOptions options = for_problem(options_in, problem_in);
+  const auto& chain = problem_in.chain();
+  const auto& task = problem_in.task();
+  const auto model_ptr = arms::bifurcation_model_for(chain, task.space());
+  const auto& model = *model_ptr;
   options.validate();
   if (options.deform.boundary != deform::PathBoundary::kFree)
     throw InvalidInput(std::string("deform.boundary: the dynamic-programming baseline supports free task ends, not ") +

@@ -35,8 +35,7 @@ struct DpResult {
   double seconds_grid = 0, seconds_dp = 0, seconds_deformation = 0, seconds_total = 0;
 };
 
-[[nodiscard]] DpResult dynamic_programming(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                                           const roadmap::BifurcationModel& model, const SolveOptions& options,
-                                           const DpOptions& dp, const RunControl& control = {});
+[[nodiscard]] DpResult dynamic_programming(const rikc::Problem& problem, const SolveOptions& options, const DpOptions& dp,
+                                           const RunControl& control = {});
 
 }  // namespace bb::global

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cstdio>
 
+#include "arms/arm_factory.hpp"
+
 namespace bb::global {
 namespace {
 using Clock = std::chrono::steady_clock;
@@ -16,9 +18,13 @@ void MultistartOptions::validate() const {
   if (!(time_budget > 0.0)) throw InvalidInput("multistart time_budget: expected a positive number of seconds");
 }
 
-MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                            const roadmap::BifurcationModel& model, const SolveOptions& options, const MultistartOptions& ms,
+MultistartResult multistart(const rikc::Problem& problem_in, const SolveOptions& options_in, const MultistartOptions& ms,
                             const RunControl& control) {
+  const SolveOptions options = for_problem(options_in, problem_in);
+  const auto& chain = problem_in.chain();
+  const auto& task = problem_in.task();
+  const auto model_ptr = arms::bifurcation_model_for(chain, task.space());
+  const auto& model = *model_ptr;
   options.validate();
   if (options.deform.boundary != deform::PathBoundary::kFree)
     throw InvalidInput(std::string("deform.boundary: the multi-start baseline supports free task ends, not ") +

@@ -44,8 +44,7 @@ struct MultistartResult {
 /// roadmap: its nodes at t = 0 give the start manifolds, its routes the classes. control.stop (with
 /// ms.time_budget) ends it after the seeds done so far (their deformations stop with it);
 /// control.progress hears of every 50th seed.
-[[nodiscard]] MultistartResult multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                                          const roadmap::BifurcationModel& model, const SolveOptions& options,
+[[nodiscard]] MultistartResult multistart(const rikc::Problem& problem, const SolveOptions& options,
                                           const MultistartOptions& ms, const RunControl& control = {});
 
 }  // namespace bb::global

@@ -4,9 +4,12 @@
 #include <optional>
 
 #include "global/subtask_classes.hpp"
+#include "rikc/problem.hpp"
 
 namespace bb::global {
 
+/// The criterion and the end conditions are the problem's (rikc::Problem), not options:
+/// for_problem() writes them into the module options (deform, roadmap) where those carry copies.
 struct SolveOptions {
   roadmap::RoadmapOptions roadmap;
   SubtaskSearchOptions subtask;
@@ -30,10 +33,11 @@ struct SolveOptions {
   int bound_window = 3;
   long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
   double progress_interval = 2.0;        ///< seconds between Step 5's progress reports
-  /// The configurations of fixed ends (deform.boundary fixed, fixed_start or fixed_end), on the
-  /// task's start and end points.
-  std::optional<JointVector> fixed_start, fixed_end;
   void validate() const;
 };
+
+/// `options` with the problem's criterion and boundary in its deformation and roadmap options: the
+/// one place where they flow from the problem into the modules' option structs.
+[[nodiscard]] SolveOptions for_problem(const SolveOptions& options, const rikc::Problem& problem);
 
 }  // namespace bb::global

@@ -8,6 +8,7 @@
 #include <optional>
 #include <set>
 
+#include "arms/arm_factory.hpp"
 #include "global/route_joiner.hpp"
 #include "global/route_search.hpp"
 #include "global/window_bounds.hpp"
@@ -22,11 +23,11 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// One solve: the state its steps share, each step a member function.
 class Solve {
  public:
-  Solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, const roadmap::BifurcationModel& model,
-        const SolveOptions& options, const RunControl& control)
-      : chain_(chain), task_in_(task), model_(model), options_(options), control_(control),
-        stop_(control.stop.within(options.time_budget)), bt_(boundary_task(task, model, options)),
-        periodic_(options.deform.boundary == deform::PathBoundary::kPeriodic) {
+  Solve(const rikc::Problem& problem, const roadmap::BifurcationModel& model, const SolveOptions& options,
+        const RunControl& control)
+      : chain_(problem.chain()), task_in_(problem.task()), model_(model), options_(options), control_(control),
+        stop_(control.stop.within(options.time_budget)), bt_(boundary_task(problem, model, options)),
+        periodic_(problem.boundary() == rikc::PathBoundary::kPeriodic) {
     out_.time_shift = bt_.shift;
   }
 
@@ -427,10 +428,24 @@ deform::DeformOptions complete_deform_options(const deform::DeformOptions& base,
   return d;
 }
 
-SolveResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                  const roadmap::BifurcationModel& model, const SolveOptions& options, const RunControl& control) {
-  options.validate();
-  return Solve(chain, task, model, options, control).run();
+SolveOptions for_problem(const SolveOptions& options, const rikc::Problem& problem) {
+  SolveOptions o = options;
+  o.deform.criterion = problem.criterion();
+  o.deform.boundary = problem.boundary();
+  o.roadmap.criterion = problem.criterion();
+  return o;
+}
+
+SolveResult solve(const rikc::Problem& problem, const roadmap::BifurcationModel& model, const SolveOptions& options,
+                  const RunControl& control) {
+  const SolveOptions o = for_problem(options, problem);
+  o.validate();
+  return Solve(problem, model, o, control).run();
+}
+
+SolveResult solve(const rikc::Problem& problem, const SolveOptions& options, const RunControl& control) {
+  const auto model = arms::bifurcation_model_for(problem.chain(), problem.task().space());
+  return solve(problem, *model, options, control);
 }
 
 }  // namespace bb::global

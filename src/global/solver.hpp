@@ -106,9 +106,11 @@ struct SolveResult {
 /// labelled partial result (stop kTerminated: the best path so far and the bounds as they are; the
 /// certificate only if it holds); control.progress receives one event per sub-task of Steps 2-3,
 /// the priming, and Step 5 every progress_interval seconds.
-[[nodiscard]] SolveResult solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                                const roadmap::BifurcationModel& model, const SolveOptions& options = {},
-                                const RunControl& control = {});
+/// The arm's bifurcation model comes from the arm factory (arms/arm_factory.hpp).
+[[nodiscard]] SolveResult solve(const rikc::Problem& problem, const SolveOptions& options = {}, const RunControl& control = {});
+/// The same with a bifurcation model of the caller's.
+[[nodiscard]] SolveResult solve(const rikc::Problem& problem, const roadmap::BifurcationModel& model,
+                                const SolveOptions& options = {}, const RunControl& control = {});
 
 /// The deformation options for complete paths (shared with the baselines): node times uniform
 /// within each sub-task, the coregular times among them, at least nodes_per_subtask per sub-task

@@ -1,7 +1,7 @@
 #pragma once
 // The bi-directional instantaneous planner (Sec. 3.5, (3.9)-(3.11)): a forward path from (t_A, q_A)
-// and a backward path from (t_B, q_B) grown together over tau in [0, (t_B - t_A) / 2] (DESIGN.md
-// §4.5), each following the task with the weighted pseudoinverse plus s(tau) times the null-space
+// and a backward path from (t_B, q_B) grown together over tau in [0, (t_B - t_A) / 2] (docs/errata.md
+// §5), each following the task with the weighted pseudoinverse plus s(tau) times the null-space
 // projection of the preferred velocity qdot_N = (q_b - q_a) / ((t_B - t_A) - 2 tau) (3.10) that
 // steers them together; s rises from 0 to 1 with zero slope at both ends (a cubic smoothstep).
 // Joint limits are not enforced here: a half that leaves them ends the connection with a message.

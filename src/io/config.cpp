@@ -318,22 +318,22 @@ void validated(F&& f) {
 }
 }  // namespace
 
-global::SolveOptions bb_options_with_ends(const Config& config) {
-  global::SolveOptions o = config.bb;
-  const auto boundary = o.deform.boundary;
-  if (deform::holds_end(boundary, 0)) {
+rikc::Problem make_problem(const Config& config) {
+  rikc::EndConditions ends;
+  ends.boundary = config.deform.boundary;
+  if (rikc::holds_end(ends.boundary, 0)) {
     if (!config.start)
-      throw ConfigError(std::string("start: required by deform.boundary ") + deform::to_string(boundary) +
+      throw ConfigError(std::string("start: required by deform.boundary ") + rikc::to_string(ends.boundary) +
                         " (the fixed start configuration)");
-    o.fixed_start = instant::project_onto_task(*config.chain, *config.task, 0.0, *config.start, config.projection).q;
+    ends.start = instant::project_onto_task(*config.chain, *config.task, 0.0, *config.start, config.projection).q;
   }
-  if (deform::holds_end(boundary, 1)) {
+  if (rikc::holds_end(ends.boundary, 1)) {
     if (!config.end)
-      throw ConfigError(std::string("end: required by deform.boundary ") + deform::to_string(boundary) +
+      throw ConfigError(std::string("end: required by deform.boundary ") + rikc::to_string(ends.boundary) +
                         " (the fixed end configuration: angles or angles_deg)");
-    o.fixed_end = instant::project_onto_task(*config.chain, *config.task, 1.0, *config.end, config.end_projection).q;
+    ends.end = instant::project_onto_task(*config.chain, *config.task, 1.0, *config.end, config.end_projection).q;
   }
-  return o;
+  return rikc::Problem(*config.chain, *config.task, config.planner.criterion, std::move(ends));
 }
 
 global::SolveOptions parse_bb(const ConfigNode& n) {

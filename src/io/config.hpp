@@ -12,6 +12,7 @@
 #include "instant/start_projection.hpp"
 #include "io/config_node.hpp"
 #include "rikc/planar_chain.hpp"
+#include "rikc/problem.hpp"
 #include "rikc/task_manipulation_path.hpp"
 
 namespace bb::io {
@@ -34,9 +35,10 @@ struct Config {
 
 /// Parses and validates a whole config; throws ConfigError / bb::InvalidInput with the key path.
 [[nodiscard]] Config parse_config(const YAML::Node& root, const std::string& source);
-/// config.bb with the fixed end configurations deform.boundary asks for: `start` projected onto the
-/// task at t = 0, `end` at t = 1. Throws ConfigError when one is missing.
-[[nodiscard]] global::SolveOptions bb_options_with_ends(const Config& config);
+/// The planning problem of a config: robot, task, planner.criterion, and the end conditions of
+/// deform.boundary with the fixed configurations it asks for (`start` projected onto the task at
+/// t = 0, `end` at t = 1). Throws ConfigError when one is missing.
+[[nodiscard]] rikc::Problem make_problem(const Config& config);
 /// Reads a file; a missing file or a YAML syntax error is a ConfigError naming the file and line.
 [[nodiscard]] Config load_config(const std::string& path);
 

@@ -10,6 +10,8 @@ add_library(bbplan_rikc
   compliance_path.cpp
   task_manipulation_path.cpp
   thesis_models.cpp
+  end_conditions.cpp
+  problem.cpp
 )
 add_library(bbplan::rikc ALIAS bbplan_rikc)
 target_include_directories(bbplan_rikc PUBLIC

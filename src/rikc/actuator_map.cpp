@@ -26,7 +26,7 @@ void gravity_torque(const PlanarChain& chain, const Eigen::Ref<const Eigen::Vect
   if (!chain.has_gravity()) return;
   const ChainGeometry geo = chain_geometry(chain, q);
   // Moment-arm coefficient of link i's horizontal extent: a_i = w_i / 2 + sum_{j > i} w_j, so that
-  // g_k = sum_{i >= k} a_i p_x,i (for 3R this is (2.45) with its typo corrected, DESIGN.md §4.2).
+  // g_k = sum_{i >= k} a_i p_x,i (for 3R this is (2.45) with its typo corrected, docs/errata.md §2).
   KinematicVector a(np);
   double beyond = 0.0;
   for (int i = np - 1; i >= 0; --i) {

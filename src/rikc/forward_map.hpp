@@ -1,6 +1,6 @@
 #pragma once
 // The compliance-extended forward map f(q) = [f_p(q); f_c(q)] and the total Jacobian J_x_q
-// (2.12)-(2.21) of a planar chain. Conventions (DESIGN.md §4): relative angles, s_i = q_1+..+q_i,
+// (2.12)-(2.21) of a planar chain. Conventions (docs/errata.md §0): relative angles, s_i = q_1+..+q_i,
 // link vectors p_i = l_i (cos s_i, sin s_i), r_i = p_i + .. + p_np (joint i to tip), translational
 // twist t_i = Omega r_i with Omega = [[0,-1],[1,0]], general planar twist [Omega r_i; 1].
 #include <Eigen/Core>

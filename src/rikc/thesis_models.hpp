@@ -17,9 +17,9 @@ PlanarChain chapter3_arm();
 /// Block-sliding task (2.37)-(2.40): x_p = (0.3 + 0.4 t, 0.15), C = diag(lambda2 / gamma, lambda2),
 /// lambda2 = 0.1, gamma = 11 - 10^t.
 TaskManipulationPath block_sliding_task();
-/// Crank task (4.16)-(4.18) with aspect ratio gamma (DESIGN.md §4.11).
+/// Crank task (4.16)-(4.18) with aspect ratio gamma (docs/errata.md §11).
 TaskManipulationPath crank_task(double gamma);
-/// 5R task of Sec. 2.6 with the corrected task vectors (DESIGN.md §4.10).
+/// 5R task of Sec. 2.6 with the corrected task vectors (docs/errata.md §10).
 TaskManipulationPath five_r_task(TaskKind kind);
 
 }  // namespace bb::rikc

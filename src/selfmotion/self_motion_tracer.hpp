@@ -1,6 +1,6 @@
 #pragma once
 // Self-motion path tracing by arc length in the W-metric (3.5)-(3.6) for one degree of redundancy:
-// dq/dpsi = W^-1/2 n, n the unit null vector of J W^-1/2 (DESIGN.md §4.4), integrated with the
+// dq/dpsi = W^-1/2 n, n the unit null vector of J W^-1/2 (docs/errata.md §4), integrated with the
 // Dormand-Prince step in psi and Newton-corrected onto the task point after every step. Each
 // direction stops, located to `location_tolerance` in psi, at a joint or compliance limit, a
 // singularity (the sign change of det[J W^-1/2; n^T], where sigma_min(J) reaches zero), the return

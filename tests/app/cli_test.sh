@@ -115,7 +115,7 @@ printf '%s\nbb: {samples_per_nodes: 3}\n' "$(cat "$src/experiments/ch3_task3.yam
 expect_cli_error "unknown bb key" '^bbplan: error: bb.samples_per_nodes: unknown key' "$bbplan" solve "$work/badbb.yaml" --out "$work/x8"
 printf '%s\ndeform: {boundary: fixed}\n' "$(cat "$t2")" >"$work/fixed.yaml"
 expect_cli_error "solve with fixed ends and no end" '^bbplan: error: end: required by deform.boundary fixed' "$bbplan" solve "$work/fixed.yaml" --out "$work/x9"
-expect_cli_error "multistart with fixed ends" '^bbplan: error: deform.boundary: the multi-start baseline supports free task ends' "$bbplan" multistart "$work/fixed.yaml" --seeds 2 --out "$work/x9"
+expect_cli_error "multistart with fixed ends" '^bbplan: error: deform.boundary: the multi-start baseline supports free task ends' "$bbplan" multistart "$src/experiments/ch3_task1_fixed.yaml" --seeds 2 --out "$work/x9"
 printf '%s\ndeform: {boundary: periodic}\n' "$(cat "$t2")" >"$work/periodic.yaml"
 expect_cli_error "solve with periodic ends on an open task" '^bbplan: error: deform.boundary: periodic ends need a cyclic task' "$bbplan" solve "$work/periodic.yaml" --out "$work/x9"
 [ -e "$work/x9/summary.json" ] && bad "a refused solve wrote a summary" || ok

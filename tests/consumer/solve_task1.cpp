@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <memory>
 
-#include "arms/arm_factory.hpp"
 #include "global/solver.hpp"
 #include "rikc/thesis_models.hpp"
 
@@ -18,8 +17,7 @@ int main() {
   end << 0.3, 0.25;
   const rikc::TaskManipulationPath task(rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false},
                                         std::make_shared<rikc::LinearMotion>(start, end), nullptr);
-  const auto model = arms::bifurcation_model_for(arm, task.space());
-  const global::SolveResult r = global::solve(arm, task, *model);
+  const global::SolveResult r = global::solve(rikc::Problem(arm, task, rikc::Criterion::kActuatorVelocity));
   std::printf("classes %llu, best cost %.6f, certified %s\n", static_cast<unsigned long long>(r.homotopy_classes),
               r.best_cost, r.certified ? "yes" : "no");
   const bool ok = r.certified && r.homotopy_classes == 2 && std::abs(r.best_cost - 0.034014) <= 2e-5 * 0.034014 + 5e-7;

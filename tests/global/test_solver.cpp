@@ -93,9 +93,15 @@ TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
 
 // A config of experiments/ with the bifurcation model of its arm (the model refers to the config's chain).
 struct Experiment {
-  explicit Experiment(const std::string& name) : config(load(name)), model(*config.chain, config.task->space()) {}
-  [[nodiscard]] SolveResult solve(const SolveOptions& o) const { return global::solve(*config.chain, *config.task, model, o); }
+  explicit Experiment(const std::string& name)
+      : config(load(name)), problem(io::make_problem(config)), model(*config.chain, config.task->space()) {}
+  [[nodiscard]] SolveResult solve(const SolveOptions& o) const { return global::solve(problem, model, o); }
+  /// The same arm and task with other end conditions.
+  [[nodiscard]] SolveResult solve(const SolveOptions& o, const rikc::EndConditions& ends) const {
+    return global::solve(rikc::Problem(problem.chain(), problem.task(), problem.criterion(), ends), model, o);
+  }
   io::Config config;
+  rikc::Problem problem;
   arms::PlanarThreeRBifurcations model;
 };
 
@@ -159,14 +165,14 @@ TEST_F(TaskTwo, LowerBoundsHold) {
 TEST_F(TaskTwo, NeitherBaselineBeatsTheBbAlgorithm) {
   MultistartOptions ms;
   ms.seeds = 8;
-  const auto m = multistart(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, ms);
+  const auto m = multistart(task_->problem, task_->config.bb, ms);
   ASSERT_GT(m.deformed, 0);
   EXPECT_GE(m.best_cost, result_->best_cost * (1 - 1e-6));
   EXPECT_LE(m.distinct_optima.size(), 8u);
   DpOptions dp;
   dp.times = 41;
   dp.spacing = 0.05;
-  const auto d = dynamic_programming(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, dp);
+  const auto d = dynamic_programming(task_->problem, task_->config.bb, dp);
   ASSERT_TRUE(d.deformed);
   EXPECT_GE(d.cost, result_->best_cost * (1 - 1e-6));
   EXPECT_LE(d.cost, d.grid_cost * (1 + 0.05));  // deforming the grid path does not make it worse (grid error ~ spacing^2)
@@ -230,7 +236,7 @@ TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
   // a class culled by a window bound that held a cheaper optimum would show here
   MultistartOptions ms;
   ms.seeds = 8;
-  const auto m = multistart(*task_->config.chain, *task_->config.task, task_->model, task_->config.bb, ms);
+  const auto m = multistart(task_->problem, task_->config.bb, ms);
   ASSERT_GT(m.deformed, 0);
   for (const auto& o : m.distinct_optima) EXPECT_GE(o.cost, windows_->best_cost * (1 - 1e-6)) << o.route;
 }
@@ -241,7 +247,7 @@ TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
 class TaskOneFixed : public SolvedOnce<TaskOneFixed> {
  public:
   static constexpr const char* kExperiment = "ch3_task1_fixed";
-  static SolveOptions options(const Experiment& e) { return io::bb_options_with_ends(e.config); }
+  static SolveOptions options(const Experiment& e) { return e.config.bb; }
 };
 
 TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
@@ -255,8 +261,8 @@ TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
   for (const auto& o : r.local_optima) {
     EXPECT_EQ(o.route.substr(0, 3), "q0 ") << o.route;
     EXPECT_EQ(o.route.substr(o.route.size() - 3), " qf") << o.route;
-    EXPECT_LT((o.path.front().q - *options_->fixed_start).norm(), 1e-9) << o.route;
-    EXPECT_LT((o.path.back().q - *options_->fixed_end).norm(), 1e-9) << o.route;
+    EXPECT_LT((o.path.front().q - *task_->problem.ends().start).norm(), 1e-9) << o.route;
+    EXPECT_LT((o.path.back().q - *task_->problem.ends().end).norm(), 1e-9) << o.route;
     EXPECT_LE(o.lower_bound, o.cost * (1 + 1e-6)) << o.route;
   }
 }
@@ -285,9 +291,11 @@ TEST_F(TaskOneFixed, FreeEndsCostNoMoreThanOneFixedEndAndThatNoMoreThanTwo) {
   const std::pair<deform::PathBoundary, std::uint64_t> cases[3] = {
       {deform::PathBoundary::kFree, 2u}, {deform::PathBoundary::kFixedStart, 5u}, {deform::PathBoundary::kFixedEnd, 3u}};
   for (int i = 0; i < 3; ++i) {
-    SolveOptions o = *options_;
-    o.deform.boundary = cases[i].first;
-    const SolveResult r = task_->solve(o);
+    const auto& fixed = task_->problem.ends();
+    rikc::EndConditions ends{cases[i].first, std::nullopt, std::nullopt};
+    if (rikc::holds_end(ends.boundary, 0)) ends.start = fixed.start;
+    if (rikc::holds_end(ends.boundary, 1)) ends.end = fixed.end;
+    const SolveResult r = task_->solve(*options_, ends);
     EXPECT_EQ(r.homotopy_classes, cases[i].second) << deform::to_string(cases[i].first);
     EXPECT_TRUE(r.certified) << deform::to_string(cases[i].first);
     cost[i] = r.best_cost;

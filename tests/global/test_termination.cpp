@@ -102,8 +102,7 @@ TEST(Termination, AStoppedRoadmapIsMarkedIncomplete) {
 
 TEST(Termination, ASolveStoppedInStepOneCertifiesNothing) {
   const auto c = load("ch3_task1");
-  const auto model = arms::bifurcation_model_for(*c.chain, c.task->space());
-  const auto r = solve(*c.chain, *c.task, *model, c.bb, {TerminationCondition::after_polls(1), {}});
+  const auto r = solve(io::make_problem(c), c.bb, {TerminationCondition::after_polls(1), {}});
   EXPECT_EQ(r.stop, SolveStop::kTerminated);
   EXPECT_EQ(r.terminated_in, "step 1");
   EXPECT_FALSE(r.certified);
@@ -116,12 +115,11 @@ TEST(Termination, ASolveStoppedInStepOneCertifiesNothing) {
 // with bounds that still hold (never certified, since no class was searched to a culling bound).
 TEST(Termination, ATimeBudgetEndsTheTwelveCrossingSolveWithinTheMargin) {
   const auto c = load("ch3_general");
-  const auto model = arms::bifurcation_model_for(*c.chain, c.task->space());
   SolveOptions o = c.bb;
   o.time_budget = 2.0;
   std::vector<std::string> stages;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto r = solve(*c.chain, *c.task, *model, o, {{}, [&](const ProgressEvent& e) { stages.push_back(e.stage); }});
+  const auto r = solve(io::make_problem(c), o, {{}, [&](const ProgressEvent& e) { stages.push_back(e.stage); }});
   const double took = seconds_since(t0);
   EXPECT_LE(took, 2.0 + margin(2.0));
   EXPECT_EQ(r.stop, SolveStop::kTerminated);
@@ -137,12 +135,11 @@ TEST(Termination, ATimeBudgetEndsTheTwelveCrossingSolveWithinTheMargin) {
 
 TEST(Termination, ATimeBudgetEndsTheMultistartWithTheSeedsDone) {
   const auto c = load("ch3_general");
-  const auto model = arms::bifurcation_model_for(*c.chain, c.task->space());
   MultistartOptions ms = c.multistart;
   ms.seeds = 1000;
   ms.time_budget = 2.0;
   const auto t0 = std::chrono::steady_clock::now();
-  const auto r = multistart(*c.chain, *c.task, *model, c.bb, ms);
+  const auto r = multistart(io::make_problem(c), c.bb, ms);
   EXPECT_LE(seconds_since(t0), 2.0 + margin(2.0));
   EXPECT_TRUE(r.terminated);
   EXPECT_STREQ(r.stop_reason(), "time budget");
@@ -152,8 +149,7 @@ TEST(Termination, ATimeBudgetEndsTheMultistartWithTheSeedsDone) {
 
 TEST(Termination, ADynamicProgramStoppedInItsGridHasNoGridPath) {
   const auto c = load("ch3_general");
-  const auto model = arms::bifurcation_model_for(*c.chain, c.task->space());
-  const auto r = dynamic_programming(*c.chain, *c.task, *model, c.bb, c.dp, {TerminationCondition::after_polls(50), {}});
+  const auto r = dynamic_programming(io::make_problem(c), c.bb, c.dp, {TerminationCondition::after_polls(50), {}});
   EXPECT_TRUE(r.terminated);
   EXPECT_FALSE(r.deformed);
   EXPECT_TRUE(r.grid_path.empty());

@@ -27,7 +27,7 @@ TEST(InstantaneousPlanner, ActuatorNormRunsOfChapter2CompleteWithoutLimits) {
     const auto r = testing::plan(run);
     EXPECT_TRUE(r.completed()) << run.name << ": " << r.message;
     EXPECT_DOUBLE_EQ(r.t_end, 1.0) << run.name;
-    EXPECT_LT(r.max_task_error, 1e-8) << run.name;  // (2.34) < 1e-16, DESIGN.md §4.6
+    EXPECT_LT(r.max_task_error, 1e-8) << run.name;  // (2.34) < 1e-16, docs/errata.md §6
     EXPECT_TRUE(r.events.empty()) << run.name;
     EXPECT_GT(r.cost, 0.0);
     // every stored sample realises the task, and stays inside the compliance limits
@@ -76,7 +76,7 @@ TEST(InstantaneousPlanner, ReleaseAndTerminationOfTheJointNormRunAreIndependentO
   auto runs = chapter2_runs();
   auto run = run_named(runs, "ch2_5r_general_joint");
   const auto a = testing::plan(run);
-  run.printed_start[1] = -135.6 * std::numbers::pi / 180;  // DESIGN.md §4.10's reading of the misprint
+  run.printed_start[1] = -135.6 * std::numbers::pi / 180;  // docs/errata.md §10's reading of the misprint
   const auto b = testing::plan(run);
   ASSERT_EQ(a.events.size(), 2u);
   ASSERT_EQ(b.events.size(), 2u);

@@ -90,7 +90,7 @@ INSTANTIATE_TEST_SUITE_P(GravityRobots, GravityTorqueTest,
                          ::testing::ValuesIn(testing::robot_case_indices([](const auto& c) { return c.chain.has_gravity(); })),
                          [](const auto& param_info) { return testing::robot_case_name(param_info.param); });
 
-// (2.45) with its typo corrected (DESIGN.md §4.2): joint 1's second moment arm is p_x1 + p_x2 / 2.
+// (2.45) with its typo corrected (docs/errata.md §2): joint 1's second moment arm is p_x1 + p_x2 / 2.
 TEST(ActuatorMap, ThreeRGravityTorqueIsCorrectedEquation2_45) {
   const PlanarChain chain = three_r_vsa(true);
   JointVector q(6);

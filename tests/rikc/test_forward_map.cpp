@@ -118,7 +118,7 @@ TaskVector rounding_bound(const PlanarChain& chain, const TaskSpace& space, cons
   return J.cwiseAbs() * d;
 }
 
-// DESIGN.md §4: the thesis's q0a and q0b map onto the block-sliding start (0.3, 0.15),
+// docs/errata.md §0: the thesis's q0a and q0b map onto the block-sliding start (0.3, 0.15),
 // diag(0.01, 0.1) within the rounding of their printed digits (first order, plus 10% for the
 // second-order terms).
 TEST(ForwardMap, PrintedThreeRStartsMapOntoTheBlockSlidingTaskWithinTheirRounding) {
@@ -143,7 +143,7 @@ TEST(ForwardMap, PrintedThreeRStartsMapOntoTheBlockSlidingTaskWithinTheirRoundin
   }
 }
 
-// DESIGN.md §4.10: the printed 5R start misses its (corrected) task by more than its rounding: the
+// docs/errata.md §10: the printed 5R start misses its (corrected) task by more than its rounding: the
 // tip orientation sums to 88.6 deg against 90 deg, twice the rounding bound.
 TEST(ForwardMap, PrintedFiveRStartMissesTheTaskByMoreThanItsRounding) {
   const double d = std::numbers::pi / 180;

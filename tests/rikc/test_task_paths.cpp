@@ -99,7 +99,7 @@ TEST(TaskPaths, BlockSlidingIsEquations2_37To2_40) {
   }
 }
 
-// (4.16)-(4.18) with DESIGN.md §4.11: the small compliance lambda2 / gamma is tangential, the large
+// (4.16)-(4.18) with docs/errata.md §11: the small compliance lambda2 / gamma is tangential, the large
 // lambda2 = 0.1 radial.
 TEST(TaskPaths, CrankCompliesRadiallyAndIsStiffTangentially) {
   const double gamma = 2.0;
