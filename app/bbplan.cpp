@@ -3,11 +3,21 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 
+#include "cli_common.hpp"
 #include "commands.hpp"
+#include "io/option_registry.hpp"
 #include "io/output.hpp"
 #include "rikc/types.hpp"
 
+namespace {
+// "(default bb.time_budget: none)": a CLI option's default is the config option's, from the registry
+std::string default_of(const std::string& path) {
+  return "(default " + path + ": " + bb::io::option(path).default_text() + ")";
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  bb::app::set_command_line(argc, argv);
   CLI::App app{"bbplan: global path planning of redundant serial manipulators with passive compliance control"};
   app.require_subcommand(1);
   app.set_version_flag("--version", bb::io::version());
@@ -69,13 +79,13 @@ int main(int argc, char** argv) {
   auto* solve = app.add_subcommand("solve", "the bifurcation branch algorithm (Sec. 3.3): the best path over all classes");
   solve->add_option("config", config_path, "YAML config (its bb and deform sections)")->required();
   solve->add_option("--out", out_dir, "output folder for summary.json, best_path.csv and optimum_N.csv")->required();
-  solve->add_option("--time-budget", budget, "seconds (default bb.time_budget: none)");
+  solve->add_option("--time-budget", budget, "seconds " + default_of("bb.time_budget"));
   solve->add_flag("--quiet", quiet, "no progress on stderr");
   auto* ms = app.add_subcommand("multistart", "the multi-start baseline (Sec. 3.7.3)");
   ms->add_option("config", config_path, "YAML config")->required();
-  ms->add_option("--seeds", ms_seeds, "equally spaced starts on the start self-motion (default multistart.seeds: 1000)");
+  ms->add_option("--seeds", ms_seeds, "equally spaced starts on the start self-motion " + default_of("multistart.seeds"));
   ms->add_option("--out", out_dir, "output folder for summary.json and best_path.csv")->required();
-  ms->add_option("--time-budget", budget, "seconds (default multistart.time_budget: none)");
+  ms->add_option("--time-budget", budget, "seconds " + default_of("multistart.time_budget"));
   ms->add_flag("--quiet", quiet, "no progress on stderr");
   auto* dp = app.add_subcommand("dp", "the dynamic-programming baseline over a (t, self-motion) grid, then deformed");
   dp->add_option("config", config_path, "YAML config (its dp section)")->required();
@@ -83,6 +93,15 @@ int main(int argc, char** argv) {
   dp->add_option("--time-budget", budget, "seconds (default: none)");
   dp->add_flag("--quiet", quiet, "no progress on stderr");
 
+  // every command's help ends with the config options it reads, from the one registry
+  using Sections = std::vector<std::string>;
+  const std::vector<std::pair<CLI::App*, Sections>> reads{
+      {inst, {"planner"}},   {eval, {}},          {sm, {"planner"}},
+      {connect, {"planner"}}, {surface, {"planner"}}, {boundary, {"planner"}},
+      {deform, {"planner", "deform"}}, {rm, {"planner", "deform", "bb"}}, {solve, {"planner", "deform", "bb"}},
+      {ms, {"planner", "deform", "bb", "multistart"}}, {dp, {"planner", "deform", "bb", "dp"}}};
+  for (const auto& [command, sections] : reads)
+    if (!sections.empty()) command->footer(bb::io::options_help(sections));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

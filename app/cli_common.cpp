@@ -1,5 +1,7 @@
 #include "cli_common.hpp"
 
+#include "io/option_registry.hpp"
+
 #include <sstream>
 
 namespace bb::app {
@@ -39,8 +41,22 @@ std::pair<double, JointVector> parse_timed_configuration(const std::string& text
   return {t, parse_configuration(text.substr(colon + 1), chain, option)};
 }
 
+namespace {
+std::vector<std::string>& command_line_words() {
+  static std::vector<std::string> words;
+  return words;
+}
+}  // namespace
+
+void set_command_line(int argc, char** argv) {
+  command_line_words().assign(argv, argv + argc);
+}
+
 void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
                    const std::vector<std::pair<std::string, std::string>>& files) {
+  nlohmann::json names = nlohmann::json::array();
+  for (const auto& [name, content] : files) names.push_back(name);
+  summary["files"] = names;  // the files of this run, written before the summary
   io::check_finite(summary);
   for (const auto& [name, content] : files) io::write_file_atomically(dir / name, content);
   io::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");  // last: its presence means complete
@@ -48,8 +64,11 @@ void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
 
 void add_provenance(nlohmann::json& summary, const io::Config& config, const std::string& config_path) {
   summary["version"] = io::version();
+  summary["git_revision"] = io::git_revision();
+  summary["command_line"] = command_line_words();
   summary["config_file"] = config_path;
   summary["config"] = io::yaml_to_json(config.raw);
+  summary["options"] = io::resolved_options(config);  // every option as the run resolved it, defaults included
 }
 
 }  // namespace bb::app

@@ -42,7 +42,11 @@ std::pair<double, JointVector> parse_timed_configuration(const std::string& text
 void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
                    const std::vector<std::pair<std::string, std::string>>& files);
 
-/// Fields every summary.json carries: version, config file and the config as read.
+/// The command line, for the provenance of every output (main sets it first).
+void set_command_line(int argc, char** argv);
+
+/// Fields every summary.json carries: version, git revision, command line, config file, the config
+/// as read and every option as resolved (defaults included).
 void add_provenance(nlohmann::json& summary, const io::Config& config, const std::string& config_path);
 
 }  // namespace bb::app

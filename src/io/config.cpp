@@ -1,5 +1,7 @@
 #include "io/config.hpp"
 
+#include "io/option_registry.hpp"
+
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
@@ -229,48 +231,25 @@ JointVector parse_start(const ConfigNode& n, const rikc::PlanarChain& chain) {
   return q;
 }
 
-instant::InstantaneousOptions parse_planner(const ConfigNode& n, const rikc::PlanarChain& chain) {
-  n.allow_keys({"criterion", "t_start", "t_stop", "max_step", "initial_step", "min_step", "relative_tolerance",
-                "absolute_tolerance", "task_tolerance", "newton_tolerance", "max_newton_iterations", "event_tolerance",
-                "max_condition", "rank_tolerance", "max_steps", "presaturated"});
-  instant::InstantaneousOptions o;
-  if (auto c = n.find("criterion"))
-    o.criterion = c->as_choice({"actuator", "joint"}) == "joint" ? rikc::Criterion::kJointVelocity
-                                                                 : rikc::Criterion::kActuatorVelocity;
-  o.t_start = n.get("t_start", o.t_start);
-  o.t_stop = n.get("t_stop", o.t_stop);
-  for (const auto* key : {"t_start", "t_stop"})
-    if (auto v = n.find(key); v && (v->as_double() < 0.0 || v->as_double() > 1.0)) v->fail("expected a time in [0, 1]");
-  o.max_step = n.get("max_step", o.max_step);
-  o.initial_step = n.get("initial_step", o.initial_step);
-  o.min_step = n.get("min_step", o.min_step);
-  o.relative_tolerance = n.get("relative_tolerance", o.relative_tolerance);
-  o.absolute_tolerance = n.get("absolute_tolerance", o.absolute_tolerance);
-  o.task_tolerance = n.get("task_tolerance", o.task_tolerance);
-  o.newton_tolerance = n.get("newton_tolerance", o.newton_tolerance);
-  o.max_newton_iterations = n.get("max_newton_iterations", o.max_newton_iterations);
-  o.event_tolerance = n.get("event_tolerance", o.event_tolerance);
-  o.max_condition = n.get("max_condition", o.max_condition);
-  o.rank_tolerance = n.get("rank_tolerance", o.rank_tolerance);
-  o.max_steps = n.get("max_steps", o.max_steps);
-  if (auto ps = n.find("presaturated")) {
-    for (size_t i = 0; i < ps->size(); ++i) {
-      const ConfigNode e = (*ps)[i];
-      e.allow_keys({"coordinate", "limit"});
-      const auto name = e.at("coordinate").as_string();
-      int index = -1;
-      for (int k = 0; k < chain.joint_coordinates(); ++k)
-        if (chain.coordinate_name(k) == name) index = k;
-      if (index < 0) e.at("coordinate").fail("no joint coordinate named '" + name + "'");
-      o.presaturated.push_back({index, e.at("limit").as_choice({"lower", "upper"}) == "upper"});
-    }
-  }
+namespace {
+template <typename F>
+void validated(F&& f) {
   try {
-    o.validate();
+    f();
+  } catch (const ConfigError&) {
+    throw;
   } catch (const InvalidInput& e) {
     throw ConfigError(e.what());
   }
-  return o;
+}
+}  // namespace
+
+instant::InstantaneousOptions parse_planner(const ConfigNode& n, const rikc::PlanarChain& chain) {
+  Config c;
+  c.chain = chain;  // presaturated names coordinates
+  read_section(n, "planner", c);
+  validated([&] { c.planner.validate(); });
+  return c.planner;
 }
 
 Config parse_config(const YAML::Node& root, const std::string& source) {
@@ -305,18 +284,6 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   return c;
 }
 
-namespace {
-template <typename F>
-void validated(F&& f) {
-  try {
-    f();
-  } catch (const ConfigError&) {
-    throw;
-  } catch (const InvalidInput& e) {
-    throw ConfigError(e.what());
-  }
-}
-}  // namespace
 
 rikc::Problem make_problem(const Config& config) {
   rikc::EndConditions ends;
@@ -337,24 +304,9 @@ rikc::Problem make_problem(const Config& config) {
 }
 
 global::SolveOptions parse_bb(const ConfigNode& n) {
-  n.allow_keys({"samples_per_node", "bound_offset", "seeds_per_class", "subtask_nodes", "complete_nodes_per_subtask",
-                "initial_paths_per_class", "retry_initial_paths", "prime_upper_bound", "bound_window", "cull", "time_budget", "max_deformed_classes", "roadmap_seeds",
-                "progress_interval"});
-  global::SolveOptions o;
-  o.subtask.samples_per_node = n.get("samples_per_node", o.subtask.samples_per_node);
-  o.subtask.bound_offset = n.get("bound_offset", o.subtask.bound_offset);
-  o.subtask.seeds_per_class = n.get("seeds_per_class", o.subtask.seeds_per_class);
-  o.subtask.nodes = n.get("subtask_nodes", o.subtask.nodes);
-  o.complete_nodes_per_subtask = n.get("complete_nodes_per_subtask", o.complete_nodes_per_subtask);
-  o.initial_paths_per_class = n.get("initial_paths_per_class", o.initial_paths_per_class);
-  o.retry_initial_paths = n.get("retry_initial_paths", o.retry_initial_paths);
-  o.prime_upper_bound = n.get("prime_upper_bound", o.prime_upper_bound);
-  o.bound_window = n.get("bound_window", o.bound_window);
-  if (auto c = n.find("cull")) o.cull = c->as_bool();
-  o.time_budget = n.get("time_budget", o.time_budget);
-  o.max_deformed_classes = n.get("max_deformed_classes", static_cast<int>(o.max_deformed_classes));
-  o.roadmap.search.seeds = n.get("roadmap_seeds", o.roadmap.search.seeds);
-  o.progress_interval = n.get("progress_interval", o.progress_interval);
+  Config c;
+  read_section(n, "bb", c);
+  const global::SolveOptions& o = c.bb;
   validated([&] {
     o.roadmap.validate();
     o.subtask.validate();
@@ -365,60 +317,30 @@ global::SolveOptions parse_bb(const ConfigNode& n) {
     if (o.bound_window < 1) throw InvalidInput("bb.bound_window: expected 1 (the sub-task bounds alone) or more sub-tasks");
     if (!(o.time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
     if (o.max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
+    if (!(o.progress_interval >= 0.0)) throw InvalidInput("bb.progress_interval: expected 0 or more seconds");
   });
   return o;
 }
 
 global::MultistartOptions parse_multistart(const ConfigNode& n) {
-  n.allow_keys({"seeds", "optimum_tolerance", "time_budget"});
-  global::MultistartOptions o;
-  o.seeds = n.get("seeds", o.seeds);
-  o.optimum_tolerance = n.get("optimum_tolerance", o.optimum_tolerance);
-  o.time_budget = n.get("time_budget", o.time_budget);
-  validated([&] { o.validate(); });
-  return o;
+  Config c;
+  read_section(n, "multistart", c);
+  validated([&] { c.multistart.validate(); });
+  return c.multistart;
 }
 
 global::DpOptions parse_dp(const ConfigNode& n) {
-  n.allow_keys({"times", "spacing", "max_joint_step", "search_seeds"});
-  global::DpOptions o;
-  o.times = n.get("times", o.times);
-  o.spacing = n.get("spacing", o.spacing);
-  o.max_joint_step = n.get("max_joint_step", o.max_joint_step);
-  o.search_seeds = n.get("search_seeds", o.search_seeds);
-  validated([&] { o.validate(); });
-  return o;
+  Config c;
+  read_section(n, "dp", c);
+  validated([&] { c.dp.validate(); });
+  return c.dp;
 }
 
 deform::DeformOptions parse_deform(const ConfigNode& n) {
-  n.allow_keys({"boundary", "nodes", "required_times", "arc_half_width", "task_error_threshold", "max_refinements",
-                "max_recentrings", "optimizer", "tolerance", "max_iterations", "exact_hessian"});
-  deform::DeformOptions o;
-  if (auto b = n.find("boundary")) {
-    const auto v = b->as_choice({"free", "fixed", "periodic", "fixed_start", "fixed_end"});
-    for (const auto boundary : {deform::PathBoundary::kFree, deform::PathBoundary::kFixed, deform::PathBoundary::kPeriodic,
-                                deform::PathBoundary::kFixedStart, deform::PathBoundary::kFixedEnd})
-      if (v == deform::to_string(boundary)) o.boundary = boundary;
-  }
-  o.nodes = n.get("nodes", o.nodes);
-  if (auto r = n.find("required_times")) o.required_times = r->as_doubles();
-  o.arc_half_width = n.get("arc_half_width", o.arc_half_width);
-  o.task_error_threshold = n.get("task_error_threshold", o.task_error_threshold);
-  o.max_refinements = n.get("max_refinements", o.max_refinements);
-  o.max_recentrings = n.get("max_recentrings", o.max_recentrings);
-  if (auto opt = n.find("optimizer")) {
-    const auto v = opt->as_choice({"ipopt", "nlopt_lbfgs", "nlopt_slsqp"});
-    o.optimizer = v == "ipopt" ? deform::Optimizer::kIpopt : v == "nlopt_lbfgs" ? deform::Optimizer::kNloptLbfgs : deform::Optimizer::kNloptSlsqp;
-  }
-  o.ipopt.tolerance = n.get("tolerance", o.ipopt.tolerance);
-  o.ipopt.max_iterations = n.get("max_iterations", o.ipopt.max_iterations);
-  if (auto e = n.find("exact_hessian")) o.ipopt.exact_hessian = e->as_bool();
-  try {
-    o.validate();
-  } catch (const InvalidInput& e) {
-    throw ConfigError(e.what());
-  }
-  return o;
+  Config c;
+  read_section(n, "deform", c);
+  validated([&] { c.deform.validate(); });
+  return c.deform;
 }
 
 std::vector<instant::PathSample> read_path_csv(const std::string& path, const rikc::PlanarChain& chain) {

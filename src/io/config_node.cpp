@@ -110,6 +110,10 @@ ConfigNode ConfigNode::operator[](size_t i) const {
 }
 
 void ConfigNode::allow_keys(std::initializer_list<const char*> allowed) const {
+  allow_keys(std::vector<std::string>(allowed.begin(), allowed.end()));
+}
+
+void ConfigNode::allow_keys(const std::vector<std::string>& allowed) const {
   expect_map();
   const std::set<std::string> ok(allowed.begin(), allowed.end());
   std::set<std::string> seen;
@@ -120,7 +124,7 @@ void ConfigNode::allow_keys(std::initializer_list<const char*> allowed) const {
     if (!seen.insert(key).second) throw ConfigError(child_path(key) + ": duplicate key (give it once)");
     if (!ok.count(key)) {
       std::string list;
-      for (const auto* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
       throw ConfigError(child_path(key) + ": unknown key (known keys here: " + list + ")");
     }
   }

@@ -39,6 +39,7 @@ class ConfigNode {
 
   /// Rejects any key not in `allowed` with "unknown key" and the list of known ones.
   void allow_keys(std::initializer_list<const char*> allowed) const;
+  void allow_keys(const std::vector<std::string>& allowed) const;
   void expect_map() const;
 
   [[nodiscard]] double as_double() const;

@@ -20,6 +20,7 @@
 namespace bb::io {
 
 const char* version() { return BBPLAN_VERSION; }
+const char* git_revision() { return BBPLAN_GIT_REVISION; }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& content) {
   namespace fs = std::filesystem;

@@ -14,6 +14,9 @@ namespace bb::io {
 
 /// The toolkit's version, recorded in every output file.
 [[nodiscard]] const char* version();
+/// The git revision the build was configured from (`git describe --always --dirty`; "unknown"
+/// outside a git checkout), recorded in every summary.
+[[nodiscard]] const char* git_revision();
 
 /// Writes `content` to `path` through a temporary file and a rename; creates missing folders.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);

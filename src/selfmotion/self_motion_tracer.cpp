@@ -167,7 +167,7 @@ SelfMotionTracer::Step SelfMotionTracer::advance(const TaskVector& x, const Join
 }
 
 SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0,
-                                                   const TerminationCondition& stop) {
+                                                   const TerminationCondition& termination) {
   const int np = chain_.kinematic_joints();
   Half out;
   out.shift.setZero(q0.size());
@@ -201,7 +201,7 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
   };
 
   for (int step = 0;; ++step) {
-    if (stop.should_stop()) {
+    if (termination.should_stop()) {
       out.stop.reason = StopReason::kTerminated;
       break;
     }
