@@ -30,6 +30,7 @@ add_subdirectory(src/core)
 add_subdirectory(src/rikc)
 add_subdirectory(src/instant)
 add_subdirectory(src/selfmotion)
+add_subdirectory(src/feasible)
 add_subdirectory(src/deform)
 add_subdirectory(src/roadmap)
 add_subdirectory(src/arms)
@@ -54,12 +55,12 @@ set_target_properties(bbplan_warnings PROPERTIES EXPORT_NAME warnings)
 # libraries are static, so their private dependencies (Ipopt, NLopt) travel with the package:
 # bbplanConfig.cmake finds them again. tests/consumer builds a project against an installed tree.
 include(CMakePackageConfigHelpers)
-set(BBPLAN_LIBRARIES bbplan_core bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_deform bbplan_roadmap bbplan_arms
+set(BBPLAN_LIBRARIES bbplan_core bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_feasible bbplan_deform bbplan_roadmap bbplan_arms
     bbplan_global bbplan_io)
 install(TARGETS ${BBPLAN_LIBRARIES} bbplan_warnings EXPORT bbplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS bbplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/core src/rikc src/instant src/selfmotion src/deform src/roadmap src/arms src/global src/io
+install(DIRECTORY src/core src/rikc src/instant src/selfmotion src/feasible src/deform src/roadmap src/arms src/global src/io
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bbplan FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bbplanTargets NAMESPACE bbplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
 configure_package_config_file(cmake/bbplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake

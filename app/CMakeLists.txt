@@ -12,4 +12,4 @@ add_executable(bbplan
   command_deform.cpp
   command_global.cpp
 )
-target_link_libraries(bbplan PRIVATE bbplan::io bbplan::arms bbplan::selfmotion CLI11::CLI11 bbplan_warnings)
+target_link_libraries(bbplan PRIVATE bbplan::io bbplan::arms bbplan::feasible bbplan::selfmotion CLI11::CLI11 bbplan_warnings)

@@ -18,8 +18,10 @@ bbplan_test(test_io io/test_config.cpp io/test_docs.cpp)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 bbplan_test(test_selfmotion selfmotion/test_self_motion_tracer.cpp selfmotion/test_bidirectional_task3.cpp
-            selfmotion/test_boundary_edge.cpp)
+)
 target_link_libraries(test_selfmotion PRIVATE bbplan::selfmotion)
+bbplan_test(test_feasible feasible/test_boundary_edge.cpp feasible/test_feasible_slice.cpp)
+target_link_libraries(test_feasible PRIVATE bbplan::feasible)
 bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformation.cpp deform/test_path_deformer.cpp
             deform/test_homotopy_guard.cpp)
 target_link_libraries(test_deform PRIVATE bbplan::deform)

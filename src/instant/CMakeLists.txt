@@ -4,7 +4,6 @@ add_library(bbplan_instant
   instantaneous_planner.cpp
   start_projection.cpp
   bidirectional_planner.cpp
-  boundary_edge_planner.cpp
   sample_interpolation.cpp
 )
 add_library(bbplan::instant ALIAS bbplan_instant)

@@ -3,7 +3,8 @@
 namespace bb::instant {
 
 PseudoinverseInfo WeightedPseudoinverse::factor(const TaskJacobian& J, const JointMatrix& W, double rank_tolerance) {
-  J_ = &J;
+  J_ = J;
+  factored_ = true;
   info_ = PseudoinverseInfo{};
   rank_deficient_ = false;
   llt_.compute(W);
@@ -34,6 +35,7 @@ PseudoinverseInfo WeightedPseudoinverse::factor(const TaskJacobian& J, const Joi
 }
 
 void WeightedPseudoinverse::solve(const TaskVector& b, JointVector& v) const {
+  if (!factored_) throw InvalidInput("WeightedPseudoinverse: solve before factor()");
   if (rank_deficient_)
     v = svd_.solve(b);
   else
@@ -43,7 +45,8 @@ void WeightedPseudoinverse::solve(const TaskVector& b, JointVector& v) const {
 
 void WeightedPseudoinverse::solve_about(const TaskVector& b, const JointVector& v_preferred, JointVector& v) const {
   TaskVector r = b;
-  r.noalias() -= (*J_) * v_preferred;
+  if (!factored_) throw InvalidInput("WeightedPseudoinverse: solve_about before factor()");
+  r.noalias() -= J_ * v_preferred;
   solve(r, v);
   v += v_preferred;
 }

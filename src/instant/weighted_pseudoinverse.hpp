@@ -24,8 +24,9 @@ struct PseudoinverseInfo {
 /// Allocation free for the bounded sizes of rikc/types.hpp.
 class WeightedPseudoinverse {
  public:
-  /// Factors W = L L^T and the complete orthogonal decomposition of J L^-T. rank_tolerance is
-  /// relative to the largest pivot. Returns the rank information.
+  /// Factors W = L L^T and the complete orthogonal decomposition of J L^-T, keeping a copy of J
+  /// (bounded size: no allocation). rank_tolerance is relative to the largest pivot. Returns the
+  /// rank information. The solves below use the last factor; before the first one they throw.
   PseudoinverseInfo factor(const TaskJacobian& J, const JointMatrix& W, double rank_tolerance = 1e-10);
   /// v = J^#W b (2.6), the minimum-W-norm solution of J v = b (least-squares if b is out of range).
   void solve(const TaskVector& b, JointVector& v) const;
@@ -42,7 +43,8 @@ class WeightedPseudoinverse {
   Eigen::CompleteOrthogonalDecomposition<TaskJacobian> cod_;
   Eigen::JacobiSVD<TaskJacobian> svd_;  // the rank-deficient path
   bool rank_deficient_ = false;
-  const TaskJacobian* J_ = nullptr;
+  TaskJacobian J_;       // the J of the last factor(), for solve_about
+  bool factored_ = false;
   PseudoinverseInfo info_;
 };
 

@@ -88,5 +88,24 @@ TEST(WeightedPseudoinverse, RankDeficientSolveIsTheMinimumNormLeastSquaresSoluti
   EXPECT_LT((Eigen::VectorXd(v) - expected).norm(), 1e-10 * expected.norm());
 }
 
+// No hidden call order: a solve before factor() is refused, and factor() keeps its own copy of J,
+// so the caller's matrix may change (or die) before solve_about.
+TEST(WeightedPseudoinverse, SolvesNeedAFactorAndKeepNoReferenceToJ) {
+  std::mt19937 rng(11);
+  WeightedPseudoinverse p;
+  const TaskVector b = Eigen::VectorXd::Random(2);
+  JointVector v, v2;
+  EXPECT_THROW(p.solve(b, v), InvalidInput);
+  EXPECT_THROW(p.solve_about(b, JointVector::Zero(4), v), InvalidInput);
+  TaskJacobian J = random_jacobian(2, 4, rng);
+  const JointMatrix W = random_spd(4, rng);
+  const JointVector preferred = Eigen::VectorXd::Random(4);
+  p.factor(J, W);
+  p.solve_about(b, preferred, v);
+  J.setZero();  // the caller's J changes after the factor
+  p.solve_about(b, preferred, v2);
+  EXPECT_EQ(v, v2);
+}
+
 }  // namespace
 }  // namespace bb::instant

@@ -10,7 +10,7 @@
 
 #include "instant/instantaneous_planner.hpp"
 
-namespace bb::instant {
+namespace bb::feasible {
 
 enum class BoundaryEdgeEnd {
   kTaskEnd,
@@ -21,14 +21,14 @@ enum class BoundaryEdgeEnd {
 [[nodiscard]] const char* to_string(BoundaryEdgeEnd end);
 
 struct BoundaryEdgeOptions {
-  InstantaneousOptions planner;     ///< criterion, tolerances; t_start/t_stop/presaturated are set by the call
+  instant::InstantaneousOptions planner;     ///< criterion, tolerances; t_start/t_stop/presaturated are set by the call
   double release_probe = 0.01;      ///< how far past the edge's end a released path must get (in t)
   double release_backoff = 1e-3;    ///< the released path starts from the edge this long before its end
   double limit_tolerance = 1e-7;    ///< a coordinate this close to a limit counts as saturated
 };
 
 struct BoundaryEdgeResult {
-  InstantaneousResult edge;          ///< the path along the edge
+  instant::InstantaneousResult edge;          ///< the path along the edge
   BoundaryEdgeEnd end = BoundaryEdgeEnd::kTaskEnd;
   double t_end = 0.0;
   int second_coordinate = -1;        ///< the other saturated coordinate (kPrematureTwoSaturated)
@@ -43,4 +43,4 @@ struct BoundaryEdgeResult {
                                                     double t_start, const JointVector& q_start, int coordinate, bool upper,
                                                     bool forward, const BoundaryEdgeOptions& options = {});
 
-}  // namespace bb::instant
+}  // namespace bb::feasible

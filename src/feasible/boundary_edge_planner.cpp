@@ -1,10 +1,17 @@
-#include "instant/boundary_edge_planner.hpp"
+#include "feasible/boundary_edge_planner.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-namespace bb::instant {
+namespace bb::feasible {
+
+using instant::InstantaneousOptions;
+using instant::InstantaneousPlanner;
+using instant::InstantaneousResult;
+using instant::PathSample;
+using instant::LimitEvent;
+
 namespace {
 std::string format(const char* fmt, double a) {
   char buf[128];
@@ -89,4 +96,4 @@ BoundaryEdgeResult plan_boundary_edge(const rikc::PlanarChain& chain, const rikc
   return out;
 }
 
-}  // namespace bb::instant
+}  // namespace bb::feasible

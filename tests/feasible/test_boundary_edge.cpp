@@ -9,11 +9,11 @@
 //  - adding a limit on q1 at the value the edge q2 = a passes at t = 0.25: two saturated at t = 0.25.
 #include <gtest/gtest.h>
 
-#include "instant/boundary_edge_planner.hpp"
+#include "feasible/boundary_edge_planner.hpp"
 #include "rikc/thesis_models.hpp"
 #include "selfmotion/self_motion_tracer.hpp"
 
-namespace bb::instant {
+namespace bb::feasible {
 namespace {
 
 constexpr double l1 = 0.4, l2 = 1.0 / 3.0, l3 = 4.0 / 15.0;
@@ -116,7 +116,7 @@ TEST(BoundaryEdge, AnEdgeWithoutObstacleReachesTheTaskEnd) {
   // backward from a configuration on the limit at t = 0.25: the edge exists back to t = 0
   const JointVector q0 = start_on_limit(chain, task, true);
   const auto forward = plan_boundary_edge(chain, task, 0.0, q0, 1, true, true);
-  const PathSample* quarter = nullptr;
+  const instant::PathSample* quarter = nullptr;
   for (const auto& s : forward.edge.samples)
     if (s.t <= 0.25) quarter = &s;
   ASSERT_NE(quarter, nullptr);
@@ -127,4 +127,4 @@ TEST(BoundaryEdge, AnEdgeWithoutObstacleReachesTheTaskEnd) {
 }
 
 }  // namespace
-}  // namespace bb::instant
+}  // namespace bb::feasible
