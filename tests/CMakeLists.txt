@@ -29,11 +29,18 @@ bbplan_test(test_roadmap roadmap/test_roadmap.cpp)
 target_link_libraries(test_roadmap PRIVATE bbplan::roadmap)
 bbplan_test(test_global global/test_solver.cpp global/test_termination.cpp)
 target_link_libraries(test_global PRIVATE bbplan::global)
+# wall-clock budgets: alone on the machine
+add_executable(test_budgets global/test_budgets.cpp)
+target_link_libraries(test_budgets PRIVATE bbplan::io bbplan::global GTest::gtest_main bbplan_warnings)
+target_compile_definitions(test_budgets PRIVATE BBPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_budgets DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRUE)
 
 # find_package(bbplan) from an installed tree, by a project outside it (tests/consumer).
 add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 
 # Expected numerical outcomes are statuses, not exceptions (STYLE.md 5): outside io, whose catch
-# sites only rethrow with the config key, no catch in src.
-add_test(NAME no_catch_in_algorithms COMMAND sh -c "! grep -rn 'catch *(' src --include=*.cpp --include=*.hpp | grep -v '^src/io/'"
+# sites only rethrow with the config key, no catch in src but at an exception boundary (a C
+# library's callback, where an exception must become a status).
+add_test(NAME no_catch_in_algorithms
+         COMMAND sh -c "! grep -rn 'catch *(' src --include=*.cpp --include=*.hpp | grep -v '^src/io/' | grep -v 'exception boundary'"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,8 @@
 #include <nlopt.h>
 
 #include <chrono>
+#include <exception>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,6 +18,7 @@ struct Evaluation {
   nlopt_opt opt;
   int evaluations = 0;
   Eigen::VectorXd g;
+  bool failed = false;  ///< the objective threw (an evaluation outside the model's domain)
 };
 
 double objective(unsigned n, const double* x, double* grad, void* data) {
@@ -23,10 +26,16 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
   ++e->evaluations;
   if (e->stop->should_stop()) nlopt_force_stop(e->opt);
   const Eigen::Map<const Eigen::VectorXd> u(x, n);
-  if (!grad) return e->problem->cost(u);
-  const double f = e->problem->cost(u, &e->g);
-  Eigen::Map<Eigen::VectorXd>(grad, n) = e->g;
-  return f;
+  try {  // exception boundary: an exception must not unwind through NLopt's C frames
+    if (!grad) return e->problem->cost(u);
+    const double f = e->problem->cost(u, &e->g);
+    Eigen::Map<Eigen::VectorXd>(grad, n) = e->g;
+    return f;
+  } catch (const std::exception&) {  // exception boundary: the optimiser stops, the result says failed
+    e->failed = true;
+    nlopt_force_stop(e->opt);
+    return std::numeric_limits<double>::quiet_NaN();
+  }
 }
 
 const char* status_text(nlopt_result r) {
@@ -58,7 +67,7 @@ DeformationResult deform_with_nlopt(const ReducedDeformation& problem, Optimizer
   problem.bounds(lo, hi);
   nlopt_set_lower_bounds(opt.get(), lo.data());
   nlopt_set_upper_bounds(opt.get(), hi.data());
-  Evaluation data{&problem, &stop, opt.get(), 0, {}};
+  Evaluation data{&problem, &stop, opt.get(), 0, {}, false};
   nlopt_set_min_objective(opt.get(), objective, &data);
   nlopt_set_ftol_rel(opt.get(), relative_tolerance);
   nlopt_set_xtol_rel(opt.get(), 1e-10);
@@ -69,9 +78,9 @@ DeformationResult deform_with_nlopt(const ReducedDeformation& problem, Optimizer
   std::vector<double> x(static_cast<size_t>(nv), 0.0);
   double f = result.cost_initial;
   const nlopt_result r = nlopt_optimize(opt.get(), x.data(), &f);
-  result.terminated = r == NLOPT_FORCED_STOP || r == NLOPT_MAXTIME_REACHED;
-  result.converged = r > 0 && !result.terminated;
-  result.status = status_text(r);
+  result.terminated = !data.failed && (r == NLOPT_FORCED_STOP || r == NLOPT_MAXTIME_REACHED);
+  result.converged = r > 0 && !result.terminated && !data.failed;
+  result.status = data.failed ? "failed: the objective could not be evaluated" : status_text(r);
   result.u = Eigen::Map<Eigen::VectorXd>(x.data(), nv);
   result.cost = problem.cost(result.u);
   result.iterations = data.evaluations;

@@ -148,8 +148,10 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       TaskVector x;
       task.evaluate(times[static_cast<size_t>(i)], x);
       auto traced = tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
-      if (!traced.path) {
+      if (!traced.path) {  // (in a later round: the earlier round's result is void)
         out.status = DeformStatus::kNodeSingular;
+        out.converged = false;
+        out.stayed_in_class = false;
         out.message = "deform: node " + std::to_string(i) + " at t = " + std::to_string(times[static_cast<size_t>(i)]) +
                       ": " + traced.message;
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -267,6 +269,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       if (!p.ok()) {
         out.status = DeformStatus::kNodeOffTask;
         out.converged = false;
+        out.stayed_in_class = false;
         out.message = "deform: refining at t = " + std::to_string(tm) + ": " + p.message;
         out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
         return out;

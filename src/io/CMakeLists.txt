@@ -2,6 +2,7 @@ add_library(bbplan_io
   config_node.cpp
   config.cpp
   option_registry.cpp
+  global_summaries.cpp
   output.cpp
 )
 add_library(bbplan::io ALIAS bbplan_io)

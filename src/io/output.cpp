@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "io/config_node.hpp"
+#include "io/option_registry.hpp"
 #include "rikc/forward_map.hpp"
 
 #ifndef BBPLAN_VERSION
@@ -117,25 +118,10 @@ nlohmann::json instantaneous_summary(const rikc::PlanarChain& chain, const insta
 namespace bb::io {
 
 nlohmann::json planner_options_json(const rikc::PlanarChain& chain, const instant::InstantaneousOptions& o) {
-  nlohmann::json presat = nlohmann::json::array();
-  for (const auto& p : o.presaturated)
-    presat.push_back({{"coordinate", chain.coordinate_name(p.coordinate)}, {"limit", p.upper ? "upper" : "lower"}});
-  return {{"criterion", o.criterion == rikc::Criterion::kJointVelocity ? "joint" : "actuator"},
-          {"t_start", o.t_start},
-          {"t_stop", o.t_stop},
-          {"max_step", o.max_step},
-          {"initial_step", o.initial_step},
-          {"min_step", o.min_step},
-          {"relative_tolerance", o.relative_tolerance},
-          {"absolute_tolerance", o.absolute_tolerance},
-          {"task_tolerance", o.task_tolerance},
-          {"newton_tolerance", o.newton_tolerance},
-          {"max_newton_iterations", o.max_newton_iterations},
-          {"event_tolerance", o.event_tolerance},
-          {"max_condition", o.max_condition},
-          {"rank_tolerance", o.rank_tolerance},
-          {"max_steps", o.max_steps},
-          {"presaturated", presat}};
+  Config c;  // the registry writes every planner option (io/option_registry.hpp)
+  c.chain = chain;
+  c.planner = o;
+  return resolved_options(c)["planner"];
 }
 
 nlohmann::json yaml_to_json(const YAML::Node& node) {

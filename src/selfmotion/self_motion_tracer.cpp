@@ -1,5 +1,7 @@
 #include "selfmotion/self_motion_tracer.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -333,6 +335,12 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
   return out;
 }
 
+namespace {
+bool strictly_increasing(const std::vector<double>& psi) {
+  return std::adjacent_find(psi.begin(), psi.end(), [](double a, double b) { return !(b > a); }) == psi.end();
+}
+}  // namespace
+
 const char* to_string(TraceStatus status) {
   switch (status) {
     case TraceStatus::kTraced: return "traced";
@@ -340,6 +348,7 @@ const char* to_string(TraceStatus status) {
     case TraceStatus::kStartOffTask: return "start off task";
     case TraceStatus::kStartSingular: return "start singular";
     case TraceStatus::kTerminated: return "terminated";
+    case TraceStatus::kDegenerate: return "degenerate";
   }
   return "?";
 }
@@ -382,6 +391,8 @@ TraceOutcome SelfMotionTracer::try_trace(const TaskVector& x, const JointVector&
     return failed(TraceStatus::kTerminated, "selfmotion: terminated before the first step");
   if (forward.stop.reason == StopReason::kClosed || !options_.both_directions) {
     if (forward.psi.size() < 2) return failed(TraceStatus::kStartSingular, "selfmotion: no step from the start converges");
+    if (!strictly_increasing(forward.psi))
+      return failed(TraceStatus::kDegenerate, "selfmotion: the trace's arc lengths do not increase");
     SelfMotionStop start{StopReason::kMaxArcLength, 0.0, -1, false, 0.0};
     if (forward.stop.reason == StopReason::kClosed) start = SelfMotionStop{StopReason::kClosed, 0.0, -1, false, 0.0};
     out.path.emplace(std::move(forward.psi), std::move(forward.q), std::move(forward.dq), start, forward.stop, np,
@@ -403,6 +414,7 @@ TraceOutcome SelfMotionTracer::try_trace(const TaskVector& x, const JointVector&
     dqs.push_back(forward.dq[i]);
   }
   if (psi.size() < 2) return failed(TraceStatus::kStartSingular, "selfmotion: no step from the start converges");
+  if (!strictly_increasing(psi)) return failed(TraceStatus::kDegenerate, "selfmotion: the trace's arc lengths do not increase");
   SelfMotionStop lower = backward.stop;
   lower.psi = -lower.psi;
   out.path.emplace(std::move(psi), std::move(qs), std::move(dqs), lower, forward.stop, np);

@@ -53,6 +53,7 @@ enum class TraceStatus {
   kStartOffTask,        ///< the start does not converge onto the task point, or lies more than 1e-6 off it
   kStartSingular,       ///< no unique tangent at the start (a singular configuration)
   kTerminated,          ///< the termination condition stopped it before the first step
+  kDegenerate,          ///< the samples do not increase in arc length (no valid path to build)
 };
 [[nodiscard]] const char* to_string(TraceStatus status);
 

@@ -1,7 +1,7 @@
 // Every long operation takes a termination condition and, stopped early, returns a valid result
 // labelled as partial: the tracer, the deformation, the roadmap, the bb-algorithm and both
-// baselines. Deterministic stops use TerminationCondition::after_polls; the budget tests use wall
-// time with the margin docs/reliability.md promises (the budget plus 10% or 1 s, whichever is more).
+// baselines. The stops are deterministic (TerminationCondition::after_polls); the wall-clock
+// budgets are tests/global/test_budgets.cpp.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -25,13 +25,6 @@ namespace {
 io::Config load(const std::string& name) {
   return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/" + name + ".yaml");
 }
-
-double seconds_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-}
-
-// the promised margin over a budget of b seconds
-double margin(double b) { return std::max(0.1 * b, 1.0); }
 
 // Task 1's instantaneous path from its start, the initial path of the deformation tests
 std::vector<instant::PathSample> task1_path(const io::Config& c) {
@@ -109,42 +102,6 @@ TEST(Termination, ASolveStoppedInStepOneCertifiesNothing) {
   EXPECT_FALSE(r.certified_without_left);
   EXPECT_TRUE(std::isinf(r.best_cost));
   EXPECT_EQ(r.lower_bound_not_deformed, 0.0);  // nothing bounded: every class may still be the best
-}
-
-// The 12-crossing task takes minutes; a budget of 2 s ends it within the margin, in some step,
-// with bounds that still hold (never certified, since no class was searched to a culling bound).
-TEST(Termination, ATimeBudgetEndsTheTwelveCrossingSolveWithinTheMargin) {
-  const auto c = load("ch3_general");
-  SolveOptions o = c.bb;
-  o.time_budget = 2.0;
-  std::vector<std::string> stages;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto r = solve(io::make_problem(c), o, {{}, [&](const ProgressEvent& e) { stages.push_back(e.stage); }});
-  const double took = seconds_since(t0);
-  EXPECT_LE(took, 2.0 + margin(2.0));
-  EXPECT_EQ(r.stop, SolveStop::kTerminated);
-  EXPECT_FALSE(r.terminated_in.empty());
-  EXPECT_FALSE(r.certified);
-  EXPECT_FALSE(r.certified_without_left);
-  EXPECT_LE(r.lower_bound_without_left, r.best_cost);
-  ASSERT_FALSE(stages.empty());
-  EXPECT_EQ(stages.front(), "step 1");
-  EXPECT_EQ(stages.back(), "done");
-  RecordProperty("seconds", std::to_string(took));
-}
-
-TEST(Termination, ATimeBudgetEndsTheMultistartWithTheSeedsDone) {
-  const auto c = load("ch3_general");
-  MultistartOptions ms = c.multistart;
-  ms.seeds = 1000;
-  ms.time_budget = 2.0;
-  const auto t0 = std::chrono::steady_clock::now();
-  const auto r = multistart(io::make_problem(c), c.bb, ms);
-  EXPECT_LE(seconds_since(t0), 2.0 + margin(2.0));
-  EXPECT_TRUE(r.terminated);
-  EXPECT_STREQ(r.stop_reason(), "time budget");
-  EXPECT_LT(r.seeds, 1000);
-  EXPECT_LE(static_cast<int>(r.costs.size()), r.seeds);
 }
 
 TEST(Termination, ADynamicProgramStoppedInItsGridHasNoGridPath) {
