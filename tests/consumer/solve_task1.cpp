@@ -17,7 +17,9 @@ int main() {
   end << 0.3, 0.25;
   const rikc::TaskManipulationPath task(rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false},
                                         std::make_shared<rikc::LinearMotion>(start, end), nullptr);
-  const global::SolveResult r = global::solve(rikc::Problem(arm, task, rikc::Criterion::kActuatorVelocity));
+  const rikc::Problem problem(arm, task, rikc::Criterion::kActuatorVelocity);
+  // as in the README: default options, a budget (far above the second it takes) and no progress
+  const global::SolveResult r = global::solve(problem, {}, {TerminationCondition::after_seconds(600), {}});
   std::printf("classes %llu, best cost %.6f, certified %s\n", static_cast<unsigned long long>(r.homotopy_classes),
               r.best_cost, r.certified ? "yes" : "no");
   const bool ok = r.certified && r.homotopy_classes == 2 && std::abs(r.best_cost - 0.034014) <= 2e-5 * 0.034014 + 5e-7;
