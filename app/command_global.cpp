@@ -17,8 +17,6 @@
 namespace bb::app {
 namespace {
 
-nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
 std::string csv(const io::Config& config, global::Samples samples) {
   for (auto& s : samples) rikc::actuator_map(*config.chain, s.q, s.phi);
   return io::path_csv(*config.chain, config.task->space(), samples);
@@ -83,20 +81,7 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
     ms.time_budget = *time_budget;
   }
   const auto r = global::multistart(io::make_problem(config), config.bb, ms, command_line_control(std::nullopt, quiet));
-  nlohmann::json optima = nlohmann::json::array();
-  for (const auto& o : r.distinct_optima) optima.push_back({{"route", o.route}, {"cost", o.cost}, {"seeds", o.seeds}});
-  nlohmann::json summary{{"best_cost", finite_or_null(r.best_cost)},
-                         {"best_route", r.best_route},
-                         {"distinct_optima", optima},
-                         {"costs", r.costs},
-                         {"seeds", r.seeds},
-                         {"completed", r.completed},
-                         {"deformed", r.deformed},
-                         {"initial_cost_min", finite_or_null(r.initial_cost_min)},
-                         {"initial_cost_max", r.initial_cost_max},
-                         {"stop_reason", r.stop_reason()},
-                         {"seconds", {{"roadmap", r.seconds_roadmap}, {"instantaneous", r.seconds_instantaneous},
-                                      {"deformation", r.seconds_deformation}, {"total", r.seconds_total}}}};
+  nlohmann::json summary = io::multistart_summary(r);
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"best_path.csv", csv(config, r.best_path)}});
   std::fprintf(stderr, "bbplan: multistart: %d seeds, %zu distinct optima, best cost %.6g, %.1f s -> %s\n", r.seeds,
@@ -112,17 +97,7 @@ int run_dp(const std::string& config_path, const std::string& out_dir, std::opti
   const io::Config config = io::load_config(config_path);
   if (time_budget && !(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
   const auto r = global::dynamic_programming(io::make_problem(config), config.bb, config.dp, command_line_control(time_budget, quiet));
-  nlohmann::json summary{{"best_cost", finite_or_null(r.cost)},
-                         {"grid_cost", finite_or_null(r.grid_cost)},
-                         {"costs", {{"grid", finite_or_null(r.grid_cost)}, {"deformed", finite_or_null(r.cost)}}},
-                         {"deformed", r.deformed},
-                         {"terminated", r.terminated},
-                         {"route", r.route},
-                         {"states", r.states},
-                         {"times", config.dp.times},
-                         {"spacing", config.dp.spacing},
-                         {"seconds", {{"grid", r.seconds_grid}, {"dp", r.seconds_dp}, {"deformation", r.seconds_deformation},
-                                      {"total", r.seconds_total}}}};
+  nlohmann::json summary = io::dp_summary(r, config.dp);
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"grid_path.csv", csv(config, r.grid_path)}, {"best_path.csv", csv(config, r.path)}});
   std::fprintf(stderr, "bbplan: dp: grid cost %.6g, deformed %.6g, %ld states, %.1f s%s -> %s\n", r.grid_cost, r.cost, r.states,

@@ -22,15 +22,11 @@ void DpOptions::validate() const {
 
 DpResult dynamic_programming(const rikc::Problem& problem_in, const SolveOptions& options_in, const DpOptions& dp,
                              const RunControl& control) {
-  const SolveOptions options = for_problem(options_in, problem_in);
+  const SolveOptions options = free_end_options(options_in, problem_in, "the dynamic-programming baseline");
   const auto& chain = problem_in.chain();
   const auto& task = problem_in.task();
   const auto model_ptr = arms::bifurcation_model_for(chain, task.space());
   const auto& model = *model_ptr;
-  options.validate();
-  if (options.deform.boundary != deform::PathBoundary::kFree)
-    throw InvalidInput(std::string("deform.boundary: the dynamic-programming baseline supports free task ends, not ") +
-                       deform::to_string(options.deform.boundary) + " (bbplan solve handles all of them)");
   dp.validate();
   const auto t_start = Clock::now();
   DpResult out;

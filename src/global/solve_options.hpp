@@ -2,6 +2,7 @@
 // The options of the bifurcation branch algorithm (the `bb` section of a config, docs/config.md).
 #include <limits>
 #include <optional>
+#include <string>
 
 #include "global/subtask_classes.hpp"
 #include "rikc/problem.hpp"
@@ -39,5 +40,8 @@ struct SolveOptions {
 /// `options` with the problem's criterion and boundary in its deformation and roadmap options: the
 /// one place where they flow from the problem into the modules' option structs.
 [[nodiscard]] SolveOptions for_problem(const SolveOptions& options, const rikc::Problem& problem);
+/// for_problem() for a planner of free ends only (the baselines), validated; throws bb::InvalidInput
+/// naming deform.boundary for other ends.
+[[nodiscard]] SolveOptions free_end_options(const SolveOptions& options, const rikc::Problem& problem, const std::string& planner);
 
 }  // namespace bb::global

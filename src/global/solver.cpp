@@ -436,6 +436,15 @@ SolveOptions for_problem(const SolveOptions& options, const rikc::Problem& probl
   return o;
 }
 
+SolveOptions free_end_options(const SolveOptions& options, const rikc::Problem& problem, const std::string& planner) {
+  SolveOptions o = for_problem(options, problem);
+  o.validate();
+  if (problem.boundary() != rikc::PathBoundary::kFree)
+    throw InvalidInput("deform.boundary: " + planner + " supports free task ends, not " + rikc::to_string(problem.boundary()) +
+                       " (bbplan solve handles all of them)");
+  return o;
+}
+
 SolveResult solve(const rikc::Problem& problem, const roadmap::BifurcationModel& model, const SolveOptions& options,
                   const RunControl& control) {
   const SolveOptions o = for_problem(options, problem);

@@ -120,4 +120,37 @@ nlohmann::json solve_summary(const global::SolveResult& r, const global::SolveOp
   return summary;
 }
 
+nlohmann::json multistart_summary(const global::MultistartResult& r) {
+  nlohmann::json optima = nlohmann::json::array();
+  for (const auto& o : r.distinct_optima) optima.push_back({{"route", o.route}, {"cost", o.cost}, {"seeds", o.seeds}});
+  nlohmann::json summary{{"best_cost", finite_or_null(r.best_cost)},
+                         {"best_route", r.best_route},
+                         {"distinct_optima", optima},
+                         {"costs", r.costs},
+                         {"seeds", r.seeds},
+                         {"completed", r.completed},
+                         {"deformed", r.deformed},
+                         {"initial_cost_min", finite_or_null(r.initial_cost_min)},
+                         {"initial_cost_max", r.initial_cost_max},
+                         {"stop_reason", r.stop_reason()},
+                         {"seconds", {{"roadmap", r.seconds_roadmap}, {"instantaneous", r.seconds_instantaneous},
+                                      {"deformation", r.seconds_deformation}, {"total", r.seconds_total}}}};
+  return summary;
+}
+
+nlohmann::json dp_summary(const global::DpResult& r, const global::DpOptions& dp) {
+  nlohmann::json summary{{"best_cost", finite_or_null(r.cost)},
+                         {"grid_cost", finite_or_null(r.grid_cost)},
+                         {"costs", {{"grid", finite_or_null(r.grid_cost)}, {"deformed", finite_or_null(r.cost)}}},
+                         {"deformed", r.deformed},
+                         {"terminated", r.terminated},
+                         {"route", r.route},
+                         {"states", r.states},
+                         {"times", dp.times},
+                         {"spacing", dp.spacing},
+                         {"seconds", {{"grid", r.seconds_grid}, {"dp", r.seconds_dp}, {"deformation", r.seconds_deformation},
+                                      {"total", r.seconds_total}}}};
+  return summary;
+}
+
 }  // namespace bb::io

@@ -1,9 +1,11 @@
 #pragma once
-// The outputs of the global planners as the CLI writes them: summary.json of a bb-roadmap and of a
-// solve, and the node paths of a roadmap as CSV. (Provenance is added by the caller.)
+// The outputs of the global planners as the CLI writes them: summary.json of a bb-roadmap, a solve
+// and the two baselines, and the node paths of a roadmap as CSV. (Provenance is added by the caller.)
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "global/dynamic_programming.hpp"
+#include "global/multistart.hpp"
 #include "global/solver.hpp"
 #include "roadmap/roadmap_builder.hpp"
 
@@ -19,5 +21,10 @@ namespace bb::io {
 /// seconds per step; infinite values (no path, no bound) as null.
 [[nodiscard]] nlohmann::json solve_summary(const global::SolveResult& result, const global::SolveOptions& options,
                                            rikc::PathBoundary boundary);
+
+/// Best cost and route, distinct optima, every seed's cost, counts, the stop and seconds.
+[[nodiscard]] nlohmann::json multistart_summary(const global::MultistartResult& result);
+/// Grid and deformed costs (null when there is none), the route, states, the grid and seconds.
+[[nodiscard]] nlohmann::json dp_summary(const global::DpResult& result, const global::DpOptions& dp);
 
 }  // namespace bb::io
