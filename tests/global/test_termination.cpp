@@ -4,7 +4,6 @@
 // budgets are tests/global/test_budgets.cpp.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <string>
 
