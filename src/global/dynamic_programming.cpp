@@ -1,5 +1,7 @@
 #include "global/dynamic_programming.hpp"
 
+#include "core/stopwatch.hpp"
+
 #include <chrono>
 #include <cmath>
 
@@ -10,7 +12,6 @@
 namespace bb::global {
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
 void DpOptions::validate() const {
@@ -38,13 +39,13 @@ DpResult dynamic_programming(const rikc::Problem& problem_in, const SolveOptions
   std::vector<std::vector<JointVector>> grid(static_cast<size_t>(dp.times));
   auto finish_stopped = [&] {
     out.terminated = true;
-    out.seconds_total = since(t_start);
+    out.seconds_total = seconds_since(t_start);
     return out;
   };
   for (int i = 0; i < dp.times; ++i) {
     if (control.stop.should_stop()) return finish_stopped();
     if (i % 20 == 0) control.report({"dp", "grid", "self-motion manifolds at each time", static_cast<double>(i),
-                                     static_cast<double>(dp.times), since(t_start)});
+                                     static_cast<double>(dp.times), seconds_since(t_start)});
     const double t = static_cast<double>(i) / (dp.times - 1);
     TaskVector x;
     task.evaluate(t, x);
@@ -60,7 +61,7 @@ DpResult dynamic_programming(const rikc::Problem& problem_in, const SolveOptions
       throw InvalidInput("dp: no self-motion found at t = " + std::to_string(t) + " (raise dp.search_seeds)");
     out.states += static_cast<long>(grid[static_cast<size_t>(i)].size());
   }
-  out.seconds_grid = since(t_start);
+  out.seconds_grid = seconds_since(t_start);
   // dynamic programming over the ladder graph
   const auto t_dp = Clock::now();
   const double dt = 1.0 / (dp.times - 1);
@@ -112,7 +113,7 @@ DpResult dynamic_programming(const rikc::Problem& problem_in, const SolveOptions
     s.q = i == 0 ? q : lift_near(q, out.grid_path.back().q, angles);
     out.grid_path.push_back(s);
   }
-  out.seconds_dp = since(t_dp);
+  out.seconds_dp = seconds_since(t_dp);
   // the deformation, as for the bb-algorithm's complete paths
   const auto t_def = Clock::now();
   roadmap::RoadmapOptions ro = options.roadmap;
@@ -121,7 +122,7 @@ DpResult dynamic_programming(const rikc::Problem& problem_in, const SolveOptions
   if (!roadmap.complete) return finish_stopped();
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
   control.report({"dp", "deformation", "the grid path (grid cost " + std::to_string(out.grid_cost) + ")", 0.0,
-                  std::numeric_limits<double>::quiet_NaN(), since(t_start)});
+                  std::numeric_limits<double>::quiet_NaN(), seconds_since(t_start)});
   const auto r = deform::deform_path(chain, task, out.grid_path,
                                      complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask), control.stop);
   out.terminated = r.status == deform::DeformStatus::kTerminated;
@@ -132,8 +133,8 @@ DpResult dynamic_programming(const rikc::Problem& problem_in, const SolveOptions
     const auto route = problem.route_of(r.path);
     out.route = route ? problem.route_text(*route) : "";
   }
-  out.seconds_deformation = since(t_def);
-  out.seconds_total = since(t_start);
+  out.seconds_deformation = seconds_since(t_def);
+  out.seconds_total = seconds_since(t_start);
   return out;
 }
 

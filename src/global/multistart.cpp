@@ -1,5 +1,7 @@
 #include "global/multistart.hpp"
 
+#include "core/stopwatch.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -9,7 +11,6 @@
 namespace bb::global {
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 }  // namespace
 
 void MultistartOptions::validate() const {
@@ -34,12 +35,12 @@ MultistartResult multistart(const rikc::Problem& problem_in, const SolveOptions&
   const roadmap::Roadmap roadmap = roadmap::build_roadmap(chain, task, model, ro, stop);
   if (!roadmap.complete) {
     out.terminated = true;
-    out.seconds_roadmap = out.seconds_total = since(t_start);
+    out.seconds_roadmap = out.seconds_total = seconds_since(t_start);
     return out;
   }
   GlobalProblem problem(chain, task, model, roadmap, options.deform.criterion);
   const deform::DeformOptions complete = complete_deform_options(options.deform, roadmap, options.complete_nodes_per_subtask);
-  out.seconds_roadmap = since(t_start);
+  out.seconds_roadmap = seconds_since(t_start);
   // equally spaced by arc length over the start node paths
   const auto& starts = roadmap.node_paths.front();
   double total = 0.0;
@@ -59,14 +60,14 @@ MultistartResult multistart(const rikc::Problem& problem_in, const SolveOptions&
     io.criterion = options.deform.criterion;
     instant::InstantaneousPlanner planner(chain, task, io);
     const auto r = planner.plan(q0);
-    out.seconds_instantaneous += since(ti);
+    out.seconds_instantaneous += seconds_since(ti);
     if (!r.completed()) continue;
     ++out.completed;
     out.initial_cost_min = std::min(out.initial_cost_min, r.cost);
     out.initial_cost_max = std::max(out.initial_cost_max, r.cost);
     const auto td = Clock::now();
     const deform::DeformOutcome d = deform::deform_path(chain, task, r.samples, complete, stop);
-    out.seconds_deformation += since(td);
+    out.seconds_deformation += seconds_since(td);
     if (d.status == deform::DeformStatus::kTerminated) out.terminated = true;
     if (!d.converged) continue;
     ++out.deformed;
@@ -86,11 +87,11 @@ MultistartResult multistart(const rikc::Problem& problem_in, const SolveOptions&
     if ((i + 1) % 50 == 0) {
       char line[160];
       std::snprintf(line, sizeof line, "%zu distinct optima, best cost %.6g", out.distinct_optima.size(), out.best_cost);
-      control.report({"multistart", "seeds", line, static_cast<double>(i + 1), static_cast<double>(ms.seeds), since(t_start)});
+      control.report({"multistart", "seeds", line, static_cast<double>(i + 1), static_cast<double>(ms.seeds), seconds_since(t_start)});
     }
   }
   std::sort(out.distinct_optima.begin(), out.distinct_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
-  out.seconds_total = since(t_start);
+  out.seconds_total = seconds_since(t_start);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "global/solver.hpp"
 
+#include "core/stopwatch.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,7 +19,6 @@ namespace bb::global {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// One solve: the state its steps share, each step a member function.
@@ -46,7 +47,7 @@ class Solve {
   int subtasks() const { return problem_->subtasks(); }
   void report(const char* stage, const std::string& detail, double done = 0.0,
               double total = std::numeric_limits<double>::quiet_NaN()) const {
-    control_.report({"solve", stage, detail, done, total, since(t_start_)});
+    control_.report({"solve", stage, detail, done, total, seconds_since(t_start_)});
   }
   bool stopped(const char* where) {
     if (!stop_.should_stop()) return false;
@@ -58,7 +59,7 @@ class Solve {
   // Step 1, on the task shifted onto a coregular value for periodic ends
   bool step1_roadmap() {
     roadmap_ = roadmap::build_roadmap(chain_, task(), model_, bt_.roadmap, stop_);
-    out_.seconds.roadmap = since(t_start_);
+    out_.seconds.roadmap = seconds_since(t_start_);
     if (!roadmap_.complete) {  // the termination condition stopped Step 1
       out_.stop = SolveStop::kTerminated;
       out_.terminated_in = "step 1";
@@ -189,7 +190,7 @@ class Solve {
       take_if_best(o);
       out_.local_optima.push_back(std::move(o));
     }
-    out_.seconds.deformation += since(tp);
+    out_.seconds.deformation += seconds_since(tp);
     report("step 5: priming", "upper bound " + std::to_string(out_.best_cost) + " from " +
                                   std::to_string(options_.prime_upper_bound) + " instantaneous paths");
   }
@@ -225,7 +226,7 @@ class Solve {
       ++out_.deformed_classes;
       popped_bounds_.emplace_back(subtask_bound, lb);
       search_class(route, lb);
-      if (control_.progress && since(last_report) > options_.progress_interval) {
+      if (control_.progress && seconds_since(last_report) > options_.progress_interval) {
         last_report = Clock::now();
         char line[200];
         std::snprintf(line, sizeof line, "%ld classes deformed, next lower bound %.6g, best cost %.6g",
@@ -268,14 +269,14 @@ class Solve {
       const auto tj = Clock::now();
       bool exists = true;
       const auto initial = initial_path(route, v, &exists);
-      out_.seconds.join += since(tj);
+      out_.seconds.join += seconds_since(tj);
       if (!initial) {
         if (exists) ++out_.initial_path_failures;
         continue;
       }
       const auto td = Clock::now();
       const deform::DeformOutcome r = deform::deform_path(chain_, task(), *initial, complete_, stop_);
-      out_.seconds.deformation += since(td);
+      out_.seconds.deformation += seconds_since(td);
       if (!deform::reached_optimiser(r.status)) {
         not_converged = true;
         continue;
@@ -338,7 +339,7 @@ class Solve {
       out_.best_path = unshift(out_.best_path, bt_.shift, chain_, task_in_);
       for (auto& o : out_.local_optima) o.path = unshift(o.path, bt_.shift, chain_, task_in_);
     }
-    out_.seconds.total = since(t_start_);
+    out_.seconds.total = seconds_since(t_start_);
     report("done", std::string(to_string(out_.stop)) + "; best cost " + std::to_string(out_.best_cost) + ", " +
                        std::to_string(out_.deformed_classes) + " classes deformed");
   }

@@ -1,5 +1,7 @@
 #include "global/subtask_classes.hpp"
 
+#include "core/stopwatch.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,7 +12,6 @@ namespace bb::global {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 // Sample configurations of a node's self-motion path.
 std::vector<JointVector> node_samples(const selfmotion::SelfMotionPath& path, int n, double offset) {
@@ -228,7 +229,7 @@ std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const 
       }
     }
   }
-  stats.seed_seconds += since(start_time);
+  stats.seed_seconds += seconds_since(start_time);
   return classes;
 }
 
@@ -279,7 +280,7 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
   }
   for (auto& c : classes)
     std::sort(c.optima.begin(), c.optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
-  stats.deform_seconds += since(start_time);
+  stats.deform_seconds += seconds_since(start_time);
 }
 
 }  // namespace bb::global
