@@ -1,6 +1,7 @@
 add_library(bbplan_deform
   joint_path_spline.cpp
   path_cost.cpp
+  sparse_deformation.cpp
   reduced_deformation.cpp
   ipopt_deformation.cpp
   nlopt_deformation.cpp

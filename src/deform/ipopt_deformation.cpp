@@ -1,11 +1,13 @@
 #include "deform/ipopt_deformation.hpp"
 
 #include "deform/ipopt_run.hpp"
+#include "deform/sparse_deformation.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <optional>
 #include <cmath>
 
 namespace bb::deform {
@@ -95,6 +97,93 @@ class DeformationNlp : public Ipopt::TNLP {
   const TerminationCondition& stop_;
 };
 
+// The sparse form (sparse_deformation.hpp): [u; M] with the spline equations as constraints, the
+// exact banded Hessian of the Lagrangian. Node configurations cached per x.
+class SparseDeformationNlp : public Ipopt::TNLP {
+ public:
+  SparseDeformationNlp(const SparseDeformation& problem, DeformationResult& result, const TerminationCondition& stop)
+      : problem_(problem), result_(result), stop_(stop) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = problem_.variables();
+    m = problem_.constraints();
+    nnz_jac_g = static_cast<Index>(problem_.jacobian_rows().size());
+    nnz_h_lag = static_cast<Index>(problem_.hessian_rows().size());
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    Eigen::VectorXd lo, hi;
+    problem_.bounds(lo, hi);
+    for (Index i = 0; i < n; ++i) x_l[i] = lo[i], x_u[i] = hi[i];
+    for (Index j = 0; j < m; ++j) g_l[j] = g_u[j] = 0.0;  // the spline equations
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = problem_.initial();
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool new_x, Number& obj_value) override {
+    update(n, x, new_x);
+    obj_value = problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n), state_, nullptr);
+    return std::isfinite(obj_value);
+  }
+  bool eval_grad_f(Index n, const Number* x, bool new_x, Number* grad_f) override {
+    update(n, x, new_x);
+    problem_.objective(Eigen::Map<const Eigen::VectorXd>(x, n), state_, grad_f);
+    return Eigen::Map<const Eigen::VectorXd>(grad_f, n).allFinite();
+  }
+  bool eval_g(Index n, const Number* x, bool new_x, Index m, Number* g) override {
+    update(n, x, new_x);
+    problem_.constraint_values(Eigen::Map<const Eigen::VectorXd>(x, n), state_, g);
+    return Eigen::Map<const Eigen::VectorXd>(g, m).allFinite();
+  }
+  bool eval_jac_g(Index n, const Number* x, bool new_x, Index, Index nele, Index* rows, Index* cols,
+                  Number* values) override {
+    if (!values) {
+      for (Index e = 0; e < nele; ++e) rows[e] = problem_.jacobian_rows()[static_cast<size_t>(e)], cols[e] = problem_.jacobian_cols()[static_cast<size_t>(e)];
+      return true;
+    }
+    update(n, x, new_x);
+    problem_.jacobian_values(state_, values);
+    return true;
+  }
+  bool eval_h(Index n, const Number* x, bool new_x, Number obj_factor, Index, const Number* lambda, bool, Index nele,
+              Index* rows, Index* cols, Number* values) override {
+    if (!values) {
+      for (Index e = 0; e < nele; ++e) rows[e] = problem_.hessian_rows()[static_cast<size_t>(e)], cols[e] = problem_.hessian_cols()[static_cast<size_t>(e)];
+      return true;
+    }
+    update(n, x, new_x);
+    problem_.hessian_values(Eigen::Map<const Eigen::VectorXd>(x, n), state_, obj_factor, lambda, values);
+    return Eigen::Map<const Eigen::VectorXd>(values, nele).allFinite();
+  }
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number, Number,
+                             Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    return !stop_.should_stop();
+  }
+  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
+                         const Number*, const Number*, Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    result_.u = Eigen::Map<const Eigen::VectorXd>(x, problem_.self_motion_variables());
+    result_.cost = obj_value;
+    result_.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+    result_.terminated = status == Ipopt::USER_REQUESTED_STOP;
+  }
+
+ private:
+  void update(Index n, const Number* x, bool new_x) {
+    if (!new_x && evaluated_) return;
+    problem_.nodes(Eigen::Map<const Eigen::VectorXd>(x, n), state_);
+    evaluated_ = true;
+  }
+  const SparseDeformation& problem_;
+  DeformationResult& result_;
+  const TerminationCondition& stop_;
+  SparseDeformation::NodeState state_;
+  bool evaluated_ = false;
+};
+
 }  // namespace
 
 DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options,
@@ -103,12 +192,20 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
   DeformationResult result;
   result.cost_initial = problem.cost(problem.initial());
   IpoptOptions o = options;
-  if (o.exact_hessian) {  // only where W is separable
-    Eigen::MatrixXd H;
-    o.exact_hessian = problem.hessian(problem.initial(), H);
+  o.exact_hessian = o.exact_hessian && problem.separable();  // only where W is separable
+  const bool sparse = o.exact_hessian && o.form == DeformationForm::kSparse;
+  std::optional<SparseDeformation> sparse_problem;
+  Ipopt::SmartPtr<Ipopt::TNLP> nlp;
+  if (sparse) {
+    sparse_problem.emplace(problem);
+    nlp = new SparseDeformationNlp(*sparse_problem, result, stop);
+  } else {
+    nlp = new DeformationNlp(problem, result, o.exact_hessian, stop);
   }
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp = new DeformationNlp(problem, result, o.exact_hessian, stop);
   const IpoptRun run = run_ipopt(nlp, o, "deformation");
+  // the sparse form's iterate satisfies the spline equations to Ipopt's tolerance: the cost is
+  // that of the exact spline through its nodes
+  if (sparse && result.u.size() == problem.variables()) result.cost = problem.cost(result.u);
   result.status = run.status;
   result.iterations = run.iterations;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -154,7 +251,7 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
     const bool second = options.exact_hessian && options.derivative_test_second_order;
     app->Options()->SetStringValue("derivative_test", second ? "second-order" : "first-order");
     app->Options()->SetNumericValue("derivative_test_tol", 1e-5);
-    app->Options()->SetNumericValue("derivative_test_perturbation", 1e-6);
+    app->Options()->SetNumericValue("derivative_test_perturbation", options.derivative_test_perturbation);
     app->Options()->SetStringValue("output_file", options.derivative_test_file);
     app->Options()->SetIntegerValue("file_print_level", 5);
   }

@@ -1,6 +1,7 @@
 #pragma once
 // The reduced deformation (3.13) solved with Ipopt, an interior-point method: bound constraints on
-// the self-motion positions only, the exact gradient, and a limited-memory quasi-Newton Hessian.
+// the self-motion positions, the exact gradient, and where W is separable the exact Hessian, by
+// default in the sparse form (sparse_deformation.hpp); elsewhere a limited-memory Hessian.
 #include <string>
 #include <vector>
 
@@ -9,13 +10,20 @@
 
 namespace bb::deform {
 
+/// How the reduced problem reaches Ipopt where the Hessian is exact: sparse (the knot second
+/// derivatives as variables, a banded Hessian: O(k) per iteration) or dense (the node positions
+/// only, a dense Hessian: O(k^3)). Both have the same optima.
+enum class DeformationForm { kSparse, kDense };
+
 struct IpoptOptions {
   double tolerance = 1e-9;   ///< Ipopt's tol (scaled KKT error)
   int max_iterations = 2000;
   int print_level = 0;
   std::string derivative_test_file;  ///< when set: Ipopt's derivative checker runs and reports into this file
   bool derivative_test_second_order = true;  ///< check the Hessian too (when it is exact)
+  double derivative_test_perturbation = 1e-6;  ///< the checker's relative forward-difference step
   bool exact_hessian = true;   ///< the exact Hessian where W is separable (25x faster on the quarter turn); limited-memory otherwise
+  DeformationForm form = DeformationForm::kSparse;
 };
 
 struct DeformationResult {

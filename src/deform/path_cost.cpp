@@ -24,7 +24,7 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
 }  // namespace
 
 PathCost::PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, const JointPathSpline& spline, int gauss_points)
-    : chain_(chain), criterion_(criterion) {
+    : chain_(chain), criterion_(criterion), spline_(spline) {
   std::vector<double> gx, gw;
   gauss_legendre(gauss_points, gx, gw);
   const auto& knots = spline.times();
@@ -33,63 +33,72 @@ PathCost::PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, co
     for (size_t g = 0; g < gx.size(); ++g) {
       t_.push_back(0.5 * (a + b) + 0.5 * (b - a) * gx[g]);
       w_.push_back(0.5 * (b - a) * gw[g]);
+      local_.push_back(spline.local(t_.back()));
     }
-  }
-  const auto nq = static_cast<Eigen::Index>(t_.size());
-  B_.resize(nq, spline.independent_nodes());
-  D_.resize(nq, spline.independent_nodes());
-  c_.resize(nq);
-  dc_.resize(nq);
-  Eigen::VectorXd b, db;
-  for (Eigen::Index j = 0; j < nq; ++j) {
-    spline.basis(t_[static_cast<size_t>(j)], b, db, &c_[j], &dc_[j]);
-    B_.row(j) = b.transpose();
-    D_.row(j) = db.transpose();
   }
 }
 
 double PathCost::evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, Eigen::MatrixXd* dG_dY) const {
   const Eigen::Index n = Y.cols();
-  const Eigen::MatrixXd Q = B_ * Y, Qd = D_ * Y;  // q and qdot at the quadrature times (rows)
-  if (dG_dY) dG_dY->setZero(Y.rows(), n);
+  const Eigen::MatrixXd M = spline_.second_derivatives(Y, shift);
+  Eigen::MatrixXd dG_dM;
+  if (dG_dY) dG_dY->setZero(Y.rows(), n), dG_dM.setZero(Y.rows(), n);
+  const bool shifted = shift.size() == n;
   double G = 0.0;
   JointMatrix W;
-  JointVector q(n), qd(n), g;
-  for (Eigen::Index j = 0; j < Q.rows(); ++j) {
-    q = Q.row(j).transpose();
-    qd = Qd.row(j).transpose();
-    if (shift.size() == n) {
-      q += c_[j] * shift;
-      qd += dc_[j] * shift;
+  JointVector q(n), qd(n), g, Wqd;
+  for (size_t j = 0; j < local_.size(); ++j) {
+    const LocalWeights& l = local_[j];
+    q = (l.cy0 * Y.row(l.a) + l.cy1 * Y.row(l.b) + l.cm0 * M.row(l.a) + l.cm1 * M.row(l.b)).transpose();
+    qd = (l.dy0 * Y.row(l.a) + l.dy1 * Y.row(l.b) + l.dm0 * M.row(l.a) + l.dm1 * M.row(l.b)).transpose();
+    if (l.seam && shifted) {
+      q += l.cy1 * shift;
+      qd += l.dy1 * shift;
     }
     rikc::weighting_matrix(chain_, criterion_, q, W);
-    const JointVector Wqd = W * qd;
-    G += w_[static_cast<size_t>(j)] * 0.5 * qd.dot(Wqd);  // (3.2)
+    Wqd = W * qd;
+    G += w_[j] * 0.5 * qd.dot(Wqd);  // (3.2)
     if (!dG_dY) continue;
     rikc::weighting_gradient(chain_, criterion_, q, qd, g);
-    dG_dY->noalias() += w_[static_cast<size_t>(j)] * (D_.row(j).transpose() * Wqd.transpose() +
-                                                      0.5 * B_.row(j).transpose() * g.transpose());
+    // dG/dq = w 1/2 g, dG/dqdot = w W qdot, through the local weights
+    const double a = w_[j];
+    dG_dY->row(l.a) += a * (0.5 * l.cy0 * g + l.dy0 * Wqd).transpose();
+    dG_dY->row(l.b) += a * (0.5 * l.cy1 * g + l.dy1 * Wqd).transpose();
+    dG_dM.row(l.a) += a * (0.5 * l.cm0 * g + l.dm0 * Wqd).transpose();
+    dG_dM.row(l.b) += a * (0.5 * l.cm1 * g + l.dm1 * Wqd).transpose();
   }
+  if (dG_dY) spline_.add_through_second_derivatives(dG_dM, *dG_dY);
   return G;
 }
 
 bool PathCost::hessian(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, std::vector<Eigen::MatrixXd>& blocks) const {
-  const Eigen::Index n = Y.cols(), m = Y.rows();
-  const Eigen::MatrixXd Q = B_ * Y, Qd = D_ * Y;
+  const Eigen::Index n = Y.cols(), m = Y.rows(), nq = static_cast<Eigen::Index>(t_.size());
+  // the dense basis at the quadrature times: H_c = D^T diag(a w) D + B^T diag(a dw qd) D + D^T
+  // diag(a dw qd) B + B^T diag(a ddw qd^2 / 2) B, each a matrix product
+  Eigen::MatrixXd B(nq, m), D(nq, m);
+  Eigen::VectorXd c(nq), dc(nq), b, db;
+  for (Eigen::Index j = 0; j < nq; ++j) {
+    spline_.basis(t_[static_cast<size_t>(j)], b, db, &c[j], &dc[j]);
+    B.row(j) = b.transpose();
+    D.row(j) = db.transpose();
+  }
+  const Eigen::MatrixXd Q = B * Y, Qd = D * Y;
   blocks.assign(static_cast<size_t>(n), Eigen::MatrixXd::Zero(m, m));
-  for (Eigen::Index c = 0; c < n; ++c) {
-    Eigen::MatrixXd& H = blocks[static_cast<size_t>(c)];
-    for (Eigen::Index j = 0; j < Q.rows(); ++j) {
-      double q = Q(j, c), qd = Qd(j, c);
-      if (shift.size() == n) q += c_[j] * shift[c], qd += dc_[j] * shift[c];
+  Eigen::VectorXd s0(nq), s1(nq), s2(nq);
+  for (Eigen::Index col = 0; col < n; ++col) {
+    for (Eigen::Index j = 0; j < nq; ++j) {
+      double q = Q(j, col), qd = Qd(j, col);
+      if (shift.size() == n) q += c[j] * shift[col], qd += dc[j] * shift[col];
       double w, dw, ddw;
-      if (!rikc::separable_weight(chain_, criterion_, static_cast<int>(c), q, w, dw, ddw)) return false;
+      if (!rikc::separable_weight(chain_, criterion_, static_cast<int>(col), q, w, dw, ddw)) return false;
       const double a = w_[static_cast<size_t>(j)];
-      const auto b = B_.row(j).transpose(), d = D_.row(j).transpose();
-      // d^2/dy dy of 1/2 w(q) qdot^2
-      H.noalias() += a * (w * d * d.transpose() + dw * qd * (b * d.transpose() + d * b.transpose()) +
-                          0.5 * ddw * qd * qd * b * b.transpose());
+      s0[j] = a * w, s1[j] = a * dw * qd, s2[j] = a * 0.5 * ddw * qd * qd;  // d^2/dy dy of 1/2 w(q) qdot^2
     }
+    Eigen::MatrixXd& H = blocks[static_cast<size_t>(col)];
+    const Eigen::MatrixXd BtS1D = B.transpose() * s1.asDiagonal() * D;
+    H.noalias() = D.transpose() * s0.asDiagonal() * D;
+    H.noalias() += B.transpose() * s2.asDiagonal() * B;
+    H += BtS1D + BtS1D.transpose();
   }
   return true;
 }

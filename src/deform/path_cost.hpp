@@ -1,7 +1,9 @@
 #pragma once
 // The global cost (3.2) of a spline joint path, G = int 1/2 qdot^T W(q) qdot dt, by Gauss-Legendre
 // quadrature on every knot interval, and its exact gradient with respect to the node values:
-// dG/dq_i = sum_j w_j [db_i(t_j) W(q_j) qdot_j + b_i(t_j) 1/2 d(qdot^T W qdot)/dq (q_j)].
+// dG/dq_i = sum_j w_j [db_i(t_j) W(q_j) qdot_j + b_i(t_j) 1/2 d(qdot^T W qdot)/dq (q_j)],
+// evaluated in the spline's local form (each quadrature point sees two nodes and two knot second
+// derivatives) and the adjoint of the spline equations: O(k) per evaluation.
 #include <Eigen/Core>
 #include <vector>
 
@@ -22,15 +24,20 @@ class PathCost {
   /// The exact Hessian of G in the node values where W is separable (rikc::separable_weight): one
   /// m x m block per joint coordinate (coordinates do not couple). False where W is not separable.
   bool hessian(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, std::vector<Eigen::MatrixXd>& blocks) const;
-  /// The quadrature: times and weights.
+  /// The quadrature: times, weights and the spline's local form at each time.
   [[nodiscard]] const std::vector<double>& times() const { return t_; }
+  [[nodiscard]] const std::vector<double>& weights() const { return w_; }
+  [[nodiscard]] const std::vector<LocalWeights>& local_weights() const { return local_; }
+  [[nodiscard]] const JointPathSpline& spline() const { return spline_; }
+  [[nodiscard]] const rikc::PlanarChain& chain() const { return chain_; }
+  [[nodiscard]] rikc::Criterion criterion() const { return criterion_; }
 
  private:
   const rikc::PlanarChain& chain_;
   rikc::Criterion criterion_;
+  JointPathSpline spline_;  // a copy (cheap: sparse, its factors shared)
   std::vector<double> t_, w_;
-  Eigen::MatrixXd B_, D_;  // basis values and derivatives at the quadrature times
-  Eigen::VectorXd c_, dc_;
+  std::vector<LocalWeights> local_;
 };
 
 }  // namespace bb::deform

@@ -204,14 +204,13 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     out.task_error = 0.0;
     out.max_task_error = 0.0;
     out.min_relative_singular = 1e300;
-    Eigen::VectorXd b, db;
-    double c = 0.0, dc = 0.0;
+    const Eigen::MatrixXd M = problem.spline().second_derivatives(Y, shift);  // the spline's local form: O(k)
+    Eigen::VectorXd qv(n), qdv(n);
     double prev_e2 = 0.0;
     for (int j = 0; j <= mesh; ++j) {
       const double t = static_cast<double>(j) / mesh;
-      problem.spline().basis(t, b, db, &c, &dc);
-      JointVector q = (b.transpose() * Y).transpose();
-      if (periodic) q += c * shift;
+      problem.spline().evaluate(Y, M, shift, t, qv, &qdv);
+      const JointVector q = qv;
       TaskVector x, f, e;
       task.evaluate(t, x);
       TaskJacobian J;
@@ -228,8 +227,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       s.t = t;
       s.q = q;
       rikc::actuator_map(chain, q, s.phi);
-      JointVector qd = (db.transpose() * Y).transpose();
-      if (periodic) qd += dc * shift;
+      const JointVector qd = qdv;
       JointMatrix W;
       rikc::weighting_matrix(chain, options.criterion, q, W);
       s.cost_rate = 0.5 * qd.dot(W * qd);
@@ -261,9 +259,8 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       q2.push_back(node_q[static_cast<size_t>(i)]);
       if (i + 1 == k) break;
       const double tm = 0.5 * (times[static_cast<size_t>(i)] + times[static_cast<size_t>(i + 1)]);
-      problem.spline().basis(tm, b, db, &c, &dc);
-      JointVector q = (b.transpose() * Y).transpose();
-      if (periodic) q += c * shift;
+      problem.spline().evaluate(Y, M, shift, tm, qv);
+      const JointVector q = qv;
       t2.push_back(tm);
       const auto p = on_task(chain, task, tm, q);
       if (!p.ok()) {

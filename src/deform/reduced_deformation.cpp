@@ -35,6 +35,15 @@ void ReducedDeformation::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) 
   }
 }
 
+bool ReducedDeformation::separable() const {
+  const JointVector q = paths_.front().configuration(0.0);
+  for (int c = 0; c < chain_.joint_coordinates(); ++c) {
+    double w, dw, ddw;
+    if (!rikc::separable_weight(chain_, cost_.criterion(), c, q[c], w, dw, ddw)) return false;
+  }
+  return true;
+}
+
 double ReducedDeformation::psi_of(int node, const Eigen::VectorXd& u) const {
   const int v = node_variable_[static_cast<size_t>(node)];
   return v < 0 ? 0.0 : u[v];

@@ -42,6 +42,13 @@ class ReducedDeformation {
   [[nodiscard]] const Eigen::VectorXd& shift() const { return shift_; }
   [[nodiscard]] const selfmotion::SelfMotionPath& node_path(int i) const { return paths_[static_cast<size_t>(i)]; }
   [[nodiscard]] int node_of_variable(int v) const { return variable_node_[static_cast<size_t>(v)]; }
+  /// The variable of independent node i, -1 where the node is a held end.
+  [[nodiscard]] int variable_of_node(int i) const { return node_variable_[static_cast<size_t>(i)]; }
+  [[nodiscard]] const PathCost& path_cost() const { return cost_; }
+  [[nodiscard]] const rikc::PlanarChain& chain() const { return chain_; }
+  /// W(q) diagonal with each entry a function of its own coordinate (rikc::separable_weight): then
+  /// the exact Hessian exists, and the sparse form (sparse_deformation.hpp) applies.
+  [[nodiscard]] bool separable() const;
 
  private:
   [[nodiscard]] double psi_of(int node, const Eigen::VectorXd& u) const;

@@ -251,8 +251,20 @@ TEST(IpoptDerivativeChecker, ReducedAndFullSpaceProblems) {
   const std::string reduced_log = ::testing::TempDir() + "/bbplan_reduced_derivatives.txt";
   o.ipopt.derivative_test_file = reduced_log;
   o.ipopt.derivative_test_second_order = false;
+  o.ipopt.form = DeformationForm::kDense;
   (void)deform_path(chain, task, initial.samples, o);
   EXPECT_TRUE(checker_passed(reduced_log)) << "see " << reduced_log;
+  // the sparse form: gradient and the spline equations' Jacobian (its Hessian, piecewise
+  // continuous like the reduced one's and checked at u = 0, on a sample of every self-motion path,
+  // is checked by central differences between samples in SparseDeformation.DerivativesMatch...).
+  // The Jacobian holds R dy/du with R ~ 6 / h_knot ~ 36: forward differences at 1e-6 err by
+  // h/2 |R d^2y/du^2| ~ 2e-5 relative, so the step is 1e-8 (truncation ~2e-7, rounding ~1e-7)
+  const std::string sparse_log = ::testing::TempDir() + "/bbplan_sparse_derivatives.txt";
+  o.ipopt.derivative_test_file = sparse_log;
+  o.ipopt.derivative_test_perturbation = 1e-8;
+  o.ipopt.form = DeformationForm::kSparse;
+  (void)deform_path(chain, task, initial.samples, o);
+  EXPECT_TRUE(checker_passed(sparse_log)) << "see " << sparse_log;
   const PathNodes start = discretise_initial_path(chain, task, initial.samples, o.nodes);
   const std::vector<double>& times = start.times;
   const Eigen::MatrixXd& Y = start.configurations;

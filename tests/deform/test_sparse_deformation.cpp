@@ -1,0 +1,211 @@
+// The sparse form of the reduced deformation (sparse_deformation.hpp): the same cost as the
+// reduced form on its feasible points, every derivative against central differences, and Ipopt's
+// optimum equal to the dense form's, on synthetic self-motion paths (smooth curves through random
+// configurations: the deformation's algebra does not need them to realise a task) of a rigid and a
+// VSA arm (compliances keep W non-constant), with free, fixed and periodic ends, on uneven knots.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "common/robots.hpp"
+#include "deform/ipopt_deformation.hpp"
+#include "deform/sparse_deformation.hpp"
+
+namespace bb::deform {
+namespace {
+
+// q(psi) = q0 + a psi + b psi^2 on [-1, 1], sampled every 0.05 (compliances stay in [0.3, 1.1])
+selfmotion::SelfMotionPath synthetic_path(const rikc::PlanarChain& chain, std::mt19937& rng) {
+  const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
+  std::uniform_real_distribution<double> angle(-2.0, 2.0), slope(-0.6, 0.6), comp(0.6, 0.8), small(-0.1, 0.1);
+  JointVector q0(n), a(n), b(n);
+  for (int c = 0; c < n; ++c) {
+    q0[c] = c < np ? angle(rng) : comp(rng);
+    a[c] = c < np ? slope(rng) : small(rng);
+    b[c] = c < np ? 0.5 * slope(rng) : small(rng);
+  }
+  std::vector<double> psi;
+  std::vector<JointVector> q, dq;
+  for (int j = 0; j <= 40; ++j) {
+    const double s = -1.0 + 0.05 * j;
+    psi.push_back(s);
+    q.push_back(q0 + s * a + s * s * b);
+    dq.push_back(a + 2 * s * b);
+  }
+  return selfmotion::SelfMotionPath(psi, q, dq, {}, {}, np);
+}
+
+struct Case {
+  std::string name;
+  rikc::PlanarChain chain;
+  PathBoundary boundary;
+};
+
+std::vector<Case> cases() {
+  std::vector<Case> out;
+  for (const auto& rc : testing::robot_cases()) {
+    if (rc.chain.has_gravity() || rc.chain.kinematic_joints() != 3 || rc.space.kind != rikc::TaskKind::kParticlePlanar) continue;
+    for (auto b : {PathBoundary::kFree, PathBoundary::kFixed, PathBoundary::kFixedStart, PathBoundary::kPeriodic})
+      out.push_back({rc.name + "_" + rikc::to_string(b), rc.chain, b});
+  }
+  return out;
+}
+
+ReducedDeformation make_problem(const Case& c, int k, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  std::vector<double> t(static_cast<size_t>(k));
+  for (int i = 0; i < k; ++i) t[static_cast<size_t>(i)] = (i + (i > 0 && i < k - 1 ? jitter(rng) : 0.0)) / (k - 1);
+  const bool periodic = c.boundary == PathBoundary::kPeriodic;
+  std::vector<selfmotion::SelfMotionPath> paths;
+  for (int i = 0; i < (periodic ? k - 1 : k); ++i) paths.push_back(synthetic_path(c.chain, rng));
+  Eigen::VectorXd shift = Eigen::VectorXd::Zero(c.chain.joint_coordinates());
+  if (periodic) shift[0] = 2 * std::numbers::pi;
+  return ReducedDeformation(c.chain, rikc::Criterion::kActuatorVelocity, t, std::move(paths), c.boundary, shift);
+}
+
+Eigen::VectorXd random_point(const SparseDeformation& sp, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-0.7, 0.7);
+  Eigen::VectorXd x = sp.initial();
+  for (int v = 0; v < sp.self_motion_variables(); ++v) x[v] = u(rng);
+  for (int v = sp.self_motion_variables(); v < sp.variables(); ++v) x[v] *= 1.0 + 0.2 * u(rng);  // off the constraints
+  return x;
+}
+
+TEST(SparseDeformation, CostEqualsTheReducedCostOnTheSplineEquations) {
+  for (const auto& c : cases()) {
+    const ReducedDeformation problem = make_problem(c, 11, 3);
+    ASSERT_TRUE(problem.separable()) << c.name;
+    const SparseDeformation sp(problem);
+    std::mt19937 rng(5);
+    Eigen::VectorXd u(problem.variables());
+    for (int v = 0; v < u.size(); ++v) u[v] = std::uniform_real_distribution<double>(-0.7, 0.7)(rng);
+    // x = [u; M(u)]: feasible, so the constraints vanish and the costs agree (rounding only)
+    Eigen::VectorXd x(sp.variables());
+    x.head(u.size()) = u;
+    const Eigen::MatrixXd M = problem.spline().second_derivatives(problem.nodes(u), problem.shift());
+    for (int s = 0; s < M.rows(); ++s)
+      for (int j = 0; j < M.cols(); ++j) x[u.size() + s * M.cols() + j] = M(s, j);
+    SparseDeformation::NodeState st;
+    sp.nodes(x, st);
+    Eigen::VectorXd g(sp.constraints());
+    sp.constraint_values(x, st, g.data());
+    const double G = problem.cost(u);
+    EXPECT_LT(g.cwiseAbs().maxCoeff(), 1e-10 * std::max(1.0, M.cwiseAbs().maxCoeff())) << c.name;
+    EXPECT_NEAR(sp.objective(x, st, nullptr), G, 1e-12 * std::max(1.0, G)) << c.name;
+  }
+}
+
+// Central differences with h = 1e-6 (truncation ~1e-12 |f'''|, rounding ~1e-10 |f|); the paths'
+// psi-splines are C^2 between their samples and the random points lie between them. Bound: 1e-6
+// relative to the largest derivative, far below what a wrong or missing term gives (>= 1e-3).
+TEST(SparseDeformation, DerivativesMatchFiniteDifferences) {
+  for (const auto& c : cases()) {
+    const ReducedDeformation problem = make_problem(c, 8, 7);
+    const SparseDeformation sp(problem);
+    std::mt19937 rng(9);
+    const Eigen::VectorXd x = random_point(sp, rng);
+    const int nx = sp.variables(), ng = sp.constraints();
+    Eigen::VectorXd lambda(ng);
+    for (int j = 0; j < ng; ++j) lambda[j] = std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+    const double sigma = 0.7;
+    // the Lagrangian's gradient sigma grad f + J^T lambda, and J itself
+    auto parts = [&](const Eigen::VectorXd& y, Eigen::VectorXd& f_grad, Eigen::VectorXd& gvals, Eigen::MatrixXd& J) {
+      SparseDeformation::NodeState st;
+      sp.nodes(y, st);
+      f_grad.resize(nx);
+      sp.objective(y, st, f_grad.data());
+      gvals.resize(ng);
+      sp.constraint_values(y, st, gvals.data());
+      std::vector<double> jv(sp.jacobian_rows().size());
+      sp.jacobian_values(st, jv.data());
+      J.setZero(ng, nx);
+      for (size_t e = 0; e < jv.size(); ++e) J(sp.jacobian_rows()[e], sp.jacobian_cols()[e]) += jv[e];
+    };
+    Eigen::VectorXd grad0, g0;
+    Eigen::MatrixXd J0;
+    parts(x, grad0, g0, J0);
+    SparseDeformation::NodeState st0;
+    sp.nodes(x, st0);
+    std::vector<double> hv(sp.hessian_rows().size());
+    sp.hessian_values(x, st0, sigma, lambda.data(), hv.data());
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(nx, nx);
+    for (size_t e = 0; e < hv.size(); ++e) {
+      const int r = sp.hessian_rows()[e], col = sp.hessian_cols()[e];
+      ASSERT_GE(r, col) << "lower triangle";
+      H(r, col) += hv[e];
+      if (r != col) H(col, r) += hv[e];
+    }
+    double worst_grad = 0, scale_grad = 0, worst_jac = 0, scale_jac = 0, worst_h = 0, scale_h = 0;
+    for (int v = 0; v < nx; ++v) {
+      const double h = 1e-6;
+      Eigen::VectorXd p = x, m = x;
+      p[v] += h;
+      m[v] -= h;
+      SparseDeformation::NodeState sp_, sm_;
+      sp.nodes(p, sp_);
+      sp.nodes(m, sm_);
+      const double fd = (sp.objective(p, sp_, nullptr) - sp.objective(m, sm_, nullptr)) / (2 * h);
+      worst_grad = std::max(worst_grad, std::abs(fd - grad0[v]));
+      scale_grad = std::max(scale_grad, std::abs(fd));
+      Eigen::VectorXd gp, gm, cp, cm;
+      Eigen::MatrixXd Jp, Jm;
+      parts(p, gp, cp, Jp);
+      parts(m, gm, cm, Jm);
+      const Eigen::VectorXd jfd = (cp - cm) / (2 * h);
+      worst_jac = std::max(worst_jac, (jfd - J0.col(v)).cwiseAbs().maxCoeff());
+      scale_jac = std::max(scale_jac, jfd.cwiseAbs().maxCoeff());
+      const Eigen::VectorXd lp = sigma * gp + Jp.transpose() * lambda, lm = sigma * gm + Jm.transpose() * lambda;
+      const Eigen::VectorXd hfd = (lp - lm) / (2 * h);
+      worst_h = std::max(worst_h, (hfd - H.col(v)).cwiseAbs().maxCoeff());
+      scale_h = std::max(scale_h, hfd.cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst_grad, 1e-6 * std::max(1.0, scale_grad)) << c.name;
+    EXPECT_LT(worst_jac, 1e-6 * std::max(1.0, scale_jac)) << c.name;
+    EXPECT_LT(worst_h, 1e-6 * std::max(1.0, scale_h)) << c.name;
+  }
+}
+
+// Both forms optimise the same function over the same set. Each optimum is a first-order point of
+// the reduced problem (the projected reduced gradient below 1e-6 relative: Ipopt's tol is 1e-9 on
+// the scaled KKT error, plus the bound multipliers' complementarity); where the synthetic VSA paths
+// make the cost non-convex the two forms' different iterates may reach different local optima, so
+// the costs are compared on the rigid arms (constant W), to 1e-8 relative.
+bool first_order_point(const ReducedDeformation& problem, const Eigen::VectorXd& u, std::string* why) {
+  Eigen::VectorXd g, lo, hi;
+  problem.cost(u, &g);
+  problem.bounds(lo, hi);
+  const double scale = std::max(1.0, g.cwiseAbs().maxCoeff());
+  for (int v = 0; v < u.size(); ++v) {
+    const bool at_lower = u[v] - lo[v] < 1e-6, at_upper = hi[v] - u[v] < 1e-6;
+    const bool ok = at_lower ? g[v] > -1e-6 * scale : at_upper ? g[v] < 1e-6 * scale : std::abs(g[v]) < 1e-6 * scale;
+    if (!ok) {
+      *why = "variable " + std::to_string(v) + ": u " + std::to_string(u[v]) + ", gradient " + std::to_string(g[v]);
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST(SparseDeformation, IpoptReachesFirstOrderPointsAndTheDenseFormsOptimum) {
+  for (const auto& c : cases()) {
+    const ReducedDeformation problem = make_problem(c, 15, 11);
+    IpoptOptions sparse, dense;
+    dense.form = DeformationForm::kDense;
+    const DeformationResult a = deform_with_ipopt(problem, sparse), b = deform_with_ipopt(problem, dense);
+    ASSERT_TRUE(a.converged) << c.name << ": " << a.status;
+    ASSERT_TRUE(b.converged) << c.name << ": " << b.status;
+    std::string why;
+    EXPECT_TRUE(first_order_point(problem, a.u, &why)) << c.name << " sparse: " << why;
+    EXPECT_TRUE(first_order_point(problem, b.u, &why)) << c.name << " dense: " << why;
+    EXPECT_LE(a.cost, a.cost_initial + 1e-12) << c.name;
+    if (!c.chain.has_vsa()) {
+      EXPECT_NEAR(a.cost, b.cost, 1e-8 * std::max(1.0, b.cost)) << c.name;
+      EXPECT_LT((a.u - b.u).cwiseAbs().maxCoeff(), 1e-4) << c.name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bb::deform
