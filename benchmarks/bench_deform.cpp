@@ -70,6 +70,47 @@ void BM_FullSpaceDeformation(benchmark::State& state) {
   state.counters["cost"] = cost;
 }
 
+// The optimiser's cost against the node count k (issue 15): the quarter turn with fixed ends at
+// k = 50, 200, 800 nodes, one round (no refinement or re-centring), the sparse form (banded
+// Hessian, O(k) per iteration) against the dense one (O(k^3); not run at 800). Counters: the
+// seconds inside Ipopt (and per iteration: the linear part; the iteration count is the problem's)
+// and outside it (tracing k self-motion paths, the mesh), and the cost.
+void BM_DeformationNodeCount(benchmark::State& state) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const auto task = quarter_turn();
+  instant::InstantaneousPlanner planner(chain, task, {});
+  const auto initial = planner.plan(start());
+  deform::DeformOptions o;
+  o.boundary = deform::PathBoundary::kFixed;
+  o.nodes = static_cast<int>(state.range(0));
+  o.max_refinements = 0;
+  o.max_recentrings = 0;
+  o.ipopt.form = state.range(1) != 0 ? deform::DeformationForm::kSparse : deform::DeformationForm::kDense;
+  double optimiser = 0.0, total = 0.0, cost = 0.0;
+  int iterations = 0;
+  for (auto _ : state) {
+    const auto r = deform::deform_path(chain, task, initial.samples, o);
+    optimiser += r.optimizer_seconds;
+    iterations = r.iterations;
+    total += r.seconds;
+    cost = r.cost;
+  }
+  const auto n = static_cast<double>(state.iterations());
+  state.counters["optimiser_s"] = optimiser / n;
+  state.counters["other_s"] = (total - optimiser) / n;
+  state.counters["cost"] = cost;
+  state.counters["iterations"] = iterations;
+  state.counters["ms_per_iteration"] = 1e3 * optimiser / n / std::max(1, iterations);
+  state.SetLabel(state.range(1) != 0 ? "sparse" : "dense");
+}
+
+BENCHMARK(BM_DeformationNodeCount)
+    ->Args({50, 1})
+    ->Args({200, 1})
+    ->Args({800, 1})
+    ->Args({50, 0})
+    ->Args({200, 0})
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DeformationOverInstantaneous)
     ->Args({0, 1})
     ->Args({0, 0})

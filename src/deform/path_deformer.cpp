@@ -166,6 +166,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
         options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, options.ipopt, stop)
                                                : deform_with_nlopt(problem, options.optimizer, 1e-12, 20000, stop);
     out.iterations += r.iterations;
+    out.optimizer_seconds += r.seconds;
     out.converged = r.converged;
     out.status = r.converged ? DeformStatus::kConverged : r.terminated ? DeformStatus::kTerminated : DeformStatus::kNotConverged;
     out.optimizer_status = r.status;

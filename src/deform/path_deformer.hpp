@@ -69,6 +69,7 @@ struct DeformOutcome {
   /// path that passes both checks crossed no bifurcation branch it did not cross before.
   bool stayed_in_class = true;
   double seconds = 0.0;
+  double optimizer_seconds = 0.0;         ///< of `seconds`, inside the optimiser (the rest: tracing, meshes)
   std::string optimizer_status;           ///< the optimiser's own return status, as text
 };
 

@@ -12,13 +12,12 @@ constexpr double kUnbounded = 1e19;  // Ipopt's infinity
 int SparseDeformation::hessian_entry(int row, int col) {
   if (row < col) std::swap(row, col);
   const long long key = static_cast<long long>(row) * variables() + col;
-  const auto it = std::lower_bound(index_.begin(), index_.end(), std::make_pair(key, -1));
-  if (it != index_.end() && it->first == key) return it->second;
-  const int e = static_cast<int>(hess_row_.size());
-  hess_row_.push_back(row);
-  hess_col_.push_back(col);
-  index_.insert(it, {key, e});
-  return e;
+  const auto [it, inserted] = index_.try_emplace(key, static_cast<int>(hess_row_.size()));
+  if (inserted) {
+    hess_row_.push_back(row);
+    hess_col_.push_back(col);
+  }
+  return it->second;
 }
 
 SparseDeformation::SparseDeformation(const ReducedDeformation& problem) : problem_(problem) {
@@ -76,8 +75,7 @@ SparseDeformation::SparseDeformation(const ReducedDeformation& problem) : proble
   diagonal_.assign(static_cast<size_t>(m_), -1);
   for (int s = 0; s < m_; ++s)
     if (var_[static_cast<size_t>(s)] >= 0) diagonal_[static_cast<size_t>(s)] = hessian_entry(var_[static_cast<size_t>(s)], var_[static_cast<size_t>(s)]);
-  index_.clear();
-  index_.shrink_to_fit();
+  index_ = {};
 }
 
 void SparseDeformation::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const {

@@ -8,6 +8,7 @@
 // reduced Hessian costs O(k^2) to form and O(k^3) to factorise. Exact second derivatives need W
 // separable (rikc::separable_weight); elsewhere the reduced form with a quasi-Newton Hessian applies.
 #include <Eigen/Core>
+#include <unordered_map>
 #include <vector>
 
 #include "deform/reduced_deformation.hpp"
@@ -64,7 +65,7 @@ class SparseDeformation {
   std::vector<int> hess_row_, hess_col_;
   std::vector<std::vector<int>> interval_entries_;
   std::vector<int> diagonal_;  // (u_s, u_s) per node, -1 when fixed
-  std::vector<std::pair<long long, int>> index_;  // construction only
+  std::unordered_map<long long, int> index_;  // construction only
 };
 
 }  // namespace bb::deform
