@@ -71,6 +71,7 @@ int main(int argc, char** argv) {
   deform->add_option("--out", out_dir, "output folder for summary.json, path.csv and nodes.csv")->required();
 
   std::optional<double> budget;
+  std::optional<int> threads;
   std::optional<int> ms_seeds;
   bool quiet = false;
   auto* rm = app.add_subcommand("roadmap", "the bb-roadmap of the task (Step 1 of Sec. 3.3): coregular values, sub-tasks, classes");
@@ -80,6 +81,7 @@ int main(int argc, char** argv) {
   solve->add_option("config", config_path, "YAML config (its bb and deform sections)")->required();
   solve->add_option("--out", out_dir, "output folder for summary.json, best_path.csv and optimum_N.csv")->required();
   solve->add_option("--time-budget", budget, "seconds " + default_of("bb.time_budget"));
+  solve->add_option("--threads", threads, "threads of Steps 2-3 (0: every core) " + default_of("bb.threads"));
   solve->add_flag("--quiet", quiet, "no progress on stderr");
   auto* ms = app.add_subcommand("multistart", "the multi-start baseline (Sec. 3.7.3)");
   ms->add_option("config", config_path, "YAML config")->required();
@@ -116,7 +118,7 @@ int main(int argc, char** argv) {
     if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
     if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir);
     if (*rm) return bb::app::run_roadmap(config_path, out_dir);
-    if (*solve) return bb::app::run_solve(config_path, out_dir, budget, quiet);
+    if (*solve) return bb::app::run_solve(config_path, out_dir, budget, threads, quiet);
     if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, budget, quiet);
     if (*dp) return bb::app::run_dp(config_path, out_dir, budget, quiet);
   } catch (const bb::InvalidInput& e) {

@@ -42,9 +42,14 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir) {
   return by_formula == by_traversal ? 0 : 1;
 }
 
-int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
+int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget,
+              std::optional<int> threads, bool quiet) {
   const io::Config config = io::load_config(config_path);
   global::SolveOptions o = config.bb;
+  if (threads) {
+    if (*threads < 0) throw InvalidInput("--threads: expected 0 (every core) or more threads");
+    o.threads = *threads;
+  }
   if (time_budget) {
     if (!(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
     o.time_budget = *time_budget;

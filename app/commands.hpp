@@ -17,7 +17,8 @@ int run_deform(const std::string& config_path, const std::string& initial_path, 
 int run_boundary(const std::string& config_path, const std::string& out_dir, std::optional<double> t, int seeds);
 
 int run_roadmap(const std::string& config_path, const std::string& out_dir);
-int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet);
+int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget,
+              std::optional<int> threads, bool quiet);
 int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds,
                    std::optional<double> time_budget, bool quiet);
 int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet);

@@ -7,6 +7,7 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <chrono>
+#include <mutex>
 #include <optional>
 #include <cmath>
 
@@ -238,6 +239,10 @@ const char* status_text(Ipopt::ApplicationReturnStatus s) {
 }  // namespace
 
 IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& options, const std::string& what) {
+  // MUMPS, Ipopt's linear solver here, is not thread-safe (coin-or/Ipopt#733): one Ipopt solve at
+  // a time in the process; the threads of the bb-algorithm overlap their tracing with it
+  static std::mutex ipopt_mutex;
+  const std::lock_guard lock(ipopt_mutex);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);

@@ -8,7 +8,11 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
+#include <atomic>
+#include <exception>
+#include <mutex>
 #include <set>
+#include <thread>
 
 #include "arms/arm_factory.hpp"
 #include "global/route_joiner.hpp"
@@ -73,29 +77,62 @@ class Solve {
     return true;
   }
 
-  // Steps 2 and 3: seeds of every sub-task class and their free-end optima, the sub-task bounds
+  // Steps 2 and 3: seeds of every sub-task class and their free-end optima, the sub-task bounds.
+  // The sub-tasks are independent: threads take them in turn, each with its own GlobalProblem (its
+  // tracer is not thread-safe), and the results are collected by sub-task, so that they are the
+  // same at any thread count.
   bool steps2_3_subtask_bounds() {
     const int K = subtasks();
-    classes_.resize(static_cast<size_t>(K));
-    for (int k = 0; k < K; ++k) {
-      auto& classes = classes_[static_cast<size_t>(k)];
-      classes = seed_subtask(*problem_, k, options_.subtask, out_.subtask_stats);
-      deform_subtask(*problem_, k, classes, options_.subtask, options_.deform, out_.subtask_stats);
-      const auto& placement = roadmap_.graph->subtasks()[static_cast<size_t>(k)];
-      SubtaskReport r{placement.roadmap.label(), problem_->subtask(k).t0, problem_->subtask(k).t1,
-                      static_cast<int>(placement.roadmap.edges.size()), 0, 0, 0, kInf};
-      for (const auto& c : classes) {
-        ++r.seeded;
-        if (!c.optima.empty()) ++r.with_optimum, r.best = std::min(r.best, c.optima.front().cost);
-        r.optima += static_cast<int>(c.optima.size());
+    classes_.assign(static_cast<size_t>(K), {});
+    std::vector<SubtaskSearchStats> stats(static_cast<size_t>(K));
+    std::vector<char> done(static_cast<size_t>(K), 0);
+    std::atomic<int> next{0};
+    std::mutex report_mutex;
+    int reported = 0;
+    std::exception_ptr failure;
+    auto work = [&] {
+      try {  // exception boundary: a thread's exception is rethrown by the solve's thread
+      GlobalProblem local(chain_, task(), model_, roadmap_, options_.deform.criterion);
+      local.stop = stop_;
+      for (int k = next++; k < K; k = next++) {
+        if (stop_.should_stop() || failure) break;
+        auto& classes = classes_[static_cast<size_t>(k)];
+        auto& st = stats[static_cast<size_t>(k)];
+        classes = seed_subtask(local, k, options_.subtask, st);
+        deform_subtask(local, k, classes, options_.subtask, options_.deform, st);
+        done[static_cast<size_t>(k)] = 1;
+        const std::lock_guard lock(report_mutex);
+        const auto r = subtask_report(k);
+        report("steps 2-3", "sub-task " + r.label + ": " + std::to_string(r.seeded) + "/" + std::to_string(r.classes) +
+                                " classes seeded, " + std::to_string(r.with_optimum) + " with an optimum",
+               ++reported, K);
       }
-      if (!std::isfinite(r.best)) r.best = 0.0;
-      out_.subtasks.push_back(r);
-      report("steps 2-3", "sub-task " + r.label + ": " + std::to_string(r.seeded) + "/" + std::to_string(r.classes) +
-                              " classes seeded, " + std::to_string(r.with_optimum) + " with an optimum",
-             k + 1, K);
-      if (stopped("steps 2-3")) break;
+      } catch (...) {  // exception boundary
+        const std::lock_guard lock(report_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    };
+    const int threads = std::min(K, options_.threads > 0 ? options_.threads
+                                                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+    {
+      std::vector<std::jthread> pool;
+      for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+      work();
     }
+    if (failure) std::rethrow_exception(failure);
+    for (int k = 0; k < K; ++k) {
+      if (!done[static_cast<size_t>(k)]) {  // the termination condition stopped Steps 2-3 first
+        stopped("steps 2-3");
+        break;
+      }
+      out_.subtasks.push_back(subtask_report(k));
+      const auto& st = stats[static_cast<size_t>(k)];
+      auto& all = out_.subtask_stats;
+      all.attempts += st.attempts, all.seeds += st.seeds, all.cycles += st.cycles, all.deformations += st.deformations;
+      all.left_class += st.left_class, all.not_converged += st.not_converged;
+      all.seed_seconds += st.seed_seconds, all.deform_seconds += st.deform_seconds;
+    }
+    if (stop_.should_stop()) stopped("steps 2-3");
     out_.seconds.seeds = out_.subtask_stats.seed_seconds;
     out_.seconds.subtask_deformation = out_.subtask_stats.deform_seconds;
     // the sub-task bound of a class: its cheapest optimum; for a class whose deformations all left
@@ -109,6 +146,19 @@ class Solve {
       if (std::isfinite(m)) cheapest_[static_cast<size_t>(k)] = m;
     }
     return true;  // a stop in Steps 2-3 leaves valid (if weaker) bounds: Step 5 stops at once
+  }
+
+  SubtaskReport subtask_report(int k) const {
+    const auto& placement = roadmap_.graph->subtasks()[static_cast<size_t>(k)];
+    SubtaskReport r{placement.roadmap.label(), problem_->subtask(k).t0, problem_->subtask(k).t1,
+                    static_cast<int>(placement.roadmap.edges.size()), 0, 0, 0, kInf};
+    for (const auto& c : classes_[static_cast<size_t>(k)]) {
+      ++r.seeded;
+      if (!c.optima.empty()) ++r.with_optimum, r.best = std::min(r.best, c.optima.front().cost);
+      r.optima += static_cast<int>(c.optima.size());
+    }
+    if (!std::isfinite(r.best)) r.best = 0.0;
+    return r;
   }
 
   double weight(const RoadmapEdge& e) const {
@@ -411,6 +461,7 @@ void SolveOptions::validate() const {
   if (!(time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
   if (max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
   if (bound_window < 1) throw InvalidInput("bb.bound_window: expected 1 (the sub-task bounds alone) or more sub-tasks");
+  if (threads < 0) throw InvalidInput("bb.threads: expected 0 (every core) or more threads");
 }
 
 deform::DeformOptions complete_deform_options(const deform::DeformOptions& base, const roadmap::Roadmap& roadmap,

@@ -318,6 +318,7 @@ global::SolveOptions parse_bb(const ConfigNode& n) {
     if (!(o.time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
     if (o.max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
     if (!(o.progress_interval >= 0.0)) throw InvalidInput("bb.progress_interval: expected 0 or more seconds");
+    if (o.threads < 0) throw InvalidInput("bb.threads: expected 0 (every core) or more threads");
   });
   return o;
 }
