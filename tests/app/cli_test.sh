@@ -62,6 +62,7 @@ expect_cli_error "connect backward" "^bbplan: error: --to: its time must come af
 printf 't,q1,q2\n0,1,2\n' >"$work/short.csv"
 expect_cli_error "deform with a path lacking a coordinate" "^bbplan: error: .*short.csv: no column 'q3'" "$bbplan" deform "$ch3" --initial "$work/short.csv" --out "$work/x6"
 expect_cli_error "surface with one time" "^bbplan: error: --times: expected at least 2" "$bbplan" surface "$ch3" --times 1 --out "$work/x5"
+expect_cli_error "solve with negative threads" "^bbplan: error: --threads: expected 0 \\(every core\\) or more threads" "$bbplan" solve "$ch3" --threads -1 --out "$work/x5t"
 
 # 4. bad input: exit 2, one line on stderr, matching the offending key or value
 base="$src/experiments/ch2_3r_vsa_push.yaml"

@@ -67,3 +67,36 @@ TEST(Budget, ATimeBudgetEndsTheMultistartWithTheSeedsDone) {
 
 }  // namespace
 }  // namespace bb::global
+
+namespace bb::global {
+namespace {
+
+// Steps 2-3 run one sub-task per thread and collect by sub-task: the same solve at 1 and 2 threads,
+// to the last bit (costs compared with ==, not a tolerance), on the four-crossing task (5 sub-tasks).
+TEST(Threads, TheSolveIsTheSameAtOneAndTwoThreads) {
+  const auto c = load("ch3_four_crossings");
+  SolveOptions one = c.bb, two = c.bb;
+  one.threads = 1;
+  two.threads = 2;
+  const auto problem = io::make_problem(c);
+  const SolveResult a = solve(problem, one), b = solve(problem, two);
+  EXPECT_EQ(a.best_cost, b.best_cost);
+  EXPECT_EQ(a.best_route, b.best_route);
+  EXPECT_EQ(a.certified, b.certified);
+  EXPECT_EQ(a.promising_classes, b.promising_classes);
+  EXPECT_EQ(a.promising_after_window_bounds, b.promising_after_window_bounds);
+  EXPECT_EQ(a.deformed_classes, b.deformed_classes);
+  EXPECT_EQ(a.lower_bound_not_deformed, b.lower_bound_not_deformed);
+  ASSERT_EQ(a.subtasks.size(), b.subtasks.size());
+  for (size_t k = 0; k < a.subtasks.size(); ++k) {
+    EXPECT_EQ(a.subtasks[k].best, b.subtasks[k].best) << "sub-task " << k;
+    EXPECT_EQ(a.subtasks[k].optima, b.subtasks[k].optima) << "sub-task " << k;
+  }
+  ASSERT_EQ(a.local_optima.size(), b.local_optima.size());
+  for (size_t i = 0; i < a.local_optima.size(); ++i) EXPECT_EQ(a.local_optima[i].cost, b.local_optima[i].cost);
+  RecordProperty("seconds_one_thread", std::to_string(a.seconds.total));
+  RecordProperty("seconds_two_threads", std::to_string(b.seconds.total));
+}
+
+}  // namespace
+}  // namespace bb::global
