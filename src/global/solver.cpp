@@ -175,9 +175,21 @@ class Solve {
     queue_.emplace(*roadmap_.graph, weight_function());
     joiner_.emplace(*problem_, classes_);
     complete_ = complete_deform_options(options_.deform, roadmap_, options_.complete_nodes_per_subtask);
-    if (options_.bound_window >= 2 && subtasks() >= 2)
+    if (options_.bound_window >= 2 && subtasks() >= 2) {
       windows_.emplace(*problem_, *joiner_, options_.bound_window, complete_, weight_function(), options_.join_fraction,
                        options_.optimum_tolerance);
+      // a window's start, when no Step 5 line came for progress_interval (windows take ~0.1 s each)
+      windows_->on_window = [this](int k0, int k1, int nodes) {
+        if (seconds_since(last_step5_report_) < options_.progress_interval) return;
+        step5_report("step 5: window bound", "deforming sub-tasks " + std::to_string(k0 + 1) + "-" + std::to_string(k1 + 1) +
+                                                  " (" + std::to_string(nodes) + " nodes)");
+      };
+    }
+  }
+
+  void step5_report(const char* stage, const std::string& detail) {
+    last_step5_report_ = Clock::now();
+    report(stage, detail);
   }
 
   bool known_optimum(const std::vector<LocalOptimum>& optima, const std::string& route, double cost) const {
@@ -281,7 +293,7 @@ class Solve {
         char line[200];
         std::snprintf(line, sizeof line, "%ld classes deformed, next lower bound %.6g, best cost %.6g",
                       out_.deformed_classes, queue_->peek_lower_bound(), out_.best_cost);
-        report("step 5", line);
+        step5_report("step 5", line);
       }
     }
   }
@@ -325,6 +337,10 @@ class Solve {
         continue;
       }
       const auto td = Clock::now();
+      char line[160];
+      std::snprintf(line, sizeof line, "initial path %d of class %ld (%d nodes, lower bound %.6g)", v + 1,
+                    out_.deformed_classes, complete_.nodes, lb);
+      step5_report("step 5: complete deformation", line);
       const deform::DeformOutcome r = deform::deform_path(chain_, task(), *initial, complete_, stop_);
       out_.seconds.deformation += seconds_since(td);
       if (!deform::reached_optimiser(r.status)) {
@@ -436,6 +452,7 @@ class Solve {
   std::set<std::vector<RoadmapEdge>> primed_;                 // classes whose optimum the priming found
   std::vector<std::pair<double, double>> popped_bounds_;      // (sub-task bound, with the window bound) of every route taken
   double lowest_unsearched_ = kInf;
+  Clock::time_point last_step5_report_ = Clock::now();
   double lowest_unsearched_not_left_ = kInf;                  // ... but those that only left
 };
 

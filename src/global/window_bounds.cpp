@@ -87,6 +87,7 @@ std::optional<double> WindowBounds::deform_window(int k0, const std::vector<Road
   d.node_times.front() = 0.0;
   d.node_times.back() = 1.0;
   d.nodes = static_cast<int>(d.node_times.size());
+  if (on_window) on_window(k0, k0 + n - 1, d.nodes);
   const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d, p_.stop);
   if (!r.converged || !r.stayed_in_class) return std::nullopt;
   const Samples path = from_window(r.path, t0, t1);

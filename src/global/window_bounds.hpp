@@ -41,6 +41,8 @@ class WindowBounds {
   [[nodiscard]] long computed() const { return static_cast<long>(memo_.size()); }
   [[nodiscard]] long failed() const { return failed_; }  ///< windows left at the sum of their single bounds
   [[nodiscard]] double seconds() const { return seconds_; }
+  /// Called as a window deformation starts: its first and last sub-task and its node count (progress).
+  std::function<void(int k0, int k1, int nodes)> on_window;
 
  private:
   [[nodiscard]] double singles(const std::vector<RoadmapEdge>& edges) const;  ///< the thesis bound of the edges
