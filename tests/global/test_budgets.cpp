@@ -49,8 +49,8 @@ TEST(Budget, ATimeBudgetEndsTheTwelveCrossingSolveWithinTheMargin) {
 }
 
 // The four-crossing task: one Ipopt iteration of its complete deformations takes milliseconds. (On
-// the 12-crossing task one iteration with the dense exact Hessian takes up to about 1 s, and the
-// multi-start overran a 2 s budget by 1.06 s: the stop comes at the next iteration.)
+// the 12-crossing task one iteration with the dense exact Hessian took up to about 1 s, and the
+// multi-start overran a 2 s budget by 1.06 s; the sparse form takes milliseconds there too.)
 TEST(Budget, ATimeBudgetEndsTheMultistartWithTheSeedsDone) {
   const auto c = load("ch3_four_crossings");
   MultistartOptions ms = c.multistart;
