@@ -10,17 +10,10 @@
 #include <string>
 
 #include "core/run_control.hpp"
+#include "global/dp_options.hpp"
 #include "global/solver.hpp"
 
 namespace bb::global {
-
-struct DpOptions {
-  int times = 201;
-  double spacing = 0.02;         ///< W-arc length between samples of a self-motion manifold
-  double max_joint_step = 0.5;   ///< rad per time step
-  int search_seeds = 128;        ///< manifold search per time
-  void validate() const;
-};
 
 struct DpResult {
   double grid_cost = std::numeric_limits<double>::infinity();  ///< of the best grid path

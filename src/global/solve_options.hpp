@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "global/dp_options.hpp"
 #include "global/subtask_classes.hpp"
 #include "rikc/problem.hpp"
 
@@ -28,6 +29,12 @@ struct SolveOptions {
   /// Before Step 5, deform the instantaneous paths from this many equally spaced start configurations
   /// and use the best as the first upper bound (0: start from the cheapest route, as the thesis)
   int prime_upper_bound = 4;
+  /// Before Step 5, also run the DP baseline (free ends; its grid: `dp`, the config's dp section)
+  /// and take its deformed path as an upper bound: every window bound and route is then compared
+  /// with a near-final best cost from the start, and a class Step 4 cannot build an initial path
+  /// for may still hold the best path found
+  bool prime_with_dp = true;
+  DpOptions dp;
   bool cull = true;                      ///< false: deform every class (all local optima of a small task)
   /// Sub-tasks per window of the window bounds (global/window_bounds.hpp, our addition) that cull the
   /// routes taken from the queue; 1: the sub-task bounds alone (the thesis)

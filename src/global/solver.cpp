@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "arms/arm_factory.hpp"
+#include "global/dynamic_programming.hpp"
 #include "global/route_joiner.hpp"
 #include "global/route_search.hpp"
 #include "global/window_bounds.hpp"
@@ -30,7 +31,7 @@ class Solve {
  public:
   Solve(const rikc::Problem& problem, const roadmap::BifurcationModel& model, const SolveOptions& options,
         const RunControl& control)
-      : chain_(problem.chain()), task_in_(problem.task()), model_(model), options_(options), control_(control),
+      : problem_in_(problem), chain_(problem.chain()), task_in_(problem.task()), model_(model), options_(options), control_(control),
         stop_(control.stop.within(options.time_budget)), bt_(boundary_task(problem, model, options)),
         periodic_(problem.boundary() == rikc::PathBoundary::kPeriodic) {
     out_.time_shift = bt_.shift;
@@ -228,8 +229,42 @@ class Solve {
     return path;
   }
 
-  // Step 5's first upper bound: the deformed instantaneous paths of the priming
+  // A primed path: its route (when it stayed in a class), a local optimum and perhaps the best
+  void take_primed(const Samples& path, double cost) {
+    const auto route = problem_->route_of(path);
+    if (!route) return;
+    LocalOptimum o{problem_->route_text(*route), {}, cost, 0.0, path};
+    for (const auto& e : *route) {
+      o.edges.push_back(roadmap_.graph->graph()[e].number);
+      o.lower_bound += weight(e);
+    }
+    if (known_optimum(out_.local_optima, o.route, o.cost)) return;
+    primed_.insert(*route);
+    take_if_best(o);
+    out_.local_optima.push_back(std::move(o));
+  }
+
+  // The DP baseline's deformed path as an upper bound (free ends; the DP refuses others)
+  void step5_prime_with_dp() {
+    if (!options_.prime_with_dp || problem_in_.boundary() != rikc::PathBoundary::kFree || stopped("step 5")) return;
+    const auto tp = Clock::now();
+    report("step 5: priming", "the DP baseline (" + std::to_string(options_.dp.times) + " times)");
+    DpResult dp;
+    try {  // exception boundary: the priming is optional; a DP that cannot join the task ends is no error of the solve
+      dp = dynamic_programming(problem_in_, options_, options_.dp, RunControl{stop_, {}});
+    } catch (const InvalidInput& e) {  // exception boundary
+      report("step 5: priming", std::string("no DP path: ") + e.what());
+    }
+    out_.seconds.priming_dp = seconds_since(tp);
+    if (!dp.deformed) return;
+    ++out_.complete_deformations;
+    take_primed(dp.path, dp.cost);
+    report("step 5: priming", "upper bound " + std::to_string(out_.best_cost) + " after the DP baseline");
+  }
+
+  // Step 5's first upper bound: the DP baseline's path, then the deformed instantaneous paths
   void step5_prime_upper_bound() {
+    step5_prime_with_dp();
     if (options_.prime_upper_bound <= 0) return;
     const auto tp = Clock::now();
     for (int i = 0; i < options_.prime_upper_bound && !stopped("step 5"); ++i) {
@@ -240,17 +275,7 @@ class Solve {
       const deform::DeformOutcome r = deform::deform_path(chain_, task(), *initial, complete_, stop_);
       if (!deform::reached_optimiser(r.status)) continue;
       ++out_.complete_deformations;
-      const auto deformed_route = r.converged && r.stayed_in_class ? problem_->route_of(r.path) : std::nullopt;
-      if (!deformed_route) continue;
-      LocalOptimum o{problem_->route_text(*deformed_route), {}, r.cost, 0.0, r.path};
-      for (const auto& e : *deformed_route) {
-        o.edges.push_back(roadmap_.graph->graph()[e].number);
-        o.lower_bound += weight(e);
-      }
-      if (known_optimum(out_.local_optima, o.route, o.cost)) continue;
-      primed_.insert(*deformed_route);
-      take_if_best(o);
-      out_.local_optima.push_back(std::move(o));
+      if (r.converged && r.stayed_in_class) take_primed(r.path, r.cost);
     }
     out_.seconds.deformation += seconds_since(tp);
     report("step 5: priming", "upper bound " + std::to_string(out_.best_cost) + " from " +
@@ -431,6 +456,7 @@ class Solve {
     }
   }
 
+  const rikc::Problem& problem_in_;
   const rikc::PlanarChain& chain_;
   const rikc::TaskManipulationPath& task_in_;
   const roadmap::BifurcationModel& model_;

@@ -281,6 +281,7 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   c.bb.roadmap.criterion = c.planner.criterion;
   if (auto m = top.find("multistart")) c.multistart = parse_multistart(*m);
   if (auto d = top.find("dp")) c.dp = parse_dp(*d);
+  c.bb.dp = c.dp;  // the grid of the solve's DP priming
   return c;
 }
 

@@ -116,6 +116,7 @@ nlohmann::json solve_summary(const global::SolveResult& r, const global::SolveOp
                           {"deformations", st.deformations}, {"left_class", st.left_class}, {"not_converged", st.not_converged}}},
       {"seconds", {{"roadmap", r.seconds.roadmap}, {"seeds", r.seconds.seeds}, {"subtask_deformation", r.seconds.subtask_deformation},
                    {"window_bounds", r.seconds.window_bounds},
+                   {"priming_dp", r.seconds.priming_dp},
                    {"join", r.seconds.join}, {"deformation", r.seconds.deformation}, {"total", r.seconds.total}}}};
   return summary;
 }
