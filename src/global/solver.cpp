@@ -198,6 +198,15 @@ class Solve {
       return o.route == route && std::abs(o.cost - cost) <= options_.optimum_tolerance * std::max(1.0, cost);
     });
   }
+  // a local optimum found again (within optimum_tolerance): keep the cheaper of the two paths
+  void refine_known_optimum(std::vector<LocalOptimum>& optima, const std::string& route, const deform::DeformOutcome& r) {
+    for (auto& o : optima)
+      if (o.route == route && std::abs(o.cost - r.cost) <= options_.optimum_tolerance * std::max(1.0, r.cost) && r.cost < o.cost) {
+        o.cost = r.cost;
+        o.path = r.path;
+        take_if_best(o);
+      }
+  }
   void take_if_best(const LocalOptimum& o) {
     if (o.cost < out_.best_cost) out_.best_cost = o.cost, out_.best_path = o.path, out_.best_route = o.route;
   }
@@ -384,7 +393,11 @@ class Solve {
         continue;
       }
       searched = true;
-      if (known_optimum(in_class, text, r.cost) || known_optimum(out_.local_optima, text, r.cost)) continue;
+      if (known_optimum(in_class, text, r.cost) || known_optimum(out_.local_optima, text, r.cost)) {
+        refine_known_optimum(in_class, text, r);  // the same optimum, perhaps a little cheaper (a primed one)
+        refine_known_optimum(out_.local_optima, text, r);
+        continue;
+      }
       LocalOptimum o{text, {}, r.cost, lb, r.path};
       for (const auto& e : route) o.edges.push_back(roadmap_.graph->graph()[e].number);
       take_if_best(o);
