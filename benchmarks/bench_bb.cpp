@@ -133,6 +133,7 @@ void BM_CompleteDeformation(benchmark::State& state) {  // the cheapest route's 
   global::RouteJoiner joiner(f.problem, f.classes);
   auto initial = joiner.join_all(route, f.config.bb.join_fraction);
   if (!initial) initial = joiner.sweep_chain(route);  // as Step 4 does
+  for (int parity = 0; parity < 2 && !initial; ++parity) initial = joiner.build(route, parity, 0).path;
   if (!initial) {
     state.SkipWithError("no joined initial path");
     return;
