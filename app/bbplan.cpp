@@ -1,7 +1,9 @@
 // bbplan: the command line. Every bad input ends with one line "bbplan: error: ..." naming the
 // offending key or value, and exit code 2.
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 
 #include "cli_common.hpp"
 #include "commands.hpp"
@@ -109,24 +111,35 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
   }
-  try {
-    if (*inst) return bb::app::run_instantaneous(config_path, out_dir);
-    if (*eval) return bb::app::run_eval(config_path, q_text, t_opt);
-    if (*sm) return bb::app::run_selfmotion(config_path, t, q_text, out_dir, max_arc_length);
-    if (*connect) return bb::app::run_connect(config_path, from, to, via, out_dir);
-    if (*surface) return bb::app::run_surface(config_path, out_dir, times, samples, seeds);
-    if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
-    if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir);
-    if (*rm) return bb::app::run_roadmap(config_path, out_dir);
-    if (*solve) return bb::app::run_solve(config_path, out_dir, budget, threads, quiet);
-    if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, budget, quiet);
-    if (*dp) return bb::app::run_dp(config_path, out_dir, budget, quiet);
-  } catch (const bb::InvalidInput& e) {
-    std::fprintf(stderr, "bbplan: error: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "bbplan: internal error: %s\n", e.what());
-    return 1;
+  const auto run = [&]() -> int {
+    try {
+      if (!*eval) bb::app::check_output_folder(out_dir);  // every command but eval writes into --out
+      if (*inst) return bb::app::run_instantaneous(config_path, out_dir);
+      if (*eval) return bb::app::run_eval(config_path, q_text, t_opt);
+      if (*sm) return bb::app::run_selfmotion(config_path, t, q_text, out_dir, max_arc_length);
+      if (*connect) return bb::app::run_connect(config_path, from, to, via, out_dir);
+      if (*surface) return bb::app::run_surface(config_path, out_dir, times, samples, seeds);
+      if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
+      if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir);
+      if (*rm) return bb::app::run_roadmap(config_path, out_dir);
+      if (*solve) return bb::app::run_solve(config_path, out_dir, budget, threads, quiet);
+      if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, budget, quiet);
+      if (*dp) return bb::app::run_dp(config_path, out_dir, budget, quiet);
+    } catch (const bb::InvalidInput& e) {
+      std::fprintf(stderr, "bbplan: error: %s\n", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bbplan: internal error: %s\n", e.what());
+      return 1;
+    }
+    return 0;
+  };
+  const int rc = run();
+  // what went to stdout (eval prints its maps there) must have arrived: a full disk or a closed
+  // pipe is an error, not a silent success (issue 12: eval > /dev/full exited 0)
+  if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+    std::fprintf(stderr, "bbplan: error: stdout: the output could not be written (%s)\n", std::strerror(errno));
+    return rc == 0 ? 2 : rc;
   }
-  return 0;
+  return rc;
 }

@@ -1,8 +1,10 @@
 #include "cli_common.hpp"
 
-#include "io/option_registry.hpp"
-
+#include <cmath>
+#include <fstream>
 #include <sstream>
+
+#include "io/option_registry.hpp"
 
 namespace bb::app {
 
@@ -10,12 +12,17 @@ JointVector parse_configuration(const std::string& text, const rikc::PlanarChain
   std::vector<double> values;
   std::stringstream ss(text);
   std::string item;
+  // "1,2,3," once passed as three numbers (getline drops the empty last item)
+  if (text.empty() || text.back() == ',') throw InvalidInput(option + ": an empty coordinate in '" + text + "'");
   while (std::getline(ss, item, ',')) {
+    double v = 0.0;
     try {
-      values.push_back(io::evaluate_expression(item));
+      v = io::evaluate_expression(item);
     } catch (const std::exception&) {
       throw InvalidInput(option + ": '" + item + "' is not a number");
     }
+    if (!std::isfinite(v)) throw InvalidInput(option + ": '" + item + "' is not a finite number");
+    values.push_back(v);
   }
   const int n = chain.joint_coordinates();
   if (static_cast<int>(values.size()) != n)
@@ -50,6 +57,18 @@ std::vector<std::string>& command_line_words() {
 
 void set_command_line(int argc, char** argv) {
   command_line_words().assign(argv, argv + argc);
+}
+
+void check_output_folder(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw InvalidInput("--out: expected a folder, got an empty name");
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw InvalidInput("--out: '" + dir + "' exists and is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec) throw InvalidInput("--out: cannot create the folder '" + dir + "': " + ec.message());
+  const fs::path probe = fs::path(dir) / ".bbplan_write_probe";
+  if (!std::ofstream(probe).good()) throw InvalidInput("--out: cannot write into the folder '" + dir + "'");
+  fs::remove(probe, ec);
 }
 
 void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,

@@ -15,6 +15,11 @@ int run_surface(const std::string& config_path, const std::string& out_dir, int 
   const io::Config config = io::load_config(config_path);
   if (times < 2) throw InvalidInput("--times: expected at least 2, got " + std::to_string(times));
   if (samples < 2) throw InvalidInput("--samples: expected at least 2, got " + std::to_string(samples));
+  // size limits (issue 12: --times 1e9 ran for ever): a surface of at most 10^7 samples, ~1 GB of output
+  if (times > 100000) throw InvalidInput("--times: expected at most 100000, got " + std::to_string(times));
+  if (samples > 100000) throw InvalidInput("--samples: expected at most 100000, got " + std::to_string(samples));
+  if (static_cast<long long>(times) * samples > 10000000)
+    throw InvalidInput("--times x --samples: expected at most 10^7 samples, got " + std::to_string(static_cast<long long>(times) * samples));
   if (seeds < 1) throw InvalidInput("--seeds: expected at least 1, got " + std::to_string(seeds));
   const auto& chain = *config.chain;
   selfmotion::TraceOptions options;

@@ -16,7 +16,9 @@ using Clock = std::chrono::steady_clock;
 
 void DpOptions::validate() const {
   if (times < 3) throw InvalidInput("dp.times: expected at least 3");
-  if (!(spacing > 0.0)) throw InvalidInput("dp.spacing: expected a positive arc length");
+  if (times > 100000) throw InvalidInput("dp.times: expected at most 100000 (the grid grows with it), got " + std::to_string(times));
+  if (!(spacing >= 1e-4)) throw InvalidInput("dp.spacing: expected an arc length of at least 1e-4 (the grid grows with its inverse)");
+  if (search_seeds > 100000) throw InvalidInput("dp.search_seeds: expected at most 100000");
   if (!(max_joint_step > 0.0)) throw InvalidInput("dp.max_joint_step: expected a positive angle");
   if (search_seeds < 1) throw InvalidInput("dp.search_seeds: expected at least 1");
 }

@@ -9,7 +9,7 @@ namespace bb::io {
 namespace {
 
 // Recursive-descent parser: expr = term {(+|-) term}; term = factor {(*|/) factor};
-// factor = [+|-] factor | number | pi | ( expr ).
+// factor = {+|-} primary; primary = number | pi | ( expr ), at most 100 parentheses deep.
 class ExpressionParser {
  public:
   explicit ExpressionParser(const std::string& s) : s_(s) {}
@@ -49,10 +49,18 @@ class ExpressionParser {
     }
   }
   double factor() {
-    if (eat('-')) return -factor();
-    if (eat('+')) return factor();
+    double sign = 1.0;  // signs in a loop, not by recursion: any number of them takes no stack
+    for (;;) {
+      if (eat('-')) sign = -sign;
+      else if (!eat('+')) break;
+    }
+    return sign * primary();
+  }
+  double primary() {
     if (eat('(')) {
+      if (++depth_ > kMaxDepth) throw std::invalid_argument("parentheses nested deeper than " + std::to_string(kMaxDepth));
       const double v = expr();
+      --depth_;
       if (!eat(')')) throw std::invalid_argument("missing ')'");
       return v;
     }
@@ -68,8 +76,10 @@ class ExpressionParser {
     pos_ += static_cast<size_t>(end - begin);
     return v;
   }
+  static constexpr int kMaxDepth = 100;
   const std::string& s_;
   size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

@@ -63,6 +63,23 @@ printf 't,q1,q2\n0,1,2\n' >"$work/short.csv"
 expect_cli_error "deform with a path lacking a coordinate" "^bbplan: error: .*short.csv: no column 'q3'" "$bbplan" deform "$ch3" --initial "$work/short.csv" --out "$work/x6"
 expect_cli_error "surface with one time" "^bbplan: error: --times: expected at least 2" "$bbplan" surface "$ch3" --times 1 --out "$work/x5"
 expect_cli_error "solve with negative threads" "^bbplan: error: --threads: expected 0 \\(every core\\) or more threads" "$bbplan" solve "$ch3" --threads -1 --out "$work/x5t"
+# issue 12: sizes, empty and trailing items, non-finite numbers, --out checked before computing,
+# a stdout that cannot be written, and an expression of 100,000 signs (once a stack overflow)
+expect_cli_error "surface with 1e9 times" "^bbplan: error: --times: expected at most 100000" "$bbplan" surface "$ch3" --times 1000000000 --out "$work/x7"
+expect_cli_error "a trailing comma in --q" "^bbplan: error: --q: an empty coordinate in '1,2,3,'" "$bbplan" eval "$ch3" --q 1,2,3,
+expect_cli_error "nan in --q" "^bbplan: error: --q: 'nan' is not a finite number" "$bbplan" eval "$ch3" --q nan,1,1
+expect_cli_error "an empty --out" "^bbplan: error: --out: expected a folder, got an empty name" "$bbplan" instantaneous "$ch3" --out ""
+touch "$work/a_file"
+expect_cli_error "--out naming a file" "^bbplan: error: --out: '.*a_file' exists and is not a folder" "$bbplan" solve "$ch3" --out "$work/a_file"
+expect_cli_error "--out under a file" "^bbplan: error: --out: cannot create the folder '.*a_file/sub'" "$bbplan" instantaneous "$ch3" --out "$work/a_file/sub"
+if [ -w /dev/full ]; then
+  "$bbplan" eval "$ch3" --q 0.9,-1.2,-1.5 >/dev/full 2>"$work/e.err"
+  rc=$?
+  if [ $rc -eq 2 ] && grep -q "^bbplan: error: stdout: the output could not be written" "$work/e.err"; then ok; else bad "eval > /dev/full: exit $rc"; fi
+fi
+"$bbplan" eval "$ch3" --q "$(printf '%*s' 100000 '' | tr ' ' -)0.9,-1.2,-1.5" >"$work/signs.out" 2>&1
+rc=$?
+if [ $rc -eq 0 ]; then ok; else bad "100,000 minus signs: exit $rc"; fi
 
 # 4. bad input: exit 2, one line on stderr, matching the offending key or value
 base="$src/experiments/ch2_3r_vsa_push.yaml"

@@ -79,6 +79,16 @@ TEST(Config, NumbersMayBeExpressionsInPi) {
   EXPECT_THROW(evaluate_expression("2 pi"), std::invalid_argument);
 }
 
+// Issue 12: 100,000 minus signs once overflowed the stack (one recursion per sign); signs take no
+// stack now, and parentheses are refused beyond 100 deep, with a message, not a crash.
+TEST(Config, ExpressionsOfAnyLengthParseOrFailWithoutACrash) {
+  EXPECT_DOUBLE_EQ(evaluate_expression(std::string(100000, '-') + "0.9"), 0.9);
+  EXPECT_DOUBLE_EQ(evaluate_expression(std::string(99999, '-') + "0.9"), -0.9);
+  EXPECT_DOUBLE_EQ(evaluate_expression(std::string(100, '(') + "1" + std::string(100, ')')), 1.0);
+  EXPECT_THROW(evaluate_expression(std::string(101, '(') + "1" + std::string(101, ')')), std::invalid_argument);
+  EXPECT_THROW(evaluate_expression(std::string(100000, '(') + "1"), std::invalid_argument);
+}
+
 TEST(Config, RejectsBadInputNamingTheKey) {
   struct Case {
     std::string yaml, expected;
