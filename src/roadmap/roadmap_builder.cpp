@@ -83,7 +83,7 @@ void RoadmapOptions::validate() const {
   if (!(label_offset > 0.0 && label_offset < 0.5)) throw InvalidInput("roadmap.label_offset: expected a number in (0, 0.5)");
   if (closed_on_condition >= 0 && (fixed_start || fixed_end))
     throw InvalidInput("deform.boundary: periodic ends cannot be fixed too");
-  if (search.seeds < 1) throw InvalidInput("roadmap.seeds: expected a positive number of seeds");
+  if (search.seeds < 1) throw InvalidInput("bb.roadmap_seeds: expected a positive number of seeds");
 }
 
 int nearest_node(const Roadmap& roadmap, int layer, const JointVector& q, double* distance) {
@@ -182,10 +182,21 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
         out.complete = false;
         return out;
       }
-      if (static_cast<int>(manifolds.size()) != model.manifold_count(sheet))
+      if (static_cast<int>(manifolds.size()) != model.manifold_count(sheet)) {
+        // joint limits may cut the solution space away (issue 12: the advice was only the seeds)
+        std::string limits;
+        for (int i = 0; i < chain.joint_coordinates(); ++i)
+          if (std::isfinite(chain.lower_limit(i)) || std::isfinite(chain.upper_limit(i)))
+            limits += (limits.empty() ? "" : ", ") + chain.coordinate_name(i) + " in [" + std::to_string(chain.lower_limit(i)) +
+                      ", " + std::to_string(chain.upper_limit(i)) + "]";
+        const std::string why =
+            limits.empty() ? " (raise bb.roadmap_seeds)"
+                           : ": the joint limits (" + limits + ") may cut them away, the task then being infeasible there, "
+                             "or the search missed some (raise bb.roadmap_seeds)";
         throw InvalidInput("roadmap: found " + std::to_string(manifolds.size()) + " self-motion manifolds at t = " +
                            std::to_string(t) + ", W-sheet " + std::to_string(sheet + 1) + " has " +
-                           std::to_string(model.manifold_count(sheet)) + " (raise roadmap.seeds)");
+                           std::to_string(model.manifold_count(sheet)) + why);
+      }
       out.node_paths.push_back(std::move(manifolds));
       out.singular_configurations.emplace_back();
     }
