@@ -1,6 +1,7 @@
 // bbplan: the command line. Every bad input ends with one line "bbplan: error: ..." naming the
 // offending key or value, and exit code 2.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -108,8 +109,23 @@ int main(int argc, char** argv) {
     if (!sections.empty()) command->footer(bb::io::options_help(sections));
   try {
     app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
+  } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // one line and exit 2, like every other bad input (CLI11's own exit codes are 100 and up); an
+    // unknown command is named (CLI11 says only that a subcommand is required)
+    std::string what = e.what();
+    if (argc >= 2 && argv[1][0] != '-') {
+      const auto commands = app.get_subcommands([](const CLI::App*) { return true; });
+      if (std::none_of(commands.begin(), commands.end(), [&](const CLI::App* c) { return c->get_name() == argv[1]; }))
+        what = "unknown command '" + std::string(argv[1]) + "' (bbplan --help lists them)";
+    }
+    std::fprintf(stderr, "bbplan: error: %s\n", what.c_str());
+    return 2;
   }
   const auto run = [&]() -> int {
     try {

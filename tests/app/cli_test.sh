@@ -77,6 +77,10 @@ if [ -w /dev/full ]; then
   rc=$?
   if [ $rc -eq 2 ] && grep -q "^bbplan: error: stdout: the output could not be written" "$work/e.err"; then ok; else bad "eval > /dev/full: exit $rc"; fi
 fi
+# command-line errors: one line, exit 2, the unknown command named (CLI11 exited 104-114 in two lines)
+expect_cli_error "an unknown command" "^bbplan: error: unknown command 'frobnicate'" "$bbplan" frobnicate "$ch3"
+expect_cli_error "a missing config" "^bbplan: error: config is required" "$bbplan" solve --quiet
+expect_cli_error "letters for a number" "^bbplan: error: Could not convert: --times = abc" "$bbplan" surface "$ch3" --times abc --out "$work/x9"
 # joint limits that cut the solution space away: said, with the limits and the seeds key
 cat >"$work/limited.yaml" <<'YAML'
 robot: {links: [0.4, 1/3, 4/15], joint_limits_deg: [[-0.5, 0.5], [-0.5, 0.5], [-0.5, 0.5]]}
