@@ -24,7 +24,6 @@ class RouteJoiner {
 
   /// The data of edge e of sub-task k. Throws bb::InvalidInput when Step 2 did not seed it.
   [[nodiscard]] const SubtaskClassData& data(int k, const RoadmapEdge& e) const;
-  [[nodiscard]] const std::vector<std::vector<SubtaskClassData>>& classes() const { return classes_; }
 
   /// Every sub-task optimum of the sub-tasks k0, ..., k0 + edges.size() - 1, each trimmed by
   /// `fraction` of the shorter neighbouring sub-task around every coregular time between them and

@@ -41,9 +41,8 @@ struct SolveOptions {
   int bound_window = 3;
   long max_counted_routes = 10000000;    ///< routes enumerated to count the promising classes
   double progress_interval = 2.0;        ///< seconds between Step 5's progress reports
-  /// Threads of Steps 2-3 (one sub-task each at a time) and of the window bounds (the windows of one
-  /// partition); 0: every core. The results are identical at any count (each sub-task's classes
-  /// and each window's bound depend on that sub-task or window alone).
+  /// Threads of Steps 2-3 (one sub-task each at a time); 0: every core. The results are identical
+  /// at any count (each sub-task's classes depend on that sub-task alone).
   int threads = 0;
   void validate() const;
 };

@@ -113,7 +113,8 @@ class Solve {
         if (!failure) failure = std::current_exception();
       }
     };
-    const int threads = std::min(K, this->threads());
+    const int threads = std::min(K, options_.threads > 0 ? options_.threads
+                                                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
     {
       std::vector<std::jthread> pool;
       for (int i = 1; i < threads; ++i) pool.emplace_back(work);
@@ -148,10 +149,6 @@ class Solve {
     return true;  // a stop in Steps 2-3 leaves valid (if weaker) bounds: Step 5 stops at once
   }
 
-  int threads() const {
-    return options_.threads > 0 ? options_.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
-  }
-
   SubtaskReport subtask_report(int k) const {
     const auto& placement = roadmap_.graph->subtasks()[static_cast<size_t>(k)];
     SubtaskReport r{placement.roadmap.label(), problem_->subtask(k).t0, problem_->subtask(k).t1,
@@ -181,10 +178,9 @@ class Solve {
     complete_ = complete_deform_options(options_.deform, roadmap_, options_.complete_nodes_per_subtask);
     if (options_.bound_window >= 2 && subtasks() >= 2) {
       windows_.emplace(*problem_, *joiner_, options_.bound_window, complete_, weight_function(), options_.join_fraction,
-                       options_.optimum_tolerance, threads());
+                       options_.optimum_tolerance);
       // a window's start, when no Step 5 line came for progress_interval (windows take ~0.1 s each)
       windows_->on_window = [this](int k0, int k1, int nodes) {
-        const std::lock_guard lock(window_report_mutex_);  // the window threads
         if (seconds_since(last_step5_report_) < options_.progress_interval) return;
         step5_report("step 5: window bound", "deforming sub-tasks " + std::to_string(k0 + 1) + "-" + std::to_string(k1 + 1) +
                                                   " (" + std::to_string(nodes) + " nodes)");
@@ -496,7 +492,6 @@ class Solve {
   std::vector<std::pair<double, double>> popped_bounds_;      // (sub-task bound, with the window bound) of every route taken
   double lowest_unsearched_ = kInf;
   Clock::time_point last_step5_report_ = Clock::now();
-  std::mutex window_report_mutex_;
   double lowest_unsearched_not_left_ = kInf;                  // ... but those that only left
 };
 

@@ -13,12 +13,10 @@
 // deformations, from the joined and from the swept initial paths; a sweep to the Step 2 seeds' ends
 // when neither converges in the classes). A window without a converged
 // optimum in its classes falls back to its best split into two shorter windows. Window optima are
-// computed when a route first needs them (a partition's windows at once, in parallel) and kept. A
-// window at a fixed task end keeps that end fixed (a relaxation otherwise); periodic ends leave the
-// windows inside [0, 1] free.
+// computed when a route first needs them and kept. A window at a fixed task end keeps that end
+// fixed (a relaxation otherwise); periodic ends leave the windows inside [0, 1] free.
 #include <functional>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -31,40 +29,25 @@ class WindowBounds {
  public:
   /// window >= 2 sub-tasks; complete: the options of the complete deformations (node times over
   /// the task, the coregular times among them; a window uses those inside it); single: the Step 3
-  /// bound of one edge (called from several threads: it must only read); fraction: of the joins;
-  /// margin: the relative discretisation error of a deformed cost, taken off every window optimum
-  /// (window and complete path refine their nodes apart; on Task 2, where one window is the whole
-  /// task, their optima differ by 2e-5 relative); threads: the windows of one partition are
-  /// deformed on this many threads (each with its own GlobalProblem and RouteJoiner over the same
-  /// classes). Every window of a partition is computed before the partition is summed, at any
-  /// thread count, so bounds, counts and culls are the same at any count.
+  /// bound of one edge; fraction: of the joins; margin: the relative discretisation error of a
+  /// deformed cost, taken off every window optimum (window and complete path refine their nodes
+  /// apart; on Task 2, where one window is the whole task, their optima differ by 2e-5 relative).
   WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
-               std::function<double(const RoadmapEdge&)> single, double fraction, double margin, int threads = 1);
+               std::function<double(const RoadmapEdge&)> single, double fraction, double margin);
 
   /// The route's bound; stops early (with a value >= cutoff) once a partition reaches cutoff.
   double route_bound(const std::vector<RoadmapEdge>& route, double cutoff);
 
   [[nodiscard]] long computed() const { return static_cast<long>(memo_.size()); }
-  [[nodiscard]] long failed() const;  ///< windows left at the sum of their single bounds
+  [[nodiscard]] long failed() const { return failed_; }  ///< windows left at the sum of their single bounds
   [[nodiscard]] double seconds() const { return seconds_; }
-  /// Called as a window deformation starts: its first and last sub-task and its node count
-  /// (progress; from the window threads, one call at a time).
+  /// Called as a window deformation starts: its first and last sub-task and its node count (progress).
   std::function<void(int k0, int k1, int nodes)> on_window;
 
  private:
-  using Key = std::pair<int, std::vector<RoadmapEdge>>;
-  struct Entry {
-    double value = 0.0;
-    bool failed = false;  ///< no window optimum: the best split stands
-  };
-  using Memo = std::map<Key, Entry>;
-  struct Context;  // a thread's problem, joiner and memo
   [[nodiscard]] double singles(const std::vector<RoadmapEdge>& edges) const;  ///< the thesis bound of the edges
-  /// The bound of one window (one edge: its single), memoised in the context's memo.
-  double piece(Context& cx, int k0, const std::vector<RoadmapEdge>& edges);
-  std::optional<double> deform_window(Context& cx, int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
-  /// Computes the windows (of length >= 2) not yet known, on the threads, into memo_.
-  void compute(const std::vector<Key>& windows);
+  double piece(int k0, const std::vector<RoadmapEdge>& edges);  ///< the bound of one window (one edge: its single)
+  std::optional<double> deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
 
   GlobalProblem& p_;
   RouteJoiner& joiner_;
@@ -73,9 +56,10 @@ class WindowBounds {
   std::function<double(const RoadmapEdge&)> single_;
   double fraction_;
   double margin_;
-  int threads_;
-  Memo memo_;
+  std::map<std::pair<int, std::vector<RoadmapEdge>>, double> memo_;
+  long failed_ = 0;
   double seconds_ = 0.0;
+  int depth_ = 0;
 };
 
 }  // namespace bb::global
