@@ -56,7 +56,7 @@ SparseDeformation::SparseDeformation(const ReducedDeformation& problem) : proble
   interval_entries_.resize(static_cast<size_t>(k - 1));
   for (int i = 0; i + 1 < k; ++i) {
     const LocalWeights l = spline.local(0.5 * (spline.times()[static_cast<size_t>(i)] + spline.times()[static_cast<size_t>(i + 1)]));
-    const int node[2] = {l.a, l.b};
+    const int node[2] = {l.a, l.b};  // distinct: k >= 3 when periodic, so no interval has one node twice
     auto& e = interval_entries_[static_cast<size_t>(i)];
     e.assign(static_cast<size_t>(4 + 8 * n_), -1);
     for (int p = 0; p < 2; ++p)
@@ -118,7 +118,7 @@ struct Point {
   double alpha[4], beta[4], z[4];
   double q = 0.0, qd = 0.0;
 };
-Point at(const LocalWeights& l, const Eigen::VectorXd& x, const SparseDeformation::NodeState& st, int c, int n, int nu,
+Point at(const LocalWeights& l, const Eigen::Ref<const Eigen::VectorXd>& x, const SparseDeformation::NodeState& st, int c, int n, int nu,
          const Eigen::VectorXd& shift) {
   Point p{{l.cy0, l.cy1, l.cm0, l.cm1}, {l.dy0, l.dy1, l.dm0, l.dm1}, {}, 0.0, 0.0};
   p.z[0] = st.Y(l.a, c);
@@ -134,7 +134,6 @@ double SparseDeformation::objective(const Eigen::Ref<const Eigen::VectorXd>& x, 
   const PathCost& cost = problem_.path_cost();
   const auto& lw = cost.local_weights();
   const auto& w = cost.weights();
-  const Eigen::VectorXd xx = x;
   Eigen::MatrixXd gY;
   if (grad) {
     std::fill(grad, grad + variables(), 0.0);
@@ -143,7 +142,7 @@ double SparseDeformation::objective(const Eigen::Ref<const Eigen::VectorXd>& x, 
   double G = 0.0;
   for (size_t j = 0; j < lw.size(); ++j)
     for (int c = 0; c < n_; ++c) {
-      const Point p = at(lw[j], xx, st, c, n_, nu_, problem_.shift());
+      const Point p = at(lw[j], x, st, c, n_, nu_, problem_.shift());
       double wc, dw, ddw;
       rikc::separable_weight(problem_.chain(), cost.criterion(), c, p.q, wc, dw, ddw);
       G += w[j] * 0.5 * wc * p.qd * p.qd;  // (3.2), W diagonal
@@ -184,14 +183,13 @@ void SparseDeformation::hessian_values(const Eigen::Ref<const Eigen::VectorXd>& 
   const PathCost& cost = problem_.path_cost();
   const auto& lw = cost.local_weights();
   const auto& w = cost.weights();
-  const Eigen::VectorXd xx = x;
   Eigen::MatrixXd gY = Eigen::MatrixXd::Zero(m_, n_);
   for (size_t j = 0; j < lw.size(); ++j) {
     const LocalWeights& l = lw[j];
     const int node[2] = {l.a, l.b};
     const auto& e = interval_entries_[static_cast<size_t>(l.interval)];
     for (int c = 0; c < n_; ++c) {
-      const Point p = at(l, xx, st, c, n_, nu_, problem_.shift());
+      const Point p = at(l, x, st, c, n_, nu_, problem_.shift());
       double wc, dw, ddw;
       rikc::separable_weight(problem_.chain(), cost.criterion(), c, p.q, wc, dw, ddw);
       const double a = w[j];
@@ -207,7 +205,7 @@ void SparseDeformation::hessian_values(const Eigen::Ref<const Eigen::VectorXd>& 
       for (int pp = 0; pp < 2; ++pp)
         for (int q = 0; q <= pp; ++q)
           if (const int idx = e[static_cast<size_t>(2 * pp + q)]; idx >= 0)
-            values[idx] += Hz[pp][q] * st.D1(node[pp], c) * st.D1(node[q], c) * (pp != q && node[pp] == node[q] ? 2.0 : 1.0);
+            values[idx] += Hz[pp][q] * st.D1(node[pp], c) * st.D1(node[q], c);
       for (int pp = 0; pp < 2; ++pp)
         for (int q = 0; q < 2; ++q)
           if (const int idx = e[static_cast<size_t>(4 + (2 * pp + q) * n_ + c)]; idx >= 0)
@@ -215,7 +213,7 @@ void SparseDeformation::hessian_values(const Eigen::Ref<const Eigen::VectorXd>& 
       for (int pp = 0; pp < 2; ++pp)
         for (int q = 0; q <= pp; ++q)
           values[e[static_cast<size_t>(4 + 4 * n_ + (2 * pp + q) * n_ + c)]] +=
-              Hz[2 + pp][2 + q] * (pp != q && node[pp] == node[q] ? 2.0 : 1.0);
+              Hz[2 + pp][2 + q];
     }
   }
   // the curvature of the self-motion paths: sigma dG/dy . d^2y/du^2, and the constraints' -R d^2y/du^2
