@@ -15,6 +15,8 @@ int run_instantaneous(const std::string& config_path, const std::string& out_dir
       instant::project_onto_task(*config.chain, *config.task, config.planner.t_start, *config.start, config.projection);
   instant::InstantaneousPlanner planner(*config.chain, *config.task, config.planner);
   const auto result = planner.plan(projection.q);
+  if (result.reason == instant::TerminationReason::kSingular && result.samples.size() == 1)
+    throw InvalidInput("start: " + result.message);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json summary = io::instantaneous_summary(*config.chain, result, projection);
   summary["seconds"] = seconds;

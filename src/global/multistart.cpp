@@ -59,7 +59,7 @@ MultistartResult multistart(const rikc::Problem& problem_in, const SolveOptions&
     instant::InstantaneousOptions io;
     io.criterion = options.deform.criterion;
     instant::InstantaneousPlanner planner(chain, task, io);
-    const auto r = planner.plan(q0);
+    const auto r = planner.plan(q0, stop);
     out.seconds_instantaneous += seconds_since(ti);
     if (!r.completed()) continue;
     ++out.completed;

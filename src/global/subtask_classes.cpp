@@ -42,7 +42,7 @@ std::optional<Samples> free_path(GlobalProblem& problem, double t_from, const Jo
   o.t_start = t_from;
   o.t_stop = t_to;
   instant::InstantaneousPlanner planner(problem.chain, problem.task, o);
-  auto r = planner.plan(q);
+  auto r = planner.plan(q, problem.stop);
   if (!r.completed()) return std::nullopt;
   if (r.samples.front().t > r.samples.back().t) std::reverse(r.samples.begin(), r.samples.end());
   return std::move(r.samples);

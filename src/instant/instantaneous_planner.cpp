@@ -29,6 +29,7 @@ const char* to_string(TerminationReason reason) {
     case TerminationReason::kSingular: return "singular";
     case TerminationReason::kStepUnderflow: return "step_underflow";
     case TerminationReason::kMaxSteps: return "max_steps";
+    case TerminationReason::kTerminated: return "terminated";
   }
   return "?";
 }
@@ -154,7 +155,7 @@ double InstantaneousPlanner::condition(const JointVector& q) {
   return s[s.size() - 1] > 0.0 ? s[0] / s[s.size() - 1] : kInf;
 }
 
-InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0) {
+InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0, const TerminationCondition& stop) {
   const int n = chain_.joint_coordinates();
   const double t0 = options_.t_start, t1 = options_.t_stop;
   if (q0.size() != n)
@@ -195,6 +196,14 @@ InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0) {
 
   double t = t0;
   samples.push_back(make_sample(t, q, presaturated_));
+  result.t_end = t0;
+  if (!(samples.back().condition <= options_.max_condition)) {  // no velocity (2.6) is defined there
+    result.reason = TerminationReason::kSingular;
+    result.message = "the start is singular at t = " + format("%.6g", t0) + ": cond(J) = " +
+                     format("%.3g", samples.back().condition) + " is above planner.max_condition = " +
+                     format("%.3g", options_.max_condition) + " (a task point at the workspace boundary?)";
+    return result;
+  }
   CoordinateMask active_prev = presaturated_;
   double h = std::min(options_.initial_step, options_.max_step);
   double cap = kInf, last_h = 0.0;
@@ -218,6 +227,10 @@ InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0) {
     }
     if (step >= options_.max_steps) {
       terminate(TerminationReason::kMaxSteps, "stopped after planner.max_steps steps");
+      break;
+    }
+    if (stop.should_stop()) {
+      terminate(TerminationReason::kTerminated, "stopped at t = " + format("%.6g", t) + " (time budget or cancel)");
       break;
     }
     h = std::min({h, options_.max_step, cap, remaining});

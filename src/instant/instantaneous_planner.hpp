@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/termination.hpp"
 #include "instant/dormand_prince.hpp"
 #include "instant/sns.hpp"
 #include "rikc/actuator_map.hpp"
@@ -48,6 +49,7 @@ enum class TerminationReason {
   kSingular,              ///< cond(J) exceeded max_condition: the path runs into a singularity
   kStepUnderflow,         ///< no step above min_step keeps the error within tolerance
   kMaxSteps,
+  kTerminated,            ///< the caller's TerminationCondition stopped it (a budget or a cancel)
 };
 [[nodiscard]] const char* to_string(TerminationReason reason);
 
@@ -88,8 +90,10 @@ class InstantaneousPlanner {
                        InstantaneousOptions options);
 
   /// Plans from q0, which must realise x(t_start) within 1e-6 (see project_onto_task) and lie within
-  /// the limits; throws bb::InvalidInput otherwise.
-  [[nodiscard]] InstantaneousResult plan(const JointVector& q0);
+  /// the limits; throws bb::InvalidInput otherwise. A singular q0 (cond(J) above max_condition) is a
+  /// kSingular result with the start as its only sample. `stop` is polled every step: stopped, the
+  /// path so far is a kTerminated result.
+  [[nodiscard]] InstantaneousResult plan(const JointVector& q0, const TerminationCondition& stop = {});
 
   /// One admissible velocity dq/dt at (t, q) for a step of length h (the SNS with bounds (2.9)).
   /// The kernel of every step; allocation free.
