@@ -56,7 +56,8 @@ std::optional<Samples> RouteJoiner::close(const Samples& path, const std::vector
 const SubtaskClassData& RouteJoiner::data(int k, const RoadmapEdge& e) const {
   for (const auto& c : classes_[static_cast<size_t>(k)])
     if (c.edge == e) return c;
-  throw InvalidInput("bb: internal: a route edge without class data");
+  static const SubtaskClassData unseeded{};  // Step 2 found no seed in this class: nothing to join
+  return unseeded;
 }
 
 std::optional<Samples> RouteJoiner::join_range(const std::vector<RoadmapEdge>& edges, int k0, double fraction) {
@@ -174,6 +175,7 @@ BuiltPath RouteJoiner::build(const std::vector<RoadmapEdge>& route, int parity, 
       seg = free_path(p_, s.t0, path.back().q, s.t1);
       if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
     } else {
+      if (!next_start && d.seeds.empty()) return {};
       const JointVector target = next_start ? *next_start : d.seeds.front().back().q;
       seg = sweep_subtask(p_, k, path.back().q, target, d.key.crossings);  // an inner sub-task: coregular at both ends
       if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();

@@ -22,7 +22,8 @@ class RouteJoiner {
   RouteJoiner(GlobalProblem& problem, const std::vector<std::vector<SubtaskClassData>>& classes)
       : p_(problem), classes_(classes) {}
 
-  /// The data of edge e of sub-task k. Throws bb::InvalidInput when Step 2 did not seed it.
+  /// The data of edge e of sub-task k; without seeds or optima when Step 2 did not seed it (every
+  /// join through it then fails, and its bound stays 0).
   [[nodiscard]] const SubtaskClassData& data(int k, const RoadmapEdge& e) const;
 
   /// Every sub-task optimum of the sub-tasks k0, ..., k0 + edges.size() - 1, each trimmed by
