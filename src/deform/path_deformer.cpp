@@ -50,7 +50,14 @@ void DeformOptions::validate() const {
   if (nodes < 3) throw InvalidInput("deform.nodes: expected at least 3, got " + std::to_string(nodes));
   if (!(arc_half_width > 0.0)) throw InvalidInput("deform.arc_half_width: expected a positive arc length");
   if (!(task_error_threshold > 0.0)) throw InvalidInput("deform.task_error_threshold: expected a positive number");
-  if (max_refinements < 0 || max_recentrings < 0) throw InvalidInput("deform: refinement and re-centring counts must be >= 0");
+  if (max_refinements < 0) throw InvalidInput("deform.max_refinements: expected 0 or more, got " + std::to_string(max_refinements));
+  if (max_recentrings < 0) throw InvalidInput("deform.max_recentrings: expected 0 or more, got " + std::to_string(max_recentrings));
+  if (!(ipopt.tolerance > 0.0 && ipopt.tolerance < 1.0))
+    throw InvalidInput("deform.tolerance: expected a number in (0, 1), got " + std::to_string(ipopt.tolerance));
+  if (ipopt.max_iterations < 1)
+    throw InvalidInput("deform.max_iterations: expected at least 1, got " + std::to_string(ipopt.max_iterations));
+  for (const double t : required_times)  // checked here, so that every command refuses them alike
+    if (!(t > 0.0 && t < 1.0)) throw InvalidInput("deform.required_times: " + std::to_string(t) + " is not inside (0, 1)");
 }
 
 PathNodes discretise_initial_path(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
