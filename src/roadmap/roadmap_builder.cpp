@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "selfmotion/singular_branches.hpp"
 
@@ -51,6 +52,49 @@ int carried_to(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath&
 // The local label of a fixed end configuration q on the self-motion at x (subtask_roadmap.hpp): with
 // w = 2 whether it lies on the manifold of connection path A (0) or of B (1); with w = 1 whether it
 // lies on the arc from A to B in the orientation of the trace (0) or on the arc from B to A (1).
+// Why a search found too few manifolds (issue 12): without joint limits, the reason is the search;
+// with them, the unlimited manifolds are sampled to tell an infeasible task point (no sample within
+// the limits: the limit that excludes the most is named) from manifolds the limits cut open (the
+// closed-manifold roadmap of Ch. 3 does not apply there).
+std::string limits_verdict(const rikc::PlanarChain& chain, rikc::TaskSpace space, const selfmotion::TraceOptions& trace,
+                           const TaskVector& x, const selfmotion::ManifoldSearchOptions& search) {
+  const int n = chain.joint_coordinates();
+  bool limited = false;
+  auto params = chain.parameters();
+  for (auto& l : params.joint_limits) limited = limited || l.has_value(), l.reset();
+  if (!limited) return " (raise bb.roadmap_seeds)";
+  const rikc::PlanarChain unlimited(params);
+  selfmotion::SelfMotionTracer tracer(unlimited, space, trace);
+  const auto manifolds = selfmotion::find_self_motion_paths(tracer, x, search);
+  constexpr int kSamples = 256;
+  long samples = 0, feasible = 0;
+  std::vector<long> outside(static_cast<size_t>(n), 0);
+  for (const auto& m : manifolds)
+    for (int j = 0; j < kSamples; ++j) {
+      JointVector q = m.configuration(m.lower_bound() + m.length() * j / kSamples);
+      bool in = true;
+      for (int i = 0; i < n; ++i) {
+        const double lo = chain.lower_limit(i);
+        if (i < chain.kinematic_joints() && std::isfinite(lo)) {  // an angle: its turn nearest the limits
+          q[i] = lo + std::fmod(q[i] - lo, 2 * std::numbers::pi);
+          if (q[i] < lo) q[i] += 2 * std::numbers::pi;
+        }
+        if (q[i] < lo || q[i] > chain.upper_limit(i)) ++outside[static_cast<size_t>(i)], in = false;
+      }
+      ++samples, feasible += in;
+    }
+  if (samples == 0) return " (raise bb.roadmap_seeds)";
+  if (feasible == 0) {
+    const int worst = static_cast<int>(std::max_element(outside.begin(), outside.end()) - outside.begin());
+    return ": the task is infeasible there, no configuration realising it lies within the joint limits (" +
+           chain.coordinate_name(worst) + " in [" + std::to_string(chain.lower_limit(worst)) + ", " +
+           std::to_string(chain.upper_limit(worst)) + "] excludes " + std::to_string(100 * outside[static_cast<size_t>(worst)] / samples) +
+           "% of " + std::to_string(samples) + " sampled self-motion configurations)";
+  }
+  return ": the joint limits cut its self-motion manifolds open (" + std::to_string(100 * feasible / samples) +
+         "% of the sampled configurations lie within them); the bb-roadmap of Ch. 3 needs closed manifolds";
+}
+
 int fixed_end_label(selfmotion::SelfMotionTracer& tracer, const BifurcationModel& model, int sheet, int w,
                     const TaskVector& x, const JointVector& q, const std::string& key) {
   const auto m = tracer.trace(x, model.connection_configuration(sheet, 0, x));
@@ -183,19 +227,9 @@ Roadmap build_roadmap(const rikc::PlanarChain& chain, const rikc::TaskManipulati
         return out;
       }
       if (static_cast<int>(manifolds.size()) != model.manifold_count(sheet)) {
-        // joint limits may cut the solution space away (issue 12: the advice was only the seeds)
-        std::string limits;
-        for (int i = 0; i < chain.joint_coordinates(); ++i)
-          if (std::isfinite(chain.lower_limit(i)) || std::isfinite(chain.upper_limit(i)))
-            limits += (limits.empty() ? "" : ", ") + chain.coordinate_name(i) + " in [" + std::to_string(chain.lower_limit(i)) +
-                      ", " + std::to_string(chain.upper_limit(i)) + "]";
-        const std::string why =
-            limits.empty() ? " (raise bb.roadmap_seeds)"
-                           : ": the joint limits (" + limits + ") may cut them away, the task then being infeasible there, "
-                             "or the search missed some (raise bb.roadmap_seeds)";
         throw InvalidInput("roadmap: found " + std::to_string(manifolds.size()) + " self-motion manifolds at t = " +
                            std::to_string(t) + ", W-sheet " + std::to_string(sheet + 1) + " has " +
-                           std::to_string(model.manifold_count(sheet)) + why);
+                           std::to_string(model.manifold_count(sheet)) + limits_verdict(chain, task.space(), trace, x, options.search));
       }
       out.node_paths.push_back(std::move(manifolds));
       out.singular_configurations.emplace_back();
