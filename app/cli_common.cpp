@@ -59,17 +59,7 @@ void set_command_line(int argc, char** argv) {
   command_line_words().assign(argv, argv + argc);
 }
 
-void check_output_folder(const std::string& dir) {
-  namespace fs = std::filesystem;
-  if (dir.empty()) throw InvalidInput("--out: expected a folder, got an empty name");
-  std::error_code ec;
-  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) throw InvalidInput("--out: '" + dir + "' exists and is not a folder");
-  fs::create_directories(dir, ec);
-  if (ec) throw InvalidInput("--out: cannot create the folder '" + dir + "': " + ec.message());
-  const fs::path probe = fs::path(dir) / ".bbplan_write_probe";
-  if (!std::ofstream(probe).good()) throw InvalidInput("--out: cannot write into the folder '" + dir + "'");
-  fs::remove(probe, ec);
-}
+void check_output_folder(const std::string& dir) { io::check_run_folder(dir); }
 
 void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
                    const std::vector<std::pair<std::string, std::string>>& files) {
@@ -77,8 +67,9 @@ void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
   for (const auto& [name, content] : files) names.push_back(name);
   summary["files"] = names;  // the files of this run, written before the summary
   io::check_finite(summary);
-  for (const auto& [name, content] : files) io::write_file_atomically(dir / name, content);
-  io::write_file_atomically(dir / "summary.json", summary.dump(2) + "\n");  // last: its presence means complete
+  auto all = files;
+  all.emplace_back("summary.json", summary.dump(2) + "\n");
+  io::write_run_folder(dir, all);  // the whole run replaces the folder's content at once
 }
 
 void add_provenance(nlohmann::json& summary, const io::Config& config, const std::string& config_path) {

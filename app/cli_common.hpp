@@ -38,10 +38,11 @@ JointVector parse_configuration(const std::string& text, const rikc::PlanarChain
 std::pair<double, JointVector> parse_timed_configuration(const std::string& text, const rikc::PlanarChain& chain,
                                                          const std::string& option);
 
-/// --out before any computing: a folder (created when missing) that can be written into, else
-/// bb::InvalidInput naming it (an empty name, a file, a path under a file, no permission).
+/// --out before any computing: io::check_run_folder (a new, empty or earlier run's folder that
+/// can be written into, else bb::InvalidInput naming it).
 void check_output_folder(const std::string& dir);
-/// Checks `summary` for non-finite numbers, then writes summary.json and the other files atomically.
+/// Checks `summary` for non-finite numbers, then writes it and the other files as one run into
+/// `dir` (io::write_run_folder: the earlier run's files are replaced at once, never mixed).
 void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
                    const std::vector<std::pair<std::string, std::string>>& files);
 

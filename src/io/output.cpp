@@ -2,13 +2,20 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <sstream>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <stdio.h>
+#include <unistd.h>
 
 #include "io/config_node.hpp"
 #include "io/option_registry.hpp"
@@ -39,6 +46,102 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     }
   }
   fs::rename(tmp, path);
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The staging folders of runs into `dir`: `.NAME.bbplan-stage-PID` beside it.
+std::string stage_prefix(const fs::path& dir) { return "." + dir.filename().string() + ".bbplan-stage-"; }
+
+fs::path normalised(const fs::path& dir) {
+  fs::path p = fs::absolute(dir).lexically_normal();
+  if (!p.has_filename()) p = p.parent_path();  // "out/" names the folder "out"
+  return p;
+}
+
+// The files of the earlier run in dir (summary.json and the files it lists), or nullopt when the
+// summary is missing or not a bbplan summary.
+std::optional<std::vector<std::string>> run_files(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return std::nullopt;
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("files") || !j["files"].is_array()) return std::nullopt;
+  std::vector<std::string> out{"summary.json"};
+  for (const auto& f : j["files"])
+    if (f.is_string()) out.push_back(f.get<std::string>());
+  return out;
+}
+
+// A file that an earlier version's atomic write left behind: `.NAME.tmpDIGITS`.
+bool is_stale_temporary(const std::string& name) {
+  const auto at = name.rfind(".tmp");
+  return name.size() > 5 && name[0] == '.' && at != std::string::npos && at > 0 &&
+         name.find_first_not_of("0123456789", at + 4) == std::string::npos;
+}
+
+void remove_stale_stages(const fs::path& dir) {
+  std::error_code ec;
+  const auto prefix = stage_prefix(dir);
+  for (const auto& e : fs::directory_iterator(dir.parent_path(), ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    if (pid > 0 && pid != static_cast<long>(::getpid()) && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      fs::remove_all(e.path(), ec);
+  }
+}
+
+}  // namespace
+
+void check_run_folder(const fs::path& out) {
+  if (out.empty()) throw InvalidInput("--out: expected a folder, got an empty name");
+  const fs::path dir = normalised(out);
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InvalidInput("--out: '" + out.string() + "' exists and is not a folder");
+  fs::create_directories(dir, ec);
+  if (ec) throw InvalidInput("--out: cannot create the folder '" + out.string() + "': " + ec.message());
+  if (::access(dir.parent_path().c_str(), W_OK) != 0 || ::access(dir.c_str(), W_OK) != 0)
+    throw InvalidInput("--out: cannot write into the folder '" + out.string() + "' or beside it (a run is staged there)");
+  remove_stale_stages(dir);
+  const auto files = run_files(dir);
+  for (const auto& e : fs::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool ours = e.is_regular_file() && ((files && std::find(files->begin(), files->end(), name) != files->end()) ||
+                                              is_stale_temporary(name));
+    if (!ours)
+      throw InvalidInput("--out: '" + out.string() + "' holds '" + name +
+                         "', which is not a file of an earlier bbplan run: give a new or empty folder");
+  }
+  if (ec) throw InvalidInput("--out: cannot read the folder '" + out.string() + "': " + ec.message());
+}
+
+void write_run_folder(const fs::path& out, const std::vector<std::pair<std::string, std::string>>& files) {
+  const fs::path dir = normalised(out);
+  const fs::path stage = dir.parent_path() / (stage_prefix(dir) + std::to_string(::getpid()));
+  std::error_code ec;
+  fs::remove_all(stage, ec);
+  fs::create_directory(stage, ec);
+  if (ec) throw InvalidInput("--out: cannot create the staging folder '" + stage.string() + "': " + ec.message());
+  try {
+    for (const auto& [name, content] : files) write_file_atomically(stage / name, content);
+  } catch (...) {  // exception boundary: nothing of this run stays behind
+    fs::remove_all(stage, ec);
+    throw;
+  }
+  fs::create_directories(dir, ec);
+  // one atomic exchange; where the file system cannot exchange, two renames (a kill between them
+  // leaves dir missing and both runs complete in hidden folders beside it)
+  if (::renameat2(AT_FDCWD, stage.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0) {
+    const fs::path old = stage.string() + "-old";
+    fs::rename(dir, old);
+    fs::rename(stage, dir);
+    fs::remove_all(old, ec);
+    return;
+  }
+  fs::remove_all(stage, ec);  // now the earlier run's files
 }
 
 void check_finite(const nlohmann::json& value, const std::string& where) {

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <yaml-cpp/yaml.h>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "instant/instantaneous_planner.hpp"
 #include "instant/start_projection.hpp"
@@ -20,6 +22,20 @@ namespace bb::io {
 
 /// Writes `content` to `path` through a temporary file and a rename; creates missing folders.
 void write_file_atomically(const std::filesystem::path& path, const std::string& content);
+
+/// A run folder (every command's --out): empty, new, or holding one earlier run's files (its
+/// summary.json and the files that summary lists). Creates it when missing; throws bb::InvalidInput
+/// naming the folder when it is a file, cannot be created or written, or holds anything else (a
+/// file of another run's or the user's is never overwritten or removed). Removes what killed runs
+/// into it left (hidden staging folders beside it whose process is gone).
+void check_run_folder(const std::filesystem::path& dir);
+
+/// Writes one run's files into `dir` as a unit: all of them into a hidden staging folder beside it
+/// (`.NAME.bbplan-stage-PID`), which is then exchanged with `dir` in one atomic rename
+/// (renameat2 RENAME_EXCHANGE) and the earlier content removed. A reader of `dir` sees the earlier
+/// run's complete files or this run's, never a mix; a kill leaves at most the staging folder, which
+/// the next check_run_folder removes. `dir` must have passed check_run_folder.
+void write_run_folder(const std::filesystem::path& dir, const std::vector<std::pair<std::string, std::string>>& files);
 
 /// Throws bb::InvalidInput naming the first non-finite number in `value` (by its JSON path).
 void check_finite(const nlohmann::json& value, const std::string& where = "");
