@@ -68,18 +68,20 @@ int main(int argc, char** argv) {
   boundary->add_option("--seeds", seeds, "random seeds for finding paths (default 256)");
 
   std::string initial_path;
+  std::optional<double> budget;
   auto* deform = app.add_subcommand("deform", "deform a joint path on self-motion paths into a local optimum (Sec. 3.6)");
   deform->add_option("config", config_path, "YAML config (its deform section)")->required();
   deform->add_option("--initial", initial_path, "the initial joint path, a path.csv of bbplan")->required();
   deform->add_option("--out", out_dir, "output folder for summary.json, path.csv and nodes.csv")->required();
+  deform->add_option("--time-budget", budget, "seconds (default: none; stopped, the last iterate is written, status terminated)");
 
-  std::optional<double> budget;
   std::optional<int> threads;
   std::optional<int> ms_seeds;
   bool quiet = false;
   auto* rm = app.add_subcommand("roadmap", "the bb-roadmap of the task (Step 1 of Sec. 3.3): coregular values, sub-tasks, classes");
   rm->add_option("config", config_path, "YAML config")->required();
   rm->add_option("--out", out_dir, "output folder for summary.json, roadmap.dot and node_paths.csv")->required();
+  rm->add_option("--time-budget", budget, "seconds (default: none; stopped, only summary.json is written, exit 3)");
   auto* solve = app.add_subcommand("solve", "the bifurcation branch algorithm (Sec. 3.3): the best path over all classes");
   solve->add_option("config", config_path, "YAML config (its bb and deform sections)")->required();
   solve->add_option("--out", out_dir, "output folder for summary.json, best_path.csv and optimum_N.csv")->required();
@@ -136,8 +138,8 @@ int main(int argc, char** argv) {
       if (*connect) return bb::app::run_connect(config_path, from, to, via, out_dir);
       if (*surface) return bb::app::run_surface(config_path, out_dir, times, samples, seeds);
       if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
-      if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir);
-      if (*rm) return bb::app::run_roadmap(config_path, out_dir);
+      if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir, budget);
+      if (*rm) return bb::app::run_roadmap(config_path, out_dir, budget);
       if (*solve) return bb::app::run_solve(config_path, out_dir, budget, threads, quiet);
       if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, budget, quiet);
       if (*dp) return bb::app::run_dp(config_path, out_dir, budget, quiet);

@@ -1,5 +1,6 @@
 // bbplan roadmap / solve / multistart / dp: the bb-roadmap (Step 1), the bifurcation branch
 // algorithm (Sec. 3.3) and its two baselines, all with the same cost and the same deformation.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -24,12 +25,23 @@ std::string csv(const io::Config& config, global::Samples samples) {
 
 }  // namespace
 
-int run_roadmap(const std::string& config_path, const std::string& out_dir) {
+int run_roadmap(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget) {
+  if (time_budget && !(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
+  const auto t0 = std::chrono::steady_clock::now();
   const io::Config config = io::load_config(config_path);
   const auto model = arms::bifurcation_model_for(*config.chain, config.task->space());
   const rikc::Problem problem = io::make_problem(config);
   const global::BoundaryTask bt = global::boundary_task(problem, *model, global::for_problem(config.bb, problem));
-  const roadmap::Roadmap r = roadmap::build_roadmap(*config.chain, bt.task, *model, bt.roadmap);
+  const RunControl control = command_line_control(time_budget, true);
+  const roadmap::Roadmap r = roadmap::build_roadmap(*config.chain, bt.task, *model, bt.roadmap, control.stop);
+  if (!r.complete) {  // stopped by the budget or Ctrl-C: no roadmap to write, the summary says so
+    nlohmann::json summary{{"status", "terminated"},
+                           {"seconds", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+    add_provenance(summary, config, config_path);
+    write_outputs(out_dir, summary, {});
+    std::fprintf(stderr, "bbplan: roadmap: stopped (time budget or Ctrl-C) before the roadmap was complete -> %s\n", out_dir.c_str());
+    return 3;
+  }
   nlohmann::json summary = io::roadmap_summary(*model, r, config.deform.boundary, bt.shift);
   const auto by_formula = summary["homotopy_classes"].get<std::uint64_t>(), by_traversal = summary["homotopy_classes_traversal"].get<std::uint64_t>();
   add_provenance(summary, config, config_path);
