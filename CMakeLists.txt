@@ -3,6 +3,11 @@ project(bbplan VERSION 0.1.0 LANGUAGES CXX)
 
 option(BBPLAN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(BBPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# Sanitizers for every target (BBPLAN_SANITIZE=address,undefined scripts/test builds build-sanitize/
+# with them); empty, the default, adds nothing. BBPLAN_FUZZ builds the libFuzzer targets of fuzz/
+# (scripts/fuzz): clang only, and every target then carries address,undefined and fuzzer coverage.
+set(BBPLAN_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target, e.g. address,undefined (empty: none)")
+option(BBPLAN_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -18,6 +23,26 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+
+if(BBPLAN_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "BBPLAN_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  if(NOT BBPLAN_SANITIZE)
+    set(BBPLAN_SANITIZE address,undefined)
+  endif()
+endif()
+if(BBPLAN_SANITIZE)
+  # frame pointers and line tables for the reports' stacks; a UBSan finding aborts (fails the test)
+  add_compile_options(-fsanitize=${BBPLAN_SANITIZE} -fno-omit-frame-pointer -g)
+  if(BBPLAN_SANITIZE MATCHES "(^|,)undefined(,|$)")
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+  add_link_options(-fsanitize=${BBPLAN_SANITIZE})
+endif()
+if(BBPLAN_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage for libFuzzer in every library
+endif()
 
 # Warnings are a per-target interface, not a directory-wide setting.
 add_library(bbplan_warnings INTERFACE)
@@ -45,6 +70,9 @@ endif()
 if(BBPLAN_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+if(BBPLAN_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 set_target_properties(bbplan_rikc PROPERTIES EXPORT_NAME rikc)
 set_target_properties(bbplan_instant PROPERTIES EXPORT_NAME instant)
@@ -57,6 +85,13 @@ set_target_properties(bbplan_warnings PROPERTIES EXPORT_NAME warnings)
 include(CMakePackageConfigHelpers)
 set(BBPLAN_LIBRARIES bbplan_core bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_feasible bbplan_deform bbplan_roadmap bbplan_arms
     bbplan_global bbplan_io)
+if(BBPLAN_SANITIZE)
+  # the static libraries need the sanitizer runtimes: an installed sanitized tree says so to its
+  # consumers (tests/consumer)
+  foreach(lib IN LISTS BBPLAN_LIBRARIES)
+    target_link_options(${lib} INTERFACE -fsanitize=${BBPLAN_SANITIZE})
+  endforeach()
+endif()
 install(TARGETS ${BBPLAN_LIBRARIES} bbplan_warnings EXPORT bbplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS bbplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

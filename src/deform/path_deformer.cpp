@@ -21,6 +21,7 @@ instant::StartProjection on_task(const rikc::PlanarChain& chain, const rikc::Tas
   task.evaluate(t, x);
   instant::ProjectionOptions p;
   p.tolerance = 1.0;
+  p.subject = "the path";
   return instant::project_onto_task_point(chain, task.space(), x, guess, p, "t = " + std::to_string(t));
 }
 

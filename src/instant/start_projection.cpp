@@ -55,7 +55,7 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
   for (int i = 0; i < n; ++i)
     if (q_guess[i] < chain.lower_limit(i) || q_guess[i] > chain.upper_limit(i))
       return failed(out, ProjectionStatus::kGuessOutsideLimits,
-                    "start: " + chain.coordinate_name(i) + " = " + format("%.6g", q_guess[i]) + " is outside its limits [" +
+                    options.subject + ": " + chain.coordinate_name(i) + " = " + format("%.6g", q_guess[i]) + " is outside its limits [" +
                         format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
   TaskVector x, e;
   TaskJacobian J;
@@ -68,7 +68,7 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
   for (int it = 0; e.lpNorm<Eigen::Infinity>() > options.task_tolerance; ++it) {
     if (it == options.max_iterations)
       return failed(out, ProjectionStatus::kNotConverged,
-                    "start: the projection onto the task at " + where + " does not converge (task error " +
+                    options.subject + ": the projection onto the task at " + where + " does not converge (task error " +
                         format("%.3g", e.norm()) + " after " + std::to_string(it) +
                         " Newton steps): the task point is unreachable from this start or the start is singular");
     pinv.factor(J, I);
@@ -90,7 +90,7 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
       rikc::task_difference(space, x, xt, e);
       if (before <= 1e-10) break;
       return failed(out, ProjectionStatus::kStalled,
-                    "start: the projection onto the task at " + where + " stalls at task error " + format("%.3g", before) +
+                    options.subject + ": the projection onto the task at " + where + " stalls at task error " + format("%.3g", before) +
                         ": the task point is unreachable from this start or the start is singular");
     }
     q = trial;
@@ -104,13 +104,14 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
   for (int i = 0; i < n; ++i)
     if (q[i] < chain.lower_limit(i) || q[i] > chain.upper_limit(i))
       return failed(out, ProjectionStatus::kLeftLimits,
-                    "start: projected onto the task, " + chain.coordinate_name(i) + " = " + format("%.6g", q[i]) +
+                    options.subject + ": projected onto the task, " + chain.coordinate_name(i) + " = " + format("%.6g", q[i]) +
                         " leaves its limits [" + format("%.6g, %.6g]", chain.lower_limit(i), chain.upper_limit(i)));
   if (out.distance > options.tolerance)
     return failed(out, ProjectionStatus::kTooFar,
-                  "start: the configuration is " + format("%.4g", out.distance) + " from the task at " + where +
-                      " (start.projection_tolerance is " + format("%.4g", options.tolerance) +
-                      "): give a start configuration on or near the task");
+                  options.subject + ": the configuration is " + format("%.4g", out.distance) + " from the task at " + where +
+                      (options.subject == "start" ? " (start.projection_tolerance is " + format("%.4g", options.tolerance) +
+                                                        "): give a start configuration on or near the task"
+                                                  : " (more than " + format("%.4g", options.tolerance) + "): it is not on the task there"));
   return out;
 }
 

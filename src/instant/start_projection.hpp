@@ -14,6 +14,9 @@ struct ProjectionOptions {
   double tolerance = 0.05;           ///< largest accepted distance |q - q_guess| (Euclidean, joint space)
   double task_tolerance = 1e-12;     ///< max-norm task error that ends the iteration
   int max_iterations = 50;
+  /// What is projected, as the messages name it: "start" (a configuration of the config's `start`,
+  /// whose tolerance is start.projection_tolerance) or another name ("a node of the path").
+  std::string subject = "start";
 };
 
 /// The outcome of a projection. Only kProjected puts q on the task; the others name why not.
