@@ -44,7 +44,7 @@ std::pair<double, JointVector> parse_timed_configuration(const std::string& text
   } catch (const std::exception&) {
     throw InvalidInput(option + ": '" + text.substr(0, colon) + "' is not a time");
   }
-  if (t < 0.0 || t > 1.0) throw InvalidInput(option + ": the time " + text.substr(0, colon) + " is outside [0, 1]");
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInput(option + ": the time " + text.substr(0, colon) + " is outside [0, 1]");
   return {t, parse_configuration(text.substr(colon + 1), chain, option)};
 }
 

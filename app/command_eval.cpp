@@ -24,7 +24,7 @@ int run_eval(const std::string& config_path, const std::string& q_text, const st
   nlohmann::json out{{"f", vector_json(x)}, {"J", matrix_json(J)}, {"h", vector_json(phi)}, {"J_phi", matrix_json(J_phi)},
                      {"W", matrix_json(W)}};
   if (t) {
-    if (*t < 0.0 || *t > 1.0) throw InvalidInput("--t: expected a time in [0, 1], got " + std::to_string(*t));
+    if (!(*t >= 0.0 && *t <= 1.0)) throw InvalidInput("--t: expected a time in [0, 1], got " + std::to_string(*t));
     TaskVector xt, xdot;
     task.evaluate(*t, xt, &xdot);
     out["t"] = *t;

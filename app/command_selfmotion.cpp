@@ -12,7 +12,7 @@ namespace bb::app {
 int run_selfmotion(const std::string& config_path, double t, const std::string& q_text, const std::string& out_dir,
                    double max_arc_length) {
   const io::Config config = io::load_config(config_path);
-  if (t < 0.0 || t > 1.0) throw InvalidInput("--t: expected a time in [0, 1], got " + std::to_string(t));
+  if (!(t >= 0.0 && t <= 1.0)) throw InvalidInput("--t: expected a time in [0, 1], got " + std::to_string(t));
   if (!(max_arc_length > 0.0)) throw InvalidInput("--max-arc-length: expected a positive length");
   const auto& chain = *config.chain;
   const JointVector q = parse_configuration(q_text, chain, "--q");

@@ -65,8 +65,9 @@ PathNodes discretise_initial_path(const rikc::PlanarChain& chain, const rikc::Ta
                                   const std::vector<instant::PathSample>& initial, int nodes,
                                   const std::vector<double>& required_times) {
   if (nodes < 3) throw InvalidInput("deform.nodes: expected at least 3, got " + std::to_string(nodes));
-  if (initial.size() < 2 || std::abs(initial.front().t) > 1e-9 || std::abs(initial.back().t - 1.0) > 1e-9)
-    throw InvalidInput("deform: the initial path must run from t = 0 to t = 1");
+  if (initial.size() < 2) throw InvalidInput("deform: the initial path needs at least 2 samples");
+  if (std::abs(initial.front().t) > 1e-9 || std::abs(initial.back().t - 1.0) > 1e-9)
+    throw InvalidInput("deform: the initial path must run from t = 0 to t = 1, it runs from " + std::to_string(initial.front().t) + " to " + std::to_string(initial.back().t));
   PathNodes out;
   out.times.resize(static_cast<size_t>(nodes));
   for (int i = 0; i < nodes; ++i) out.times[static_cast<size_t>(i)] = static_cast<double>(i) / (nodes - 1);
@@ -115,8 +116,9 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
                           const TerminationCondition& stop) {
   options.validate();
   const auto t_start = std::chrono::steady_clock::now();
-  if (initial.size() < 2 || std::abs(initial.front().t) > 1e-9 || std::abs(initial.back().t - 1.0) > 1e-9)
-    throw InvalidInput("deform: the initial path must run from t = 0 to t = 1");
+  if (initial.size() < 2) throw InvalidInput("deform: the initial path needs at least 2 samples");
+  if (std::abs(initial.front().t) > 1e-9 || std::abs(initial.back().t - 1.0) > 1e-9)
+    throw InvalidInput("deform: the initial path must run from t = 0 to t = 1, it runs from " + std::to_string(initial.front().t) + " to " + std::to_string(initial.back().t));
   const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
   const bool periodic = options.boundary == PathBoundary::kPeriodic;
   Eigen::VectorXd shift = Eigen::VectorXd::Zero(n);

@@ -14,8 +14,8 @@ using Clock = std::chrono::steady_clock;
 }  // namespace
 
 void MultistartOptions::validate() const {
-  if (seeds < 1) throw InvalidInput("multistart --seeds: expected at least 1");
-  if (!(optimum_tolerance > 0.0)) throw InvalidInput("multistart optimum_tolerance: expected a positive number");
+  if (seeds < 1) throw InvalidInput("multistart.seeds (or --seeds): expected at least 1, got " + std::to_string(seeds));
+  if (!(optimum_tolerance > 0.0)) throw InvalidInput("multistart.optimum_tolerance: expected a positive number");
   if (!(time_budget > 0.0)) throw InvalidInput("multistart time_budget: expected a positive number of seconds");
 }
 

@@ -47,7 +47,8 @@ void InstantaneousOptions::validate() const {
   positive(task_tolerance, "task_tolerance");
   positive(newton_tolerance, "newton_tolerance");
   positive(event_tolerance, "event_tolerance");
-  positive(max_condition, "max_condition");
+  if (!(max_condition > 1.0) || !std::isfinite(max_condition))  // cond(J) >= 1 always
+    throw InvalidInput("planner.max_condition: expected a finite number above 1 (cond(J) >= 1), got " + std::to_string(max_condition));
   positive(rank_tolerance, "rank_tolerance");
   if (!(newton_tolerance < task_tolerance))
     throw InvalidInput("planner.newton_tolerance: must be below planner.task_tolerance");

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <numbers>
@@ -258,7 +259,11 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   c.raw = root;
   const ConfigNode top(root, "");  // error paths start at the top-level key: "robot.links[1]"
   if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping with keys robot, task, start, planner");
+  for (const auto& kv : root)
+    if (!kv.first.IsScalar()) throw ConfigError(source + ": a top-level key that is not a plain name (a list or a mapping as key)");
   top.allow_keys({"robot", "task", "start", "end", "planner", "deform", "bb", "multistart", "dp", "name", "description"});
+  for (const char* text : {"name", "description"})  // echoed into every summary as text
+    if (auto n = top.find(text); n && !n->is_scalar()) n->fail("expected text");
   c.chain.emplace(parse_robot(top.at("robot")));
   c.task.emplace(parse_task(top.at("task")));
   rikc::check_compatible(*c.chain, c.task->space());
@@ -346,10 +351,14 @@ deform::DeformOptions parse_deform(const ConfigNode& n) {
 }
 
 std::vector<instant::PathSample> read_path_csv(const std::string& path, const rikc::PlanarChain& chain) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a folder, not a path file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the path file");
   std::string header;
-  std::getline(in, header);
+  if (!std::getline(in, header) || header.empty() || header == "\r")
+    throw ConfigError(path + ": the file is empty (expected a CSV header t," + chain.coordinate_name(0) + ",...)");
+  if (header.back() == '\r') header.pop_back();
   std::vector<std::string> names;
   {
     std::stringstream ss(header);
@@ -364,9 +373,19 @@ std::vector<instant::PathSample> read_path_csv(const std::string& path, const ri
   const int ct = column("t");
   std::vector<int> cq;
   for (int i = 0; i < chain.joint_coordinates(); ++i) cq.push_back(column(chain.coordinate_name(i)));
+  for (const auto& name : names) {  // a joint coordinate this arm does not have: a path of another arm
+    const bool coordinate_like = name.size() >= 2 && name[0] == 'q' &&
+                                 name.find_first_not_of("0123456789", name[1] == 'p' || name[1] == 'c' ? 2 : 1) == std::string::npos;
+    bool known = false;
+    for (int i = 0; i < chain.joint_coordinates(); ++i) known = known || name == chain.coordinate_name(i);
+    if (coordinate_like && !known)
+      throw ConfigError(path + ": a column '" + name + "', but the arm has " + std::to_string(chain.joint_coordinates()) +
+                        " joint coordinates (" + chain.coordinate_name(0) + ".." + chain.coordinate_name(chain.joint_coordinates() - 1) + ")");
+  }
   std::vector<instant::PathSample> out;
   std::string line;
   for (int row = 2; std::getline(in, line); ++row) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     std::vector<double> v;
     std::stringstream ss(line);
@@ -374,7 +393,8 @@ std::vector<instant::PathSample> read_path_csv(const std::string& path, const ri
     while (std::getline(ss, c, ',')) {
       char* end = nullptr;
       const double d = std::strtod(c.c_str(), &end);
-      if (end == c.c_str() || !std::isfinite(d)) throw ConfigError(path + ": row " + std::to_string(row) + ": '" + c + "' is not a number");
+      while (end && (*end == ' ' || *end == '\t')) ++end;
+      if (end == c.c_str() || *end != '\0' || !std::isfinite(d)) throw ConfigError(path + ": row " + std::to_string(row) + ": '" + c + "' is not a number");
       v.push_back(d);
     }
     if (v.size() != names.size()) throw ConfigError(path + ": row " + std::to_string(row) + " has " + std::to_string(v.size()) + " values for " + std::to_string(names.size()) + " columns");
@@ -382,6 +402,8 @@ std::vector<instant::PathSample> read_path_csv(const std::string& path, const ri
     s.t = v[static_cast<size_t>(ct)];
     s.q.resize(chain.joint_coordinates());
     for (int i = 0; i < chain.joint_coordinates(); ++i) s.q[i] = v[static_cast<size_t>(cq[static_cast<size_t>(i)])];
+    if (!(s.t >= 0.0 && s.t <= 1.0))
+      throw ConfigError(path + ": row " + std::to_string(row) + ": t = " + std::to_string(s.t) + " is outside the task's times [0, 1]");
     if (!out.empty() && !(s.t > out.back().t)) throw ConfigError(path + ": row " + std::to_string(row) + ": times must increase");
     out.push_back(s);
   }
@@ -390,6 +412,8 @@ std::vector<instant::PathSample> read_path_csv(const std::string& path, const ri
 }
 
 Config load_config(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw ConfigError(path + ": is a folder, not a config file");
   std::ifstream in(path);
   if (!in) throw ConfigError(path + ": cannot open the config file");
   YAML::Node root;

@@ -128,6 +128,8 @@ void ConfigNode::allow_keys(const std::vector<std::string>& allowed) const {
   const std::set<std::string> ok(allowed.begin(), allowed.end());
   std::set<std::string> seen;
   for (const auto& kv : node_) {
+    if (!kv.first.IsScalar())  // a complex key (`? [a, b] : 1`): no option is named so
+      throw ConfigError((path_.empty() ? std::string("the config") : path_) + ": a key that is not a plain name (a list or a mapping as key)");
     const auto key = kv.first.as<std::string>();
     // yaml-cpp keeps every pair of a mapping, and lookups find the first: a repeated key would
     // silently drop the later value
