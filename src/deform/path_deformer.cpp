@@ -55,8 +55,8 @@ void DeformOptions::validate() const {
   if (max_recentrings < 0) throw InvalidInput("deform.max_recentrings: expected 0 or more, got " + std::to_string(max_recentrings));
   if (!(ipopt.tolerance > 0.0 && ipopt.tolerance < 1.0))
     throw InvalidInput("deform.tolerance: expected a number in (0, 1), got " + std::to_string(ipopt.tolerance));
-  if (ipopt.max_iterations < 1)
-    throw InvalidInput("deform.max_iterations: expected at least 1, got " + std::to_string(ipopt.max_iterations));
+  if (ipopt.max_iterations < 0)  // 0: Ipopt evaluates the start only (its derivative checker)
+    throw InvalidInput("deform.max_iterations: expected 0 or more, got " + std::to_string(ipopt.max_iterations));
   for (const double t : required_times)  // checked here, so that every command refuses them alike
     if (!(t > 0.0 && t < 1.0)) throw InvalidInput("deform.required_times: " + std::to_string(t) + " is not inside (0, 1)");
 }

@@ -87,7 +87,7 @@ robot: {links: [0.4, 1/3, 4/15], joint_limits_deg: [[-0.5, 0.5], [-0.5, 0.5], [-
 task: {space: particle_planar, motion: {type: linear, start: [0.6, 0.1], end: [0.5, 0.2]}}
 start: {angles: [0, 0, 0], projection_tolerance: 10}
 YAML
-expect_cli_error "limits that cut every manifold away" "^bbplan: error: roadmap: found 0 self-motion manifolds at t = 0.000000, W-sheet 4 has 1: the joint limits \\(q1 in .*\\) may cut them away, .*raise bb.roadmap_seeds" "$bbplan" roadmap "$work/limited.yaml" --out "$work/x8"
+expect_cli_error "limits that cut every manifold away" "^bbplan: error: roadmap: found 0 self-motion manifolds at t = 0.000000, W-sheet 4 has 1: the task is infeasible there, no configuration realising it lies within the joint limits \\(q[123] in \\[-0.008727, 0.008727\\] excludes 100% of 256" "$bbplan" roadmap "$work/limited.yaml" --out "$work/x8"
 "$bbplan" eval "$ch3" --q "$(printf '%*s' 100000 '' | tr ' ' -)0.9,-1.2,-1.5" >"$work/signs.out" 2>&1
 rc=$?
 if [ $rc -eq 0 ]; then ok; else bad "100,000 minus signs: exit $rc"; fi

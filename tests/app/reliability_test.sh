@@ -68,6 +68,13 @@ if [ $rc -eq 3 ] || { [ $rc -eq 0 ] && [ "$(json_get "$work/budget_deform/summar
   bad "deform stopped by its budget: exit $rc, status not 'terminated'"
 fi
 
+# the roadmap (0.1 s on the Ch. 3 arm) stopped at once: exit 3 and a summary saying so
+"$bbplan" roadmap "$general" --time-budget 0.001 --out "$work/budget_roadmap" 2>/dev/null
+rc=$?
+if [ $rc -eq 3 ] && complete_run "$work/budget_roadmap" && [ "$(json_get "$work/budget_roadmap/summary.json" "d['status']")" = terminated ]; then ok; else
+  bad "roadmap stopped by its budget: exit $rc"
+fi
+
 # 2. a solve stopped before any class was deformed certifies nothing (issue 12: it claimed a
 #    certificate "without the classes every deformation left" with 0 classes deformed)
 [ "$(json_get "$work/budget_solve/summary.json" "(d['certified'], d['certified_without_left'], d['deformed_classes'])")" = "(False, False, 0)" ] && ok ||
