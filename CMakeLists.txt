@@ -61,6 +61,7 @@ add_subdirectory(src/roadmap)
 add_subdirectory(src/arms)
 add_subdirectory(src/global)
 add_subdirectory(src/io)
+add_subdirectory(src/sweep)
 add_subdirectory(app)
 
 if(BBPLAN_BUILD_TESTS)
@@ -84,7 +85,7 @@ set_target_properties(bbplan_warnings PROPERTIES EXPORT_NAME warnings)
 # bbplanConfig.cmake finds them again. tests/consumer builds a project against an installed tree.
 include(CMakePackageConfigHelpers)
 set(BBPLAN_LIBRARIES bbplan_core bbplan_rikc bbplan_instant bbplan_selfmotion bbplan_feasible bbplan_deform bbplan_roadmap bbplan_arms
-    bbplan_global bbplan_io)
+    bbplan_global bbplan_io bbplan_sweep)
 if(BBPLAN_SANITIZE)
   # the static libraries need the sanitizer runtimes: an installed sanitized tree says so to its
   # consumers (tests/consumer)
@@ -95,7 +96,7 @@ endif()
 install(TARGETS ${BBPLAN_LIBRARIES} bbplan_warnings EXPORT bbplanTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS bbplan RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY src/core src/rikc src/instant src/selfmotion src/feasible src/deform src/roadmap src/arms src/global src/io
+install(DIRECTORY src/core src/rikc src/instant src/selfmotion src/feasible src/deform src/roadmap src/arms src/global src/io src/sweep
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/bbplan FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT bbplanTargets NAMESPACE bbplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/bbplan)
 configure_package_config_file(cmake/bbplanConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/bbplanConfig.cmake

@@ -11,5 +11,13 @@ add_executable(bbplan
   command_boundary.cpp
   command_deform.cpp
   command_global.cpp
+  command_sweep.cpp
+  sweep_mpi.cpp
 )
-target_link_libraries(bbplan PRIVATE bbplan::io bbplan::arms bbplan::feasible bbplan::selfmotion CLI11::CLI11 bbplan_warnings)
+target_link_libraries(bbplan PRIVATE bbplan::io bbplan::sweep bbplan::arms bbplan::feasible bbplan::selfmotion CLI11::CLI11 bbplan_warnings)
+# MPI for distributed sweeps (mpirun -np N bbplan sweep ...): optional, the sweep runs locally without it
+find_package(MPI COMPONENTS CXX QUIET)
+if(MPI_CXX_FOUND)
+  target_link_libraries(bbplan PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(bbplan PRIVATE BBPLAN_HAVE_MPI=1)
+endif()

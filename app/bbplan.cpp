@@ -100,6 +100,15 @@ int main(int argc, char** argv) {
   dp->add_option("--time-budget", budget, "seconds (default: none)");
   dp->add_flag("--quiet", quiet, "no progress on stderr");
 
+  std::string sweep_file, status_dir;
+  std::optional<int> jobs;
+  auto* sw = app.add_subcommand("sweep", "a benchmark sweep (docs/sweeps.md): configs x axes x methods, resumable, local or under mpirun");
+  sw->add_option("sweep", sweep_file, "sweep YAML (base, axes, tasks, methods, repeats)");
+  sw->add_option("--out", out_dir, "sweep folder: runs/ID/ per run, results.csv, sweep.json");
+  sw->add_option("--jobs", jobs, "runs at a time on this machine (default 0: every core; under mpirun one per rank)");
+  sw->add_option("--status", status_dir, "print done / failed / pending of the sweep folder DIR and exit");
+  sw->add_flag("--quiet", quiet, "no progress on stderr");
+
   // every command's help ends with the config options it reads, from the one registry
   using Sections = std::vector<std::string>;
   const std::vector<std::pair<CLI::App*, Sections>> reads{
@@ -131,6 +140,12 @@ int main(int argc, char** argv) {
   }
   const auto run = [&]() -> int {
     try {
+      if (*sw) {  // a sweep folder is not a run folder: runs/ID/out are, each written whole
+        if (!status_dir.empty()) return bb::app::run_sweep_status(status_dir);
+        if (sweep_file.empty()) throw bb::InvalidInput("sweep: expected a sweep file (or --status DIR)");
+        if (out_dir.empty()) throw bb::InvalidInput("--out: required (the sweep folder)");
+        return bb::app::run_sweep(sweep_file, out_dir, jobs, quiet);
+      }
       if (!*eval) bb::app::check_output_folder(out_dir);  // every command but eval writes into --out
       if (*inst) return bb::app::run_instantaneous(config_path, out_dir);
       if (*eval) return bb::app::run_eval(config_path, q_text, t_opt);

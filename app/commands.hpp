@@ -23,5 +23,7 @@ int run_solve(const std::string& config_path, const std::string& out_dir, std::o
 int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds,
                    std::optional<double> time_budget, bool quiet);
 int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet);
+int run_sweep(const std::string& sweep_path, const std::string& out_dir, std::optional<int> jobs, bool quiet);
+int run_sweep_status(const std::string& out_dir);
 
 }  // namespace bb::app
