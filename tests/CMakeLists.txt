@@ -19,6 +19,7 @@ bbplan_test(test_io io/test_config.cpp io/test_docs.cpp)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME bad_input_catalogue COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_catalogue.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/reliability_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
+add_test(NAME sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 bbplan_test(test_selfmotion selfmotion/test_self_motion_tracer.cpp selfmotion/test_bidirectional_task3.cpp
 )
 target_link_libraries(test_selfmotion PRIVATE bbplan::selfmotion)
