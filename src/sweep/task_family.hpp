@@ -12,7 +12,8 @@ namespace bb::sweep {
 /// alternating outside (0.52-0.66) and inside (0.37-0.42) the circle and above d2 = 1/3. `dwell`
 /// repeats one outer waypoint (the task nearly stands still there, so a path that must change its
 /// elbow pays for it locally). Ends free or fixed (start and end configurations projected onto the
-/// task's end points).
+/// task's end points). A draw is kept only when the task, as the toolkit reads it, crosses d3 exactly
+/// K times, transversally, within (d2, reach) by 0.01 (the spline can overshoot between waypoints).
 struct TaskFamilySpec {
   std::string family = "ch3_crossings";
   std::vector<int> crossings;  ///< K, each in [2, 48]
