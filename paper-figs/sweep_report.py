@@ -39,6 +39,11 @@ def family(method):
     return method.split("(")[0]
 
 
+def limited(r):
+    """A run whose time is its budget's, not its own: ended by the budget with or without a result."""
+    return r["status"] != "ok" or r.get("summary.stop_reason") == "time budget" or r.get("summary.terminated") == "true"
+
+
 def main():
     sweep = sys.argv[1]
     out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(sweep, "report")
@@ -61,9 +66,9 @@ def main():
     # 1. time against K, with the growth exponent
     fig, ax = plt.subplots(figsize=(6, 4))
     md += ["## Wall time against the crossing count K", "", "![](time_vs_crossings.png)", "",
-           "| method | K | runs | ok | median s | max s | exponent b (t = a K^b, ok runs) |", "|---|---|---|---|---|---|---|"]
+           "| method | K | runs | within the budget | median s | max s | exponent b (t = a K^b, runs within the budget) |", "|---|---|---|---|---|---|---|"]
     for m in methods:
-        pts = [(K[r["task"]], number(r["seconds"]), r["status"]) for r in rows if r["method"] == m and K[r["task"]]]
+        pts = [(K[r["task"]], number(r["seconds"]), "budget" if limited(r) else "ok") for r in rows if r["method"] == m and K[r["task"]]]
         if not pts:
             continue
         ok = [(k, s) for k, s, st in pts if st == "ok" and s]
@@ -108,7 +113,8 @@ def main():
         for m in methods:
             r = next((r for r in rows if r["task"] == t and r["method"] == m), None)
             c = number(r["best_cost"]) if r else None
-            cells.append("-" if c is None else f"{c - best[t]:+.3g}" + ("" if r["status"] == "ok" else f" ({r['status']})"))
+            gap = "-" if c is None else ("0" if c <= best[t] * (1 + REL) else f"+{c - best[t]:.3g}")
+            cells.append(gap + ("" if c is None or not limited(r) else " (budget)"))
         solve = next((r for r in rows if r["task"] == t and family(r["method"]) == "solve"), None)
         cert = solve.get("summary.certified", "") if solve else ""
         md.append(f"| {t} | {K[t]} | {best[t]:.6g} | " + " | ".join(cells) + f" | {cert} |")
