@@ -68,7 +68,7 @@ void write_outputs(const std::filesystem::path& dir, nlohmann::json summary,
   summary["files"] = names;  // the files of this run, written before the summary
   io::check_finite(summary);
   auto all = files;
-  all.emplace_back("summary.json", summary.dump(2) + "\n");
+  all.emplace_back("summary.json", summary.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   io::write_run_folder(dir, all);  // the whole run replaces the folder's content at once
 }
 

@@ -32,7 +32,7 @@ int run_eval(const std::string& config_path, const std::string& q_text, const st
     out["xdot"] = vector_json(xdot);
   }
   io::check_finite(out);
-  std::cout << out.dump(2) << "\n";
+  std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   return 0;
 }
 

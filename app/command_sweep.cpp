@@ -156,7 +156,7 @@ struct SweepState {
   void finish(size_t i, const sweep::RunRecord& rec) {
     const std::lock_guard lock(mutex);
     json j = sweep::record_json(runs[i], rec);
-    io::write_file_atomically(dir / "runs" / runs[i].id / "record.json", j.dump(2) + "\n");
+    io::write_file_atomically(dir / "runs" / runs[i].id / "record.json", j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     records[i] = std::move(j);
     write_results();
     ++finished_now;
@@ -223,7 +223,7 @@ int run_sweep(const std::string& sweep_path, const std::string& out_dir, std::op
   }
   io::write_file_atomically(dir / "sweep.json",
                             json{{"sweep_file", fs::absolute(sweep_path).string()}, {"version", io::version()},
-                                 {"git_revision", io::git_revision()}, {"runs", plan}}.dump(2) + "\n");
+                                 {"git_revision", io::git_revision()}, {"runs", plan}}.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   st.write_results();
   st.to_run = static_cast<int>(pending.size());
   if (!quiet)

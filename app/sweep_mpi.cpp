@@ -93,7 +93,7 @@ int sweep_mpi_worker([[maybe_unused]] const SweepMpi& mpi, [[maybe_unused]] cons
     const auto rec = execute_run(exe, dir, runs[static_cast<size_t>(index)], grace_seconds, run_timeout, interrupted);
     auto j = to_json(static_cast<size_t>(index), rec);
     j["interrupted"] = interrupted.load();
-    const std::string text = j.dump();
+    const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
     PMPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, kTagResult, MPI_COMM_WORLD);
   }
   PMPI_Finalize();

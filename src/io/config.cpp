@@ -253,6 +253,37 @@ instant::InstantaneousOptions parse_planner(const ConfigNode& n, const rikc::Pla
   return c.planner;
 }
 
+namespace {
+
+// Throws ConfigError naming the first key or value (by its path) that is not valid UTF-8.
+bool valid_utf8(const std::string& s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    const size_t n = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (n == 0 || i + n > s.size()) return false;
+    for (size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) >> 6) != 0x2) return false;
+    i += n;
+  }
+  return true;
+}
+
+void check_utf8(const YAML::Node& node, const std::string& path) {
+  const std::string where = path.empty() ? "the config" : path;
+  if (node.IsScalar() && !valid_utf8(node.Scalar())) throw ConfigError(where + ": the text is not valid UTF-8");
+  if (node.IsSequence())
+    for (size_t i = 0; i < node.size(); ++i) check_utf8(node[i], path + "[" + std::to_string(i) + "]");
+  if (node.IsMap())
+    for (const auto& kv : node) {
+      const std::string key = kv.first.IsScalar() ? kv.first.Scalar() : "?";
+      if (!valid_utf8(key)) throw ConfigError(where + ": a key that is not valid UTF-8");
+      check_utf8(kv.second, path.empty() ? key : path + "." + key);
+    }
+}
+
+}  // namespace
+
 Config parse_config(const YAML::Node& root, const std::string& source) {
   Config c;
   c.source = source;
@@ -261,6 +292,7 @@ Config parse_config(const YAML::Node& root, const std::string& source) {
   if (!root.IsMap()) throw ConfigError(source + ": expected a YAML mapping with keys robot, task, start, planner");
   for (const auto& kv : root)
     if (!kv.first.IsScalar()) throw ConfigError(source + ": a top-level key that is not a plain name (a list or a mapping as key)");
+  check_utf8(root, "");  // every text is echoed into summary.json, which is UTF-8
   top.allow_keys({"robot", "task", "start", "end", "planner", "deform", "bb", "multistart", "dp", "name", "description"});
   for (const char* text : {"name", "description"})  // echoed into every summary as text
     if (auto n = top.find(text); n && !n->is_scalar()) n->fail("expected text");

@@ -72,6 +72,8 @@ expect_cli_error "an empty --out" "^bbplan: error: --out: expected a folder, got
 touch "$work/a_file"
 expect_cli_error "--out naming a file" "^bbplan: error: --out: '.*a_file' exists and is not a folder" "$bbplan" solve "$ch3" --out "$work/a_file"
 expect_cli_error "--out under a file" "^bbplan: error: --out: cannot create the folder '.*a_file/sub'" "$bbplan" instantaneous "$ch3" --out "$work/a_file/sub"
+# a config byte sequence that is not UTF-8 (found by fuzz/config; summary.json is UTF-8): exit 1 before
+expect_cli_error "a name that is not UTF-8" "^bbplan: error: name: the text is not valid UTF-8" "$bbplan" instantaneous "$src/fuzz/regressions/config/invalid-utf8-name.yaml" --out "$work/x9"
 if [ -w /dev/full ]; then
   "$bbplan" eval "$ch3" --q 0.9,-1.2,-1.5 >/dev/full 2>"$work/e.err"
   rc=$?
