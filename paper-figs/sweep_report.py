@@ -9,7 +9,7 @@ Writes, each plot with a markdown table beside it (report.md collects them):
 - cost_gap.png: each baseline's cost above the best cost any method reached on the task (the bb
   solve's, certified where the table says so), per task;
 - multistart_success.png: the probability that N multi-start seeds (drawn without replacement from
-  the run's seeds) reach that best cost within 1e-5 relative, against N, per task;
+  the run's seeds) reach that best cost within 1e-4 relative, against N, per task;
 - classes_vs_crossings.png: homotopy classes, promising classes and deformed classes of the bb solve
   against K (log y).
 """
@@ -25,7 +25,10 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-REL = 1e-5  # a cost within this relative distance of the best reaches it (the solve's optimum_tolerance scale)
+# A cost within this relative distance of the best reaches it: the baselines' complete deformations end
+# within about 1e-5 of the refined optimum (multi-start on ch3_general: 17.083521 on bb's route, whose
+# optimum is 17.083342, 1.05e-5 above), while distinct local optima differ by 1e-2 or more here.
+REL = 1e-4
 
 
 def number(text):
