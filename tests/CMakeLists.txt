@@ -41,9 +41,10 @@ gtest_discover_tests(test_budgets DISCOVERY_TIMEOUT 60 PROPERTIES RUN_SERIAL TRU
 # find_package(bbplan) from an installed tree, by a project outside it (tests/consumer).
 add_test(NAME consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 
-# Expected numerical outcomes are statuses, not exceptions (STYLE.md 5): outside io, whose catch
-# sites only rethrow with the config key, no catch in src but at an exception boundary (a C
-# library's callback, where an exception must become a status).
+# Expected numerical outcomes are statuses, not exceptions (STYLE.md 5): outside io and the sweep
+# file's parser and planner (whose catch sites only rethrow a YAML error as bb::InvalidInput with the
+# key), no catch in src but at an exception boundary (a C library's callback, where an exception
+# must become a status).
 add_test(NAME no_catch_in_algorithms
-         COMMAND sh -c "! grep -rn 'catch *(' src --include=*.cpp --include=*.hpp | grep -v '^src/io/' | grep -v 'exception boundary'"
+         COMMAND sh -c "! grep -rn 'catch *(' src --include=*.cpp --include=*.hpp | grep -v '^src/io/' | grep -v '^src/sweep/sweep_spec.cpp' | grep -v '^src/sweep/sweep_plan.cpp' | grep -v 'exception boundary'"
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
