@@ -20,7 +20,9 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 rikc::SplineEnd parse_spline_end(const ConfigNode& parent) {
   const auto n = parent.find("end_conditions");
   if (!n) return rikc::SplineEnd::kNotAKnot;
-  return n->as_choice({"not_a_knot", "natural"}) == "natural" ? rikc::SplineEnd::kNatural : rikc::SplineEnd::kNotAKnot;
+  const auto choice = n->as_choice({"not_a_knot", "natural", "periodic"});
+  if (choice == "natural") return rikc::SplineEnd::kNatural;
+  return choice == "periodic" ? rikc::SplineEnd::kPeriodic : rikc::SplineEnd::kNotAKnot;
 }
 
 TwistVector to_twist(const std::vector<double>& v) {
@@ -70,7 +72,13 @@ std::shared_ptr<const rikc::MotionPath> parse_motion(const ConfigNode& n, int mp
     const auto p = w[i].as_doubles(static_cast<size_t>(mp));
     for (int j = 0; j < mp; ++j) values(static_cast<Eigen::Index>(i), j) = p[static_cast<size_t>(j)];
   }
-  return std::make_shared<rikc::SplineMotion>(rikc::CubicSpline(std::move(values), parse_spline_end(n)));
+  const rikc::SplineEnd end = parse_spline_end(n);
+  if (end == rikc::SplineEnd::kPeriodic) {
+    if (k < 3) w.fail("periodic end conditions need at least 3 waypoints (the last repeating the first), got " + std::to_string(k));
+    if (values.row(0) != values.row(static_cast<Eigen::Index>(k - 1)))
+      w[k - 1].fail("periodic end conditions need the last waypoint equal to the first");
+  }
+  return std::make_shared<rikc::SplineMotion>(rikc::CubicSpline(std::move(values), end));
 }
 
 std::shared_ptr<const rikc::CompliancePath> parse_compliance(const ConfigNode& n, int mp) {
@@ -115,7 +123,10 @@ rikc::ScalarProfile parse_profile(const ConfigNode& n) {
     n.allow_keys({"spline", "end_conditions"});
     const auto v = n.at("spline").as_doubles();
     if (v.size() < 2) n.at("spline").fail("expected at least 2 values");
-    return rikc::ScalarProfile::spline(v, parse_spline_end(n));
+    const rikc::SplineEnd end = parse_spline_end(n);
+    if (end == rikc::SplineEnd::kPeriodic && (v.size() < 3 || v.front() != v.back()))
+      n.at("spline").fail("periodic end conditions need at least 3 values, the last equal to the first");
+    return rikc::ScalarProfile::spline(v, end);
   }
   n.fail("expected a number or one of {linear: [a, b]}, {power: {offset, scale, base}}, {spline: [...]}");
 }

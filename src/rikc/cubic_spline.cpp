@@ -14,6 +14,10 @@ CubicSpline::CubicSpline(Eigen::MatrixXd values, SplineEnd end) : values_(std::m
   if (!values_.allFinite()) throw InvalidInput("spline: waypoints must be finite numbers");
   h_ = 1.0 / static_cast<double>(n - 1);
   second_ = Eigen::MatrixXd::Zero(n, values_.cols());
+  if (end == SplineEnd::kPeriodic) {
+    periodic();
+    return;
+  }
   if (n == 2) return;  // a straight line under either end condition
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, values_.cols());
@@ -34,6 +38,31 @@ CubicSpline::CubicSpline(Eigen::MatrixXd values, SplineEnd end) : values_(std::m
     a(n - 1, n - 1) = 1.0, a(n - 1, n - 2) = -2.0, a(n - 1, n - 3) = 1.0;
   }
   second_ = a.partialPivLu().solve(rhs);
+}
+
+// Periodic ends: the m = N - 1 distinct knots on a circle, M_{i-1} + 4 M_i + M_{i+1} =
+// 6 (y_{i+1} - 2 y_i + y_{i-1}) / h^2 with indices modulo m (a cyclic tridiagonal system, strictly
+// diagonally dominant), and M_{N-1} = M_0.
+void CubicSpline::periodic() {
+  const Eigen::Index n = values_.rows();
+  if (n < 3) throw InvalidInput("spline: periodic end conditions need at least 3 waypoints (the last repeating the first), got " + std::to_string(n));
+  const double scale = std::max(1.0, values_.cwiseAbs().maxCoeff());
+  const double gap = (values_.row(n - 1) - values_.row(0)).cwiseAbs().maxCoeff();
+  if (gap > 1e-12 * scale)
+    throw InvalidInput("spline: periodic end conditions need the last waypoint equal to the first (they differ by " +
+                       std::to_string(gap) + ")");
+  const Eigen::Index m = n - 1;
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, m);
+  Eigen::MatrixXd rhs(m, values_.cols());
+  for (Eigen::Index i = 0; i < m; ++i) {
+    const Eigen::Index prev = (i + m - 1) % m, next = (i + 1) % m;
+    a(i, prev) += 1.0;
+    a(i, i) += 4.0;
+    a(i, next) += 1.0;
+    rhs.row(i) = 6.0 / (h_ * h_) * (values_.row(next) - 2.0 * values_.row(i) + values_.row(prev));
+  }
+  second_.topRows(m) = a.partialPivLu().solve(rhs);
+  second_.row(m) = second_.row(0);
 }
 
 void CubicSpline::evaluate(double t, double* value, double* derivative) const {

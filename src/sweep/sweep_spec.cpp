@@ -37,6 +37,17 @@ double positive(const YAML::Node& n, const std::string& where) {
   return v;
 }
 
+double number(const YAML::Node& n, const std::string& where) {
+  double v = 0.0;
+  try {
+    v = n.as<double>();
+  } catch (const YAML::Exception&) {
+    fail(where, "expected a number");
+  }
+  if (!std::isfinite(v)) fail(where, "expected a finite number");
+  return v;
+}
+
 int integer(const YAML::Node& n, const std::string& where, int lo, int hi) {
   double v = 0.0;
   try {
@@ -220,19 +231,23 @@ SweepSpec load_sweep(const fs::path& path) {
     }
   }
   if (const auto tasks = root["tasks"]) {
-    allow(tasks, "tasks", {"family", "crossings", "count", "seed", "ends", "dwell"});
+    allow(tasks, "tasks", {"family", "crossings", "count", "seed", "ends", "dwell", "aspect_ratio"});
     TaskFamilySpec t;
-    if (tasks["family"]) t.family = tasks["family"].as<std::string>();
+    if (tasks["family"]) {
+      if (!tasks["family"].IsScalar()) fail("tasks.family", "expected ch3_crossings or ch4_crank");
+      t.family = tasks["family"].Scalar();
+    }
     const auto k = tasks["crossings"];
-    if (!k) fail("tasks.crossings", "required key is missing (a list of crossing counts)");
-    if (k.IsScalar()) t.crossings.push_back(integer(k, "tasks.crossings", 2, 48));
+    if (!k) {
+      if (t.family != "ch4_crank") fail("tasks.crossings", "required key is missing (a list of crossing counts)");
+    } else if (k.IsScalar()) t.crossings.push_back(integer(k, "tasks.crossings", 2, 48));
     else if (k.IsSequence())
       for (size_t i = 0; i < k.size(); ++i) t.crossings.push_back(integer(k[i], "tasks.crossings[" + std::to_string(i) + "]", 2, 48));
     else fail("tasks.crossings", "expected a list of crossing counts");
     if (tasks["count"]) t.count = integer(tasks["count"], "tasks.count", 1, 10000);
     if (tasks["seed"]) t.seed = static_cast<std::uint64_t>(integer(tasks["seed"], "tasks.seed", 0, 2147483647));
     if (tasks["ends"]) {
-      if (!tasks["ends"].IsScalar()) fail("tasks.ends", "expected free or fixed");
+      if (!tasks["ends"].IsScalar()) fail("tasks.ends", "expected free, fixed or periodic");
       t.ends = tasks["ends"].Scalar();
     }
     if (tasks["dwell"]) {
@@ -241,6 +256,12 @@ SweepSpec load_sweep(const fs::path& path) {
       } catch (const YAML::Exception&) {
         fail("tasks.dwell", "expected true or false");
       }
+    }
+    if (const auto a = tasks["aspect_ratio"]) {
+      if (t.family != "ch4_crank") fail("tasks.aspect_ratio", "only the ch4_crank family has an aspect ratio");
+      if (!a.IsSequence() || a.size() != 2) fail("tasks.aspect_ratio", "expected [lo, hi]");
+      t.aspect_ratio_min = number(a[0], "tasks.aspect_ratio[0]");
+      t.aspect_ratio_max = number(a[1], "tasks.aspect_ratio[1]");
     }
     validate(t);
     spec.tasks = t;

@@ -301,6 +301,9 @@ case_config "negative circle radius"             task.motion.radius          ch3
 case_config "inf circle turns"                   task.motion.turns           ch3_task1.yaml "task.motion={type: circle, center: [0.5, 0], radius: 0.2, turns: .inf}" -- instantaneous
 case_config "one spline waypoint"                task.motion.waypoints       ch3_task1.yaml "task.motion={type: spline, waypoints: [[0.6, 0.2]]}" -- instantaneous
 case_config "unknown spline end_conditions"      task.motion.end_conditions  ch3_task1.yaml "task.motion={type: spline, waypoints: [[0.6, 0.2], [0.5, 0.2], [0.3, 0.25]], end_conditions: clamped}" -- instantaneous
+case_config "periodic spline not closed"         'task.motion.waypoints[2]' ch3_task1.yaml "task.motion={type: spline, waypoints: [[0.6, 0.2], [0.5, 0.2], [0.3, 0.25]], end_conditions: periodic}" -- instantaneous
+case_config "periodic spline of 2 waypoints"     task.motion.waypoints       ch3_task1.yaml "task.motion={type: spline, waypoints: [[0.6, 0.2], [0.6, 0.2]], end_conditions: periodic}" -- instantaneous
+case_config "periodic profile not closed"        task.compliance.aspect_ratio.spline ch3_task1.yaml "task.compliance={type: eigen, lambda2: 0.1, aspect_ratio: {spline: [2, 3, 4], end_conditions: periodic}, angle: 0}" -- instantaneous
 case_config "compliance on a rigid arm"          "task;compliance"            ch3_task1.yaml "task.compliance={type: linear, start: [0.1, 0.1], end: [0.1, 0.1]}" -- instantaneous
 case_config "missing compliance of a VSA chain"  task.compliance             ch2_3r_vsa_push.yaml -task.compliance -- instantaneous
 case_config "NaN lambda2"                        task.compliance.lambda2     ch2_3r_vsa_push.yaml "task.compliance={type: eigen, lambda2: .nan, aspect_ratio: 2}" -- instantaneous

@@ -95,6 +95,28 @@ grep -q "^task,crossings\|,ch3_crossings_K4_s3_0,4," "$work/f/results.csv" && ok
 id=$(awk -F, 'NR == 2 {print $1}' "$work/f/results.csv")
 "$bbplan" instantaneous "$work/f/runs/$id/config.yaml" --out "$work/alone" 2>/dev/null && ok || bad "a generated config does not run alone"
 
+# 5b. closed tasks (periodic splines) solved by the bb-algorithm, and crank variants of the 3R-VSA
+cat >"$work/closed.yaml" <<EOF
+tasks: {family: ch3_crossings, crossings: [2], ends: periodic, count: 1, seed: 5}
+methods: [solve]
+EOF
+"$bbplan" sweep "$work/closed.yaml" --out "$work/c" --quiet 2>"$work/c.err"
+[ "$(grep -c ',ok,' "$work/c/results.csv")" -eq 1 ] && ok || bad "the closed task's solve: $(cut -d, -f1-6 "$work/c/results.csv")"
+grep -q ',ch3_crossings_K2_periodic_s5_0,2,' "$work/c/results.csv" && ok || bad "the closed task's name: $(cut -d, -f1-7 "$work/c/results.csv")"
+for id in $(awk -F, 'NR > 1 {print $1}' "$work/c/results.csv"); do
+  # the solver read a closed task (it shifts a periodic task onto a coregular value); 18 classes
+  grep -q '"boundary": "periodic"' "$work/c/runs/$id/out/summary.json" && grep -q '"homotopy_classes": 18,' "$work/c/runs/$id/out/summary.json" && ok ||
+    bad "closed task $id: not the periodic solve of 18 classes: $(head -c 300 "$work/c/runs/$id/out/summary.json")"
+done
+cat >"$work/crank.yaml" <<EOF
+tasks: {family: ch4_crank, count: 3, seed: 2, aspect_ratio: [2, 10]}
+methods: [instantaneous]
+EOF
+"$bbplan" sweep "$work/crank.yaml" --out "$work/k" --quiet 2>"$work/k.err"
+[ "$(grep -c ',ok,' "$work/k/results.csv")" -eq 3 ] && ok || bad "the crank variants: $(cut -d, -f1-6 "$work/k/results.csv")"
+[ "$(cat "$work"/k/runs/*/config.yaml | grep 'aspect_ratio: ' | sort -u | wc -l)" -eq 3 ] && ok ||
+  bad "the crank variants do not differ in their aspect ratios"
+
 # 6. bad sweep files: one line naming the key, exit 2
 expect_error() {  # description, regex, sweep text
   printf '%s\n' "$3" >"$work/bad.yaml"
@@ -110,6 +132,11 @@ expect_error "zipped lists of two lengths" "axes.zip\[0\].b.y: zipped lists must
 expect_error "an unknown option" "methods\[0\].solve.seeds: unknown option of solve" "{base: $src/experiments/ch3_task1.yaml, methods: [{solve: {seeds: 3}}]}"
 expect_error "an unknown key" "^bbplan: error: axis: unknown key" "{base: $src/experiments/ch3_task1.yaml, axis: {}, methods: [solve]}"
 expect_error "crossings out of range" "tasks.crossings\[0\]: expected a whole number in \[2, 48\]" "{tasks: {crossings: [60]}, methods: [solve]}"
+expect_error "an odd closed task" "tasks.crossings: 3 is odd" "{tasks: {crossings: [2, 3], ends: periodic}, methods: [solve]}"
+expect_error "a crank with crossings" "tasks.crossings: the ch4_crank family has no crossing count" "{tasks: {family: ch4_crank, crossings: [2]}, methods: [solve]}"
+expect_error "an aspect ratio below 1" "tasks.aspect_ratio: expected .lo, hi. with 1 <= lo" "{tasks: {family: ch4_crank, aspect_ratio: [0.5, 2]}, methods: [solve]}"
+expect_error "an aspect ratio for splines" "tasks.aspect_ratio: only the ch4_crank family" "{tasks: {crossings: [2], aspect_ratio: [2, 3]}, methods: [solve]}"
+expect_error "an unknown family" "tasks.family: 'ch5' is not a task family" "{tasks: {family: ch5, crossings: [2]}, methods: [solve]}"
 mkdir -p "$work/foreign" && touch "$work/foreign/mine.txt"
 "$bbplan" sweep "$work/small.yaml" --out "$work/foreign" >/dev/null 2>"$work/e.err"
 rc=$?

@@ -148,6 +148,56 @@ TEST(CubicSpline, NotAKnotReproducesACubicAndNaturalHasZeroEndCurvature) {
   EXPECT_NEAR(y, 4 * 0.25 * 0.75, 1e-14);
 }
 
+// Periodic ends: the spline through samples of a closed curve (cos 2 pi t, sin 4 pi t) closes with
+// equal value, slope and curvature at t = 0 and t = 1, and converges to the curve at O(h^4).
+TEST(CubicSpline, PeriodicClosesSmoothlyAndConvergesAtFourthOrder) {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  auto curve = [&](double t) { return Eigen::Vector2d(std::cos(kTwoPi * t), std::sin(2.0 * kTwoPi * t)); };
+  double previous_error = 0.0;
+  for (int n : {17, 33}) {
+    Eigen::MatrixXd v(n, 2);
+    for (int i = 0; i < n; ++i) v.row(i) = curve(static_cast<double>(i) / (n - 1)).transpose();
+    v.row(n - 1) = v.row(0);  // exactly closed, as the spline asks
+    const CubicSpline s(v, SplineEnd::kPeriodic);
+    double error = 0.0;
+    for (int j = 0; j <= 1000; ++j) {
+      const double t = j / 1000.0;
+      Eigen::Vector2d y;
+      s.evaluate(t, y.data(), nullptr);
+      error = std::max(error, (y - curve(t)).cwiseAbs().maxCoeff());
+    }
+    // the seam: value and slope equal from both sides; curvatures by one-sided second differences,
+    // each off by |s'''| h <= 2e-3 (|s'''| about (4 pi)^3 = 2e3) plus rounding 4 eps / h^2 < 1e-3
+    const double h = 1e-6;
+    Eigen::Vector2d a0, a1, a2, b0, b1, b2, d0, d1;
+    s.evaluate(0.0, a0.data(), d0.data());
+    s.evaluate(h, a1.data(), nullptr);
+    s.evaluate(2 * h, a2.data(), nullptr);
+    s.evaluate(1.0, b0.data(), d1.data());
+    s.evaluate(1.0 - h, b1.data(), nullptr);
+    s.evaluate(1.0 - 2 * h, b2.data(), nullptr);
+    EXPECT_LT((a0 - b0).norm(), 1e-14);
+    EXPECT_LT((d0 - d1).norm(), 1e-10) << n;
+    EXPECT_LT(((a0 - 2 * a1 + a2) - (b0 - 2 * b1 + b2)).norm() / (h * h), 6e-3) << n;
+    if (previous_error > 0.0) {
+      EXPECT_GT(previous_error / error, 12.0) << "O(h^4): about 16 when h halves";
+    }
+    previous_error = error;
+  }
+  EXPECT_LT(previous_error, 2e-4);
+  Eigen::MatrixXd open(4, 1);
+  open << 0.0, 1.0, 0.5, 0.1;
+  EXPECT_THROW(CubicSpline(open, SplineEnd::kPeriodic), InvalidInput);
+  EXPECT_THROW(CubicSpline(Eigen::MatrixXd::Zero(2, 1), SplineEnd::kPeriodic), InvalidInput);
+  Eigen::MatrixXd three(3, 1);  // three knots: the smallest closed spline
+  three << 0.0, 1.0, 0.0;
+  const CubicSpline loop(three, SplineEnd::kPeriodic);
+  double y, dy0, dy1;
+  loop.evaluate(0.0, &y, &dy0);
+  loop.evaluate(1.0, &y, &dy1);
+  EXPECT_NEAR(dy0, dy1, 1e-12);
+}
+
 TEST(TaskPaths, ValidateRejectsANonPositiveDefiniteCompliance) {
   EigenCompliance::Profiles c;
   c.lambda1 = ScalarProfile::linear(0.05, -0.05);  // crosses zero at t = 0.5
