@@ -75,7 +75,11 @@ diff "$work/a.txt" "$work/k.txt" >/dev/null && ok || bad "the resumed sweep diff
 
 # 4. mpirun -np 3 (rank 0 coordinates, two ranks run) equals the --jobs 1 run
 if command -v mpirun >/dev/null && "$bbplan" --help >/dev/null; then
-  mpirun --allow-run-as-root --oversubscribe -np 3 "$bbplan" sweep "$work/small.yaml" --out "$work/m" --quiet 2>"$work/m.err"
+  # Under the sanitizers (scripts/test with BBPLAN_SANITIZE) the ranks run without LeakSanitizer:
+  # Open MPI leaves about 50 allocations of its own (libmpi, libopen-pal, hwloc and its plugins,
+  # unloaded by then) at MPI_Finalize, none with a bbplan frame; ASan and UBSan stay on.
+  ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" \
+    mpirun --allow-run-as-root --oversubscribe -np 3 "$bbplan" sweep "$work/small.yaml" --out "$work/m" --quiet 2>"$work/m.err"
   rc=$?
   [ $rc -eq 0 ] && ok || bad "mpirun sweep exited $rc: $(tail -3 "$work/m.err")"
   columns "$work/m/results.csv" >"$work/m.txt"
@@ -95,19 +99,19 @@ grep -q "^task,crossings\|,ch3_crossings_K4_s3_0,4," "$work/f/results.csv" && ok
 id=$(awk -F, 'NR == 2 {print $1}' "$work/f/results.csv")
 "$bbplan" instantaneous "$work/f/runs/$id/config.yaml" --out "$work/alone" 2>/dev/null && ok || bad "a generated config does not run alone"
 
-# 5b. closed tasks (periodic splines) solved by the bb-algorithm, and crank variants of the 3R-VSA
+# 5b. closed tasks (periodic splines), run in the sweep and read by the roadmap as cyclic (it shifts
+# them onto a coregular value: 18 closed routes at K = 2), and crank variants of the 3R-VSA
 cat >"$work/closed.yaml" <<EOF
 tasks: {family: ch3_crossings, crossings: [2], ends: periodic, count: 1, seed: 5}
-methods: [solve]
+methods: [instantaneous]
 EOF
 "$bbplan" sweep "$work/closed.yaml" --out "$work/c" --quiet 2>"$work/c.err"
-[ "$(grep -c ',ok,' "$work/c/results.csv")" -eq 1 ] && ok || bad "the closed task's solve: $(cut -d, -f1-6 "$work/c/results.csv")"
+[ "$(grep -c ',ok,' "$work/c/results.csv")" -eq 1 ] && ok || bad "the closed task's run: $(cut -d, -f1-6 "$work/c/results.csv")"
 grep -q ',ch3_crossings_K2_periodic_s5_0,2,' "$work/c/results.csv" && ok || bad "the closed task's name: $(cut -d, -f1-7 "$work/c/results.csv")"
-for id in $(awk -F, 'NR > 1 {print $1}' "$work/c/results.csv"); do
-  # the solver read a closed task (it shifts a periodic task onto a coregular value); 18 classes
-  grep -q '"boundary": "periodic"' "$work/c/runs/$id/out/summary.json" && grep -q '"homotopy_classes": 18,' "$work/c/runs/$id/out/summary.json" && ok ||
-    bad "closed task $id: not the periodic solve of 18 classes: $(head -c 300 "$work/c/runs/$id/out/summary.json")"
-done
+id=$(awk -F, 'NR == 2 {print $1}' "$work/c/results.csv")
+"$bbplan" roadmap "$work/c/runs/$id/config.yaml" --out "$work/c_roadmap" 2>/dev/null &&
+  grep -q '"boundary": "periodic"' "$work/c_roadmap/summary.json" && grep -q '"homotopy_classes": 18,' "$work/c_roadmap/summary.json" && ok ||
+  bad "the closed task's roadmap: not 18 periodic classes: $(head -c 300 "$work/c_roadmap/summary.json" 2>/dev/null)"
 cat >"$work/crank.yaml" <<EOF
 tasks: {family: ch4_crank, count: 3, seed: 2, aspect_ratio: [2, 10]}
 methods: [instantaneous]
