@@ -31,7 +31,7 @@ axes:
 methods:
   - instantaneous
   - {multistart: {seeds: 2}}
-  - {solve: {time_budget: 60, threads: 1}}
+  - {solve: {time_budget: 600, threads: 1}}   # never reached, so the runs compare equal (60 s ended one ASan run early, its cost 3e-7 off)
 EOF
 
 # 1. every point runs; the bad point is failed with its error line; the others ok
