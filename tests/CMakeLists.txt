@@ -20,6 +20,8 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_F
 add_test(NAME bad_input_catalogue COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_catalogue.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/reliability_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
+# about 45 s in Release, 190-485 s under the sanitizers (several solves): above ctest --timeout 600
+set_tests_properties(sweep PROPERTIES TIMEOUT 1500)
 bbplan_test(test_selfmotion selfmotion/test_self_motion_tracer.cpp selfmotion/test_bidirectional_task3.cpp
 )
 target_link_libraries(test_selfmotion PRIVATE bbplan::selfmotion)

@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "rikc/types.hpp"
 
@@ -48,9 +49,13 @@ void CubicSpline::periodic() {
   if (n < 3) throw InvalidInput("spline: periodic end conditions need at least 3 waypoints (the last repeating the first), got " + std::to_string(n));
   const double scale = std::max(1.0, values_.cwiseAbs().maxCoeff());
   const double gap = (values_.row(n - 1) - values_.row(0)).cwiseAbs().maxCoeff();
-  if (gap > 1e-12 * scale)
-    throw InvalidInput("spline: periodic end conditions need the last waypoint equal to the first (they differ by " +
-                       std::to_string(gap) + ")");
+  if (gap > 1e-12 * scale) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.3g", gap);
+    throw InvalidInput(std::string("spline: periodic end conditions need the last waypoint equal to the first (they differ by ") +
+                       buf + ")");
+  }
+  values_.row(n - 1) = values_.row(0);  // closed exactly, so that x(1) = x(0)
   const Eigen::Index m = n - 1;
   Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, m);
   Eigen::MatrixXd rhs(m, values_.cols());

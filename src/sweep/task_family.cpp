@@ -181,6 +181,9 @@ void validate(const TaskFamilySpec& spec) {
     return;
   }
   if (spec.crossings.empty()) throw InvalidInput("tasks.crossings: expected a list of crossing counts");
+  if (spec.dwell)
+    for (int k : spec.crossings)
+      if (k < 4) throw InvalidInput("tasks.dwell: needs crossing counts of 4 or more (at K = " + std::to_string(k) + " no outer waypoint lies between the ends)");
   for (int k : spec.crossings)
     if (k < 2 || k > 48) throw InvalidInput("tasks.crossings: " + std::to_string(k) + " is outside [2, 48]");
   if (spec.ends != "free" && spec.ends != "fixed" && spec.ends != "periodic")
@@ -195,7 +198,7 @@ std::vector<GeneratedTask> generate_tasks(const TaskFamilySpec& spec) {
   validate(spec);
   std::vector<GeneratedTask> out;
   if (spec.family == "ch4_crank") {
-    Random rng(spec.seed * 1000003ULL + 4);
+    Random rng(spec.seed * 1000003ULL + 1000);  // a stream of its own (the ch3 streams add K <= 48)
     for (int n = 0; n < spec.count; ++n) {
       std::optional<GeneratedTask> t;
       for (int attempt = 0; !t; ++attempt) {

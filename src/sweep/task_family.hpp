@@ -13,7 +13,7 @@ namespace bb::sweep {
 /// degrees (start and end configurations projected onto the task's end points). Periodic ends (K
 /// even): a closed spline (periodic end conditions) once around the base through max(K, 8)
 /// waypoints at jittered, evenly spread angles, in K alternating runs outside and inside d3.
-/// `dwell` repeats one outer waypoint (the task nearly stands still there, so a path that must
+/// `dwell` (K >= 4) repeats one outer waypoint (the task nearly stands still there, so a path that must
 /// change its elbow pays for it locally). A draw is kept only when the task, as the toolkit reads it,
 /// crosses d3 exactly K times, transversally, within (d2, reach) by 0.01 (the spline can overshoot
 /// between waypoints).

@@ -96,6 +96,10 @@ EOF
 "$bbplan" sweep "$work/family.yaml" --out "$work/f" --quiet 2>"$work/f.err"
 [ "$(grep -c ',ok,' "$work/f/results.csv")" -eq 2 ] && ok || bad "the task family's runs: $(cut -d, -f1-6 "$work/f/results.csv")"
 grep -q "^task,crossings\|,ch3_crossings_K4_s3_0,4," "$work/f/results.csv" && ok || bad "the task family's names and crossings: $(cut -d, -f1-7 "$work/f/results.csv")"
+# the generated tasks are pinned: a run's id hashes its config, so a generator that draws other tasks
+# for the same `tasks` section would make every earlier sweep of the family run again
+[ "$(awk -F, 'NR > 1 {printf "%s %s ", $1, $5}' "$work/f/results.csv")" = "fa142601a916be06 ch3_crossings_K2_s3_0 6f8634cc930adc32 ch3_crossings_K4_s3_0 " ] && ok ||
+  bad "the generated tasks changed (ids, tasks): $(awk -F, 'NR > 1 {printf "%s %s ", $1, $5}' "$work/f/results.csv")"
 id=$(awk -F, 'NR == 2 {print $1}' "$work/f/results.csv")
 "$bbplan" instantaneous "$work/f/runs/$id/config.yaml" --out "$work/alone" 2>/dev/null && ok || bad "a generated config does not run alone"
 
@@ -116,9 +120,9 @@ cat >"$work/crank.yaml" <<EOF
 tasks: {family: ch4_crank, count: 3, seed: 2, aspect_ratio: [2, 10]}
 methods: [instantaneous]
 EOF
-"$bbplan" sweep "$work/crank.yaml" --out "$work/k" --quiet 2>"$work/k.err"
-[ "$(grep -c ',ok,' "$work/k/results.csv")" -eq 3 ] && ok || bad "the crank variants: $(cut -d, -f1-6 "$work/k/results.csv")"
-[ "$(cat "$work"/k/runs/*/config.yaml | grep 'aspect_ratio: ' | sort -u | wc -l)" -eq 3 ] && ok ||
+"$bbplan" sweep "$work/crank.yaml" --out "$work/crank" --quiet 2>"$work/crank.err"
+[ "$(grep -c ',ok,' "$work/crank/results.csv")" -eq 3 ] && ok || bad "the crank variants: $(cut -d, -f1-6 "$work/crank/results.csv")"
+[ "$(cat "$work"/crank/runs/*/config.yaml | grep 'aspect_ratio: ' | sort -u | wc -l)" -eq 3 ] && ok ||
   bad "the crank variants do not differ in their aspect ratios"
 
 # 6. bad sweep files: one line naming the key, exit 2
@@ -140,6 +144,7 @@ expect_error "an odd closed task" "tasks.crossings: 3 is odd" "{tasks: {crossing
 expect_error "a crank with crossings" "tasks.crossings: the ch4_crank family has no crossing count" "{tasks: {family: ch4_crank, crossings: [2]}, methods: [solve]}"
 expect_error "an aspect ratio below 1" "tasks.aspect_ratio: expected .lo, hi. with 1 <= lo" "{tasks: {family: ch4_crank, aspect_ratio: [0.5, 2]}, methods: [solve]}"
 expect_error "an aspect ratio for splines" "tasks.aspect_ratio: only the ch4_crank family" "{tasks: {crossings: [2], aspect_ratio: [2, 3]}, methods: [solve]}"
+expect_error "a dwell at K = 2" "tasks.dwell: needs crossing counts of 4 or more" "{tasks: {crossings: [2, 4], dwell: true}, methods: [solve]}"
 expect_error "an unknown family" "tasks.family: 'ch5' is not a task family" "{tasks: {family: ch5, crossings: [2]}, methods: [solve]}"
 mkdir -p "$work/foreign" && touch "$work/foreign/mine.txt"
 "$bbplan" sweep "$work/small.yaml" --out "$work/foreign" >/dev/null 2>"$work/e.err"

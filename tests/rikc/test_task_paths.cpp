@@ -166,19 +166,20 @@ TEST(CubicSpline, PeriodicClosesSmoothlyAndConvergesAtFourthOrder) {
       s.evaluate(t, y.data(), nullptr);
       error = std::max(error, (y - curve(t)).cwiseAbs().maxCoeff());
     }
-    // the seam: value and slope equal from both sides; curvatures by one-sided second differences,
-    // each off by |s'''| h <= 2e-3 (|s'''| about (4 pi)^3 = 2e3) plus rounding 4 eps / h^2 < 1e-3
-    const double h = 1e-6;
-    Eigen::Vector2d a0, a1, a2, b0, b1, b2, d0, d1;
-    s.evaluate(0.0, a0.data(), d0.data());
-    s.evaluate(h, a1.data(), nullptr);
-    s.evaluate(2 * h, a2.data(), nullptr);
-    s.evaluate(1.0, b0.data(), d1.data());
-    s.evaluate(1.0 - h, b1.data(), nullptr);
-    s.evaluate(1.0 - 2 * h, b2.data(), nullptr);
-    EXPECT_LT((a0 - b0).norm(), 1e-14);
+    // the seam: value and slope equal from both sides, and the curvature from both sides by the
+    // one-sided formula (2 y0 - 5 y1 + 4 y2 - y3) / h^2, exact for the cubic piece on either side
+    // (4 h is far inside a piece); rounding 12 eps |y| / h^2 < 3e-7 at h = 1e-4
+    const double h = 1e-4;
+    Eigen::Vector2d a[4], b[4], d0, d1;
+    for (int j = 0; j < 4; ++j) {
+      s.evaluate(j * h, a[j].data(), j == 0 ? d0.data() : nullptr);
+      s.evaluate(1.0 - j * h, b[j].data(), j == 0 ? d1.data() : nullptr);
+    }
+    auto curvature = [&](const Eigen::Vector2d* y) { return Eigen::Vector2d((2 * y[0] - 5 * y[1] + 4 * y[2] - y[3]) / (h * h)); };
+    EXPECT_LT((a[0] - b[0]).norm(), 1e-14);
     EXPECT_LT((d0 - d1).norm(), 1e-10) << n;
-    EXPECT_LT(((a0 - 2 * a1 + a2) - (b0 - 2 * b1 + b2)).norm() / (h * h), 6e-3) << n;
+    EXPECT_LT((curvature(a) - curvature(b)).norm(), 1e-5) << n;
+    EXPECT_GT(curvature(a).norm(), 1.0) << "the seam's curvature is not trivially zero";
     if (previous_error > 0.0) {
       EXPECT_GT(previous_error / error, 12.0) << "O(h^4): about 16 when h halves";
     }
