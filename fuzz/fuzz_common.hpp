@@ -46,4 +46,14 @@ inline io::Config experiment(const char* name) {
   return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/" + name);
 }
 
+/// The chains the number and path readers are fuzzed on: a rigid 3R (Ch. 3) and a 3R-VSA (Ch. 2).
+inline const rikc::PlanarChain& rigid_chain() {
+  static const rikc::PlanarChain chain = *experiment("ch3_task1.yaml").chain;
+  return chain;
+}
+inline const rikc::PlanarChain& vsa_chain() {
+  static const rikc::PlanarChain chain = *experiment("ch2_3r_vsa_push.yaml").chain;
+  return chain;
+}
+
 }  // namespace bb::fuzz

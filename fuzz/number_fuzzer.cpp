@@ -14,15 +14,6 @@
 
 namespace {
 
-const bb::rikc::PlanarChain& rigid() {
-  static const bb::rikc::PlanarChain chain = *bb::fuzz::experiment("ch3_task1.yaml").chain;
-  return chain;
-}
-const bb::rikc::PlanarChain& vsa() {
-  static const bb::rikc::PlanarChain chain = *bb::fuzz::experiment("ch2_3r_vsa_push.yaml").chain;
-  return chain;
-}
-
 bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == b; }
 
 void check_expression(const std::string& text) {
@@ -67,15 +58,15 @@ void check_list(const std::string& text, const bb::rikc::PlanarChain& chain) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  (void)rigid();
-  (void)vsa();
+  (void)bb::fuzz::rigid_chain();
+  (void)bb::fuzz::vsa_chain();
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   check_expression(text);
-  check_list(text, rigid());
-  check_list(text, vsa());
+  check_list(text, bb::fuzz::rigid_chain());
+  check_list(text, bb::fuzz::vsa_chain());
   return 0;
 }

@@ -10,15 +10,6 @@
 
 namespace {
 
-const bb::rikc::PlanarChain& rigid() {
-  static const bb::rikc::PlanarChain chain = *bb::fuzz::experiment("ch3_task1.yaml").chain;
-  return chain;
-}
-const bb::rikc::PlanarChain& vsa() {
-  static const bb::rikc::PlanarChain chain = *bb::fuzz::experiment("ch2_3r_vsa_push.yaml").chain;
-  return chain;
-}
-
 void read(const std::string& path, const bb::rikc::PlanarChain& chain) {
   try {
     const auto samples = bb::io::read_path_csv(path, chain);
@@ -38,14 +29,14 @@ void read(const std::string& path, const bb::rikc::PlanarChain& chain) {
 }  // namespace
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
-  (void)rigid();
-  (void)vsa();
+  (void)bb::fuzz::rigid_chain();
+  (void)bb::fuzz::vsa_chain();
   return 0;
 }
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string& path = bb::fuzz::write_input(data, size, ".csv");
-  read(path, rigid());
-  read(path, vsa());
+  read(path, bb::fuzz::rigid_chain());
+  read(path, bb::fuzz::vsa_chain());
   return 0;
 }
