@@ -33,7 +33,7 @@ target_link_libraries(test_deform PRIVATE bbplan::deform)
 bbplan_test(test_roadmap roadmap/test_roadmap.cpp)
 target_link_libraries(test_roadmap PRIVATE bbplan::roadmap)
 bbplan_test(test_global global/test_solver.cpp global/test_termination.cpp)
-target_link_libraries(test_global PRIVATE bbplan::global)
+target_link_libraries(test_global PRIVATE bbplan::global bbplan::sweep)
 # wall-clock budgets: alone on the machine
 add_executable(test_budgets global/test_budgets.cpp)
 target_link_libraries(test_budgets PRIVATE bbplan::io bbplan::global GTest::gtest_main bbplan_warnings)

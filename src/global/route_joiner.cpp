@@ -50,6 +50,29 @@ std::optional<Samples> RouteJoiner::close(const Samples& path, const std::vector
     const auto closed_route = p_.route_of(out);
     if (closed_route && *closed_route == route) return out;
   }
+  return close_by_sweep(path, route);
+}
+
+// Both joins above meet the path's other end at t = 0 = 1, a coregular time, where a short join
+// next to the pinch of the bifurcation branch can miss the branch or lose a crossing. Here the
+// last sub-task is swept again in its class (sweep_subtask, as Step 2 seeds it), from where the
+// path enters it to the start configuration lifted near the path's end.
+std::optional<Samples> RouteJoiner::close_by_sweep(const Samples& path, const std::vector<RoadmapEdge>& route) {
+  const int K = p_.subtasks();
+  const auto& s = p_.subtask(K - 1);
+  if (!s.counts_crossings() || path.size() < 2) return std::nullopt;
+  const auto q0 = on_task(path, s.t0);
+  if (!q0) return std::nullopt;
+  Samples out;
+  for (const auto& smp : path)
+    if (smp.t < s.t0 - 1e-12) out.push_back(smp);
+  out.push_back({s.t0, *q0, {}, 0.0, 0.0, 0});
+  const auto seg = sweep_subtask(p_, K - 1, *q0, lift_near(path.front().q, path.back().q, p_.angles()),
+                                 data(K - 1, route.back()).key.crossings);
+  if (!seg) return std::nullopt;
+  append(out, *seg);
+  const auto closed_route = p_.route_of(out);
+  if (closed_route && *closed_route == route) return out;
   return std::nullopt;
 }
 

@@ -52,11 +52,14 @@ class RouteJoiner {
   /// Periodic ends (Sec. 3.5.3: "connect the terminal point of q_C to the starting point of q_A"):
   /// the path made cyclic, q(1) = q(0) up to whole turns, by a bi-directional join over the last
   /// `fraction` of the last sub-task to the start configuration lifted near it, or else over the
-  /// first `fraction` of the first sub-task from the end configuration. nullopt when neither meets
+  /// first `fraction` of the first sub-task from the end configuration, or else by the last sub-task
+  /// swept again in its class to the start configuration (close_by_sweep). nullopt when none meets
   /// within the route's classes.
   [[nodiscard]] std::optional<Samples> close(const Samples& path, const std::vector<RoadmapEdge>& route, double fraction);
 
  private:
+  /// close()'s third way: the last sub-task swept again to the start configuration
+  [[nodiscard]] std::optional<Samples> close_by_sweep(const Samples& path, const std::vector<RoadmapEdge>& route);
   /// q(t) projected onto x(t), or nullopt when the projection fails
   [[nodiscard]] std::optional<JointVector> on_task(const Samples& path, double t) const;
   GlobalProblem& p_;

@@ -130,7 +130,7 @@ class Solve {
       const auto& st = stats[static_cast<size_t>(k)];
       auto& all = out_.subtask_stats;
       all.attempts += st.attempts, all.seeds += st.seeds, all.cycles += st.cycles, all.deformations += st.deformations;
-      all.left_class += st.left_class, all.not_converged += st.not_converged;
+      all.left_class += st.left_class, all.at_boundary += st.at_boundary, all.not_converged += st.not_converged;
       all.seed_seconds += st.seed_seconds, all.deform_seconds += st.deform_seconds;
     }
     if (stop_.should_stop()) stopped("steps 2-3");
@@ -165,7 +165,14 @@ class Solve {
   double weight(const RoadmapEdge& e) const {
     const int k = roadmap_.graph->graph()[e].subtask;
     for (const auto& c : classes_[static_cast<size_t>(k)])
-      if (c.edge == e) return !c.optima.empty() ? c.lower_bound() : c.left ? cheapest_[static_cast<size_t>(k)] : 0.0;
+      if (c.edge == e) {
+        if (!c.optima.empty()) return c.lower_bound();
+        if (!c.left) return 0.0;
+        // every deformation left the class: its infimum lies on its boundary, so at or above the
+        // sub-task's cheapest optimum, and at or above its closure's local minimum when one was found
+        const double cheapest = cheapest_[static_cast<size_t>(k)];
+        return std::isfinite(c.closure_bound) ? std::max(cheapest, c.closure_bound) : cheapest;
+      }
     return 0.0;
   }
   std::function<double(const RoadmapEdge&)> weight_function() const {
@@ -360,6 +367,7 @@ class Solve {
     std::vector<LocalOptimum> in_class;
     bool searched = false;                     // a deformation converged in the class
     bool left = false, not_converged = false;  // why not, if not
+    double closure = kInf;                     // the cheapest local minimum on the class's boundary
     const int paths = options_.initial_paths_per_class;
     for (int v = 0; v < paths || (!searched && v < paths + options_.retry_initial_paths); ++v) {
       const auto tj = Clock::now();
@@ -387,9 +395,14 @@ class Solve {
         continue;
       }
       const auto deformed_route = problem_->route_of(r.path);
-      if (!r.stayed_in_class || !deformed_route || *deformed_route != route) {
+      const bool same_route = deformed_route && *deformed_route == route;
+      if (!r.stayed_in_class || !same_route) {
         ++out_.left_class;
         left = true;
+        if (same_route) {  // converged on the class's boundary: a local minimum of its closure
+          ++out_.left_at_boundary;
+          closure = std::min(closure, r.cost);
+        }
         continue;
       }
       searched = true;
@@ -409,11 +422,15 @@ class Solve {
     }
     for (auto& o : in_class) out_.local_optima.push_back(std::move(o));
     if (!searched && !was_primed) {  // not searched: it stays in the certificate
+      // with a local minimum of its closure (its infimum, when it has no interior minimum, lies on
+      // its boundary) it stays with that bound, less the discretisation margin
+      const double bound = std::isfinite(closure) ? std::max(lb, (1.0 - options_.optimum_tolerance) * closure) : lb;
       ++out_.unsearched_classes;
-      lowest_unsearched_ = std::min(lowest_unsearched_, lb);
-      if (!left || not_converged) lowest_unsearched_not_left_ = std::min(lowest_unsearched_not_left_, lb);
+      lowest_unsearched_ = std::min(lowest_unsearched_, bound);
+      if (!left || not_converged) lowest_unsearched_not_left_ = std::min(lowest_unsearched_not_left_, bound);
       if (out_.unsearched.size() < 100)
-        out_.unsearched.push_back({text, lb, left ? "left its class" : not_converged ? "not converged" : "no initial path"});
+        out_.unsearched.push_back({text, bound,
+                                   std::isfinite(closure) ? "on its boundary" : left ? "left its class" : not_converged ? "not converged" : "no initial path"});
     }
   }
 

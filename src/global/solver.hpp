@@ -74,12 +74,13 @@ struct SolveResult {
   long deformed_classes = 0;
   long complete_deformations = 0;
   long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
-  long left_class = 0;                           ///< complete deformations that ended in another class
+  long left_class = 0;                           ///< complete deformations that ended in another class or on its boundary
+  long left_at_boundary = 0;                     ///< ... of them on its boundary: a local minimum of its closure, the class's bound
   long unsearched_classes = 0;                   ///< taken from the queue but no deformation converged in them (kept in lower_bound)
   struct UnsearchedClass {
     std::string route;
     double lower_bound = 0.0;
-    std::string reason;  ///< "left its class" (some deformation did), "not converged" or "no initial path"
+    std::string reason;  ///< "on its boundary" (lower_bound: its closure's local minimum), "left its class" (some deformation did), "not converged" or "no initial path"
   };
   std::vector<UnsearchedClass> unsearched;       ///< the first 100 of them
   long culled_by_window_bounds = 0;              ///< classes taken from the queue and culled by their window bound

@@ -251,12 +251,17 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
       return;
     }
     Samples path = from_window(r.path, s.t0, s.t1);
-    if (!r.stayed_in_class || !(problem.classify(k, path) == c.key)) {
+    const double cost = r.cost / dt;  // (3.2) over [t0, t1] from the window's time
+    const bool in_class = problem.classify(k, path) == c.key;
+    if (!r.stayed_in_class || !in_class) {
       ++stats.left_class;
       c.left = true;
+      if (in_class) {  // converged on the class's boundary: a local minimum of its closure
+        ++stats.at_boundary;
+        c.closure_bound = std::min(c.closure_bound, cost);
+      }
       return;
     }
-    const double cost = r.cost / dt;  // (3.2) over [t0, t1] from the window's time
     bool duplicate = false;
     for (auto& o : c.optima)
       if (std::abs(o.cost - cost) <= options.optimum_tolerance * std::max(1.0, cost) ||

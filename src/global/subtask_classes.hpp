@@ -9,6 +9,7 @@
 // intermediate points on the singularity connection paths (Sec. 3.5.2), with the end lifted by
 // whole self-motion cycles; a sub-task with a free regular end is seeded by instantaneous paths
 // from the other end's samples. A fixed task end has one sample, its configuration. Each path is classified by its end nodes and signed crossings.
+#include <limits>
 #include <vector>
 
 #include "global/global_problem.hpp"
@@ -28,6 +29,11 @@ struct SubtaskClassData {
   std::vector<Samples> seeds;
   std::vector<SubtaskOptimum> optima;  ///< distinct local optima, increasing cost
   bool left = false;                   ///< a Step 3 deformation of one of its seeds ended in another class
+  /// The cheapest deformation that converged on the boundary of the class: a node on a singular
+  /// configuration (the pinch of a bifurcation branch) or the path through one, classified in the
+  /// class by its nodes. A local minimum over the class's closure, so (like an interior optimum) a
+  /// bound of the class; infinity when there is none.
+  double closure_bound = std::numeric_limits<double>::infinity();
   [[nodiscard]] double lower_bound() const { return optima.empty() ? 0.0 : optima.front().cost; }
 };
 
@@ -49,7 +55,8 @@ struct SubtaskSearchStats {
   long seeds = 0;           ///< paths kept as seeds
   long cycles = 0;          ///< paths in a class with a self-motion cycle (not a roadmap edge)
   long deformations = 0;    ///< Step 3 deformations
-  long left_class = 0;      ///< deformations that ended in another class (discarded)
+  long left_class = 0;      ///< deformations that ended in another class or on its boundary (no optimum)
+  long at_boundary = 0;     ///< ... of them on the boundary of their own class (a closure bound)
   long not_converged = 0;
   double seed_seconds = 0.0, deform_seconds = 0.0;
 };

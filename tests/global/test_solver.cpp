@@ -19,6 +19,8 @@
 #include "global/multistart.hpp"
 #include "global/route_search.hpp"
 #include "io/config.hpp"
+#include "sweep/task_family.hpp"
+#include <yaml-cpp/yaml.h>
 #include "arms/planar_3r/planar_three_r_bifurcations.hpp"
 
 namespace bb::global {
@@ -267,19 +269,19 @@ TEST_F(TaskOneFixed, TheCertifiedOptimumJoinsTheFixedConfigurations) {
   }
 }
 
-// Without retries the class q0 1a[-1,-1] qf (a whole turn next to the fixed start) is left by its
-// one deformation: the strict certificate fails, the one without such classes holds, and the
-// retries of the default run deform it in its class (the strict certificate above).
-TEST_F(TaskOneFixed, RetriesTurnTheWeakCertificateIntoTheStrictOne) {
+// Without retries the class q0 1a[-1,-1] qf (a whole turn next to the fixed start) was left by its
+// one deformation, and the strict certificate failed (session 7). Its sub-task deformations end on
+// the boundary of their class (a node on the pinch of the bifurcation branch): those local minima of
+// the class's closure bound it now, so it is culled before its turn, and without retries the solve
+// is certified strictly, with the same optimum.
+TEST_F(TaskOneFixed, ClosureBoundsCertifyWithoutRetries) {
   SolveOptions o = *options_;
   o.retry_initial_paths = 0;
   const SolveResult r = task_->solve(o);
   EXPECT_NEAR(r.best_cost, result_->best_cost, 1e-9 * result_->best_cost);
-  ASSERT_EQ(r.unsearched.size(), 1u);
-  EXPECT_EQ(r.unsearched.front().route, "q0 1a[-1,-1] qf");
-  EXPECT_EQ(r.unsearched.front().reason, "left its class");
-  EXPECT_FALSE(r.certified);
-  EXPECT_TRUE(r.certified_without_left);
+  EXPECT_GT(r.subtask_stats.at_boundary, 0);
+  EXPECT_TRUE(r.unsearched.empty()) << r.unsearched.front().route << ": " << r.unsearched.front().reason;
+  EXPECT_TRUE(r.certified) << "gap " << r.gap;
   EXPECT_TRUE(result_->unsearched.empty());
   EXPECT_TRUE(result_->certified_without_left);  // implied by the strict one
 }
@@ -352,6 +354,36 @@ TEST_F(PeriodicCircle, TheOptimumIsLocallyOptimalInTheTasksOwnTime) {
   EXPECT_NEAR(again.cost, result_->best_cost, 1e-3 * result_->best_cost);
   RecordProperty("shifted_cost", std::to_string(result_->best_cost));
   RecordProperty("unshifted_cost", std::to_string(again.cost));
+}
+
+// A closed spline nobody tuned to (the task family ch3_crossings, K = 2, periodic, seed 5: what the
+// sweep test generates). Its cheapest class by bound, 0a 1a[0,1] 0a, had no initial path (both
+// closing joins meet the start at the coregular time t = 0 = 1, where they missed the branch or lost
+// the crossing), so the solve stopped uncertified with gap 6.05; closed by sweeping the last
+// sub-task again, every class taken gets its path and the solve is certified.
+TEST(ClosedSpline, AGeneratedClosedTaskIsCertified) {
+  sweep::TaskFamilySpec spec;
+  spec.crossings = {2};
+  spec.ends = "periodic";
+  spec.seed = 5;
+  const auto tasks = sweep::generate_tasks(spec);
+  ASSERT_EQ(tasks.size(), 1u);
+  const io::Config config = io::parse_config(YAML::Load(tasks.front().yaml), tasks.front().name);
+  const rikc::Problem problem = io::make_problem(config);
+  const arms::PlanarThreeRBifurcations model(*config.chain, config.task->space());
+  SolveOptions o = config.bb;
+  const SolveResult r = global::solve(problem, model, o);
+  EXPECT_EQ(r.homotopy_classes, 18u);
+  EXPECT_EQ(r.initial_path_failures, 0);
+  EXPECT_TRUE(r.unsearched.empty()) << r.unsearched.front().route << ": " << r.unsearched.front().reason;
+  EXPECT_TRUE(r.certified) << "gap " << r.gap;
+  for (const auto& o2 : r.local_optima) {
+    EXPECT_EQ(o2.route.substr(0, 2), o2.route.substr(o2.route.size() - 2)) << o2.route;  // a closed route
+    const JointVector d = o2.path.back().q - o2.path.front().q;
+    for (int i = 0; i < d.size(); ++i)  // whole turns, to rounding
+      EXPECT_NEAR(d[i], 2 * std::numbers::pi * std::round(d[i] / (2 * std::numbers::pi)), 1e-9) << o2.route;
+  }
+  RecordProperty("best_cost", std::to_string(r.best_cost));
 }
 
 }  // namespace
