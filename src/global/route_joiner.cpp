@@ -127,24 +127,91 @@ std::optional<Samples> RouteJoiner::join_range(const std::vector<RoadmapEdge>& e
   return path;
 }
 
+std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& edges, int k0, bool cyclic) const {
+  const int n = static_cast<int>(edges.size());
+  std::vector<const SubtaskClassData*> d(static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j) {
+    d[static_cast<size_t>(j)] = &data(k0 + j, edges[static_cast<size_t>(j)]);
+    if (d[static_cast<size_t>(j)]->seeds.empty()) return std::nullopt;
+  }
+  constexpr double kSameSample = 1e-9;  // the same sample configuration, to rounding
+  auto meets = [&](const Samples& a, const Samples& b) {
+    return std::abs(a.back().t - b.front().t) < 1e-12 &&
+           (lift_near(b.front().q, a.back().q, p_.angles()) - a.back().q).norm() < kSameSample;
+  };
+  // a cycle returns to its first seed's start, at t = 1 = 0 (meets() compares times: shifted by 1)
+  auto closes = [&](const Samples& last, const Samples& first) {
+    Samples start{first.front()};
+    start.front().t = 1.0;
+    return meets(last, start);
+  };
+  const auto& firsts = d[0]->seeds;
+  for (size_t i0 = 0; i0 < firsts.size(); ++i0) {
+    // next[j][i]: a seed of piece j + 1 that continues seed i of piece j into a chain to the end
+    std::vector<std::vector<int>> next(static_cast<size_t>(n));
+    std::vector<std::vector<char>> ok(static_cast<size_t>(n));
+    for (int j = n - 1; j >= 0; --j) {
+      const auto& seeds = d[static_cast<size_t>(j)]->seeds;
+      next[static_cast<size_t>(j)].assign(seeds.size(), -1);
+      ok[static_cast<size_t>(j)].assign(seeds.size(), 0);
+      for (size_t i = 0; i < seeds.size(); ++i) {
+        if (j == 0 && i != i0) continue;
+        if (j == n - 1) {
+          ok[static_cast<size_t>(j)][i] = !cyclic || closes(seeds[i], firsts[i0]);
+          continue;
+        }
+        const auto& after = d[static_cast<size_t>(j + 1)]->seeds;
+        for (size_t m = 0; m < after.size(); ++m)
+          if (ok[static_cast<size_t>(j + 1)][m] && meets(seeds[i], after[m])) {
+            next[static_cast<size_t>(j)][i] = static_cast<int>(m);
+            ok[static_cast<size_t>(j)][i] = 1;
+            break;
+          }
+      }
+    }
+    if (!ok[0][i0]) continue;
+    size_t i = i0;
+    Samples path = firsts[i0];
+    for (int j = 1; j < n; ++j) {
+      i = static_cast<size_t>(next[static_cast<size_t>(j - 1)][i]);
+      Samples piece = d[static_cast<size_t>(j)]->seeds[i];
+      lift_path_near(piece, path.back().q, p_.angles());
+      append(path, piece);
+    }
+    if (cyclic) {  // the last sample exactly the first one's whole turns away
+      const JointVector q1 = lift_near(path.front().q, path.back().q, p_.angles());
+      path.back().q = q1;
+    }
+    return path;
+  }
+  return std::nullopt;
+}
+
 std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends) {
+  if (to_seed_ends)
+    if (auto chained = seed_chain(edges, k0, false)) return chained;
   const int K = k0 + static_cast<int>(edges.size());
   Samples path;
   for (int k = k0; k < K; ++k) {
     const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
     if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return std::nullopt;
-    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
     if (path.empty()) {
-      path = target;
+      path = to_seed_ends ? d.seeds.front() : d.optima.front().path;
       continue;
     }
     const auto& s = p_.subtask(k);
+    // to the optimum's end; to the seeds' ends in turn
+    const size_t targets = to_seed_ends ? d.seeds.size() : 1;
     std::optional<Samples> seg;
-    if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
-      seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
-    else if (s.end_condition < 0)
-      seg = free_path(p_, s.t0, path.back().q, s.t1);
-    if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;
+    for (size_t i = 0; i < targets && !seg; ++i) {
+      const Samples& target = to_seed_ends ? d.seeds[i] : d.optima.front().path;
+      if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
+        seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
+      else if (s.end_condition < 0)
+        seg = free_path(p_, s.t0, path.back().q, s.t1);
+      if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
+    }
+    if (!seg) return std::nullopt;
     append(path, *seg);
   }
   return path;

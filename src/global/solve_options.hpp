@@ -22,6 +22,9 @@ struct SolveOptions {
   /// its class yet, before it counts as unsearched (classes that wrap in a short sub-task next to a
   /// fixed end often leave their class from the first)
   int retry_initial_paths = 3;
+  /// A complete deformation or window that slipped into another class (without touching the
+  /// boundary between them) deformed again on twice complete_nodes_per_subtask
+  bool redeform_slips = true;
   double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
   double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join
   double time_budget = std::numeric_limits<double>::infinity();  ///< seconds for the whole solve

@@ -183,9 +183,10 @@ class Solve {
     queue_.emplace(*roadmap_.graph, weight_function());
     joiner_.emplace(*problem_, classes_);
     complete_ = complete_deform_options(options_.deform, roadmap_, options_.complete_nodes_per_subtask);
+    dense_ = complete_deform_options(options_.deform, roadmap_, 2 * options_.complete_nodes_per_subtask);
     if (options_.bound_window >= 2 && subtasks() >= 2) {
       windows_.emplace(*problem_, *joiner_, options_.bound_window, complete_, weight_function(), options_.join_fraction,
-                       options_.optimum_tolerance);
+                       options_.optimum_tolerance, options_.redeform_slips ? &dense_ : nullptr);
       // a window's start, when no Step 5 line came for progress_interval (windows take ~0.1 s each)
       windows_->on_window = [this](int k0, int k1, int nodes) {
         if (seconds_since(last_step5_report_) < options_.progress_interval) return;
@@ -340,8 +341,8 @@ class Solve {
   }
 
   // Step 4's initial path v of a route: 0, every sub-task optimum rejoined around the coregular
-  // times (else a chain of sweeps); then Step 4's joins of every other optimum (parities
-  // alternating, then second-best optima). nullopt with *exists = false when there is no variant v.
+  // times (else a chain of sweeps, else Step 4's joins, else the Step 2 seeds chained); then Step 4's
+  // joins of every other optimum (parities alternating, then second-best optima). nullopt with *exists = false when there is no variant v.
   std::optional<Samples> initial_path(const std::vector<RoadmapEdge>& route, int v, bool* exists) {
     constexpr int kPreferredParity = 0;  // sub-tasks 1, 3, ...: as many optima as the other parity, or one more when K is odd
     *exists = true;
@@ -356,6 +357,14 @@ class Solve {
       initial = std::move(built.path);
     }
     if (initial && periodic_) initial = joiner_->close(*initial, route, options_.join_fraction);
+    // last, the Step 2 seeds, whose ends lie on the node paths away from the pinch where the joins
+    // of the optima can miss: chained as they are (a cycle for periodic ends), else swept to
+    if (v == 0 && !initial && periodic_) {
+      initial = joiner_->seed_chain(route, 0, true);
+      if (!initial && (initial = joiner_->sweep_range(route, 0, true))) initial = joiner_->close(*initial, route, options_.join_fraction);
+    } else if (v == 0 && !initial) {
+      initial = joiner_->sweep_range(route, 0, true);
+    }
     return initial;
   }
 
@@ -378,24 +387,30 @@ class Solve {
         if (exists) ++out_.initial_path_failures;
         continue;
       }
-      const auto td = Clock::now();
-      char line[160];
-      std::snprintf(line, sizeof line, "initial path %d of class %ld (%d nodes, lower bound %.6g)", v + 1,
-                    out_.deformed_classes, complete_.nodes, lb);
-      step5_report("step 5: complete deformation", line);
-      const deform::DeformOutcome r = deform::deform_path(chain_, task(), *initial, complete_, stop_);
-      out_.seconds.deformation += seconds_since(td);
-      if (!deform::reached_optimiser(r.status)) {
+      deform::DeformOutcome r;
+      bool same_route = false;
+      // a slip (the path ended in another class without touching the boundary between them: nodes
+      // too sparse next to a pinch let it across) is deformed again on twice the nodes
+      for (const deform::DeformOptions* d : {&complete_, &dense_}) {
+        const auto td = Clock::now();
+        char line[160];
+        std::snprintf(line, sizeof line, "initial path %d of class %ld (%d nodes, lower bound %.6g)", v + 1,
+                      out_.deformed_classes, d->nodes, lb);
+        step5_report("step 5: complete deformation", line);
+        r = deform::deform_path(chain_, task(), *initial, *d, stop_);
+        out_.seconds.deformation += seconds_since(td);
+        if (!deform::reached_optimiser(r.status)) break;
+        ++out_.complete_deformations;
+        if (!r.converged) break;
+        const auto deformed_route = problem_->route_of(r.path);
+        same_route = deformed_route && *deformed_route == route;
+        if (same_route || !options_.redeform_slips) break;
+        if (d == &complete_) ++out_.slips_redeformed;
+      }
+      if (!deform::reached_optimiser(r.status) || !r.converged) {
         not_converged = true;
         continue;
       }
-      ++out_.complete_deformations;
-      if (!r.converged) {
-        not_converged = true;
-        continue;
-      }
-      const auto deformed_route = problem_->route_of(r.path);
-      const bool same_route = deformed_route && *deformed_route == route;
       if (!r.stayed_in_class || !same_route) {
         ++out_.left_class;
         left = true;
@@ -503,7 +518,7 @@ class Solve {
   std::vector<double> cheapest_;
   std::optional<RouteQueue> queue_;
   std::optional<RouteJoiner> joiner_;
-  deform::DeformOptions complete_;
+  deform::DeformOptions complete_, dense_;  // the complete deformations' nodes, and twice as many for slips
   std::optional<WindowBounds> windows_;
   std::set<std::vector<RoadmapEdge>> primed_;                 // classes whose optimum the priming found
   std::vector<std::pair<double, double>> popped_bounds_;      // (sub-task bound, with the window bound) of every route taken

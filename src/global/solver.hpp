@@ -75,6 +75,7 @@ struct SolveResult {
   long complete_deformations = 0;
   long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
   long left_class = 0;                           ///< complete deformations that ended in another class or on its boundary
+  long slips_redeformed = 0;                     ///< complete deformations that slipped into another class, deformed again on twice the nodes
   long left_at_boundary = 0;                     ///< ... of them on its boundary: a local minimum of its closure, the class's bound
   long unsearched_classes = 0;                   ///< taken from the queue but no deformation converged in them (kept in lower_bound)
   struct UnsearchedClass {

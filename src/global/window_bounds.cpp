@@ -6,15 +6,19 @@
 
 namespace bb::global {
 
-WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete, std::function<double(const RoadmapEdge&)> single,
-                           double fraction, double margin)
-    : p_(problem), joiner_(joiner), window_(window), base_(complete),
+WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
+                           std::function<double(const RoadmapEdge&)> single, double fraction, double margin,
+                           const deform::DeformOptions* dense)
+    : p_(problem), joiner_(joiner), window_(window), base_(complete), dense_(dense ? *dense : deform::DeformOptions{}),
       single_(std::move(single)), fraction_(fraction), margin_(margin) {
   if (window_ < 2) throw InvalidInput("bb.bound_window: window bounds need at least 2 sub-tasks");
   if (base_.node_times.size() < 2) throw InvalidInput("bb: internal: window bounds need the complete deformation's node times");
   if (!(margin_ >= 0.0 && margin_ < 1.0)) throw InvalidInput("bb.optimum_tolerance: expected a number in [0, 1)");
   base_.boundary = deform::PathBoundary::kFree;
   base_.required_times.clear();
+  if (!dense) dense_.node_times.clear();
+  dense_.boundary = deform::PathBoundary::kFree;
+  dense_.required_times.clear();
 }
 
 double WindowBounds::singles(const std::vector<RoadmapEdge>& edges) const {
@@ -79,23 +83,31 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
 std::optional<double> WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed) {
   const int n = static_cast<int>(edges.size());
   const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
-  deform::DeformOptions d = base_;
-  d.boundary = p_.boundary_of(k0, k0 + n - 1);  // free, but a fixed task end stays
-  d.node_times.clear();
-  for (const double t : base_.node_times)
-    if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
-  d.node_times.front() = 0.0;
-  d.node_times.back() = 1.0;
-  d.nodes = static_cast<int>(d.node_times.size());
-  if (on_window) on_window(k0, k0 + n - 1, d.nodes);
-  const auto r = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d, p_.stop);
-  if (!r.converged || !r.stayed_in_class) return std::nullopt;
-  const Samples path = from_window(r.path, t0, t1);
-  for (int j = 0; j < n; ++j) {
-    const auto e = p_.edge_of(k0 + j, p_.classify(k0 + j, path));
-    if (!e || *e != edges[static_cast<size_t>(j)]) return std::nullopt;
+  const auto window = p_.task.window(t0, t1);
+  const Samples initial = to_window(seed, t0, t1);
+  for (const deform::DeformOptions* base : {&base_, &dense_}) {
+    if (base->node_times.empty()) break;  // no denser nodes to slip back with
+    deform::DeformOptions d = *base;
+    d.boundary = p_.boundary_of(k0, k0 + n - 1);  // free, but a fixed task end stays
+    d.node_times.clear();
+    for (const double t : base->node_times)
+      if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+    d.node_times.front() = 0.0;
+    d.node_times.back() = 1.0;
+    d.nodes = static_cast<int>(d.node_times.size());
+    if (on_window) on_window(k0, k0 + n - 1, d.nodes);
+    const auto r = deform::deform_path(p_.chain, window, initial, d, p_.stop);
+    if (!r.converged) return std::nullopt;
+    const Samples path = from_window(r.path, t0, t1);
+    bool in_classes = true;
+    for (int j = 0; j < n && in_classes; ++j) {
+      const auto e = p_.edge_of(k0 + j, p_.classify(k0 + j, path));
+      in_classes = e && *e == edges[static_cast<size_t>(j)];
+    }
+    // in its classes: an interior optimum, or (a node on a singular configuration) a local minimum of
+    // their closure, which bounds them as well; out of them: a slip, deformed again on denser nodes
+    if (in_classes) return r.cost / (t1 - t0);
   }
-  return r.cost / (t1 - t0);
+  return std::nullopt;
 }
-
 }  // namespace bb::global

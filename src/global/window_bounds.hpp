@@ -10,8 +10,10 @@
 // route's class. A route's bound is the largest over the w partitions (offsets 0, ..., w - 1; the
 // pieces at the ends may be shorter), and never below the thesis bound. Like the sub-task bounds,
 // a window bound is a local optimum standing for the class minimum (the smaller of two
-// deformations, from the joined and from the swept initial paths; a sweep to the Step 2 seeds' ends
-// when neither converges in the classes). A window without a converged
+// deformations, from the joined and from the swept initial paths; the Step 2 seeds chained or swept
+// to when neither converges in the classes; a deformation that slips out of its classes is
+// deformed again on denser nodes; one that ends on the boundary of its classes, a node on a
+// singular configuration, is a local minimum of their closure and bounds them too). A window without a converged
 // optimum in its classes falls back to its best split into two shorter windows. Window optima are
 // computed when a route first needs them and kept. A window at a fixed task end keeps that end
 // fixed (a relaxation otherwise); periodic ends leave the windows inside [0, 1] free.
@@ -32,8 +34,11 @@ class WindowBounds {
   /// bound of one edge; fraction: of the joins; margin: the relative discretisation error of a
   /// deformed cost, taken off every window optimum (window and complete path refine their nodes
   /// apart; on Task 2, where one window is the whole task, their optima differ by 2e-5 relative).
+  /// dense: the same on more nodes, for a window deformation that slipped out of its classes
+  /// (nullptr: none).
   WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
-               std::function<double(const RoadmapEdge&)> single, double fraction, double margin);
+               std::function<double(const RoadmapEdge&)> single, double fraction, double margin,
+               const deform::DeformOptions* dense = nullptr);
 
   /// The route's bound; stops early (with a value >= cutoff) once a partition reaches cutoff.
   double route_bound(const std::vector<RoadmapEdge>& route, double cutoff);
@@ -52,7 +57,7 @@ class WindowBounds {
   GlobalProblem& p_;
   RouteJoiner& joiner_;
   int window_;
-  deform::DeformOptions base_;
+  deform::DeformOptions base_, dense_;
   std::function<double(const RoadmapEdge&)> single_;
   double fraction_;
   double margin_;

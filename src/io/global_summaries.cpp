@@ -100,6 +100,7 @@ nlohmann::json solve_summary(const global::SolveResult& r, const global::SolveOp
       {"initial_path_failures", r.initial_path_failures},
       {"left_class", r.left_class},
       {"left_at_boundary", r.left_at_boundary},
+      {"slips_redeformed", r.slips_redeformed},
       {"culled_by_window_bounds", r.culled_by_window_bounds},
       {"unsearched_classes", r.unsearched_classes},
       {"unsearched", unsearched},

@@ -177,6 +177,8 @@ std::vector<Option> bb_options() {
         [](auto& c) -> auto& { return c.bb.retry_initial_paths; }),
       b("prime_upper_bound", "instantaneous paths deformed before Step 5 for a first upper bound (0: none, as the thesis)",
         [](auto& c) -> auto& { return c.bb.prime_upper_bound; }),
+      flag("bb", "redeform_slips", "Step 5: a deformation that slipped into another class, deformed again on twice the nodes",
+           [](auto& c) -> auto& { return c.bb.redeform_slips; }),
       flag("bb", "prime_with_dp", "free ends: the DP baseline (its grid: the dp section) primes the upper bound before Step 5",
            [](auto& c) -> auto& { return c.bb.prime_with_dp; }),
       b("bound_window", "sub-tasks per window of the window bounds (1: the sub-task bounds alone, as the thesis)",

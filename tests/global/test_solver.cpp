@@ -17,6 +17,7 @@
 #include "global/solver.hpp"
 #include "global/dynamic_programming.hpp"
 #include "global/multistart.hpp"
+#include "global/route_joiner.hpp"
 #include "global/route_search.hpp"
 #include "io/config.hpp"
 #include "sweep/task_family.hpp"
@@ -354,6 +355,50 @@ TEST_F(PeriodicCircle, TheOptimumIsLocallyOptimalInTheTasksOwnTime) {
   EXPECT_NEAR(again.cost, result_->best_cost, 1e-3 * result_->best_cost);
   RecordProperty("shifted_cost", std::to_string(result_->best_cost));
   RecordProperty("unshifted_cost", std::to_string(again.cost));
+}
+
+// Step 4's last resort (RouteJoiner::seed_chain): the Step 2 seeds of a route's classes, chained where
+// one's end sample is the next one's start. On the four-crossing task (90 routes, Step 2 only): every
+// chain it returns runs from t = 0 to 1 in increasing time, continuous (no step between samples
+// larger than the seeds' own), in exactly its route; and it chains most routes (Step 2 seeds every
+// class from the same three samples per node path, so a failure needs every pairing to miss).
+TEST(SeedChain, EveryChainRunsInItsRoute) {
+  const Experiment e("ch3_four_crossings");
+  const auto roadmap = roadmap::build_roadmap(*e.config.chain, *e.config.task, e.model);
+  GlobalProblem problem(*e.config.chain, *e.config.task, e.model, roadmap, e.config.bb.deform.criterion);
+  std::vector<std::vector<SubtaskClassData>> classes;
+  SubtaskSearchStats stats;
+  double largest_seed_step = 0.0;
+  for (int k = 0; k < problem.subtasks(); ++k) {
+    classes.push_back(seed_subtask(problem, k, e.config.bb.subtask, stats));
+    for (const auto& c : classes.back())
+      for (const auto& seed : c.seeds)
+        for (size_t i = 1; i < seed.size(); ++i) largest_seed_step = std::max(largest_seed_step, (seed[i].q - seed[i - 1].q).norm());
+  }
+  RouteJoiner joiner(problem, classes);
+  RouteQueue queue(*roadmap.graph, [](const RoadmapEdge&) { return 0.0; });
+  std::vector<RoadmapEdge> route;
+  double lb = 0.0;
+  int routes = 0, chained = 0;
+  while (queue.next(route, lb)) {
+    ++routes;
+    const auto path = joiner.seed_chain(route, 0, false);
+    if (!path) continue;
+    ++chained;
+    ASSERT_GE(path->size(), 2u);
+    EXPECT_NEAR(path->front().t, 0.0, 1e-12);
+    EXPECT_NEAR(path->back().t, 1.0, 1e-12);
+    for (size_t i = 1; i < path->size(); ++i) {
+      ASSERT_GT((*path)[i].t, (*path)[i - 1].t) << problem.route_text(route) << " at sample " << i;
+      ASSERT_LE(((*path)[i].q - (*path)[i - 1].q).norm(), largest_seed_step + 1e-12) << problem.route_text(route) << " at sample " << i;
+    }
+    const auto r = problem.route_of(*path);
+    ASSERT_TRUE(r.has_value()) << problem.route_text(route);
+    EXPECT_EQ(problem.route_text(*r), problem.route_text(route));
+  }
+  EXPECT_EQ(routes, 90);
+  RecordProperty("chained", std::to_string(chained));
+  EXPECT_GE(chained, routes / 2) << chained << " of " << routes << " routes chained";
 }
 
 // A closed spline nobody tuned to (the task family ch3_crossings, K = 2, periodic, seed 5: what the
