@@ -9,6 +9,7 @@
 // intermediate points on the singularity connection paths (Sec. 3.5.2), with the end lifted by
 // whole self-motion cycles; a sub-task with a free regular end is seeded by instantaneous paths
 // from the other end's samples. A fixed task end has one sample, its configuration. Each path is classified by its end nodes and signed crossings.
+#include <algorithm>
 #include <limits>
 #include <vector>
 
@@ -34,7 +35,9 @@ struct SubtaskClassData {
   /// class by its nodes. A local minimum over the class's closure, so (like an interior optimum) a
   /// bound of the class; infinity when there is none.
   double closure_bound = std::numeric_limits<double>::infinity();
-  [[nodiscard]] double lower_bound() const { return optima.empty() ? 0.0 : optima.front().cost; }
+  /// The cheapest local minimum found in the closure: the cheapest interior optimum, or a boundary
+  /// one below it (the class's paths come arbitrarily close to it); 0 without an interior optimum.
+  [[nodiscard]] double lower_bound() const { return optima.empty() ? 0.0 : std::min(optima.front().cost, closure_bound); }
 };
 
 struct SubtaskSearchOptions {
