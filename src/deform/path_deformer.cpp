@@ -246,6 +246,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       out.path.push_back(s);
     }
     out.stayed_in_class = !at_bifurcation && out.min_relative_singular > 1e-5;
+    out.at_singularity = at_bifurcation;
     if (out.task_error <= options.task_error_threshold || out.refinements >= options.max_refinements || stopped) {
       if (stopped && out.status == DeformStatus::kConverged && out.task_error > options.task_error_threshold) {
         out.status = DeformStatus::kTerminated;  // converged, but its task error was never refined below the threshold

@@ -68,6 +68,9 @@ struct DeformOutcome {
   /// stays above 1e-5 on the dense mesh). The nodes cannot leave their self-motion paths, so a
   /// path that passes both checks crossed no bifurcation branch it did not cross before.
   bool stayed_in_class = true;
+  /// A node ended on a singularity bound of its self-motion path: the optimum lies on the boundary
+  /// of the class (the closure's local minimum when the path is still classified in the class).
+  bool at_singularity = false;
   double seconds = 0.0;
   double optimizer_seconds = 0.0;         ///< of `seconds`, inside the optimiser (the rest: tracing, meshes)
   std::string optimizer_status;           ///< the optimiser's own return status, as text

@@ -129,6 +129,7 @@ std::optional<Samples> RouteJoiner::join_range(const std::vector<RoadmapEdge>& e
 
 std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& edges, int k0, bool cyclic) const {
   const int n = static_cast<int>(edges.size());
+  if (cyclic && (k0 != 0 || n != p_.subtasks())) throw InvalidInput("bb: internal: a cyclic seed chain runs over the whole task");
   std::vector<const SubtaskClassData*> d(static_cast<size_t>(n));
   for (int j = 0; j < n; ++j) {
     d[static_cast<size_t>(j)] = &data(k0 + j, edges[static_cast<size_t>(j)]);
@@ -182,14 +183,19 @@ std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& e
       const JointVector q1 = lift_near(path.front().q, path.back().q, p_.angles());
       path.back().q = q1;
     }
+    // each seed lies in its class; checked on the chain, whose joins could still cross a branch
+    for (int j = 0; j < n; ++j)
+      if (!(p_.classify(k0 + j, path) == d[static_cast<size_t>(j)]->key)) return std::nullopt;
+    if (cyclic) {
+      const auto r = p_.route_of(path);
+      if (!r || *r != edges) return std::nullopt;
+    }
     return path;
   }
   return std::nullopt;
 }
 
 std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends) {
-  if (to_seed_ends)
-    if (auto chained = seed_chain(edges, k0, false)) return chained;
   const int K = k0 + static_cast<int>(edges.size());
   Samples path;
   for (int k = k0; k < K; ++k) {
@@ -200,18 +206,13 @@ std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& 
       continue;
     }
     const auto& s = p_.subtask(k);
-    // to the optimum's end; to the seeds' ends in turn
-    const size_t targets = to_seed_ends ? d.seeds.size() : 1;
+    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
     std::optional<Samples> seg;
-    for (size_t i = 0; i < targets && !seg; ++i) {
-      const Samples& target = to_seed_ends ? d.seeds[i] : d.optima.front().path;
-      if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
-        seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
-      else if (s.end_condition < 0)
-        seg = free_path(p_, s.t0, path.back().q, s.t1);
-      if (seg && !(p_.classify(k, *seg) == d.key)) seg.reset();
-    }
-    if (!seg) return std::nullopt;
+    if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
+      seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
+    else if (s.end_condition < 0)
+      seg = free_path(p_, s.t0, path.back().q, s.t1);
+    if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;
     append(path, *seg);
   }
   return path;

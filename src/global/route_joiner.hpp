@@ -39,8 +39,7 @@ class RouteJoiner {
   /// A chain of sweeps over the same sub-tasks: sub-task k0's optimum, then each coregular
   /// sub-task swept in its class from where the path is to the end of that sub-task's optimum, a
   /// sub-task that ends at the task end by a free instantaneous path. to_seed_ends: the same with
-  /// the Step 2 seeds in place of the optima (their ends lie on the node paths, away from the pinch):
-  /// the seeds chained as they are (seed_chain) when they meet, else a sweep to each seed's end in turn.
+  /// the first Step 2 seed of each class in place of its optimum (other ends on the node paths).
   /// nullopt when a piece misses or leaves its class.
   [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends = false);
   [[nodiscard]] std::optional<Samples> sweep_chain(const std::vector<RoadmapEdge>& route) { return sweep_range(route, 0); }
@@ -61,7 +60,8 @@ class RouteJoiner {
   /// The Step 2 seeds of the classes chained as they are: Step 2 seeds every class from the same
   /// samples of each node path, so seeds of consecutive classes meet exactly (up to whole turns)
   /// where one's end sample is the other's start; cyclic: the last seed also ends where the first
-  /// starts (a periodic route over the whole task). nullopt when no choice of seeds meets throughout.
+  /// starts (a periodic route over the whole task, k0 = 0). Checked: every piece in its class (and a
+  /// cycle in its route). nullopt when no choice of seeds meets throughout.
   [[nodiscard]] std::optional<Samples> seed_chain(const std::vector<RoadmapEdge>& edges, int k0, bool cyclic) const;
 
  private:

@@ -361,9 +361,9 @@ class Solve {
     // of the optima can miss: chained as they are (a cycle for periodic ends), else swept to
     if (v == 0 && !initial && periodic_) {
       initial = joiner_->seed_chain(route, 0, true);
-      if (!initial && (initial = joiner_->sweep_range(route, 0, true))) initial = joiner_->close(*initial, route, options_.join_fraction);
+      if (!initial && (initial = joiner_->seed_chain(route, 0, false))) initial = joiner_->close(*initial, route, options_.join_fraction);
     } else if (v == 0 && !initial) {
-      initial = joiner_->sweep_range(route, 0, true);
+      initial = joiner_->seed_chain(route, 0, false);
     }
     return initial;
   }
@@ -390,22 +390,25 @@ class Solve {
       deform::DeformOutcome r;
       bool same_route = false;
       // a slip (the path ended in another class without touching the boundary between them: nodes
-      // too sparse next to a pinch let it across) is deformed again on twice the nodes
+      // too sparse next to a pinch let it across) is deformed again on twice the nodes; when that
+      // does not converge, the first outcome stands
       for (const deform::DeformOptions* d : {&complete_, &dense_}) {
         const auto td = Clock::now();
         char line[160];
-        std::snprintf(line, sizeof line, "initial path %d of class %ld (%d nodes, lower bound %.6g)", v + 1,
-                      out_.deformed_classes, d->nodes, lb);
+        std::snprintf(line, sizeof line, "initial path %d of class %ld (%d nodes%s, lower bound %.6g)", v + 1,
+                      out_.deformed_classes, d->nodes, d == &dense_ ? ", again after a slip" : "", lb);
         step5_report("step 5: complete deformation", line);
-        r = deform::deform_path(chain_, task(), *initial, *d, stop_);
+        deform::DeformOutcome attempt = deform::deform_path(chain_, task(), *initial, *d, stop_);
         out_.seconds.deformation += seconds_since(td);
-        if (!deform::reached_optimiser(r.status)) break;
-        ++out_.complete_deformations;
-        if (!r.converged) break;
+        if (deform::reached_optimiser(attempt.status)) ++out_.complete_deformations;
+        const bool usable = deform::reached_optimiser(attempt.status) && attempt.converged;
+        if (d == &dense_ && !usable) break;  // the slipped outcome stands
+        r = std::move(attempt);
+        if (!usable) break;
         const auto deformed_route = problem_->route_of(r.path);
         same_route = deformed_route && *deformed_route == route;
-        if (same_route || !options_.redeform_slips) break;
-        if (d == &complete_) ++out_.slips_redeformed;
+        if (same_route || !r.stayed_in_class || !options_.redeform_slips) break;
+        ++out_.slips_redeformed;
       }
       if (!deform::reached_optimiser(r.status) || !r.converged) {
         not_converged = true;
@@ -414,7 +417,7 @@ class Solve {
       if (!r.stayed_in_class || !same_route) {
         ++out_.left_class;
         left = true;
-        if (same_route) {  // converged on the class's boundary: a local minimum of its closure
+        if (same_route && r.at_singularity) {  // converged on the class's boundary: a local minimum of its closure
           ++out_.left_at_boundary;
           closure = std::min(closure, r.cost);
         }

@@ -256,7 +256,7 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
     if (!r.stayed_in_class || !in_class) {
       ++stats.left_class;
       c.left = true;
-      if (in_class) {  // converged on the class's boundary: a local minimum of its closure
+      if (in_class && r.at_singularity) {  // converged on the class's boundary: a local minimum of its closure
         ++stats.at_boundary;
         c.closure_bound = std::min(c.closure_bound, cost);
       }

@@ -31,8 +31,7 @@ struct SubtaskClassData {
   std::vector<SubtaskOptimum> optima;  ///< distinct local optima, increasing cost
   bool left = false;                   ///< a Step 3 deformation of one of its seeds ended in another class
   /// The cheapest deformation that converged on the boundary of the class: a node on a singular
-  /// configuration (the pinch of a bifurcation branch) or the path through one, classified in the
-  /// class by its nodes. A local minimum over the class's closure, so (like an interior optimum) a
+  /// configuration (the pinch of a bifurcation branch), the path classified in the class. A local minimum over the class's closure, so (like an interior optimum) a
   /// bound of the class; infinity when there is none.
   double closure_bound = std::numeric_limits<double>::infinity();
   /// The cheapest local minimum found in the closure: the cheapest interior optimum, or a boundary

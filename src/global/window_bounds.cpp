@@ -55,9 +55,11 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   ++depth_;  // the fallback below recurses; only the outermost call counts time
   std::optional<double> bound;
   // the joined and the swept initial path; when neither converges in the classes, a sweep to the
-  // ends of the Step 2 seeds
-  for (int variant = 0; variant < 3 && !(variant == 2 && bound); ++variant) {
-    const auto seed = variant == 0 ? joiner_.join_range(edges, k0, fraction_) : joiner_.sweep_range(edges, k0, variant == 2);
+  // ends of the Step 2 seeds, then the seeds chained
+  for (int variant = 0; variant < 4 && !(variant >= 2 && bound); ++variant) {
+    const auto seed = variant == 0   ? joiner_.join_range(edges, k0, fraction_)
+                      : variant == 3 ? joiner_.seed_chain(edges, k0, false)
+                                     : joiner_.sweep_range(edges, k0, variant == 2);
     if (!seed) continue;
     if (const auto c = deform_window(k0, edges, *seed)) bound = std::min(bound.value_or(*c), *c);
   }
@@ -105,8 +107,10 @@ std::optional<double> WindowBounds::deform_window(int k0, const std::vector<Road
       in_classes = e && *e == edges[static_cast<size_t>(j)];
     }
     // in its classes: an interior optimum, or (a node on a singular configuration) a local minimum of
-    // their closure, which bounds them as well; out of them: a slip, deformed again on denser nodes
-    if (in_classes) return r.cost / (t1 - t0);
+    // their closure, which bounds them as well; out of them without touching the boundary: a slip,
+    // deformed again on denser nodes
+    if (in_classes && (r.stayed_in_class || r.at_singularity)) return r.cost / (t1 - t0);
+    if (!r.stayed_in_class) return std::nullopt;
   }
   return std::nullopt;
 }

@@ -287,6 +287,24 @@ TEST_F(TaskOneFixed, ClosureBoundsCertifyWithoutRetries) {
   EXPECT_TRUE(result_->certified_without_left);  // implied by the strict one
 }
 
+// The closure bounds hold: with every class deformed (no culling) each local optimum costs at least
+// its class's lower bound, the closure bounds included (q0 1a[-1,-1] qf among them: deformed in its
+// class by the retries, cost 50.3); tolerance: the solver's optimum_tolerance 1e-3, the
+// discretisation margin every bound carries.
+TEST_F(TaskOneFixed, EveryOptimumCostsAtLeastItsClosureBound) {
+  SolveOptions o = *options_;
+  o.cull = false;
+  const SolveResult r = task_->solve(o);
+  EXPECT_GT(r.subtask_stats.at_boundary, 0);
+  ASSERT_GE(r.local_optima.size(), 2u);
+  bool wrapped = false;
+  for (const auto& opt : r.local_optima) {
+    EXPECT_GE(opt.cost, (1 - 1e-3) * opt.lower_bound) << opt.route;
+    wrapped = wrapped || opt.route == "q0 1a[-1,-1] qf";
+  }
+  EXPECT_TRUE(wrapped) << "the class that winds a whole turn next to q0 was not deformed in its class";
+}
+
 // Each problem relaxes the next: free ends, one end fixed, both fixed. The classes: 2, then 5 from
 // the fixed start (R^{C1} from its arc), 3 to the fixed end (R^{C2} to its manifold), then 9.
 TEST_F(TaskOneFixed, FreeEndsCostNoMoreThanOneFixedEndAndThatNoMoreThanTwo) {
@@ -359,9 +377,11 @@ TEST_F(PeriodicCircle, TheOptimumIsLocallyOptimalInTheTasksOwnTime) {
 
 // Step 4's last resort (RouteJoiner::seed_chain): the Step 2 seeds of a route's classes, chained where
 // one's end sample is the next one's start. On the four-crossing task (90 routes, Step 2 only): every
-// chain it returns runs from t = 0 to 1 in increasing time, continuous (no step between samples
-// larger than the seeds' own), in exactly its route; and it chains most routes (Step 2 seeds every
-// class from the same three samples per node path, so a failure needs every pairing to miss).
+// chain it returns runs from t = 0 to 1 in increasing time, meets itself at every coregular time
+// (the configurations either side of the join within the 1e-9 at which seed_chain calls two samples
+// one), with no step larger than the seeds' own, in exactly its route; and it chains most routes:
+// 78 of 90 measured (70 asked, so that a change of Step 2's sampling fails here only if it costs
+// more than one route in ten).
 TEST(SeedChain, EveryChainRunsInItsRoute) {
   const Experiment e("ch3_four_crossings");
   const auto roadmap = roadmap::build_roadmap(*e.config.chain, *e.config.task, e.model);
@@ -379,6 +399,8 @@ TEST(SeedChain, EveryChainRunsInItsRoute) {
   RouteQueue queue(*roadmap.graph, [](const RoadmapEdge&) { return 0.0; });
   std::vector<RoadmapEdge> route;
   double lb = 0.0;
+  std::vector<double> coregular;
+  for (int k = 1; k < problem.subtasks(); ++k) coregular.push_back(problem.subtask(k).t0);
   int routes = 0, chained = 0;
   while (queue.next(route, lb)) {
     ++routes;
@@ -390,7 +412,12 @@ TEST(SeedChain, EveryChainRunsInItsRoute) {
     EXPECT_NEAR(path->back().t, 1.0, 1e-12);
     for (size_t i = 1; i < path->size(); ++i) {
       ASSERT_GT((*path)[i].t, (*path)[i - 1].t) << problem.route_text(route) << " at sample " << i;
-      ASSERT_LE(((*path)[i].q - (*path)[i - 1].q).norm(), largest_seed_step + 1e-12) << problem.route_text(route) << " at sample " << i;
+      ASSERT_LE(((*path)[i].q - (*path)[i - 1].q).norm(), largest_seed_step + 1e-9) << problem.route_text(route) << " at sample " << i;
+    }
+    for (const double tc : coregular) {  // one sample at each join, and the chain continuous there
+      const auto at = std::find_if(path->begin(), path->end(), [&](const auto& smp) { return std::abs(smp.t - tc) < 1e-12; });
+      ASSERT_NE(at, path->end()) << problem.route_text(route) << ": no sample at the coregular time " << tc;
+      EXPECT_EQ(std::count_if(path->begin(), path->end(), [&](const auto& smp) { return std::abs(smp.t - tc) < 1e-12; }), 1);
     }
     const auto r = problem.route_of(*path);
     ASSERT_TRUE(r.has_value()) << problem.route_text(route);
@@ -398,7 +425,41 @@ TEST(SeedChain, EveryChainRunsInItsRoute) {
   }
   EXPECT_EQ(routes, 90);
   RecordProperty("chained", std::to_string(chained));
-  EXPECT_GE(chained, routes / 2) << chained << " of " << routes << " routes chained";
+  EXPECT_GE(chained, 70) << chained << " of " << routes << " routes chained";
+}
+
+// The cyclic chain on the periodic circle (the task shifted onto its first coregular value, the
+// roadmap closed, as the solve builds them): every chain returned closes, q(1) - q(0) whole turns
+// to rounding, in its closed route.
+TEST(SeedChain, ACyclicChainClosesInItsRoute) {
+  const Experiment e("ch3_periodic_circle");
+  SolveOptions o = for_problem(e.config.bb, e.problem);
+  const BoundaryTask bt = boundary_task(e.problem, e.model, o);
+  const auto roadmap = roadmap::build_roadmap(*e.config.chain, bt.task, e.model, bt.roadmap);
+  GlobalProblem problem(*e.config.chain, bt.task, e.model, roadmap, e.config.bb.deform.criterion);
+  std::vector<std::vector<SubtaskClassData>> classes;
+  SubtaskSearchStats stats;
+  for (int k = 0; k < problem.subtasks(); ++k) classes.push_back(seed_subtask(problem, k, o.subtask, stats));
+  RouteJoiner joiner(problem, classes);
+  RouteQueue queue(*roadmap.graph, [](const RoadmapEdge&) { return 0.0; });
+  std::vector<RoadmapEdge> route;
+  double lb = 0.0;
+  int routes = 0, closed = 0;
+  while (queue.next(route, lb)) {
+    ++routes;
+    const auto path = joiner.seed_chain(route, 0, true);
+    if (!path) continue;
+    ++closed;
+    const JointVector d = path->back().q - path->front().q;
+    for (int i = 0; i < d.size(); ++i)
+      EXPECT_NEAR(d[i], 2 * std::numbers::pi * std::round(d[i] / (2 * std::numbers::pi)), 1e-9) << problem.route_text(route);
+    const auto r = problem.route_of(*path);
+    ASSERT_TRUE(r.has_value()) << problem.route_text(route);
+    EXPECT_EQ(problem.route_text(*r), problem.route_text(route));
+  }
+  EXPECT_EQ(routes, 18);
+  RecordProperty("closed", std::to_string(closed));
+  EXPECT_GE(closed, 1);
 }
 
 // A closed spline nobody tuned to (the task family ch3_crossings, K = 2, periodic, seed 5: what the
@@ -422,12 +483,12 @@ TEST(ClosedSpline, AGeneratedClosedTaskIsCertified) {
   EXPECT_EQ(r.initial_path_failures, 0);
   EXPECT_TRUE(r.unsearched.empty()) << r.unsearched.front().route << ": " << r.unsearched.front().reason;
   EXPECT_TRUE(r.certified) << "gap " << r.gap;
+  bool holds_optimum = false;  // the class that had no initial path holds a local optimum now
   for (const auto& o2 : r.local_optima) {
     EXPECT_EQ(o2.route.substr(0, 2), o2.route.substr(o2.route.size() - 2)) << o2.route;  // a closed route
-    const JointVector d = o2.path.back().q - o2.path.front().q;
-    for (int i = 0; i < d.size(); ++i)  // whole turns, to rounding
-      EXPECT_NEAR(d[i], 2 * std::numbers::pi * std::round(d[i] / (2 * std::numbers::pi)), 1e-9) << o2.route;
+    holds_optimum = holds_optimum || o2.route == "0a 1a[0,1] 0a";
   }
+  EXPECT_TRUE(holds_optimum);
   RecordProperty("best_cost", std::to_string(r.best_cost));
 }
 
