@@ -375,6 +375,25 @@ TEST_F(PeriodicCircle, TheOptimumIsLocallyOptimalInTheTasksOwnTime) {
   RecordProperty("unshifted_cost", std::to_string(again.cost));
 }
 
+// Step 2 on every sub-task: the classes and their seeds, without deformations
+std::vector<std::vector<SubtaskClassData>> seeded_classes(GlobalProblem& problem, const SubtaskSearchOptions& options) {
+  std::vector<std::vector<SubtaskClassData>> classes;
+  SubtaskSearchStats stats;
+  for (int k = 0; k < problem.subtasks(); ++k) classes.push_back(seed_subtask(problem, k, options, stats));
+  return classes;
+}
+
+// Every route of the roadmap, in the queue's order (all weights 0)
+template <class F>
+int for_every_route(const roadmap::Roadmap& roadmap, F&& f) {
+  RouteQueue queue(*roadmap.graph, [](const RoadmapEdge&) { return 0.0; });
+  std::vector<RoadmapEdge> route;
+  double lb = 0.0;
+  int routes = 0;
+  while (queue.next(route, lb)) ++routes, f(route);
+  return routes;
+}
+
 // Step 4's last resort (RouteJoiner::seed_chain): the Step 2 seeds of a route's classes, chained where
 // one's end sample is the next one's start. On the four-crossing task (90 routes, Step 2 only): every
 // chain it returns runs from t = 0 to 1 in increasing time, meets itself at every coregular time
@@ -386,26 +405,19 @@ TEST(SeedChain, EveryChainRunsInItsRoute) {
   const Experiment e("ch3_four_crossings");
   const auto roadmap = roadmap::build_roadmap(*e.config.chain, *e.config.task, e.model);
   GlobalProblem problem(*e.config.chain, *e.config.task, e.model, roadmap, e.config.bb.deform.criterion);
-  std::vector<std::vector<SubtaskClassData>> classes;
-  SubtaskSearchStats stats;
+  const auto classes = seeded_classes(problem, e.config.bb.subtask);
   double largest_seed_step = 0.0;
-  for (int k = 0; k < problem.subtasks(); ++k) {
-    classes.push_back(seed_subtask(problem, k, e.config.bb.subtask, stats));
-    for (const auto& c : classes.back())
+  for (const auto& sub : classes)
+    for (const auto& c : sub)
       for (const auto& seed : c.seeds)
         for (size_t i = 1; i < seed.size(); ++i) largest_seed_step = std::max(largest_seed_step, (seed[i].q - seed[i - 1].q).norm());
-  }
   RouteJoiner joiner(problem, classes);
-  RouteQueue queue(*roadmap.graph, [](const RoadmapEdge&) { return 0.0; });
-  std::vector<RoadmapEdge> route;
-  double lb = 0.0;
   std::vector<double> coregular;
   for (int k = 1; k < problem.subtasks(); ++k) coregular.push_back(problem.subtask(k).t0);
-  int routes = 0, chained = 0;
-  while (queue.next(route, lb)) {
-    ++routes;
+  int chained = 0;
+  const int routes = for_every_route(roadmap, [&](const std::vector<RoadmapEdge>& route) {
     const auto path = joiner.seed_chain(route, 0, false);
-    if (!path) continue;
+    if (!path) return;
     ++chained;
     ASSERT_GE(path->size(), 2u);
     EXPECT_NEAR(path->front().t, 0.0, 1e-12);
@@ -422,7 +434,7 @@ TEST(SeedChain, EveryChainRunsInItsRoute) {
     const auto r = problem.route_of(*path);
     ASSERT_TRUE(r.has_value()) << problem.route_text(route);
     EXPECT_EQ(problem.route_text(*r), problem.route_text(route));
-  }
+  });
   EXPECT_EQ(routes, 90);
   RecordProperty("chained", std::to_string(chained));
   EXPECT_GE(chained, 70) << chained << " of " << routes << " routes chained";
@@ -437,18 +449,12 @@ TEST(SeedChain, ACyclicChainClosesInItsRoute) {
   const BoundaryTask bt = boundary_task(e.problem, e.model, o);
   const auto roadmap = roadmap::build_roadmap(*e.config.chain, bt.task, e.model, bt.roadmap);
   GlobalProblem problem(*e.config.chain, bt.task, e.model, roadmap, e.config.bb.deform.criterion);
-  std::vector<std::vector<SubtaskClassData>> classes;
-  SubtaskSearchStats stats;
-  for (int k = 0; k < problem.subtasks(); ++k) classes.push_back(seed_subtask(problem, k, o.subtask, stats));
+  const auto classes = seeded_classes(problem, o.subtask);
   RouteJoiner joiner(problem, classes);
-  RouteQueue queue(*roadmap.graph, [](const RoadmapEdge&) { return 0.0; });
-  std::vector<RoadmapEdge> route;
-  double lb = 0.0;
-  int routes = 0, closed = 0;
-  while (queue.next(route, lb)) {
-    ++routes;
+  int closed = 0;
+  const int routes = for_every_route(roadmap, [&](const std::vector<RoadmapEdge>& route) {
     const auto path = joiner.seed_chain(route, 0, true);
-    if (!path) continue;
+    if (!path) return;
     ++closed;
     const JointVector d = path->back().q - path->front().q;
     for (int i = 0; i < d.size(); ++i)
@@ -456,7 +462,7 @@ TEST(SeedChain, ACyclicChainClosesInItsRoute) {
     const auto r = problem.route_of(*path);
     ASSERT_TRUE(r.has_value()) << problem.route_text(route);
     EXPECT_EQ(problem.route_text(*r), problem.route_text(route));
-  }
+  });
   EXPECT_EQ(routes, 18);
   RecordProperty("closed", std::to_string(closed));
   EXPECT_GE(closed, 1);
