@@ -147,7 +147,9 @@ std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& e
     return meets(last, start);
   };
   const auto& firsts = d[0]->seeds;
-  for (size_t i0 = 0; i0 < firsts.size(); ++i0) {
+  // one backward pass; a cycle's end depends on its first seed, so a cycle takes one pass per first seed
+  const size_t passes = cyclic ? firsts.size() : 1;
+  for (size_t i0 = 0; i0 < passes; ++i0) {
     // next[j][i]: a seed of piece j + 1 that continues seed i of piece j into a chain to the end
     std::vector<std::vector<int>> next(static_cast<size_t>(n));
     std::vector<std::vector<char>> ok(static_cast<size_t>(n));
@@ -156,7 +158,7 @@ std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& e
       next[static_cast<size_t>(j)].assign(seeds.size(), -1);
       ok[static_cast<size_t>(j)].assign(seeds.size(), 0);
       for (size_t i = 0; i < seeds.size(); ++i) {
-        if (j == 0 && i != i0) continue;
+        if (cyclic && j == 0 && i != i0) continue;
         if (j == n - 1) {
           ok[static_cast<size_t>(j)][i] = !cyclic || closes(seeds[i], firsts[i0]);
           continue;
@@ -170,9 +172,10 @@ std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& e
           }
       }
     }
-    if (!ok[0][i0]) continue;
-    size_t i = i0;
-    Samples path = firsts[i0];
+    const auto first = std::find(ok[0].begin(), ok[0].end(), 1);
+    if (first == ok[0].end()) continue;
+    size_t i = static_cast<size_t>(first - ok[0].begin());
+    Samples path = firsts[i];
     for (int j = 1; j < n; ++j) {
       i = static_cast<size_t>(next[static_cast<size_t>(j - 1)][i]);
       Samples piece = d[static_cast<size_t>(j)]->seeds[i];
@@ -201,12 +204,12 @@ std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& 
   for (int k = k0; k < K; ++k) {
     const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
     if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return std::nullopt;
+    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
     if (path.empty()) {
-      path = to_seed_ends ? d.seeds.front() : d.optima.front().path;
+      path = target;
       continue;
     }
     const auto& s = p_.subtask(k);
-    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
     std::optional<Samples> seg;
     if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
       seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);

@@ -358,12 +358,13 @@ class Solve {
     }
     if (initial && periodic_) initial = joiner_->close(*initial, route, options_.join_fraction);
     // last, the Step 2 seeds, whose ends lie on the node paths away from the pinch where the joins
-    // of the optima can miss: chained as they are (a cycle for periodic ends), else swept to
-    if (v == 0 && !initial && periodic_) {
-      initial = joiner_->seed_chain(route, 0, true);
-      if (!initial && (initial = joiner_->seed_chain(route, 0, false))) initial = joiner_->close(*initial, route, options_.join_fraction);
-    } else if (v == 0 && !initial) {
-      initial = joiner_->seed_chain(route, 0, false);
+    // of the optima can miss: chained as they are (for periodic ends a cycle, else a chain closed)
+    if (v == 0 && !initial) {
+      initial = joiner_->seed_chain(route, 0, periodic_);
+      if (!initial && periodic_) {
+        initial = joiner_->seed_chain(route, 0, false);
+        if (initial) initial = joiner_->close(*initial, route, options_.join_fraction);
+      }
     }
     return initial;
   }

@@ -16,7 +16,6 @@ WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int wind
   if (!(margin_ >= 0.0 && margin_ < 1.0)) throw InvalidInput("bb.optimum_tolerance: expected a number in [0, 1)");
   base_.boundary = deform::PathBoundary::kFree;
   base_.required_times.clear();
-  if (!dense) dense_.node_times.clear();
   dense_.boundary = deform::PathBoundary::kFree;
   dense_.required_times.clear();
 }
