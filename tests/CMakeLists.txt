@@ -30,6 +30,8 @@ target_link_libraries(test_feasible PRIVATE bbplan::feasible)
 bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformation.cpp deform/test_path_deformer.cpp
             deform/test_homotopy_guard.cpp deform/test_sparse_deformation.cpp)
 target_link_libraries(test_deform PRIVATE bbplan::deform)
+bbplan_test(test_arms arms/test_rikc_manifolds.cpp)
+target_link_libraries(test_arms PRIVATE bbplan::selfmotion)
 bbplan_test(test_roadmap roadmap/test_roadmap.cpp)
 target_link_libraries(test_roadmap PRIVATE bbplan::roadmap)
 bbplan_test(test_global global/test_solver.cpp global/test_termination.cpp)

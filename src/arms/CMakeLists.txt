@@ -1,6 +1,8 @@
 add_library(bbplan_arms
   planar_3r/four_bar_self_motion.cpp
   planar_3r/planar_three_r_bifurcations.cpp
+  planar_3r_vsa/rikc_self_motion_manifolds.cpp
+  planar_3r_vsa/rikc_coregular_values.cpp
   arm_factory.cpp
 )
 add_library(bbplan::arms ALIAS bbplan_arms)

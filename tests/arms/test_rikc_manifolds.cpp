@@ -1,0 +1,351 @@
+// The RIKC self-motion manifolds of the 3R-VSA (Sec. 4.2.2) and its coregular values (Sec. 4.3),
+// checked against what they claim to be: configurations that realise the task point, derivatives
+// against finite differences, alignments where two twists are parallel, feasible paths against the
+// numeric tracer, roots of (4.8) where the compliance self-motion meets the kinematic one, on the
+// crank of Sec. 4.6 and on random tasks of the same arm with fixed seeds.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
+#include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
+#include "io/config.hpp"
+#include "rikc/forward_map.hpp"
+#include "selfmotion/manifold_search.hpp"
+
+namespace bb::arms {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+io::Config crank(double gamma) {
+  auto c = io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
+  if (gamma == 2.0) return c;
+  std::ostringstream y;
+  y << "robot: {links: [0.46, 0.43, 0.11], vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}}\n"
+    << "task:\n  space: particle_planar\n  motion: {type: circle, center: [0.5, 0], radius: 0.2}\n"
+    << "  compliance: {type: eigen, lambda2: 0.1, aspect_ratio: " << gamma << ", angle: {linear: [pi/2, 5*pi/2]}}\n";
+  return io::parse_config(YAML::Load(y.str()), "crank");
+}
+
+// A crank variant or a random spline of the same arm inside the dexterous W-sheet (|p| in
+// (0.14, 0.78)), with a random aspect ratio in [1, 20] and a turning compliance axis.
+io::Config random_task(std::mt19937& rng, bool spline) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::ostringstream y;
+  y.precision(12);
+  y << "robot: {links: [0.46, 0.43, 0.11], vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}}\n"
+    << "task:\n  space: particle_planar\n";
+  if (spline) {
+    y << "  motion: {type: spline, waypoints: [";
+    for (int k = 0; k < 5; ++k) {
+      const double r = 0.2 + 0.5 * u(rng), a = 2 * kPi * u(rng);
+      y << (k ? ", " : "") << "[" << r * std::cos(a) << ", " << r * std::sin(a) << "]";
+    }
+    y << "]}\n";
+  } else {
+    const double d = 0.3 + 0.35 * u(rng), rad = 0.08 + 0.17 * u(rng), a = 2 * kPi * u(rng);
+    y << "  motion: {type: circle, center: [" << d * std::cos(a) << ", " << d * std::sin(a) << "], radius: "
+      << std::min(rad, 0.95 * std::min(d - 0.14, 0.78 - d)) << "}\n";
+  }
+  const double gamma = std::exp(std::log(20.0) * u(rng)), a0 = 2 * kPi * u(rng);
+  y << "  compliance: {type: eigen, lambda2: " << 0.05 + 0.1 * u(rng) << ", aspect_ratio: " << gamma
+    << ", angle: {linear: [" << a0 << ", " << a0 + 2 * kPi * (u(rng) - 0.5) * 4 << "]}}\n";
+  return io::parse_config(YAML::Load(y.str()), "random task");
+}
+
+TaskVector task_point(const io::Config& c, double t) {
+  TaskVector x;
+  c.task->evaluate(t, x);
+  return x;
+}
+
+TEST(RikcManifolds, EveryConfigurationRealisesItsTaskPointOnItsElbowAndManifold) {
+  std::mt19937 rng(41);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const auto c = crank(2.0);
+  const RikcSelfMotionManifolds m(*c.chain);
+  int checked = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const double r = m.dexterous_inner() + 0.01 + (m.dexterous_outer() - m.dexterous_inner() - 0.02) * u(rng);
+    const double a = 2 * kPi * u(rng), e = 2 * kPi * u(rng);
+    const double l1 = std::exp(std::log(0.005) + std::log(40.0) * u(rng)), l2 = l1 * (1 + 19 * u(rng));
+    Eigen::Matrix2d R;
+    R << std::cos(e), -std::sin(e), std::sin(e), std::cos(e);
+    const Eigen::Matrix2d C = R * Eigen::Vector2d(l1, l2).asDiagonal() * R.transpose();
+    TaskVector x(5);
+    x << r * std::cos(a), r * std::sin(a), C(0, 0), C(0, 1), C(1, 1);
+    const Elbow elbow = trial % 2 ? Elbow::kUp : Elbow::kDown;
+    const double psi = 2 * kPi * u(rng) - kPi;
+    JointVector q;
+    ASSERT_TRUE(m.configuration(x, elbow, psi, q));
+    TaskVector f;
+    rikc::forward_map(*c.chain, c.task->space(), q, f);
+    // |f - x| at rounding: C ~ 1e-2 recomputed from q_c that may be ~1e3 near an alignment
+    EXPECT_LT((f - x).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, q.tail<3>().cwiseAbs().maxCoeff())) << trial;
+    EXPECT_EQ(std::sin(q[1]) < 0.0, elbow == Elbow::kUp);
+    EXPECT_NEAR(wrap_angle(q.head<3>().sum() - psi), 0.0, 1e-12);
+    const int id = m.manifold_id(x.head<2>(), elbow, psi);
+    EXPECT_EQ(id <= 4, elbow == Elbow::kUp);
+    const RikcManifold mf = m.manifold(x.head<2>(), id);
+    const double d = mf.psi_lower + wrap_to_period(psi - mf.psi_lower, kTwoPi);
+    EXPECT_TRUE(d > mf.psi_lower && d < mf.psi_upper);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 300);
+}
+
+TEST(RikcManifolds, TheDerivativeAlongPsiMatchesFiniteDifferences) {
+  const auto c = crank(10.0);
+  const RikcSelfMotionManifolds m(*c.chain);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const TaskVector x = task_point(c, u(rng));
+    const Elbow elbow = trial % 2 ? Elbow::kUp : Elbow::kDown;
+    const double psi = 2 * kPi * u(rng);
+    JointVector q, dq, qa, qb;
+    ASSERT_TRUE(m.configuration(x, elbow, psi, q, &dq));
+    const double h = 1e-6;
+    ASSERT_TRUE(m.configuration(x, elbow, psi + h, qa));
+    ASSERT_TRUE(m.configuration(x, elbow, psi - h, qb));
+    const double scale = std::max(1.0, dq.cwiseAbs().maxCoeff());
+    if (q.tail<3>().cwiseAbs().maxCoeff() > 1e3) continue;  // next to an alignment: FD meaningless
+    // central differences: error h^2 q''' / 6 plus rounding 1e-16 |q| / h
+    EXPECT_LT((dq - (qa - qb) / (2 * h)).cwiseAbs().maxCoeff(), 1e-6 * scale) << trial;
+    ++checked;
+  }
+  EXPECT_GT(checked, 150);
+}
+
+TEST(RikcManifolds, AlignmentsAreWhereTwoTwistsAreParallelInTheOrderOfFigure44) {
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 40; ++trial) {
+    const auto c = random_task(rng, trial % 2 == 1);
+    const RikcSelfMotionManifolds m(*c.chain);
+    const TaskVector x = task_point(c, 0.37);
+    if (!m.dexterous(x.head<2>())) continue;
+    for (const Elbow elbow : {Elbow::kUp, Elbow::kDown}) {
+      const auto ms = m.manifolds(x.head<2>(), elbow);
+      std::vector<TwistAlignment> order;
+      for (const auto& mf : ms) order.push_back(mf.lower);
+      // Fig. 4.4b: a+, b+, a-, b- increasing in psi elbow up; the mirror image elbow down
+      const std::vector<TwistAlignment> expected =
+          elbow == Elbow::kUp ? std::vector{TwistAlignment::kAPlus, TwistAlignment::kBPlus, TwistAlignment::kAMinus, TwistAlignment::kBMinus}
+                              : std::vector{TwistAlignment::kAPlus, TwistAlignment::kBMinus, TwistAlignment::kAMinus, TwistAlignment::kBPlus};
+      EXPECT_EQ(order, expected);
+      std::vector<int> ids;
+      for (const auto& mf : ms) ids.push_back(mf.id);
+      std::sort(ids.begin(), ids.end());
+      EXPECT_EQ(ids, (elbow == Elbow::kUp ? std::vector{1, 2, 3, 4} : std::vector{5, 6, 7, 8}));
+      for (const auto& mf : ms) {
+        const Eigen::Vector3d qp = m.alignment_configuration(x.head<2>(), elbow, mf.lower);
+        JointVector q(6);
+        q << qp, 1.0, 1.0, 1.0;
+        const auto g = rikc::chain_geometry(*c.chain, q);
+        EXPECT_LT((g.tip - x.head<2>()).norm(), 1e-12);
+        const bool a = mf.lower == TwistAlignment::kAPlus || mf.lower == TwistAlignment::kAMinus;
+        const Vector2 ri = g.r.col(a ? 1 : 0), rj = g.r.col(2);
+        EXPECT_LT(std::abs(ri.x() * rj.y() - ri.y() * rj.x()), 1e-12);  // t_j || t_i (4.3)
+        const bool plus = mf.lower == TwistAlignment::kAPlus || mf.lower == TwistAlignment::kBPlus;
+        EXPECT_EQ(ri.dot(rj) > 0.0, plus);  // the sign of alpha
+        EXPECT_EQ(std::sin(qp[1]) < 0.0, elbow == Elbow::kUp);
+        // the synthesis determinant vanishes linearly at the alignment: q_c diverges (open ends)
+        Eigen::Vector3d qc, qp_near;
+        Eigen::Matrix2d C;
+        C << x[2], x[3], x[3], x[4];
+        m.kinematic_configuration(x.head<2>(), elbow, mf.psi_lower + 1e-7, qp_near);
+        const double det = m.compliance_synthesis(qp_near, C, qc);
+        EXPECT_LT(std::abs(det), 1e-5);
+        EXPECT_GT(std::abs(det), 1e-10);
+      }
+    }
+  }
+}
+
+TEST(RikcManifolds, FeasiblePathsAreTheTracersOnTheCrankAndOnRandomTasks) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int compared = 0, paths = 0, missed_by_search = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    const auto c = trial < 2 ? crank(trial == 0 ? 2.0 : 10.0) : random_task(rng, trial % 2 == 1);
+    const RikcSelfMotionManifolds m(*c.chain);
+    selfmotion::TraceOptions options;
+    options.criterion = rikc::Criterion::kActuatorVelocity;
+    selfmotion::SelfMotionTracer tracer(*c.chain, c.task->space(), options);
+    selfmotion::ManifoldSearchOptions search;
+    search.seeds = 48;
+    for (const double t : {0.0, u(rng), u(rng)}) {
+      SCOPED_TRACE("trial " + std::to_string(trial) + " t = " + std::to_string(t));
+      const TaskVector x = task_point(c, t);
+      if (!m.dexterous(x.head<2>())) continue;
+      const auto analytic = m.feasible_paths(x);
+      // each analytic path is the tracer's path through its midpoint: the same W-length (1e-6
+      // relative: the tracer's Hermite arc length against adaptive Gauss-Kronrod) and bounds
+      for (const auto& p : analytic) {
+        JointVector q;
+        ASSERT_TRUE(m.configuration(x, p.elbow, 0.5 * (p.lower.psi + p.upper.psi), q));
+        const auto traced = tracer.trace(x, q);
+        const double length = m.length(x, p, rikc::Criterion::kActuatorVelocity);
+        EXPECT_NEAR(length, traced.length(), 1e-6 * length);
+        EXPECT_EQ(traced.lower_stop().reason, selfmotion::StopReason::kLimit);
+        EXPECT_EQ(traced.upper_stop().reason, selfmotion::StopReason::kLimit);
+        std::vector<int> a{p.lower.coordinate, p.upper.coordinate}, b{traced.lower_stop().coordinate, traced.upper_stop().coordinate};
+        std::sort(a.begin(), a.end());
+        std::sort(b.begin(), b.end());
+        EXPECT_EQ(a, b);
+        ++paths;
+      }
+      // and every path the numeric manifold search finds is one of them (the search can miss short
+      // paths: its seeds are random configurations projected onto the task point)
+      const auto found = selfmotion::find_self_motion_paths(tracer, x, search);
+      EXPECT_LE(found.size(), analytic.size());
+      for (const auto& f : found) {
+        const JointVector q = f.configuration(0.5 * (f.lower_bound() + f.upper_bound()));
+        const double psi = q.head<3>().sum();
+        const Elbow elbow = std::sin(q[1]) < 0.0 ? Elbow::kUp : Elbow::kDown;
+        const int id = m.manifold_id(x.head<2>(), elbow, psi);
+        int matches = 0;
+        for (const auto& p : analytic) {
+          const double d = p.lower.psi + wrap_to_period(psi - p.lower.psi, kTwoPi);
+          if (p.manifold == id && d <= p.upper.psi) {
+            ++matches;
+            EXPECT_NEAR(m.length(x, p, rikc::Criterion::kActuatorVelocity), f.length(), 1e-6 * f.length());
+          }
+        }
+        EXPECT_EQ(matches, 1);
+      }
+      missed_by_search += static_cast<int>(analytic.size() - found.size());
+      if (trial == 0 && t == 0.0) {  // docs/reproduction.md: four paths, two per elbow, 1.7257 and 1.7328
+        ASSERT_EQ(analytic.size(), 4u);
+        std::vector<double> lengths;
+        for (const auto& p : analytic) lengths.push_back(m.length(x, p, rikc::Criterion::kActuatorVelocity));
+        std::sort(lengths.begin(), lengths.end());
+        EXPECT_NEAR(lengths[0], 1.7257, 1e-4);
+        EXPECT_NEAR(lengths[3], 1.7328, 1e-4);
+      }
+      ++compared;
+    }
+  }
+  EXPECT_GE(compared, 16);
+  EXPECT_GT(paths, 32);
+  std::printf("feasible paths compared with the tracer: %d at %d task points (%d missed by the seeded search)\n", paths,
+              compared, missed_by_search);
+}
+
+TEST(RikcManifolds, BadInputIsRefusedByName) {
+  auto c = crank(2.0);
+  const RikcSelfMotionManifolds m(*c.chain);
+  EXPECT_THROW(m.require_dexterous(Vector2(0.05, 0.0), 0.3), InvalidInput);
+  EXPECT_THROW((void)m.manifold(Vector2(0.5, 0.0), 9), InvalidInput);
+  TaskVector x = task_point(c, 0.0);
+  EXPECT_THROW((void)m.feasible_paths(x, 2), InvalidInput);
+  x[0] = 0.79;
+  try {
+    (void)m.feasible_paths(x);
+    ADD_FAILURE() << "a point outside the dexterous sheet was accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("dexterous"), std::string::npos) << e.what();
+  }
+  rikc::PlanarChain::Parameters rigid;
+  rigid.link_lengths = {0.46, 0.43, 0.11};
+  EXPECT_THROW(RikcSelfMotionManifolds{rikc::PlanarChain(rigid)}, InvalidInput);
+  rikc::PlanarChain::Parameters long_distal = c.chain->parameters();
+  long_distal.link_lengths = {0.3, 0.3, 0.4};
+  EXPECT_THROW(RikcSelfMotionManifolds{rikc::PlanarChain(long_distal)}, InvalidInput);
+}
+
+// Every coregular value is a root of (4.8) at which the compliance self-motion q(psi_c) meets the
+// kinematic self-motion in a singular configuration that realises the task point.
+void expect_coregular_values_hold(const io::Config& c, const std::vector<RikcCoregularValue>& values) {
+  const RikcSelfMotionManifolds m(*c.chain);
+  for (const auto& v : values) {
+    SCOPED_TRACE("t = " + std::to_string(v.t) + " " + to_string(v.elbow) + " " + to_string(v.alignment));
+    const TaskVector x = task_point(c, v.t);
+    TaskVector f;
+    TaskJacobian J;
+    rikc::forward_map(*c.chain, c.task->space(), v.singular, f, &J);
+    EXPECT_LT((f - x).cwiseAbs().maxCoeff(), 1e-10);
+    // every point of q(psi_c) realises the task point too (4.9)-(4.10)
+    for (const double s : {v.psi_c_singular - 0.3, v.psi_c_singular + 0.2}) {
+      rikc::forward_map(*c.chain, c.task->space(), compliance_self_motion(v, s), f);
+      EXPECT_LT((f - x).cwiseAbs().maxCoeff(), 1e-10);
+    }
+    // singular: sigma_min / sigma_max at the rounding of the located time (1e-14) and psi_c (1e-8)
+    EXPECT_LT(v.singular_value_ratio, 1e-6);
+    // the kinematic self-motion passes through the singularity: q_c(psi* +- h) -> singular q_c
+    JointVector below, above;
+    ASSERT_TRUE(m.configuration(x, v.elbow, v.psi - 1e-4, below));
+    ASSERT_TRUE(m.configuration(x, v.elbow, v.psi + 1e-4, above));
+    const double scale = std::max(1.0, v.singular.tail<3>().cwiseAbs().maxCoeff());
+    EXPECT_LT((below.tail<3>() - v.singular.tail<3>()).cwiseAbs().maxCoeff(), 1e-2 * scale);
+    EXPECT_LT((above.tail<3>() - v.singular.tail<3>()).cwiseAbs().maxCoeff(), 1e-2 * scale);
+    // and away from the coregular time the compliances diverge at the alignment: q_c ~ 1 / (psi - psi*)
+    if (!v.tangency) {
+      const TaskVector x_off = task_point(c, v.t < 0.5 ? v.t + 1e-3 : v.t - 1e-3);
+      const double psi_off = m.alignment_configuration(x_off.head<2>(), v.elbow, v.alignment).sum();
+      JointVector off;
+      ASSERT_TRUE(m.configuration(x_off, v.elbow, psi_off + 1e-7, off));
+      EXPECT_GT(off.tail<3>().cwiseAbs().maxCoeff(), 100.0 * scale);
+    }
+    EXPECT_NE(v.manifold_below, v.manifold_above);
+    EXPECT_EQ(v.feasible, v.psi_c_min < v.psi_c_singular && v.psi_c_singular < v.psi_c_max && m.within_limits(v.singular));
+  }
+}
+
+TEST(RikcCoregularValues, TheCranksRootsAreSingularitiesOnBothElbowsMirrorImagesOfEachOther) {
+  for (const double gamma : {2.0, 10.0}) {
+    SCOPED_TRACE("gamma " + std::to_string(gamma));
+    const auto c = crank(gamma);
+    const RikcSelfMotionManifolds m(*c.chain);
+    const auto values = rikc_coregular_values(m, *c.task);
+    ASSERT_FALSE(values.empty());
+    expect_coregular_values_hold(c, values);
+    // the crank is symmetric about the x axis with t -> 1 - t: elbow up at t is elbow down at 1 - t
+    std::vector<std::pair<double, int>> up, down;
+    for (const auto& v : values) {
+      if (v.tangency) continue;
+      (v.elbow == Elbow::kUp ? up : down).emplace_back(v.elbow == Elbow::kUp ? v.t : 1.0 - v.t, static_cast<int>(v.alignment));
+    }
+    std::sort(up.begin(), up.end());
+    std::sort(down.begin(), down.end());
+    ASSERT_EQ(up.size(), down.size());
+    for (size_t k = 0; k < up.size(); ++k) {
+      EXPECT_NEAR(up[k].first, down[k].first, 1e-10);
+      EXPECT_EQ(up[k].second, down[k].second);
+    }
+  }
+}
+
+TEST(RikcCoregularValues, EveryRootOfRandomTasksIsASingularity) {
+  std::mt19937 rng(2024);
+  int tasks = 0, roots = 0;
+  for (int trial = 0; trial < 12 && tasks < 6; ++trial) {
+    const auto c = random_task(rng, trial % 2 == 1);
+    const RikcSelfMotionManifolds m(*c.chain);
+    bool dexterous = true;
+    for (int k = 0; k <= 200; ++k) dexterous = dexterous && m.dexterous(task_point(c, k / 200.0).head<2>());
+    if (!dexterous) {
+      EXPECT_THROW((void)rikc_coregular_values(m, *c.task), InvalidInput);
+      continue;
+    }
+    const auto values = rikc_coregular_values(m, *c.task);
+    expect_coregular_values_hold(c, values);
+    roots += static_cast<int>(values.size());
+    ++tasks;
+  }
+  EXPECT_GE(tasks, 4);
+  EXPECT_GT(roots, 4);
+}
+
+}  // namespace
+}  // namespace bb::arms
