@@ -8,6 +8,7 @@ add_executable(bbplan
   command_selfmotion.cpp
   command_connect.cpp
   command_surface.cpp
+  command_manifolds.cpp
   command_boundary.cpp
   command_deform.cpp
   command_global.cpp

@@ -1,0 +1,117 @@
+// bbplan manifolds CONFIG --out DIR: the RIKC solution space of a 3R-VSA on a particle-planar
+// compliance task in closed form (Sec. 4.2-4.3): the eight open self-motion manifolds and their
+// twist alignments over the task, the feasible self-motion paths of the task ends (S and T), every
+// coregular value with its compliance self-motion and singular configuration, and the feasible
+// surface sampled over (t, psi) (Figs. 4.10b-4.11b).
+#include <cstdio>
+#include <sstream>
+
+#include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
+#include "arms/planar_3r_vsa/sampled_solution_surface.hpp"
+#include "cli_common.hpp"
+#include "commands.hpp"
+
+namespace bb::app {
+
+namespace {
+
+nlohmann::json bound_json(const arms::RikcPathBound& b, const rikc::PlanarChain& chain) {
+  return {{"psi", b.psi},
+          {"saturated", b.coordinate < 0 ? "alignment" : chain.coordinate_name(b.coordinate)},
+          {"at_upper_limit", b.at_upper_limit}};
+}
+
+nlohmann::json end_paths_json(const arms::RikcSelfMotionManifolds& m, const rikc::TaskManipulationPath& task, double t,
+                              rikc::Criterion criterion) {
+  TaskVector x;
+  task.evaluate(t, x);
+  m.require_dexterous(Vector2(x[0], x[1]), t);
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : m.feasible_paths(x))
+    out.push_back({{"manifold", p.manifold},
+                   {"elbow", arms::to_string(p.elbow)},
+                   {"lower", bound_json(p.lower, m.chain())},
+                   {"upper", bound_json(p.upper, m.chain())},
+                   {"length", m.length(x, p, criterion)}});
+  return out;
+}
+
+}  // namespace
+
+int run_manifolds(const std::string& config_path, const std::string& out_dir, int times, int psi_samples) {
+  const io::Config config = io::load_config(config_path);
+  const auto& space = config.task->space();
+  if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
+    throw InvalidInput("manifolds: needs a particle_planar task with compliance (task.space: particle_planar and "
+                       "task.compliance), got a " + space.name() + " task");
+  const arms::RikcSelfMotionManifolds m(*config.chain);
+  const auto& task = *config.task;
+  const auto values = arms::rikc_coregular_values(m, task);
+  arms::SurfaceSamplingOptions sampling;
+  sampling.times = times;
+  sampling.psi_samples = psi_samples;
+  const auto surface = arms::sample_solution_surface(m, task, sampling);
+
+  nlohmann::json coregular = nlohmann::json::array();
+  int feasible = 0;
+  for (const auto& v : values) {
+    feasible += v.feasible ? 1 : 0;
+    coregular.push_back({{"t", v.t},
+                         {"elbow", arms::to_string(v.elbow)},
+                         {"alignment", arms::to_string(v.alignment)},
+                         {"tangency", v.tangency},
+                         {"slope", v.slope},
+                         {"psi", v.psi},
+                         {"manifold_below", v.manifold_below},
+                         {"manifold_above", v.manifold_above},
+                         {"aligned", {v.aligned_i + 1, v.aligned_j + 1}},
+                         {"independent", v.independent + 1},
+                         {"alpha", v.alpha},
+                         {"combined_compliance", v.combined_compliance},
+                         {"independent_compliance", v.independent_compliance},
+                         {"psi_c_range", {v.psi_c_min, v.psi_c_max}},
+                         {"psi_c_singular", v.psi_c_singular},
+                         {"singular_configuration", vector_json(v.singular)},
+                         {"singular_value_ratio", v.singular_value_ratio},
+                         {"feasible", v.feasible}});
+  }
+  std::ostringstream alignments;
+  alignments.precision(12);
+  alignments << "t,elbow,alignment,psi\n";
+  for (const double t : surface.times) {
+    TaskVector x;
+    task.evaluate(t, x);
+    for (const auto elbow : {arms::Elbow::kUp, arms::Elbow::kDown})
+      for (int c = 0; c < 4; ++c) {
+        const auto a = static_cast<arms::TwistAlignment>(c);
+        alignments << t << ',' << arms::to_string(elbow) << ',' << arms::to_string(a) << ','
+                   << wrap_angle(m.alignment_configuration(Vector2(x[0], x[1]), elbow, a).sum()) << '\n';
+      }
+  }
+  std::ostringstream csv;  // feasible samples only: the rest of the grid is infeasible
+  csv.precision(10);
+  csv << "t,elbow,psi,manifold,qc1,qc2,qc3\n";
+  for (size_t k = 0; k < surface.times.size(); ++k)
+    for (const auto elbow : {arms::Elbow::kUp, arms::Elbow::kDown})
+      for (size_t j = 0; j < surface.psi.size(); ++j) {
+        const size_t i = surface.index(static_cast<int>(k), elbow, static_cast<int>(j));
+        if (!surface.feasible[i]) continue;
+        const auto& qc = surface.compliances[i];
+        csv << surface.times[k] << ',' << arms::to_string(elbow) << ',' << surface.psi[j] << ',' << surface.manifold[i]
+            << ',' << qc[0] << ',' << qc[1] << ',' << qc[2] << '\n';
+      }
+  nlohmann::json summary{{"dexterous_radius", {m.dexterous_inner(), m.dexterous_outer()}},
+                         {"coregular_values", coregular},
+                         {"coregular_count", values.size()},
+                         {"feasible_singularities", feasible},
+                         {"start_paths", end_paths_json(m, task, 0.0, config.planner.criterion)},
+                         {"end_paths", end_paths_json(m, task, 1.0, config.planner.criterion)},
+                         {"surface", {{"times", times}, {"psi_samples", psi_samples}, {"intervals", surface.intervals.size()}}}};
+  add_provenance(summary, config, config_path);
+  write_outputs(out_dir, summary, {{"surface.csv", csv.str()}, {"alignments.csv", alignments.str()}});
+  std::fprintf(stderr, "bbplan: %zu coregular values (%d with a feasible singularity), surface %d x %d -> %s\n",
+               values.size(), feasible, times, psi_samples, out_dir.c_str());
+  return 0;
+}
+
+}  // namespace bb::app
