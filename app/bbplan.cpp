@@ -61,12 +61,13 @@ int main(int argc, char** argv) {
   surface->add_option("--samples", samples, "samples per self-motion path (default 64)");
   surface->add_option("--seeds", seeds, "random seeds per task time for finding paths (default 256)");
 
-  int m_times = 201, m_psi = 720;
+  int m_times = 201, m_psi = 720, m_class_times = 501;
   auto* manifolds = app.add_subcommand("manifolds", "the RIKC self-motion manifolds of a 3R-VSA task (Sec. 4.2-4.3): alignments, coregular values, the sampled surface");
   manifolds->add_option("config", config_path, "YAML config (a 3R chain with VSAs, a particle_planar compliance task)")->required();
   manifolds->add_option("--out", out_dir, "output folder for summary.json, surface.csv and alignments.csv")->required();
   manifolds->add_option("--times", m_times, "task times of the sampled surface (default 201)");
   manifolds->add_option("--psi", m_psi, "tip orientations per elbow of the sampled surface (default 720)");
+  manifolds->add_option("--class-times", m_class_times, "uniform slices of the sampled class count (default 501)");
 
   auto* boundary = app.add_subcommand("boundary", "feasible self-motion paths at one time and their boundary edges (Sec. 4.4)");
   boundary->add_option("config", config_path, "YAML config")->required();
@@ -159,7 +160,7 @@ int main(int argc, char** argv) {
       if (*sm) return bb::app::run_selfmotion(config_path, t, q_text, out_dir, max_arc_length);
       if (*connect) return bb::app::run_connect(config_path, from, to, via, out_dir);
       if (*surface) return bb::app::run_surface(config_path, out_dir, times, samples, seeds);
-      if (*manifolds) return bb::app::run_manifolds(config_path, out_dir, m_times, m_psi);
+      if (*manifolds) return bb::app::run_manifolds(config_path, out_dir, m_times, m_psi, m_class_times);
       if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
       if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir, budget);
       if (*rm) return bb::app::run_roadmap(config_path, out_dir, budget);

@@ -8,6 +8,7 @@
 
 #include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
 #include "arms/planar_3r_vsa/sampled_solution_surface.hpp"
+#include "arms/planar_3r_vsa/surface_classes.hpp"
 #include "cli_common.hpp"
 #include "commands.hpp"
 
@@ -27,18 +28,22 @@ nlohmann::json end_paths_json(const arms::RikcSelfMotionManifolds& m, const rikc
   task.evaluate(t, x);
   m.require_dexterous(Vector2(x[0], x[1]), t);
   nlohmann::json out = nlohmann::json::array();
-  for (const auto& p : m.feasible_paths(x))
+  for (const auto& p : m.feasible_paths(x)) {
+    JointVector middle;  // a configuration inside the path, e.g. for a config's `start`
+    (void)m.configuration(x, p.elbow, 0.5 * (p.lower.psi + p.upper.psi), middle);
     out.push_back({{"manifold", p.manifold},
                    {"elbow", arms::to_string(p.elbow)},
                    {"lower", bound_json(p.lower, m.chain())},
                    {"upper", bound_json(p.upper, m.chain())},
-                   {"length", m.length(x, p, criterion)}});
+                   {"length", m.length(x, p, criterion)},
+                   {"middle", vector_json(middle)}});
+  }
   return out;
 }
 
 }  // namespace
 
-int run_manifolds(const std::string& config_path, const std::string& out_dir, int times, int psi_samples) {
+int run_manifolds(const std::string& config_path, const std::string& out_dir, int times, int psi_samples, int class_times) {
   const io::Config config = io::load_config(config_path);
   const auto& space = config.task->space();
   if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
@@ -100,7 +105,63 @@ int run_manifolds(const std::string& config_path, const std::string& out_dir, in
         csv << surface.times[k] << ',' << arms::to_string(elbow) << ',' << surface.psi[j] << ',' << surface.manifold[i]
             << ',' << qc[0] << ',' << qc[1] << ',' << qc[2] << '\n';
       }
-  nlohmann::json summary{{"dexterous_radius", {m.dexterous_inner(), m.dexterous_outer()}},
+  arms::SurfaceClassOptions class_options;
+  class_options.times = class_times;
+  const auto classes = arms::surface_classes(m, task, values, class_options);
+  // the same count on a grid twice as fine in t and sigma: the count is trusted where they agree
+  arms::SurfaceClassOptions fine_options = class_options;
+  fine_options.times = 2 * class_options.times + 1;
+  fine_options.sigma_uniform = 2 * class_options.sigma_uniform;
+  const auto fine = arms::surface_classes(m, task, values, fine_options);
+  const bool converged = fine.total_by_elbow == classes.total_by_elbow && fine.cyclic_by_elbow == classes.cyclic_by_elbow;
+  const bool cyclic_task = task.cycle_gap() < 1e-9;
+  nlohmann::json crossings = nlohmann::json::array();
+  for (const auto& c : classes.crossings)
+    crossings.push_back({{"t", values[static_cast<size_t>(c.coregular)].t},
+                         {"elbow", arms::to_string(values[static_cast<size_t>(c.coregular)].elbow)},
+                         {"branch", c.upper ? "above" : "below"},
+                         {"psi_c", c.psi_c},
+                         {"before", c.from >= 0},
+                         {"after", c.to >= 0}});
+  nlohmann::json sampled{{"slices", classes.slices},
+                         {"runs", classes.runs},
+                         {"routes", classes.total},
+                         {"routes_elbow_up", classes.total_by_elbow[0]},
+                         {"routes_elbow_down", classes.total_by_elbow[1]},
+                         {"alignment_crossings", crossings},
+                         {"from_start", [&] {
+                            nlohmann::json rows = nlohmann::json::array();
+                            for (size_t i = 0; i < classes.starts.size(); ++i) {
+                              const auto& st = classes.starts[i];
+                              nlohmann::json to = nlohmann::json::array();
+                              for (size_t e = 0; e < classes.ends.size(); ++e)
+                                if (classes.routes[i][e] > 0.0)
+                                  to.push_back({{"manifold", classes.ends[e].manifold},
+                                                {"sigma", {classes.ends[e].sigma_lower, classes.ends[e].sigma_upper}},
+                                                {"routes", classes.routes[i][e]}});
+                              rows.push_back({{"elbow", arms::to_string(st.elbow)},
+                                              {"manifold", st.manifold},
+                                              {"sigma", {st.sigma_lower, st.sigma_upper}},
+                                              {"to", to}});
+                            }
+                            return rows;
+                          }()},
+                         {"unresolved_crossings", classes.unresolved},
+                         {"finer_grid", {{"times", fine_options.times},
+                                         {"sigma_uniform", fine_options.sigma_uniform},
+                                         {"routes_elbow_up", fine.total_by_elbow[0]},
+                                         {"routes_elbow_down", fine.total_by_elbow[1]},
+                                         {"cyclic_elbow_up", fine.cyclic_by_elbow[0]},
+                                         {"cyclic_elbow_down", fine.cyclic_by_elbow[1]}}},
+                         {"converged", converged},
+                         {"refined_to_limit", classes.refined_to_limit}};
+  if (cyclic_task) {
+    sampled["cyclic_routes"] = classes.cyclic;
+    sampled["cyclic_routes_elbow_up"] = classes.cyclic_by_elbow[0];
+    sampled["cyclic_routes_elbow_down"] = classes.cyclic_by_elbow[1];
+  }
+  nlohmann::json summary{{"sampled_classes", sampled},
+                         {"dexterous_radius", {m.dexterous_inner(), m.dexterous_outer()}},
                          {"coregular_values", coregular},
                          {"coregular_count", values.size()},
                          {"feasible_singularities", feasible},
@@ -109,8 +170,13 @@ int run_manifolds(const std::string& config_path, const std::string& out_dir, in
                          {"surface", {{"times", times}, {"psi_samples", psi_samples}, {"intervals", surface.intervals.size()}}}};
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"surface.csv", csv.str()}, {"alignments.csv", alignments.str()}});
-  std::fprintf(stderr, "bbplan: %zu coregular values (%d with a feasible singularity), surface %d x %d -> %s\n",
-               values.size(), feasible, times, psi_samples, out_dir.c_str());
+  std::fprintf(stderr, "bbplan: %zu coregular values (%d with a feasible singularity); the sampled surface's classes: %.0f routes "
+               "(elbow up %.0f, down %.0f)%s -> %s\n", values.size(), feasible, classes.total,
+               classes.total_by_elbow[0], classes.total_by_elbow[1],
+               classes.unresolved      ? ", some alignment crossings unresolved (sample finer)"
+               : !converged            ? ", NOT the count of a grid twice as fine (sample finer: --class-times)"
+                                       : ", the same on a grid twice as fine",
+               out_dir.c_str());
   return 0;
 }
 

@@ -13,7 +13,7 @@ int run_selfmotion(const std::string& config_path, double t, const std::string& 
 int run_connect(const std::string& config_path, const std::string& from, const std::string& to,
                 const std::optional<std::string>& via, const std::string& out_dir);
 int run_surface(const std::string& config_path, const std::string& out_dir, int times, int samples, int seeds);
-int run_manifolds(const std::string& config_path, const std::string& out_dir, int times, int psi_samples);
+int run_manifolds(const std::string& config_path, const std::string& out_dir, int times, int psi_samples, int class_times);
 int run_deform(const std::string& config_path, const std::string& initial_path, const std::string& out_dir,
                std::optional<double> time_budget);
 int run_boundary(const std::string& config_path, const std::string& out_dir, std::optional<double> t, int seeds);

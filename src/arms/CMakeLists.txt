@@ -4,6 +4,7 @@ add_library(bbplan_arms
   planar_3r_vsa/rikc_self_motion_manifolds.cpp
   planar_3r_vsa/rikc_coregular_values.cpp
   planar_3r_vsa/sampled_solution_surface.cpp
+  planar_3r_vsa/surface_classes.cpp
   arm_factory.cpp
 )
 add_library(bbplan::arms ALIAS bbplan_arms)

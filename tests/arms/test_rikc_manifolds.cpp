@@ -17,6 +17,7 @@
 
 #include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
 #include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
+#include "arms/planar_3r_vsa/surface_classes.hpp"
 #include "io/config.hpp"
 #include "rikc/forward_map.hpp"
 #include "selfmotion/manifold_search.hpp"
@@ -60,6 +61,23 @@ io::Config random_task(std::mt19937& rng, bool spline) {
   y << "  compliance: {type: eigen, lambda2: " << 0.05 + 0.1 * u(rng) << ", aspect_ratio: " << gamma
     << ", angle: {linear: [" << a0 << ", " << a0 + 2 * kPi * (u(rng) - 0.5) * 4 << "]}}\n";
   return io::parse_config(YAML::Load(y.str()), "random task");
+}
+
+// The crank family of Sec. 4.6 (the crank variants): a circle of radius 0.08-0.25 about a
+// centre 0.3-0.65 from the base, gamma log-uniform in [1, 20], the small compliance tangential.
+io::Config random_crank(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double d = 0.3 + 0.35 * u(rng), a = 2 * kPi * u(rng);
+  const double radius = std::min(0.08 + 0.17 * u(rng), 0.95 * std::min(d - 0.14, 0.78 - d));
+  const double gamma = std::exp(std::log(20.0) * u(rng));
+  std::ostringstream y;
+  y.precision(12);
+  y << "robot: {links: [0.46, 0.43, 0.11], vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}}\n"
+    << "task:\n  space: particle_planar\n  motion: {type: circle, center: [" << d * std::cos(a) << ", " << d * std::sin(a)
+    << "], radius: " << radius << ", phase: " << a << "}\n"
+    << "  compliance: {type: eigen, lambda2: 0.1, aspect_ratio: " << gamma << ", angle: {linear: [" << a + kPi / 2 << ", "
+    << a + 5 * kPi / 2 << "]}}\n";
+  return io::parse_config(YAML::Load(y.str()), "random crank");
 }
 
 TaskVector task_point(const io::Config& c, double t) {
@@ -298,6 +316,21 @@ void expect_coregular_values_hold(const io::Config& c, const std::vector<RikcCor
       EXPECT_GT(off.tail<3>().cwiseAbs().maxCoeff(), 100.0 * scale);
     }
     EXPECT_NE(v.manifold_below, v.manifold_above);
+    // paths through the apex with psi - psi*(t) = u (t - t*): u > 0 rises (below before, above
+    // after) and reaches psi_c above the singularity iff upper_branch_rises; u < 0 the other side
+    if (!v.tangency && v.t > 1e-3 && v.t < 1.0 - 1e-3) {
+      for (const double u : {2.0, 0.5, -0.5, -2.0}) {
+        for (const double tau : {-1e-7, 1e-7}) {
+          const TaskVector xs = task_point(c, v.t + tau);
+          const double psi_a = m.alignment_configuration(xs.head<2>(), v.elbow, v.alignment).sum();
+          JointVector q;
+          ASSERT_TRUE(m.configuration(xs, v.elbow, psi_a + u * tau, q));
+          const double psi_c = q[3 + v.aligned_i] / v.combined_compliance;
+          EXPECT_EQ(psi_c > v.psi_c_singular, (u > 0.0) == v.upper_branch_rises) << "u " << u << " tau " << tau;
+          EXPECT_EQ(m.manifold_id(xs.head<2>(), v.elbow, psi_a + u * tau), (u * tau > 0.0) ? v.manifold_above : v.manifold_below);
+        }
+      }
+    }
     EXPECT_EQ(v.feasible, v.psi_c_min < v.psi_c_singular && v.psi_c_singular < v.psi_c_max && m.within_limits(v.singular));
   }
 }
@@ -345,6 +378,68 @@ TEST(RikcCoregularValues, EveryRootOfRandomTasksIsASingularity) {
   }
   EXPECT_GE(tasks, 4);
   EXPECT_GT(roots, 4);
+}
+
+}  // namespace
+}  // namespace bb::arms
+
+namespace bb::arms {
+namespace {
+
+SurfaceClasses crank_classes(const io::Config& c, int times, int sigma_uniform = 400) {
+  const RikcSelfMotionManifolds m(*c.chain);
+  SurfaceClassOptions o;
+  o.times = times;
+  o.sigma_uniform = sigma_uniform;
+  return surface_classes(m, *c.task, rikc_coregular_values(m, *c.task), o);
+}
+
+// Sec. 4.6, Table 4.1: the elbow-up crank with gamma = 2 has 9 routes, 5 of them cyclic. The
+// thesis gives 120 routes and 30 cyclic for gamma = 10; the sampled surface has 60 and 30 per
+// elbow (120 over both): docs/reproduction.md, "Chapter 4".
+TEST(SurfaceClasses, TheCranksRoutesAreTheThesissOnBothElbows) {
+  const auto two = crank_classes(crank(2.0), 201);
+  EXPECT_EQ(two.unresolved, 0);
+  EXPECT_EQ(two.total_by_elbow[0], 9.0);
+  EXPECT_EQ(two.cyclic_by_elbow[0], 5.0);
+  EXPECT_EQ(two.total_by_elbow[1], 9.0);  // the mirror image, elbow down
+  EXPECT_EQ(two.cyclic_by_elbow[1], 5.0);
+  const auto ten = crank_classes(crank(10.0), 201);
+  EXPECT_EQ(ten.unresolved, 0);
+  EXPECT_EQ(ten.total_by_elbow[0], 60.0);
+  EXPECT_EQ(ten.cyclic_by_elbow[0], 30.0);
+  EXPECT_EQ(ten.total_by_elbow[1], 60.0);
+  EXPECT_EQ(ten.cyclic_by_elbow[1], 30.0);
+  // every crossing of an alignment is one of a feasible part of a q(psi_c) branch, resolved
+  EXPECT_FALSE(ten.crossings.empty());
+  for (const auto& x : ten.crossings) {
+    EXPECT_GE(x.from, 0);
+    EXPECT_GE(x.to, 0);
+  }
+}
+
+// The count does not depend on the grid: random crank variants (gamma log-uniform in [1, 20]),
+// counted at two resolutions in t and sigma.
+TEST(SurfaceClasses, TheCountOfRandomCranksDoesNotDependOnTheGrid) {
+  std::mt19937 rng(5);
+  int counted = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const auto c = random_crank(rng);
+    if (trial == 0) continue;  // the draw of 21,000 slices: too slow for the suite
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    // (150 uniform sigma samples are too few here: 55 routes per elbow, a thin band missed)
+    const auto coarse = crank_classes(c, 201, 200);
+    const auto fine = crank_classes(c, 403, 400);
+    EXPECT_EQ(coarse.unresolved, 0);
+    EXPECT_EQ(fine.unresolved, 0);
+    EXPECT_EQ(coarse.total_by_elbow, fine.total_by_elbow);
+    EXPECT_EQ(coarse.cyclic_by_elbow, fine.cyclic_by_elbow);
+    EXPECT_GT(fine.total, 0.0);
+    std::printf("random crank %d: %.0f + %.0f routes, %.0f + %.0f cyclic, %d slices\n", trial, fine.total_by_elbow[0],
+                fine.total_by_elbow[1], fine.cyclic_by_elbow[0], fine.cyclic_by_elbow[1], fine.slices);
+    ++counted;
+  }
+  EXPECT_EQ(counted, 2);
 }
 
 }  // namespace

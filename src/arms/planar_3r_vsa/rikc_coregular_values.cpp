@@ -15,6 +15,7 @@ namespace {
 constexpr double kTimeTolerance = 1e-14;  // a coregular time located to this
 constexpr double kSlopeStep = 1e-6;        // central difference of (4.8) in t
 constexpr double kLimitStep = 1e-5;        // psi* +- this approximates the singularity (Sec. 4.3.4)
+constexpr double kCrossingStep = 1e-6;     // the crossing direction from a path this far past t*
 
 struct Aligned {
   int i, j, k;  // t_j = alpha t_i; joint k independent
@@ -115,6 +116,14 @@ void analyse(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulat
   v.singular_value_ratio = value;
   v.singular = compliance_self_motion(v, psi_c);
   v.feasible = v.psi_c_min < psi_c && psi_c < v.psi_c_max && manifolds.within_limits(v.singular);
+  // the path psi = psi*(t) + (t - t*) (u = 1) a step from t*
+  const double tau = v.t < 1.0 - kCrossingStep ? kCrossingStep : -kCrossingStep;
+  TaskVector x_after;
+  task.evaluate(v.t + tau, x_after);
+  const double psi_after = manifolds.alignment_configuration(Vector2(x_after[0], x_after[1]), v.elbow, v.alignment).sum();
+  JointVector crossing;
+  if (manifolds.configuration(x_after, v.elbow, psi_after + tau, crossing))
+    v.upper_branch_rises = crossing[ci] / qcc > psi_c;  // u = 1 on either side of t*
 }
 
 }  // namespace

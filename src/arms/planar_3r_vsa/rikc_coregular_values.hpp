@@ -42,6 +42,12 @@ struct RikcCoregularValue {
   /// A feasible singularity: psi_c_min < psi_c_singular < psi_c_max and q_ck within its limits.
   /// Otherwise the bifurcation happens at a joint limit before or after t (Sec. 4.3.4).
   bool feasible = false;
+  /// Which way a joint path crosses the alignment through q(psi_c) (Fig. 4.5): through psi_c above
+  /// the singularity from manifold_below (before t) to manifold_above (after t) when true, the
+  /// other way when false; through psi_c below it, the opposite. A t-monotone path through the
+  /// apex (t, psi*) with psi - psi*(t) = u (t - t*) reaches q(psi_c) at a psi_c that is monotone in
+  /// 1 / u, psi_c_singular at u = +-infinity (the kinematic self-motion at t).
+  bool upper_branch_rises = true;
 };
 
 /// The configuration q(psi_c) of the compliance self-motion of a coregular value (4.9)-(4.10).
