@@ -45,10 +45,20 @@ nlohmann::json end_paths_json(const arms::RikcSelfMotionManifolds& m, const rikc
 
 int run_manifolds(const std::string& config_path, const std::string& out_dir, int times, int psi_samples, int class_times) {
   const io::Config config = io::load_config(config_path);
+  const auto range = [](const char* flag, int value, int lo, int hi) {
+    if (value < lo || value > hi)
+      throw InvalidInput(std::string(flag) + ": expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                         std::to_string(value));
+  };
+  range("--times", times, 2, 100000);
+  range("--psi", psi_samples, 8, 100000);
+  range("--class-times", class_times, 2, 100000);
+  if (2.0 * times * psi_samples > 2e7)
+    throw InvalidInput("--times x --psi: expected at most 10^7 samples per elbow, got " + std::to_string(static_cast<long long>(times) * psi_samples));
   const auto& space = config.task->space();
   if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
     throw InvalidInput("manifolds: needs a particle_planar task with compliance (task.space: particle_planar and "
-                       "task.compliance), got a " + space.name() + " task");
+                       "task.compliance), got a " + space.name() + " task" + (space.compliance ? "" : " without compliance"));
   const arms::RikcSelfMotionManifolds m(*config.chain);
   const auto& task = *config.task;
   const auto values = arms::rikc_coregular_values(m, task);
