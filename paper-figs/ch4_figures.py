@@ -5,7 +5,9 @@ usage: ch4_figures.py RESULTS_DIR FIGURES_DIR
 
 RESULTS_DIR holds `crank_gamma2_surface/surface.csv` (bbplan surface); each feasible self-motion
 path is drawn over (t, tip orientation), the kinematic self-motion parameter of the 3R-VSA
-(Sec. 4.2.2). Needs numpy and matplotlib.
+(Sec. 4.2.2). From `crank_gamma{2,10}_manifolds/` (bbplan manifolds) Figs. 4.10b and 4.11b: the
+closed-form surface, its alignments and coregular values, and the deformed cycle of
+`crank_gamma2_deformed/`. Needs numpy and matplotlib.
 """
 import csv
 import os
@@ -49,7 +51,88 @@ def main(results, figures):
     print(out)
 
 
+def rikc_solution_space(results, figures, name, gamma, figure, deformed=None):
+    """Figs. 4.10b / 4.11b: the sampled feasible surface over (t, psi), elbow up and down, coloured
+    RGB = phi_c / phi_c,max, white where infeasible; the twist alignments dashed; the coregular
+    values: a filled circle at a feasible singularity, a triangle where only q(psi_c) is feasible,
+    an open circle where neither is; a locally optimal cycle where one was computed."""
+    folder = os.path.join(results, name)
+    path = os.path.join(folder, "surface.csv")
+    if not os.path.exists(path):
+        sys.exit(f"ch4_figures: {path} is missing: run scripts/reproduce first")
+    with open(os.path.join(folder, "summary.json")) as f:
+        import json
+
+        s = json.load(f)
+    times, n_psi = s["surface"]["times"], s["surface"]["psi_samples"]
+    c0, xi = 0.001, 5.86
+    phi_max = np.pi / 2
+    images = {e: np.ones((n_psi, times, 3)) for e in ("up", "down")}
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            k = int(round(float(r["t"]) * (times - 1)))
+            j = int(np.floor((float(r["psi"]) + np.pi) / (2 * np.pi) * n_psi)) % n_psi
+            qc = np.array([float(r[f"qc{i}"]) for i in (1, 2, 3)])
+            images[r["elbow"]][j, k] = np.clip(np.log(qc / c0) / xi / phi_max, 0.0, 1.0)
+    align = {}
+    with open(os.path.join(folder, "alignments.csv")) as f:
+        for r in csv.DictReader(f):
+            align.setdefault((r["elbow"], r["alignment"]), []).append((float(r["t"]), float(r["psi"])))
+    fig, axes = plt.subplots(1, 2, figsize=(13, 5), sharey=True)
+    for ax, elbow in zip(axes, ("up", "down")):
+        ax.imshow(images[elbow], origin="lower", aspect="auto", extent=(0, 1, -np.pi, np.pi), interpolation="nearest")
+        for (e, a), pts in align.items():
+            if e != elbow:
+                continue
+            pts = np.array(pts)
+            psi = pts[:, 1]
+            jumps = np.where(np.abs(np.diff(psi)) > np.pi)[0] + 1  # wrapped at +-pi
+            for seg_t, seg_p in zip(np.split(pts[:, 0], jumps), np.split(psi, jumps)):
+                ax.plot(seg_t, seg_p, "k--", lw=0.8)
+            ax.annotate(a, (pts[len(pts) // 2, 0], pts[len(pts) // 2, 1]), fontsize=8)
+        for v in s["coregular_values"]:
+            if v["elbow"] != elbow:
+                continue
+            psi = (v["psi"] + np.pi) % (2 * np.pi) - np.pi
+            lo, hi = v["psi_c_range"]
+            if v["feasible"]:
+                ax.plot(v["t"], psi, "ko", ms=6)
+            elif lo < hi:
+                ax.plot(v["t"], psi, "k^", ms=6)
+            else:
+                ax.plot(v["t"], psi, "o", mfc="none", mec="k", ms=6)
+        if deformed and os.path.exists(os.path.join(results, deformed, "path.csv")):
+            with open(os.path.join(results, deformed, "path.csv")) as f:
+                rows = list(csv.DictReader(f))
+            with open(os.path.join(results, deformed, "summary.json")) as f:
+                cost = json.load(f)["cost"]
+            q2 = np.array([float(r["qp2"]) for r in rows])
+            if (elbow == "up") == (np.median(np.sin(q2)) < 0):
+                t = np.array([float(r["t"]) for r in rows])
+                psi = np.array([float(r["qp1"]) + float(r["qp2"]) + float(r["qp3"]) for r in rows])
+                psi = (psi + np.pi) % (2 * np.pi) - np.pi
+                jumps = np.where(np.abs(np.diff(psi)) > np.pi)[0] + 1
+                for seg_t, seg_p in zip(np.split(t, jumps), np.split(psi, jumps)):
+                    ax.plot(seg_t, seg_p, "k-", lw=2.5)
+                ax.annotate(f"{cost:.4f}", (t[len(t) // 2], psi[len(psi) // 2]), fontsize=10, weight="bold",
+                            xytext=(5, 5), textcoords="offset points")
+        c = s["sampled_classes"]
+        ax.set_title(f"elbow {elbow}: {c[f'routes_elbow_{elbow}']:.0f} classes, "
+                     f"{c.get(f'cyclic_routes_elbow_{elbow}', 0):.0f} cyclic")
+        ax.set_xlabel("t")
+    axes[0].set_ylabel("tip orientation psi = qp1 + qp2 + qp3 (rad)")
+    fig.suptitle(f"Fig. {figure}b: crank, gamma = {gamma}: feasible RIKC surface, RGB = phi_c / phi_c,max "
+                 "(black dots: feasible singularities, triangles: feasible q(psi_c) only)")
+    fig.tight_layout()
+    os.makedirs(figures, exist_ok=True)
+    out = os.path.join(figures, f"fig{figure.replace('.', '_')}b_crank_gamma{gamma}_rikc_surface.png")
+    fig.savefig(out, dpi=120)
+    print(out)
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2])
+    rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10", "crank_gamma2_deformed")
+    rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11")
