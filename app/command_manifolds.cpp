@@ -4,9 +4,11 @@
 // coregular value with its compliance self-motion and singular configuration, and the feasible
 // surface sampled over (t, psi) (Figs. 4.10b-4.11b).
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
+#include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
 #include "arms/planar_3r_vsa/sampled_solution_surface.hpp"
 #include "arms/planar_3r_vsa/surface_classes.hpp"
 #include "cli_common.hpp"
@@ -170,7 +172,53 @@ int run_manifolds(const std::string& config_path, const std::string& out_dir, in
     sampled["cyclic_routes_elbow_up"] = classes.cyclic_by_elbow[0];
     sampled["cyclic_routes_elbow_down"] = classes.cyclic_by_elbow[1];
   }
-  nlohmann::json summary{{"sampled_classes", sampled},
+  // Sec. 4.4: boundary edges from S, T and C, their ends, and the grid's events beside them
+  feasible::BoundaryEdgeOptions edge_options;
+  edge_options.planner = config.planner;
+  const auto limits = arms::rikc_joint_limit_bifurcations(m, task, values, edge_options);
+  const auto points_json = [&](const std::vector<arms::RikcLimitPoint>& points) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& p : points)
+      a.push_back({{"t", p.t},
+                   {"elbow", arms::to_string(p.elbow)},
+                   {"manifold", p.manifold},
+                   {"end", feasible::to_string(p.end)},
+                   {"edges", p.edges.size()},
+                   {"configuration", vector_json(p.q)}});
+    return a;
+  };
+  std::map<std::string, int> ends;
+  for (const auto& e : limits.edges) ++ends[feasible::to_string(e.result.end)];
+  nlohmann::json grid_events = nlohmann::json::array();
+  for (const auto& e : classes.events)
+    grid_events.push_back({{"t", e.t}, {"elbow", arms::to_string(e.elbow)}, {"manifold", e.manifold},
+                           {"runs", {e.runs_before, e.runs_after}}});
+  nlohmann::json edge_list = nlohmann::json::array();
+  for (const auto& e : limits.edges) {
+    const char* set = e.start.set == arms::BoundaryEdgeStart::Set::kStart      ? "S"
+                      : e.start.set == arms::BoundaryEdgeStart::Set::kTerminal ? "T"
+                                                                               : "C";
+    edge_list.push_back({{"from", set},
+                         {"t", e.start.t},
+                         {"on", e.start.compliance_self_motion ? "q(psi_c)" : "q(psi)"},
+                         {"manifold", e.start.manifold},
+                         {"elbow", arms::to_string(e.start.elbow)},
+                         {"saturated", config.chain->coordinate_name(e.start.coordinate)},
+                         {"upper", e.start.upper},
+                         {"forward", e.forward},
+                         {"end", feasible::to_string(e.result.end)},
+                         {"t_end", e.result.t_end},
+                         {"message", e.result.edge.message}});
+  }
+  nlohmann::json joint_limits{{"boundary_edges", limits.edges.size()},
+                              {"skipped_starts", limits.skipped_starts},
+                              {"edges", edge_list},
+                              {"edge_ends", ends},
+                              {"bifurcations", points_json(limits.bifurcations)},
+                              {"terminations", points_json(limits.terminations)},
+                              {"sampled_surface_events", grid_events}};
+  nlohmann::json summary{{"joint_limits", joint_limits},
+                         {"sampled_classes", sampled},
                          {"dexterous_radius", {m.dexterous_inner(), m.dexterous_outer()}},
                          {"coregular_values", coregular},
                          {"coregular_count", values.size()},

@@ -5,8 +5,9 @@ add_library(bbplan_arms
   planar_3r_vsa/rikc_coregular_values.cpp
   planar_3r_vsa/sampled_solution_surface.cpp
   planar_3r_vsa/surface_classes.cpp
+  planar_3r_vsa/rikc_joint_limit_bifurcations.cpp
   arm_factory.cpp
 )
 add_library(bbplan::arms ALIAS bbplan_arms)
-target_link_libraries(bbplan_arms PUBLIC bbplan::roadmap PRIVATE bbplan_warnings)
+target_link_libraries(bbplan_arms PUBLIC bbplan::roadmap bbplan::feasible PRIVATE bbplan_warnings)
 set_target_properties(bbplan_arms PROPERTIES EXPORT_NAME arms)

@@ -80,8 +80,13 @@ BoundaryEdgeResult plan_boundary_edge(const rikc::PlanarChain& chain, const rikc
   // A tangency: release the coordinate shortly before the end and see whether a path continues.
   const double direction = forward ? 1.0 : -1.0;
   const PathSample* from = &out.edge.samples.front();
+  const auto within = [&](const JointVector& q) {
+    for (int i = 0; i < n; ++i)
+      if (q[i] < chain.lower_limit(i) - options.limit_tolerance || q[i] > chain.upper_limit(i) + options.limit_tolerance) return false;
+    return true;
+  };
   for (const auto& s : out.edge.samples)
-    if (direction * (out.t_end - s.t) >= options.release_backoff) from = &s;
+    if (direction * (out.t_end - s.t) >= options.release_backoff && within(s.q)) from = &s;
   InstantaneousOptions released = options.planner;
   released.t_start = from->t;
   released.t_stop = std::clamp(out.t_end + direction * options.release_probe, 0.0, 1.0);

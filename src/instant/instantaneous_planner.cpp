@@ -85,6 +85,14 @@ InstantaneousPlanner::InstantaneousPlanner(const rikc::PlanarChain& chain, const
   zero_.setZero(n);
 }
 
+bool InstantaneousPlanner::compliances_positive(const JointVector& q) const {
+  if (!chain_.has_vsa()) return true;
+  const int np = chain_.kinematic_joints();
+  for (int i = np; i < 2 * np; ++i)
+    if (!(q[i] > 0.0)) return false;
+  return true;
+}
+
 SnsResult InstantaneousPlanner::admissible_velocity(double t, const JointVector& q, double h, JointVector& qdot) {
   const int n = chain_.joint_coordinates();
   rikc::forward_map(chain_, task_.space(), q, x_, &J_);
@@ -115,6 +123,7 @@ SnsResult InstantaneousPlanner::admissible_velocity(double t, const JointVector&
 // u = dq/dtau with the saturated coordinates at `fixed`; false when rank(J S) < m.
 bool InstantaneousPlanner::velocity(double t, const JointVector& q, CoordinateMask saturated, const JointVector& fixed,
                                     JointVector& u, double& cost_rate) {
+  if (!compliances_positive(q)) return false;  // a trial point past q_c = 0: no actuator map there
   rikc::forward_map(chain_, task_.space(), q, x_, &J_);
   rikc::weighting_matrix(chain_, options_.criterion, q, W_);
   task_.evaluate(t, xt_, &xdot_);
@@ -131,6 +140,7 @@ bool InstantaneousPlanner::correct(double t, JointVector& q, CoordinateMask satu
   for (int it = 0; it <= options_.max_newton_iterations; ++it) {
     rikc::forward_map(chain_, space, q, x_, &J_);
     rikc::task_difference(space, x_, xt_, e_);
+    if (!compliances_positive(q)) return false;  // a Newton iterate past q_c = 0: no actuator map there
     if (e_.lpNorm<Eigen::Infinity>() <= options_.newton_tolerance) return true;
     if (it == options_.max_newton_iterations) break;
     rikc::weighting_matrix(chain_, options_.criterion, q, W_);

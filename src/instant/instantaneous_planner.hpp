@@ -105,6 +105,7 @@ class InstantaneousPlanner {
   struct Velocity;
   bool velocity(double t, const JointVector& q, CoordinateMask saturated, const JointVector& fixed, JointVector& u,
                 double& cost_rate);
+  [[nodiscard]] bool compliances_positive(const JointVector& q) const;
   bool correct(double t, JointVector& q, CoordinateMask saturated);
   double task_error(double t, const JointVector& q);
   double condition(const JointVector& q);

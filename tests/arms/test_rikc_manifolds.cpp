@@ -18,6 +18,7 @@
 #include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
 #include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
 #include "arms/planar_3r_vsa/surface_classes.hpp"
+#include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
 #include "io/config.hpp"
 #include "rikc/forward_map.hpp"
 #include "selfmotion/manifold_search.hpp"
@@ -331,7 +332,26 @@ void expect_coregular_values_hold(const io::Config& c, const std::vector<RikcCor
         }
       }
     }
-    EXPECT_EQ(v.feasible, v.psi_c_min < v.psi_c_singular && v.psi_c_singular < v.psi_c_max && m.within_limits(v.singular));
+    // (4.11)-(4.13): at psi_c_min and psi_c_max an aligned compliance sits on a limit, in between
+    // both lie within them (when the range is not empty)
+    if (v.psi_c_min < v.psi_c_max) {
+      const auto& chain = *c.chain;
+      for (const double s : {v.psi_c_min, v.psi_c_max}) {
+        const JointVector q = compliance_self_motion(v, s);
+        bool on_limit = false;
+        for (const int k : {3 + v.aligned_i, 3 + v.aligned_j}) {
+          EXPECT_GE(q[k], chain.lower_limit(k) * (1 - 1e-12));
+          EXPECT_LE(q[k], chain.upper_limit(k) * (1 + 1e-12));
+          on_limit = on_limit || std::abs(q[k] - chain.lower_limit(k)) < 1e-12 || std::abs(q[k] - chain.upper_limit(k)) < 1e-9;
+        }
+        EXPECT_TRUE(on_limit) << "psi_c " << s;
+      }
+      const JointVector mid = compliance_self_motion(v, 0.5 * (v.psi_c_min + v.psi_c_max));
+      for (const int k : {3 + v.aligned_i, 3 + v.aligned_j}) {
+        EXPECT_GT(mid[k], chain.lower_limit(k));
+        EXPECT_LT(mid[k], chain.upper_limit(k));
+      }
+    }
   }
 }
 
@@ -397,7 +417,7 @@ SurfaceClasses crank_classes(const io::Config& c, int times, int sigma_uniform =
 // Sec. 4.6, Table 4.1: the elbow-up crank with gamma = 2 has 9 routes, 5 of them cyclic. The
 // thesis gives 120 routes and 30 cyclic for gamma = 10; the sampled surface has 60 and 30 per
 // elbow (120 over both): docs/reproduction.md, "Chapter 4".
-TEST(SurfaceClasses, TheCranksRoutesAreTheThesissOnBothElbows) {
+TEST(SurfaceClasses, TheCranksClassesPerElbowAreTable41sForGamma2) {
   const auto two = crank_classes(crank(2.0), 201);
   EXPECT_EQ(two.unresolved, 0);
   EXPECT_EQ(two.total_by_elbow[0], 9.0);
@@ -440,6 +460,48 @@ TEST(SurfaceClasses, TheCountOfRandomCranksDoesNotDependOnTheGrid) {
     ++counted;
   }
   EXPECT_EQ(counted, 2);
+}
+
+}  // namespace
+}  // namespace bb::arms
+
+namespace bb::arms {
+namespace {
+
+// Sec. 4.4 against the sampled surface: the joint-limit bifurcations the boundary edges from S, T
+// and C end at are exactly the points where the grid's runs split or merge (same manifold, t to
+// 1e-5), on both cranks: 2 for gamma = 2, both next to an apex; 20 for gamma = 10, 8 of them away
+// from every coregular value.
+TEST(JointLimitBifurcations, TheBoundaryEdgesFindTheSplitsAndMergesOfTheSampledSurface) {
+  for (const double gamma : {2.0, 10.0}) {
+    SCOPED_TRACE("gamma " + std::to_string(gamma));
+    const auto c = crank(gamma);
+    const RikcSelfMotionManifolds m(*c.chain);
+    const auto values = rikc_coregular_values(m, *c.task);
+    SurfaceClassOptions o;
+    o.times = 201;
+    const auto grid = surface_classes(m, *c.task, values, o);
+    feasible::BoundaryEdgeOptions edge_options;
+    edge_options.planner = c.planner;
+    const auto limits = rikc_joint_limit_bifurcations(m, *c.task, values, edge_options);
+    std::vector<std::pair<double, int>> from_edges, from_grid;
+    for (const auto& p : limits.bifurcations) from_edges.emplace_back(p.t, p.manifold);
+    for (const auto& e : grid.events)
+      if (std::abs(e.runs_before - e.runs_after) == 1 && std::min(e.runs_before, e.runs_after) >= 1) from_grid.emplace_back(e.t, e.manifold);
+    const auto covered = [](const std::vector<std::pair<double, int>>& a, const std::pair<double, int>& x) {
+      return std::any_of(a.begin(), a.end(), [&](const auto& y) { return y.second == x.second && std::abs(y.first - x.first) < 1e-5; });
+    };
+    for (const auto& x : from_edges) EXPECT_TRUE(covered(from_grid, x)) << "edge bifurcation at t = " << x.first << " m" << x.second;
+    for (const auto& x : from_grid) EXPECT_TRUE(covered(from_edges, x)) << "grid event at t = " << x.first << " m" << x.second;
+    EXPECT_GE(from_grid.size(), gamma == 2.0 ? 2u : 20u);
+    // every edge that reaches a task end holds its coordinate on the limit all the way
+    for (const auto& e : limits.edges) {
+      if (e.result.end != feasible::BoundaryEdgeEnd::kTaskEnd) continue;
+      const double limit = e.start.upper ? c.chain->upper_limit(e.start.coordinate) : c.chain->lower_limit(e.start.coordinate);
+      EXPECT_NEAR(e.result.edge.samples.back().q[e.start.coordinate], limit, 1e-9);
+      EXPECT_EQ(e.result.edge.samples.back().t, e.forward ? 1.0 : 0.0);
+    }
+  }
 }
 
 }  // namespace

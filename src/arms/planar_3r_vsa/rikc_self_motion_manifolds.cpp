@@ -19,6 +19,7 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kSingularDeterminant = 1e-14;  // |det| of the unit-column system: on an alignment
 constexpr double kDexterousMargin = 1e-9;       // |p| this close to the sheet's rim is refused
 constexpr double kBoundTolerance = 1e-13;       // a feasible bound located to this in psi
+constexpr int kAlignmentApproach = 30;          // an end sample's path followed to 2^-30 of the sample spacing
 
 // The two-link inverse kinematics: links a, b reaching v, the relative angle of sign `sign`.
 void two_link(double a, double b, const Vector2& v, int sign, double& first, double& second) {
@@ -112,17 +113,10 @@ Eigen::Vector3d RikcSelfMotionManifolds::alignment_configuration(const Vector2& 
       two_link(l1_, l2_ + l3_, p, sign, q[0], q[1]);
       q[2] = 0.0;
       break;
-    case TwistAlignment::kAMinus: {  // q_p3 = pi: links 2 and 3 one link l2 - l3 (signed)
-      const double l = l2_ - l3_;
-      if (l > 0.0) {
-        two_link(l1_, l, p, sign, q[0], q[1]);
-      } else {  // link 2 points against the effective link: its relative angle is shifted by pi
-        two_link(l1_, -l, p, -sign, q[0], q[1]);
-        q[1] = wrap_angle(q[1] - kPi);
-      }
+    case TwistAlignment::kAMinus:  // q_p3 = pi: links 2 and 3 one link of length l2 - l3 > 0 (the constructor)
+      two_link(l1_, l2_ - l3_, p, sign, q[0], q[1]);
       q[2] = kPi;
       break;
-    }
     case TwistAlignment::kBPlus:
     case TwistAlignment::kBMinus: {  // link 3 along p, outward (b+) or inward (b-)
       const double psi = std::atan2(p.y(), p.x()) + (alignment == TwistAlignment::kBPlus ? 0.0 : kPi);
@@ -277,6 +271,19 @@ std::vector<RikcFeasiblePath> RikcSelfMotionManifolds::feasible_paths(const Task
         }
         return bound;
       };
+      // a feasible end sample: the path reaches the alignment only at a coregular value, where q_c
+      // stays finite; otherwise a limit is crossed between the sample and the alignment
+      auto toward_alignment = [&](double end, double from) {
+        double inner = from;
+        for (int k = 1; k <= kAlignmentApproach; ++k) {
+          const double psi = end + (from - end) * std::ldexp(1.0, -k);
+          JointVector q;
+          if (!configuration(x, elbow, psi, q)) break;
+          if (!within_limits(q)) return locate(std::min(psi, inner), std::max(psi, inner), q, psi > inner);
+          inner = psi;
+        }
+        return RikcPathBound{end, -1, false};
+      };
       bool inside = false, prev_defined = false;
       RikcFeasiblePath current;
       double psi_prev = m.psi_lower;
@@ -289,8 +296,7 @@ std::vector<RikcFeasiblePath> RikcSelfMotionManifolds::feasible_paths(const Task
         if (ok && !inside) {
           current = RikcFeasiblePath{m.id, elbow, {}, {}};
           // from the alignment itself when the first sample (or the one before, undefined) is feasible
-          current.lower = (j == 0 || !prev_defined) ? RikcPathBound{j == 0 ? m.psi_lower : psi_prev, -1, false}
-                                                     : locate(psi_prev, psi, q_prev, false);
+          current.lower = (j == 0 || !prev_defined) ? toward_alignment(m.psi_lower, psi) : locate(psi_prev, psi, q_prev, false);
           inside = true;
         } else if (!ok && inside) {
           current.upper = defined ? locate(psi_prev, psi, q, true) : RikcPathBound{psi, -1, false};
@@ -302,7 +308,7 @@ std::vector<RikcFeasiblePath> RikcSelfMotionManifolds::feasible_paths(const Task
         prev_defined = defined;
       }
       if (inside) {
-        current.upper = RikcPathBound{m.psi_upper, -1, false};
+        current.upper = toward_alignment(m.psi_upper, m.psi_lower + (n - 0.5) * h);
         out.push_back(current);
       }
     }

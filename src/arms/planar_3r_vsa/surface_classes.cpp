@@ -10,7 +10,7 @@ namespace bb::arms {
 
 namespace {
 
-constexpr double kEndClearance = 1e-9;  // a coregular value this close to a task end is refused
+constexpr double kEndClearance = 1e-6;  // a coregular value this close to a task end is refused (> 10 apex_min)
 constexpr int kWedgeSamples = 9;         // extra samples across a thin wedge, geometric in u
 constexpr int kHintSamples = 24;         // extra samples about a neighbouring slice's run
 constexpr int kResamples = 3;            // a slice is sampled again about its neighbours at most this often
@@ -97,12 +97,13 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     size_t value;
     bool upper;
     double psi_c, u, ratio;  // the middle, its u, and the wedge's u-range ratio (>= 1)
-    double u_near, u_far;    // u at the ends of the branch's feasible part (u_far infinite at the singularity)
+    double u_near, u_far;    // u at the ends of the branch's feasible part (0 for the end at the singularity)
     int from_id, to_id;      // the manifolds before and after t*
     double reach = 0.0;      // how far from t* the geometric slices go
   };
   std::vector<Branch> branches;
   std::vector<double> events;
+  int dropped = 0;
   for (size_t c = 0; c < coregular.size(); ++c) {
     const auto& v = coregular[c];
     if (v.tangency) continue;
@@ -113,7 +114,10 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     if (v.independent_compliance < chain.lower_limit(ck) || v.independent_compliance > chain.upper_limit(ck)) continue;
     const double tau = o.apex_min;
     JointVector q1;
-    if (!manifolds.configuration(point(v.t + tau), v.elbow, alignment_psi(v, v.t + tau) + tau, q1)) continue;
+    if (!manifolds.configuration(point(v.t + tau), v.elbow, alignment_psi(v, v.t + tau) + tau, q1)) {
+      ++dropped;  // its crossings cannot be placed: counted as unresolved
+      continue;
+    }
     const double b = q1[3 + v.aligned_i] - v.psi_c_singular * v.combined_compliance;
     for (const bool upper : {true, false}) {
       const double lo = upper ? std::max(v.psi_c_min, v.psi_c_singular) : v.psi_c_min;
@@ -155,7 +159,7 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     std::vector<double> grid = sigma;
     for (const auto& br : branches) {
       const auto& v = coregular[br.value];
-      if (v.elbow != s.elbow || !(br.u_far == br.u_far) || std::isinf(br.u_far) || br.u_near == 0.0) continue;
+      if (v.elbow != s.elbow || br.u_far == 0.0 || br.u_near == 0.0) continue;  // a wide wedge: the grid resolves it
       const bool before = t < v.t;
       if ((before ? br.from_id : br.to_id) != s.id || std::abs(t - v.t) > 1.01 * br.reach) continue;
       const double psi_a = manifolds.alignment_configuration(p, v.elbow, v.alignment).sum();
@@ -201,6 +205,7 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
   };
   long total_slices = 0;
   int at_limit = 0;
+  std::vector<SurfaceClasses::Event> surface_events;
   for (Strip& s : strips) {
     std::vector<double> times;
     for (int k = 0; k < o.times; ++k) {
@@ -211,7 +216,8 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
       const auto& v = coregular[br.value];
       if (v.elbow != s.elbow || (v.manifold_below != s.id && v.manifold_above != s.id)) continue;
       // geometric slices finer than the wedge, so consecutive cross-sections overlap
-      const double rho = std::min(o.apex_ratio, 1.0 + 0.3 * (br.ratio - 1.0));
+      // (floored: a wedge thinner than that is followed by the hint samples and the bisection)
+      const double rho = std::max(1.0 + 1.0 / 64, std::min(o.apex_ratio, 1.0 + 0.3 * (br.ratio - 1.0)));
       for (double d = br.reach; d > o.apex_min; d /= rho) {
         times.push_back(v.t - d);
         times.push_back(v.t + d);
@@ -280,6 +286,10 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
       runs.swap(new_runs);
     }
     at_limit += unrefined;
+    for (size_t k = 0; k + 1 < times.size(); ++k)
+      if (!brackets_event(times[k], times[k + 1]) && needs_refinement(runs[k], runs[k + 1]))
+        surface_events.push_back({0.5 * (times[k] + times[k + 1]), s.elbow, s.id, static_cast<int>(runs[k].runs.size()),
+                          static_cast<int>(runs[k + 1].runs.size())});
     s.times = std::move(times);
     for (auto& sl : runs) s.runs.push_back(std::move(sl.runs));
     s.bracketed.assign(s.times.size(), -1.0);
@@ -337,6 +347,9 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
   out.slices = static_cast<int>(total_slices);
   out.runs = static_cast<int>(nodes.size());
   out.refined_to_limit = at_limit;
+  out.unresolved = dropped;
+  std::sort(surface_events.begin(), surface_events.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+  out.events = std::move(surface_events);
   // the run of a strip at the slice just before (or after) t containing psi
   const auto run_at = [&](size_t si, double t, bool before, double psi) {
     const Strip& s = strips[si];

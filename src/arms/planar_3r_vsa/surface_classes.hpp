@@ -30,8 +30,8 @@ struct SurfaceClassOptions {
   double sigma_min = 1e-12;
   double apex_ratio = 1.5;     ///< ratio of the geometric slices about a coregular value
   double apex_min = 1e-8;      ///< the innermost slices t* +- apex_min
-  /// Consecutive slices of a strip are bisected until their runs pair off one to one, each moving
-  /// by less than half its width, or until they are refine_min apart (a genuine event: a joint-limit
+  /// Consecutive slices of a strip are bisected until their runs pair off one to one by overlap
+  /// (each slice sampled about its neighbours' runs first), or until they are refine_min apart (a genuine event: a joint-limit
   /// bifurcation, a premature termination), at most max_slices per strip.
   double refine_min = 1e-9;
   long max_slices = 200000;
@@ -59,6 +59,15 @@ struct SurfaceClasses {
   std::vector<EndRun> starts, ends;
   std::vector<std::vector<double>> routes;
   std::vector<SurfaceCrossing> crossings;
+  /// Where the runs of a strip change (bisected down to refine_min, away from its coregular values):
+  /// a split or merge (a joint-limit bifurcation), a birth or death (a premature termination).
+  struct Event {
+    double t = 0.0;
+    Elbow elbow = Elbow::kUp;
+    int manifold = 0;
+    int runs_before = 0, runs_after = 0;
+  };
+  std::vector<Event> events;
   int unresolved = 0;        ///< crossings the grid does not resolve (sample finer)
   int refined_to_limit = 0;  ///< slice pairs bisected down to refine_min: the events of the surface
 };
