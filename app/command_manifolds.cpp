@@ -90,6 +90,7 @@ int run_manifolds(const std::string& config_path, const std::string& out_dir, in
                          {"psi_c_singular", v.psi_c_singular},
                          {"singular_configuration", vector_json(v.singular)},
                          {"singular_value_ratio", v.singular_value_ratio},
+                         {"singularity_located", v.singularity_located},
                          {"feasible", v.feasible}});
   }
   std::ostringstream alignments;

@@ -301,6 +301,7 @@ void expect_coregular_values_hold(const io::Config& c, const std::vector<RikcCor
     }
     // singular: sigma_min / sigma_max at the rounding of the located time (1e-14) and psi_c (1e-8)
     EXPECT_LT(v.singular_value_ratio, 1e-6);
+    EXPECT_TRUE(v.singularity_located);
     // the kinematic self-motion passes through the singularity: q_c(psi* +- h) -> singular q_c
     JointVector below, above;
     ASSERT_TRUE(m.configuration(x, v.elbow, v.psi - 1e-4, below));

@@ -5,6 +5,7 @@
 #include <boost/math/tools/minima.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
 #include <cmath>
+#include <tuple>
 
 #include "rikc/forward_map.hpp"
 
@@ -16,6 +17,7 @@ constexpr double kTimeTolerance = 1e-14;  // a coregular time located to this
 constexpr double kSlopeStep = 1e-6;        // central difference of (4.8) in t
 constexpr double kLimitStep = 1e-5;        // psi* +- this approximates the singularity (Sec. 4.3.4)
 constexpr double kCrossingStep = 1e-6;     // the crossing direction from a path this far past t*
+constexpr double kSingularRatio = 1e-6;    // sigma_min / sigma_max at a located singularity
 
 struct Aligned {
   int i, j, k;  // t_j = alpha t_i; joint k independent
@@ -111,7 +113,12 @@ void analyse(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulat
     return singular_value_ratio(chain, task.space(), compliance_self_motion(v, psi_c));
   };
   boost::uintmax_t iterations = 200;
-  const auto [psi_c, value] = boost::math::tools::brent_find_minima(ratio, psi_c0 - half, psi_c0 + half, 52, iterations);
+  auto [psi_c, value] = boost::math::tools::brent_find_minima(ratio, psi_c0 - half, psi_c0 + half, 52, iterations);
+  if (value > kSingularRatio) {  // not singular there: the start was poor; search ten times as wide
+    iterations = 200;
+    std::tie(psi_c, value) = boost::math::tools::brent_find_minima(ratio, psi_c0 - 10 * half, psi_c0 + 10 * half, 52, iterations);
+  }
+  v.singularity_located = value <= kSingularRatio;
   v.psi_c_singular = psi_c;
   v.singular_value_ratio = value;
   v.singular = compliance_self_motion(v, psi_c);

@@ -39,6 +39,9 @@ struct RikcCoregularValue {
   double psi_c_singular = 0.0;              ///< the singularity on q(psi_c) (Sec. 4.3.4)
   JointVector singular;                     ///< the singular configuration
   double singular_value_ratio = 0.0;        ///< sigma_min(J) / sigma_max(J) there
+  /// The ratio is below 1e-6 (else the search found no singular point on q(psi_c): reported, and
+  /// psi_c_singular, feasible and the crossing direction are not to be trusted).
+  bool singularity_located = false;
   /// A feasible singularity: psi_c_min < psi_c_singular < psi_c_max and q_ck within its limits.
   /// Otherwise the bifurcation happens at a joint limit before or after t (Sec. 4.3.4).
   bool feasible = false;

@@ -112,6 +112,10 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     events.push_back(v.t);
     const int ck = 3 + v.independent;
     if (v.independent_compliance < chain.lower_limit(ck) || v.independent_compliance > chain.upper_limit(ck)) continue;
+    if (!v.singularity_located) {  // its branches and their directions are unknown
+      ++dropped;
+      continue;
+    }
     const double tau = o.apex_min;
     JointVector q1;
     if (!manifolds.configuration(point(v.t + tau), v.elbow, alignment_psi(v, v.t + tau) + tau, q1)) {
@@ -370,6 +374,7 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     const auto wedge = [&](size_t si, bool before) {
       const Strip& s = strips[si];
       const auto it = std::upper_bound(s.times.begin(), s.times.end(), v.t);
+      if (before ? it == s.times.begin() : it == s.times.end()) return -1;
       const double t = before ? *(it - 1) : *it;
       return run_at(si, v.t, before, alignment_psi(v, t) + br.u * (t - v.t));
     };
