@@ -28,16 +28,6 @@ Aligned aligned_joints(TwistAlignment alignment) {
   return a ? Aligned{1, 2, 0} : Aligned{0, 2, 1};  // a: t2 || t3; b: t1 || t3
 }
 
-// r_1, r_2, r_3 (joint to tip) of a kinematic configuration.
-std::array<Vector2, 3> moment_arms(const rikc::PlanarChain& chain, const Eigen::Vector3d& q_p) {
-  const double s1 = q_p[0], s12 = s1 + q_p[1], s123 = s12 + q_p[2];
-  std::array<Vector2, 3> r;
-  r[2] = chain.link_length(2) * Vector2(std::cos(s123), std::sin(s123));
-  r[1] = chain.link_length(1) * Vector2(std::cos(s12), std::sin(s12)) + r[2];
-  r[0] = chain.link_length(0) * Vector2(std::cos(s1), std::sin(s1)) + r[1];
-  return r;
-}
-
 Vector2 omega(const Vector2& r) { return {-r.y(), r.x()}; }
 
 struct TaskPoint {
@@ -58,7 +48,7 @@ TaskPoint task_point(const rikc::TaskManipulationPath& task, double t) {
 double realisation_condition(const RikcSelfMotionManifolds& manifolds, const TaskPoint& x, Elbow elbow,
                              TwistAlignment alignment) {
   const Eigen::Vector3d q = manifolds.alignment_configuration(x.p, elbow, alignment);
-  const auto r = moment_arms(manifolds.chain(), q);
+  const auto r = manifolds.moment_arms(q);
   const Aligned a = aligned_joints(alignment);
   const Vector2& ri = r[static_cast<size_t>(a.i)];
   const Vector2& rk = r[static_cast<size_t>(a.k)];
@@ -88,7 +78,7 @@ void analyse(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulat
   v.aligned_i = a.i;
   v.aligned_j = a.j;
   v.independent = a.k;
-  const auto r = moment_arms(chain, v.q_p);
+  const auto r = manifolds.moment_arms(v.q_p);
   const Vector2& ri = r[static_cast<size_t>(a.i)];
   const Vector2& rj = r[static_cast<size_t>(a.j)];
   const Vector2& rk = r[static_cast<size_t>(a.k)];

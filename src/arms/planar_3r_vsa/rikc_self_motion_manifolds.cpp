@@ -177,13 +177,19 @@ RikcManifold RikcSelfMotionManifolds::manifold(const Vector2& p, int id) const {
   throw InvalidInput("RIKC manifolds: no manifold " + std::to_string(id));  // unreachable: every pair occurs
 }
 
+std::array<Vector2, 3> RikcSelfMotionManifolds::moment_arms(const Eigen::Vector3d& q_p) const {
+  const double s1 = q_p[0], s12 = s1 + q_p[1], s123 = s12 + q_p[2];
+  std::array<Vector2, 3> r;
+  r[2] = l3_ * Vector2(std::cos(s123), std::sin(s123));
+  r[1] = l2_ * Vector2(std::cos(s12), std::sin(s12)) + r[2];
+  r[0] = l1_ * Vector2(std::cos(s1), std::sin(s1)) + r[1];
+  return r;
+}
+
 double RikcSelfMotionManifolds::compliance_synthesis(const Eigen::Vector3d& q_p, const Eigen::Matrix2d& C,
                                                      Eigen::Vector3d& q_c, const Eigen::Vector3d* dq_p,
                                                      Eigen::Vector3d* dq_c) const {
-  const double s1 = q_p[0], s12 = s1 + q_p[1], s123 = s12 + q_p[2];
-  const Vector2 r3 = l3_ * Vector2(std::cos(s123), std::sin(s123));
-  const Vector2 r2 = l2_ * Vector2(std::cos(s12), std::sin(s12)) + r3;
-  const Vector2 r1 = l1_ * Vector2(std::cos(s1), std::sin(s1)) + r2;
+  const auto [r1, r2, r3] = moment_arms(q_p);
   Eigen::Matrix3d A;
   A.col(0) = sorted_twist_square(r1);
   A.col(1) = sorted_twist_square(r2);

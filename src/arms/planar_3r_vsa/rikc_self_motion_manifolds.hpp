@@ -85,6 +85,8 @@ class RikcSelfMotionManifolds {
   /// The manifold with an identification number at p.
   [[nodiscard]] RikcManifold manifold(const Vector2& p, int id) const;
 
+  /// r_1, r_2, r_3: joint i to the tip at a kinematic configuration (t_i = Omega r_i).
+  [[nodiscard]] std::array<Vector2, 3> moment_arms(const Eigen::Vector3d& q_p) const;
   /// The joint compliances q_c realising the task compliance C at kinematic configuration q_p: the
   /// 3x3 system sort(C) = sum_i q_ci sort(t_i t_i^T) (2.14); with dq_p given, dq_c = -A^-1 (dA) q_c
   /// along it. Returns the determinant of A with unit columns: |det| in [0, 1], zero exactly at a
