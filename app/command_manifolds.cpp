@@ -226,7 +226,7 @@ int run_manifolds(const std::string& config_path, const std::string& out_dir, in
                          {"feasible_singularities", feasible},
                          {"start_paths", end_paths_json(m, task, 0.0, config.planner.criterion)},
                          {"end_paths", end_paths_json(m, task, 1.0, config.planner.criterion)},
-                         {"surface", {{"times", times}, {"psi_samples", psi_samples}, {"intervals", surface.intervals.size()}}}};
+                         {"surface", {{"times", times}, {"psi_samples", psi_samples}}}};
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"surface.csv", csv.str()}, {"alignments.csv", alignments.str()}});
   std::fprintf(stderr, "bbplan: %zu coregular values (%d with a feasible singularity); the sampled surface's classes: %.0f routes "

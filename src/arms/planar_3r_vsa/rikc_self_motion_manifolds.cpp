@@ -162,12 +162,15 @@ std::array<RikcManifold, 4> RikcSelfMotionManifolds::manifolds(const Vector2& p,
   return out;
 }
 
-int RikcSelfMotionManifolds::manifold_id(const Vector2& p, Elbow elbow, double psi) const {
-  const auto ms = manifolds(p, elbow);
+int manifold_containing(const std::array<RikcManifold, 4>& ms, double psi) {
   const double d = ms[0].psi_lower + wrap_to_period(psi - ms[0].psi_lower, kTwoPi);
   for (const auto& m : ms)
     if (d < m.psi_upper) return m.id;
   return ms[3].id;
+}
+
+int RikcSelfMotionManifolds::manifold_id(const Vector2& p, Elbow elbow, double psi) const {
+  return manifold_containing(manifolds(p, elbow), psi);
 }
 
 RikcManifold RikcSelfMotionManifolds::manifold(const Vector2& p, int id) const {

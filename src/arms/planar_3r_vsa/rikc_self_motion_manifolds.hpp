@@ -54,6 +54,9 @@ struct RikcFeasiblePath {
   RikcPathBound lower, upper;
 };
 
+/// The identification number of psi (any real) among an elbow pose's four manifolds.
+[[nodiscard]] int manifold_containing(const std::array<RikcManifold, 4>& manifolds, double psi);
+
 class RikcSelfMotionManifolds {
  public:
   /// Throws bb::InvalidInput unless the chain has 3 kinematic joints with VSAs and

@@ -34,40 +34,11 @@ SampledSolutionSurface sample_solution_surface(const RikcSelfMotionManifolds& ma
       for (int j = 0; j < n; ++j) {
         const size_t i = s.index(k, elbow, j);
         const double psi = s.psi[static_cast<size_t>(j)];
-        const double d = ms[0].psi_lower + wrap_to_period(psi - ms[0].psi_lower, kTwoPi);
-        int id = ms[3].id;
-        for (const auto& m : ms)
-          if (d < m.psi_upper) {
-            id = m.id;
-            break;
-          }
         JointVector q;
         if (!manifolds.configuration(x, elbow, psi, q)) continue;
-        s.manifold[i] = id;
+        s.manifold[i] = manifold_containing(ms, psi);
         s.feasible[i] = manifolds.within_limits(q) ? 1 : 0;
         s.compliances[i] = q.tail<3>();
-      }
-      // runs of feasible samples on one manifold, cyclic in psi
-      const auto same_run = [&](int a, int b) {
-        const size_t ia = s.index(k, elbow, a), ib = s.index(k, elbow, b);
-        return s.feasible[ia] && s.feasible[ib] && s.manifold[ia] == s.manifold[ib];
-      };
-      int start = 0;  // a sample that starts a run (or any sample, when the slice is one run)
-      while (start < n && same_run((start + n - 1) % n, start)) ++start;
-      if (start == n) {
-        if (s.feasible[s.index(k, elbow, 0)]) s.intervals.push_back({k, elbow, s.manifold[s.index(k, elbow, 0)], 0, n});
-        continue;
-      }
-      for (int c = 0; c < n;) {
-        const int j = (start + c) % n;
-        if (!s.feasible[s.index(k, elbow, j)]) {
-          ++c;
-          continue;
-        }
-        int len = 1;
-        while (c + len < n && same_run((j + len - 1) % n, (j + len) % n)) ++len;
-        s.intervals.push_back({k, elbow, s.manifold[s.index(k, elbow, j)], j, len});
-        c += len;
       }
     }
   }

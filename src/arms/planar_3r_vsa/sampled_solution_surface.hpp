@@ -2,8 +2,8 @@
 // The feasible RIKC solution surface of the 3R-VSA sampled on a (t, psi) grid, both elbow poses
 // (the pictures of Figs. 4.10b-4.11b, and the independent check of the bb-roadmap's connectivity):
 // at every grid point the closed-form configuration of Sec. 4.2.2, whether it lies within the
-// limits, and its manifold's identification number; per time slice, the runs of feasible samples
-// on one manifold (the sampled feasible self-motion paths).
+// limits, and its manifold's identification number. (The class count samples its own grid:
+// surface_classes.hpp.)
 #include <vector>
 
 #include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
@@ -16,15 +16,6 @@ struct SurfaceSamplingOptions {
   int psi_samples = 720;  ///< per elbow: psi_j = -pi + (j + 1/2) 2 pi / psi_samples
 };
 
-/// One run of feasible samples j = first .. first + count - 1 (indices modulo psi_samples) on one
-/// manifold of one slice: a sampled feasible self-motion path.
-struct SurfaceInterval {
-  int slice = 0;
-  Elbow elbow = Elbow::kUp;
-  int manifold = 0;
-  int first = 0, count = 0;
-};
-
 struct SampledSolutionSurface {
   std::vector<double> times, psi;
   /// Per (slice, elbow, psi sample), row-major in that order: the manifold (0 where the synthesis
@@ -32,7 +23,6 @@ struct SampledSolutionSurface {
   std::vector<int> manifold;
   std::vector<char> feasible;
   std::vector<Eigen::Vector3d> compliances;
-  std::vector<SurfaceInterval> intervals;  ///< by slice, elbow, first sample
 
   [[nodiscard]] size_t index(int slice, Elbow elbow, int j) const {
     return (static_cast<size_t>(slice) * 2 + static_cast<size_t>(elbow)) * psi.size() + static_cast<size_t>(j);
