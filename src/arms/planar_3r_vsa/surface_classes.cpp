@@ -23,7 +23,7 @@ struct Run {
 
 struct Slice {
   std::vector<Run> runs;
-  int resampled = 0;  // times sampled again about a neighbour's runs
+  int resampled = 0;  // times sampled again about a neighbour's runs since its last new neighbour
 };
 
 struct Strip {
@@ -280,6 +280,11 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
         new_times.push_back(times[k]);
         new_runs.push_back(std::move(runs[k]));
         if (next < split.size() && split[next] == k) {
+          // both old slices have a new neighbour, much nearer: they may be sampled about its runs
+          // again (a band thinner than the sigma grid that moved past the hint samples of the old
+          // neighbour is found this way; the passes still end, slices being no nearer than refine_min)
+          new_runs.back().resampled = 0;
+          runs[k + 1].resampled = 0;
           const double mid = 0.5 * (times[k] + times[k + 1]);
           new_times.push_back(mid);
           new_runs.push_back(sample(s, mid, {&new_runs.back().runs, &runs[k + 1].runs}));
