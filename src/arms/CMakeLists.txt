@@ -3,6 +3,7 @@ add_library(bbplan_arms
   planar_3r/planar_three_r_bifurcations.cpp
   planar_3r_vsa/rikc_self_motion_manifolds.cpp
   planar_3r_vsa/rikc_coregular_values.cpp
+  planar_3r_vsa/rikc_alignment_crossings.cpp
   planar_3r_vsa/sampled_solution_surface.cpp
   planar_3r_vsa/surface_classes.cpp
   planar_3r_vsa/rikc_joint_limit_bifurcations.cpp

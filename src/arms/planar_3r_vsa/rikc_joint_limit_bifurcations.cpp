@@ -1,5 +1,7 @@
 #include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
 
+#include "core/angles.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -98,7 +100,9 @@ RikcJointLimitAnalysis rikc_joint_limit_bifurcations(const RikcSelfMotionManifol
     const JointVector& q = r.edge.samples.back().q;
     auto& points = r.end == feasible::BoundaryEdgeEnd::kJointLimitBifurcation ? out.bifurcations : out.terminations;
     auto same = std::find_if(points.begin(), points.end(), [&](const RikcLimitPoint& p) {
-      return std::abs(p.t - r.t_end) < kSameTime && (p.q - q).cwiseAbs().maxCoeff() < kSameConfiguration;
+      JointVector d = p.q - q;
+      for (int i = 0; i < 3; ++i) d[i] = wrap_angle(d[i]);  // kinematic angles: the same point a turn apart
+      return std::abs(p.t - r.t_end) < kSameTime && d.cwiseAbs().maxCoeff() < kSameConfiguration;
     });
     if (same == points.end()) {
       RikcLimitPoint p;

@@ -1,5 +1,7 @@
 #include "arms/planar_3r_vsa/surface_classes.hpp"
 
+#include "arms/planar_3r_vsa/rikc_alignment_crossings.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,7 +25,7 @@ struct Run {
 
 struct Slice {
   std::vector<Run> runs;
-  int resampled = 0;  // times sampled again about a neighbour's runs since its last new neighbour
+  int resampled = 0;  // times sampled again about a neighbour's runs
 };
 
 struct Strip {
@@ -80,7 +82,6 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
   if (!(o.apex_ratio > 1.0) || !(o.apex_min > 0.0 && o.apex_min < 1e-2) || !(o.refine_min > 0.0))
     throw InvalidInput("surface classes: need apex_ratio > 1, 0 < apex_min < 0.01 and refine_min > 0");
   const std::vector<double> sigma = sigma_samples(o);
-  const auto& chain = manifolds.chain();
   const auto point = [&](double t) {
     TaskVector x;
     task.evaluate(t, x);
@@ -91,8 +92,7 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     return manifolds.alignment_configuration(Vector2(x[0], x[1]), v.elbow, v.alignment).sum();
   };
 
-  // the coregular values a path can cross at, each branch of q(psi_c) with a feasible part as the
-  // wedge psi - psi*(t) = u (t - t*), u = b / (q_cc (psi_c - psi_c_singular)) with q_ci ~ a + b / u
+  // the coregular values a path can cross at, each feasible branch of q(psi_c) a wedge
   struct Branch {
     size_t value;
     bool upper;
@@ -101,44 +101,18 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     int from_id, to_id;      // the manifolds before and after t*
     double reach = 0.0;      // how far from t* the geometric slices go
   };
-  std::vector<Branch> branches;
   std::vector<double> events;
-  int dropped = 0;
-  for (size_t c = 0; c < coregular.size(); ++c) {
-    const auto& v = coregular[c];
+  for (const auto& v : coregular) {
     if (v.tangency) continue;
     if (v.t <= kEndClearance || v.t >= 1.0 - kEndClearance)
       throw InvalidInput("surface classes: a coregular value at the task end (t = " + std::to_string(v.t) + ") is not supported");
     events.push_back(v.t);
-    const int ck = 3 + v.independent;
-    if (v.independent_compliance < chain.lower_limit(ck) || v.independent_compliance > chain.upper_limit(ck)) continue;
-    if (!v.singularity_located) {  // its branches and their directions are unknown
-      ++dropped;
-      continue;
-    }
-    const double tau = o.apex_min;
-    JointVector q1;
-    if (!manifolds.configuration(point(v.t + tau), v.elbow, alignment_psi(v, v.t + tau) + tau, q1)) {
-      ++dropped;  // its crossings cannot be placed: counted as unresolved
-      continue;
-    }
-    const double b = q1[3 + v.aligned_i] - v.psi_c_singular * v.combined_compliance;
-    for (const bool upper : {true, false}) {
-      const double lo = upper ? std::max(v.psi_c_min, v.psi_c_singular) : v.psi_c_min;
-      const double hi = upper ? v.psi_c_max : std::min(v.psi_c_max, v.psi_c_singular);
-      if (!(lo < hi)) continue;
-      const double mid = 0.5 * (lo + hi);
-      const double dl = std::abs(lo - v.psi_c_singular), dh = std::abs(hi - v.psi_c_singular);
-      const double ratio = std::min(dl, dh) > 0.0 ? std::max(dl, dh) / std::min(dl, dh) : std::numeric_limits<double>::infinity();
-      const double u_mid = b / (v.combined_compliance * (mid - v.psi_c_singular));
-      const double u_lo = dh > 0.0 ? b / (v.combined_compliance * (hi - v.psi_c_singular)) : 0.0;
-      const double u_hi = dl > 0.0 ? b / (v.combined_compliance * (lo - v.psi_c_singular)) : 0.0;
-      const bool rising = u_mid > 0.0;  // below before t*, above after
-      branches.push_back({c, upper, mid, u_mid, ratio, std::min(std::abs(u_lo), std::abs(u_hi)) * (rising ? 1 : -1),
-                          std::max(std::abs(u_lo), std::abs(u_hi)) * (rising ? 1 : -1),
-                          rising ? v.manifold_below : v.manifold_above, rising ? v.manifold_above : v.manifold_below});
-    }
   }
+  const RikcAlignmentCrossings crossings = rikc_alignment_crossings(manifolds, task, coregular, o.apex_min);
+  std::vector<Branch> branches;
+  for (const auto& br : crossings.branches)
+    branches.push_back({static_cast<size_t>(br.value), br.upper, br.psi_c, br.u, br.ratio, br.u_near, br.u_far, br.from, br.to});
+  const int dropped = crossings.unresolved;
   std::sort(events.begin(), events.end());
   events.erase(std::unique(events.begin(), events.end()), events.end());
   for (auto& br : branches) {
@@ -280,11 +254,6 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
         new_times.push_back(times[k]);
         new_runs.push_back(std::move(runs[k]));
         if (next < split.size() && split[next] == k) {
-          // both old slices have a new neighbour, much nearer: they may be sampled about its runs
-          // again (a band thinner than the sigma grid that moved past the hint samples of the old
-          // neighbour is found this way; the passes still end, slices being no nearer than refine_min)
-          new_runs.back().resampled = 0;
-          runs[k + 1].resampled = 0;
           const double mid = 0.5 * (times[k] + times[k + 1]);
           new_times.push_back(mid);
           new_runs.push_back(sample(s, mid, {&new_runs.back().runs, &runs[k + 1].runs}));
