@@ -93,13 +93,8 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
   };
 
   // the coregular values a path can cross at, each feasible branch of q(psi_c) a wedge
-  struct Branch {
-    size_t value;
-    bool upper;
-    double psi_c, u, ratio;  // the middle, its u, and the wedge's u-range ratio (>= 1)
-    double u_near, u_far;    // u at the ends of the branch's feasible part (0 for the end at the singularity)
-    int from_id, to_id;      // the manifolds before and after t*
-    double reach = 0.0;      // how far from t* the geometric slices go
+  struct Branch : RikcCrossingBranch {
+    double reach = 0.0;  // how far from t* the geometric slices go
   };
   std::vector<double> events;
   for (const auto& v : coregular) {
@@ -111,12 +106,12 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
   const RikcAlignmentCrossings crossings = rikc_alignment_crossings(manifolds, task, coregular, o.apex_min);
   std::vector<Branch> branches;
   for (const auto& br : crossings.branches)
-    branches.push_back({static_cast<size_t>(br.value), br.upper, br.psi_c, br.u, br.ratio, br.u_near, br.u_far, br.from, br.to});
+    branches.push_back({br});
   const int dropped = crossings.unresolved;
   std::sort(events.begin(), events.end());
   events.erase(std::unique(events.begin(), events.end()), events.end());
   for (auto& br : branches) {
-    const double t = coregular[br.value].t;
+    const double t = coregular[static_cast<size_t>(br.value)].t;
     const auto e = std::lower_bound(events.begin(), events.end(), t);
     double gap = std::min(t, 1.0 - t);
     if (e != events.begin()) gap = std::min(gap, t - *(e - 1));
@@ -136,10 +131,10 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     // a thin wedge (a narrow branch of q(psi_c)) can fall between the sigma samples: sample across it
     std::vector<double> grid = sigma;
     for (const auto& br : branches) {
-      const auto& v = coregular[br.value];
+      const auto& v = coregular[static_cast<size_t>(br.value)];
       if (v.elbow != s.elbow || br.u_far == 0.0 || br.u_near == 0.0) continue;  // a wide wedge: the grid resolves it
       const bool before = t < v.t;
-      if ((before ? br.from_id : br.to_id) != s.id || std::abs(t - v.t) > 1.01 * br.reach) continue;
+      if ((before ? br.from : br.to) != s.id || std::abs(t - v.t) > 1.01 * br.reach) continue;
       const double psi_a = manifolds.alignment_configuration(p, v.elbow, v.alignment).sum();
       for (int k = -1; k <= kWedgeSamples; ++k) {
         const double u = br.u_near * std::pow(br.u_far / br.u_near, static_cast<double>(k) / (kWedgeSamples - 1));
@@ -191,7 +186,7 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
       if (std::none_of(events.begin(), events.end(), [&](double e) { return std::abs(t - e) < 10 * o.apex_min; })) times.push_back(t);
     }
     for (const auto& br : branches) {
-      const auto& v = coregular[br.value];
+      const auto& v = coregular[static_cast<size_t>(br.value)];
       if (v.elbow != s.elbow || (v.manifold_below != s.id && v.manifold_above != s.id)) continue;
       // geometric slices finer than the wedge, so consecutive cross-sections overlap
       // (floored: a wedge thinner than that is followed by the hint samples and the bisection)
@@ -343,8 +338,8 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
     return -1;
   };
   for (const auto& br : branches) {
-    const auto& v = coregular[br.value];
-    const size_t from_strip = static_cast<size_t>(br.from_id - 1), to_strip = static_cast<size_t>(br.to_id - 1);
+    const auto& v = coregular[static_cast<size_t>(br.value)];
+    const size_t from_strip = static_cast<size_t>(br.from - 1), to_strip = static_cast<size_t>(br.to - 1);
     const auto wedge = [&](size_t si, bool before) {
       const Strip& s = strips[si];
       const auto it = std::upper_bound(s.times.begin(), s.times.end(), v.t);
@@ -352,7 +347,7 @@ SurfaceClasses surface_classes(const RikcSelfMotionManifolds& manifolds, const r
       const double t = before ? *(it - 1) : *it;
       return run_at(si, v.t, before, alignment_psi(v, t) + br.u * (t - v.t));
     };
-    SurfaceCrossing crossing{static_cast<int>(br.value), br.upper, br.psi_c, wedge(from_strip, true), wedge(to_strip, false)};
+    SurfaceCrossing crossing{br.value, br.upper, br.psi_c, wedge(from_strip, true), wedge(to_strip, false)};
     if (crossing.from >= 0 && crossing.to >= 0) {
       auto& succ = successors[static_cast<size_t>(crossing.from)];
       if (std::find(succ.begin(), succ.end(), crossing.to) == succ.end()) succ.push_back(crossing.to);
