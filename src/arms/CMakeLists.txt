@@ -7,6 +7,7 @@ add_library(bbplan_arms
   planar_3r_vsa/sampled_solution_surface.cpp
   planar_3r_vsa/surface_classes.cpp
   planar_3r_vsa/rikc_joint_limit_bifurcations.cpp
+  planar_3r_vsa/rikc_roadmap.cpp
   arm_factory.cpp
 )
 add_library(bbplan::arms ALIAS bbplan_arms)

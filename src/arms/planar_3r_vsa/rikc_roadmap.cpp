@@ -1,0 +1,578 @@
+#include "arms/planar_3r_vsa/rikc_roadmap.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "core/angles.hpp"
+#include "core/error.hpp"
+
+namespace bb::arms {
+
+std::string to_string(RikcNodeKind kind) {
+  switch (kind) {
+    case RikcNodeKind::kStart: return "start";
+    case RikcNodeKind::kTerminal: return "terminal";
+    case RikcNodeKind::kSingularityBranch: return "singularity branch";
+    case RikcNodeKind::kJointLimitBranch: return "joint-limit branch";
+    case RikcNodeKind::kPrematureTermination: return "premature termination";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kEndClearance = 1e-6;  // as the sampled class count
+constexpr int kBoundSamples = 16;       // samples between a path's inside and the predicted bound
+constexpr double kMatchTolerance = 1e-10;
+
+Elbow elbow_of(int id) { return id > 4 ? Elbow::kDown : Elbow::kUp; }
+
+std::string number(double v) {
+  std::ostringstream s;
+  s.precision(6);
+  s << v;
+  return s.str();
+}
+
+// One manifold at one time: offsets o = psi - psi_lower in (0, width) name its configurations.
+struct Frame {
+  double t = 0.0;
+  int id = 0;
+  TaskVector x;
+  RikcManifold manifold;
+  [[nodiscard]] double width() const { return manifold.psi_upper - manifold.psi_lower; }
+  [[nodiscard]] double offset(double psi) const { return wrap_to_period(psi - manifold.psi_lower, kTwoPi); }
+  [[nodiscard]] double psi(double offset) const { return manifold.psi_lower + offset; }
+};
+
+// A feasible self-motion path being followed: its bounds [lower, upper] as offsets at time t.
+struct Band {
+  double t = 0.0;
+  int id = 0;
+  double lower = 0.0, upper = 0.0;
+};
+
+class Follower {
+ public:
+  Follower(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task, const RikcRoadmapOptions& options)
+      : m_(manifolds), task_(task), o_(options) {}
+
+  [[nodiscard]] Frame frame(double t, int id) const {
+    Frame f;
+    f.t = t;
+    f.id = id;
+    task_.evaluate(t, f.x);
+    const Vector2 p(f.x[0], f.x[1]);
+    m_.require_dexterous(p, t);
+    f.manifold = m_.manifold(p, id);
+    return f;
+  }
+  [[nodiscard]] bool feasible(const Frame& f, double offset) const {
+    if (!(offset > 0.0 && offset < f.width())) return false;
+    JointVector q;
+    return m_.configuration(f.x, elbow_of(f.id), f.psi(offset), q) && m_.within_limits(q);
+  }
+  [[nodiscard]] bool feasible_psi(double t, int id, double psi) const {
+    const Frame f = frame(t, id);
+    return feasible(f, f.offset(psi));
+  }
+  /// The nearest feasible psi to psi0 on one side (dir), no farther than reach; NaN if none.
+  [[nodiscard]] double nearest_feasible(double t, int id, double psi0, int dir, double reach) const {
+    const Frame f = frame(t, id);
+    const double o0 = f.offset(psi0);
+    for (double d = 1e-10; d <= reach; d *= 1.5)
+      if (feasible(f, o0 + dir * d)) return psi0 + dir * d;
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+
+  // The bound of the feasible path through `from` (feasible) towards dir, expected near `expected`:
+  // sampled up to it, then galloping beyond, then bisected to the last feasible offset.
+  [[nodiscard]] double bound(const Frame& f, double from, int dir, double expected) const {
+    double a = from, b = std::numeric_limits<double>::quiet_NaN();
+    const double span = (expected - from) * dir;
+    if (span > 0.0)
+      for (int k = 1; k <= kBoundSamples; ++k) {
+        const double x = from + dir * span * k / kBoundSamples;
+        if (!feasible(f, x)) {
+          b = x;
+          break;
+        }
+        a = x;
+      }
+    if (std::isnan(b))
+      for (double step = std::max(0.05 * std::abs(span), 1e-10);; step *= 1.25) {
+        const double x = a + dir * step;
+        if (x <= 0.0 || x >= f.width()) {
+          b = dir > 0 ? f.width() : 0.0;
+          break;
+        }
+        if (!feasible(f, x)) {
+          b = x;
+          break;
+        }
+        a = x;
+      }
+    for (int i = 0; i < 200 && std::abs(b - a) > 1e-15 * std::max(1.0, std::abs(a)); ++i) {
+      const double mid = 0.5 * (a + b);
+      if (mid == a || mid == b) break;
+      (feasible(f, mid) ? a : b) = mid;
+    }
+    return a;
+  }
+  [[nodiscard]] bool band_at(const Frame& f, double inside, double lower, double upper, Band& out) const {
+    if (!feasible(f, inside)) return false;
+    out.t = f.t;
+    out.id = f.id;
+    out.lower = bound(f, inside, -1, lower);
+    out.upper = bound(f, inside, +1, upper);
+    return true;
+  }
+  [[nodiscard]] bool start(const RikcNodeSide& side, Band& out) const {
+    const Frame f = frame(side.t, side.manifold);
+    const double o = f.offset(side.psi);
+    return band_at(f, o, o, o, out);
+  }
+
+  enum class Advance { kReached, kDied, kChanged };
+  // Follows the band to t_target. Where a bound jumps even at the smallest step (the path splits,
+  // merges with another or dies), it stops: b is the path just before, `changed` just after.
+  Advance advance(Band& b, double t_target, Band& changed) const {
+    double dt = std::min(o_.max_step, t_target - b.t);
+    double v_lower = 0.0, v_upper = 0.0;
+    while (b.t < t_target) {
+      const double tn = std::min(b.t + dt, t_target), h = tn - b.t;
+      const Frame f = frame(tn, b.id);
+      const double pl = b.lower + v_lower * h, pu = b.upper + v_upper * h, w = b.upper - b.lower;
+      Band nb;
+      bool ok = pl < pu && band_at(f, 0.5 * (pl + pu), pl, pu, nb);
+      for (int k = 0; k <= 8 && !ok; ++k) {  // the middle may have fallen into a gap that opened
+        const double inside = b.lower + w * k / 8.0;
+        ok = band_at(f, inside, b.lower, b.upper, nb);
+      }
+      const double tolerance = 0.3 * w + 1e-13;
+      if (ok && std::abs(nb.lower - pl) <= tolerance && std::abs(nb.upper - pu) <= tolerance) {
+        v_lower = (nb.lower - b.lower) / h;
+        v_upper = (nb.upper - b.upper) / h;
+        b = nb;
+        dt = std::min(2.0 * dt, o_.max_step);
+        continue;
+      }
+      if (dt > o_.min_step) {
+        dt *= 0.25;
+        v_lower = v_upper = 0.0;
+        continue;
+      }
+      if (!ok) return Advance::kDied;
+      changed = nb;
+      return Advance::kChanged;
+    }
+    return Advance::kReached;
+  }
+
+ private:
+  const RikcSelfMotionManifolds& m_;
+  const rikc::TaskManipulationPath& task_;
+  RikcRoadmapOptions o_;
+};
+
+}  // namespace
+
+RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                         const std::vector<RikcCoregularValue>& coregular, const RikcJointLimitAnalysis& limits,
+                         const RikcRoadmapOptions& o) {
+  if (!(o.coregular_offset > 0.0 && o.coregular_offset <= 1e-6) || !(o.limit_offset > 0.0 && o.limit_offset <= 1e-4))
+    throw InvalidInput("rikc roadmap: need 0 < coregular_offset <= 1e-6 and 0 < limit_offset <= 1e-4");
+  if (o.end_samples < 16) throw InvalidInput("rikc roadmap: end_samples must be at least 16, got " + std::to_string(o.end_samples));
+  if (!(o.min_step > 0.0 && o.min_step < o.max_step && o.max_step <= 0.5))
+    throw InvalidInput("rikc roadmap: need 0 < min_step < max_step <= 0.5");
+  for (const auto& v : coregular)
+    if (!v.tangency && (v.t <= kEndClearance || v.t >= 1.0 - kEndClearance))
+      throw InvalidInput("rikc roadmap: a coregular value at the task end (t = " + std::to_string(v.t) + ") is not supported");
+  const Follower follow(manifolds, task, o);
+  RikcRoadmap out;
+  const auto alignment_psi = [&](const RikcCoregularValue& v, double t) {
+    TaskVector x;
+    task.evaluate(t, x);
+    return manifolds.alignment_configuration(Vector2(x[0], x[1]), v.elbow, v.alignment).sum();
+  };
+
+  // S and T: the feasible self-motion paths of the task ends
+  struct EndPath {
+    int node;
+    int manifold;
+    double lower, upper;  // offsets
+  };
+  std::vector<EndPath> start_paths, terminal_paths;
+  for (const bool at_start : {true, false}) {
+    const double t = at_start ? 0.0 : 1.0;
+    TaskVector x;
+    task.evaluate(t, x);
+    const auto paths = manifolds.feasible_paths(x, o.end_samples);
+    for (size_t k = 0; k < paths.size(); ++k) {
+      const Frame f = follow.frame(t, paths[k].manifold);
+      double lo = f.offset(paths[k].lower.psi), hi = f.offset(paths[k].upper.psi);
+      if (hi < lo) std::swap(lo, hi);
+      RikcRoadmapNode n;
+      n.kind = at_start ? RikcNodeKind::kStart : RikcNodeKind::kTerminal;
+      n.t = t;
+      n.elbow = paths[k].elbow;
+      n.source = static_cast<int>(k);
+      (at_start ? n.after : n.before) = {paths[k].manifold, t, f.psi(0.5 * (lo + hi))};
+      (at_start ? start_paths : terminal_paths).push_back({-1, paths[k].manifold, lo, hi});
+      out.nodes.push_back(n);
+    }
+  }
+
+  // B_cr and C_f: the feasible parts of the branches of q(psi_c)
+  const double dc = o.coregular_offset;
+  const RikcAlignmentCrossings crossings = rikc_alignment_crossings(manifolds, task, coregular, dc);
+  out.unresolved_crossings = crossings.unresolved;
+  std::vector<bool> bifurcates(coregular.size(), false);
+  for (const auto& br : crossings.branches) {
+    const auto& v = coregular[static_cast<size_t>(br.value)];
+    const RikcNodeSide before{br.from, v.t - dc, alignment_psi(v, v.t - dc) - br.u * dc};
+    const RikcNodeSide after{br.to, v.t + dc, alignment_psi(v, v.t + dc) + br.u * dc};
+    if (!follow.feasible_psi(before.t, before.manifold, before.psi) || !follow.feasible_psi(after.t, after.manifold, after.psi)) {
+      out.inconsistencies.push_back("the q(psi_c) branch of the coregular value at t = " + number(v.t) +
+                                    " is not feasible at the middle of its wedge");
+      continue;
+    }
+    if (br.at_singularity) {
+      bifurcates[static_cast<size_t>(br.value)] = true;
+      RikcRoadmapNode n;
+      n.kind = RikcNodeKind::kSingularityBranch;
+      n.t = v.t;
+      n.elbow = v.elbow;
+      n.source = br.value;
+      n.branch = br.upper ? "q(psi_c) upper" : "q(psi_c) lower";
+      n.before = before;
+      n.after = after;
+      out.nodes.push_back(n);
+    } else {
+      out.crossings.push_back({br.value, br.upper, v.t, v.elbow, before, after});
+    }
+  }
+  // ... and the kinematic coregular self-motion path on either side of each feasible singularity
+  for (size_t c = 0; c < coregular.size(); ++c) {
+    if (!bifurcates[c]) continue;
+    const auto& v = coregular[c];
+    for (const int side : {-1, 1}) {
+      const int id = side < 0 ? v.manifold_below : v.manifold_above;
+      bool placed = false;
+      for (double s = 1e-4; s >= 1e-6 && !placed; s *= 0.1) {
+        const RikcNodeSide before{id, v.t - dc, alignment_psi(v, v.t - dc) + side * s};
+        const RikcNodeSide after{id, v.t + dc, alignment_psi(v, v.t + dc) + side * s};
+        if (!follow.feasible_psi(before.t, id, before.psi) || !follow.feasible_psi(after.t, id, after.psi)) continue;
+        RikcRoadmapNode n;
+        n.kind = RikcNodeKind::kSingularityBranch;
+        n.t = v.t;
+        n.elbow = v.elbow;
+        n.source = static_cast<int>(c);
+        n.branch = side < 0 ? "kinematic below" : "kinematic above";
+        n.before = before;
+        n.after = after;
+        out.nodes.push_back(n);
+        placed = true;
+      }
+      if (!placed)
+        out.inconsistencies.push_back("no feasible kinematic branch " + std::string(side < 0 ? "below" : "above") +
+                                      " the feasible singularity at t = " + number(v.t));
+    }
+  }
+
+  // P: terminations where a feasible path is born or dies (elsewhere two limits meet and the path goes on)
+  for (size_t k = 0; k < limits.terminations.size(); ++k) {
+    const auto& p = limits.terminations[k];
+    const double psi = p.q.head<3>().sum();
+    const auto near = [&](double t) {
+      if (follow.feasible_psi(t, p.manifold, psi)) return psi;
+      const double lo = follow.nearest_feasible(t, p.manifold, psi, -1, 1e-3), hi = follow.nearest_feasible(t, p.manifold, psi, 1, 1e-3);
+      return std::isnan(lo) ? hi : std::isnan(hi) ? lo : (psi - lo < hi - psi ? lo : hi);
+    };
+    double d = o.limit_offset, before = 0.0, after = 0.0;
+    for (; d <= 1e-4 * (1 + 1e-9); d *= 4) {
+      before = near(p.t - d);
+      after = near(p.t + d);
+      if (std::isnan(before) != std::isnan(after)) break;
+    }
+    if (!std::isnan(before) && !std::isnan(after)) {
+      ++out.corners;
+      continue;
+    }
+    if (!std::isnan(before)) continue;  // a death: found by following the path that dies
+    if (std::isnan(before) && std::isnan(after)) {
+      out.inconsistencies.push_back("the termination at t = " + number(p.t) + " on manifold " + std::to_string(p.manifold) +
+                                    " has no feasible path next to it");
+      continue;
+    }
+    RikcRoadmapNode n;
+    n.kind = RikcNodeKind::kPrematureTermination;
+    n.t = p.t;
+    n.elbow = p.elbow;
+    n.source = static_cast<int>(k);
+    n.branch = std::isnan(after) ? "death" : "birth";
+    if (std::isnan(after))
+      n.before = {p.manifold, p.t - d, before};
+    else
+      n.after = {p.manifold, p.t + d, after};
+    out.nodes.push_back(n);
+  }
+
+  // edges: the path after each node followed to the first later node whose path before it is the
+  // same. The joint-limit bifurcations (B_r) and deaths (P) it meets are nodes too, followed in turn.
+  struct Checkpoint {
+    double t;
+    int manifold;
+    double psi;
+    int index;  // node, or crossing
+    bool crossing;
+  };
+  std::vector<Checkpoint> checkpoints;
+  for (size_t i = 0; i < out.nodes.size(); ++i)
+    if (out.nodes[i].before.manifold)
+      checkpoints.push_back({out.nodes[i].before.t, out.nodes[i].before.manifold, out.nodes[i].before.psi, static_cast<int>(i), false});
+  for (size_t i = 0; i < out.crossings.size(); ++i)
+    checkpoints.push_back({out.crossings[i].before.t, out.crossings[i].before.manifold, out.crossings[i].before.psi, static_cast<int>(i), true});
+  std::stable_sort(checkpoints.begin(), checkpoints.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
+  const auto mid_psi = [&](const Band& b) { return follow.frame(b.t, b.id).psi(0.5 * (b.lower + b.upper)); };
+  const auto describe = [&](int i) {
+    const auto& n = out.nodes[static_cast<size_t>(i)];
+    return "from the " + to_string(n.kind) + " at t = " + number(n.t) + ": ";
+  };
+  // a node met by following, the same one whichever path meets it
+  const auto met = [&](RikcNodeKind kind, const std::string& branch, double t, int manifold) {
+    for (size_t i = 0; i < out.nodes.size(); ++i) {
+      const auto& n = out.nodes[i];
+      if (n.kind == kind && n.branch == branch && std::abs(n.t - t) < 1e-9 && (n.before.manifold == manifold || n.after.manifold == manifold))
+        return static_cast<int>(i);
+    }
+    return -1;
+  };
+  const auto listed = [&](const std::vector<RikcLimitPoint>& points, double t, int manifold) {
+    for (size_t k = 0; k < points.size(); ++k)
+      if (points[k].manifold == manifold && std::abs(points[k].t - t) < 1e-5) return static_cast<int>(k);
+    return -1;
+  };
+  std::vector<int> work;
+  for (size_t i = 0; i < out.nodes.size(); ++i)
+    if (out.nodes[i].after.manifold) work.push_back(static_cast<int>(i));
+  for (size_t w = 0; w < work.size(); ++w) {
+    const int a = work[w];
+    Band band;
+    if (!follow.start(out.nodes[static_cast<size_t>(a)].after, band)) {
+      out.inconsistencies.push_back(describe(a) + "its path after it is not feasible");
+      continue;
+    }
+    std::vector<int> via;
+    const auto add_node = [&](RikcRoadmapNode n, bool follow_it) {
+      int i = met(n.kind, n.branch, n.t, n.before.manifold ? n.before.manifold : n.after.manifold);
+      if (i < 0) {
+        i = static_cast<int>(out.nodes.size());
+        out.nodes.push_back(std::move(n));
+        if (follow_it) work.push_back(i);
+      }
+      out.edges.push_back({a, i, via});
+    };
+    // a change of the followed path no checkpoint explains: a joint-limit bifurcation or a death
+    const auto changed_at = [&](const Band& before, const Band& after, bool died) {
+      const Elbow elbow = elbow_of(before.id);
+      if (died) {
+        RikcRoadmapNode n;
+        n.kind = RikcNodeKind::kPrematureTermination;
+        n.t = before.t;
+        n.elbow = elbow;
+        n.source = listed(limits.terminations, before.t, before.id);
+        if (n.source < 0)
+          out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) +
+                                        " dies at t = " + number(before.t) + " where the boundary edges found no termination");
+        n.branch = "death";
+        n.before = {before.id, before.t, mid_psi(before)};
+        add_node(std::move(n), false);
+        return;
+      }
+      const double tolerance = 0.3 * (before.upper - before.lower);
+      const double up = after.upper - before.upper, down = after.lower - before.lower;
+      RikcRoadmapNode n;
+      n.kind = RikcNodeKind::kJointLimitBranch;
+      n.t = before.t;
+      n.elbow = elbow;
+      n.source = listed(limits.bifurcations, before.t, before.id);
+      if (n.source < 0)
+        out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) + " changes at t = " +
+                                      number(before.t) + " where the boundary edges found no joint-limit bifurcation");
+      n.before = {before.id, before.t, mid_psi(before)};
+      if (up > tolerance || down < -tolerance) {  // a merge: the followed path is its lower or upper side
+        n.branch = up > tolerance ? "lower" : "upper";
+        n.after = {after.id, after.t, mid_psi(after)};
+        add_node(std::move(n), true);
+        return;
+      }
+      // a split: the followed path goes on as one side, the other is in the part cut off
+      const bool lower_kept = up < -tolerance;
+      const Frame f = follow.frame(after.t, after.id);
+      const double a0 = lower_kept ? after.upper : before.lower, a1 = lower_kept ? before.upper : after.lower;
+      Band other;
+      bool found = false;
+      for (int k = 1; k < 256 && !found; ++k) {
+        const double inside = a0 + (a1 - a0) * k / 256.0;
+        found = follow.band_at(f, inside, inside, inside, other) && (lower_kept ? other.lower > after.upper : other.upper < after.lower);
+      }
+      RikcRoadmapNode kept = n;
+      kept.branch = lower_kept ? "lower" : "upper";
+      kept.after = {after.id, after.t, mid_psi(after)};
+      add_node(std::move(kept), true);
+      if (!found) {
+        out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) + " splits at t = " +
+                                      number(before.t) + " but the part cut off is not found");
+        return;
+      }
+      n.branch = lower_kept ? "upper" : "lower";
+      n.after = {other.id, other.t, mid_psi(other)};
+      add_node(std::move(n), true);
+    };
+    for (bool searching = true; searching;) {
+      searching = false;
+      size_t c = static_cast<size_t>(std::upper_bound(checkpoints.begin(), checkpoints.end(), band.t,
+                                                      [](double t, const Checkpoint& x) { return t < x.t; }) -
+                                     checkpoints.begin());
+      bool ended = false;
+      while (!ended) {
+        // the next checkpoint on the followed path's manifold (or the task end)
+        while (c < checkpoints.size() && checkpoints[c].manifold != band.id) ++c;
+        const double t = c < checkpoints.size() ? checkpoints[c].t : 1.0;
+        Band changed;
+        const auto reached = follow.advance(band, t, changed);
+        if (reached != Follower::Advance::kReached) {
+          changed_at(band, changed, reached == Follower::Advance::kDied);
+          ended = true;
+          break;
+        }
+        if (c >= checkpoints.size()) {
+          out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(band.id) +
+                                        " meets no node up to the task end");
+          ended = true;
+          break;
+        }
+        const Frame f = follow.frame(t, band.id);
+        size_t end = c;
+        while (end < checkpoints.size() && checkpoints[end].t == t) ++end;
+        bool matched = false;
+        for (size_t k = c; k < end && !ended; ++k) {
+          const auto& x = checkpoints[k];
+          if (x.manifold != band.id) continue;
+          const double off = f.offset(x.psi);
+          if (off < band.lower - kMatchTolerance || off > band.upper + kMatchTolerance) continue;
+          if (x.crossing) {  // C_f: on the other side of the alignment
+            via.push_back(x.index);
+            if (!follow.start(out.crossings[static_cast<size_t>(x.index)].after, band)) {
+              out.inconsistencies.push_back(describe(a) + "the path after a C_f crossing is not feasible");
+            } else {
+              searching = true;
+            }
+            ended = true;
+            break;
+          }
+          out.edges.push_back({a, x.index, via});
+          matched = true;
+        }
+        if (matched) ended = true;
+        c = end;
+      }
+    }
+  }
+
+  // sorted by t (edges go forward in t: a topological order), labelled
+  std::vector<size_t> order(out.nodes.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](size_t x, size_t y) { return out.nodes[x].t < out.nodes[y].t; });
+  std::vector<int> position(order.size());
+  std::vector<RikcRoadmapNode> sorted;
+  for (size_t i = 0; i < order.size(); ++i) {
+    position[order[i]] = static_cast<int>(i);
+    sorted.push_back(std::move(out.nodes[order[i]]));
+  }
+  out.nodes = std::move(sorted);
+  for (auto& e : out.edges) {
+    e.from = position[static_cast<size_t>(e.from)];
+    e.to = position[static_cast<size_t>(e.to)];
+  }
+  int ns = 0, nt = 0, nb = 0, nl = 0, np = 0;
+  for (size_t i = 0; i < out.nodes.size(); ++i) {
+    auto& n = out.nodes[i];
+    switch (n.kind) {
+      case RikcNodeKind::kStart: n.label = "S" + std::to_string(++ns); break;
+      case RikcNodeKind::kTerminal: n.label = "T" + std::to_string(++nt); break;
+      case RikcNodeKind::kSingularityBranch: n.label = "B" + std::to_string(++nb); break;
+      case RikcNodeKind::kJointLimitBranch: n.label = "L" + std::to_string(++nl); break;
+      case RikcNodeKind::kPrematureTermination: n.label = "P" + std::to_string(++np); break;
+    }
+    if (n.kind == RikcNodeKind::kStart) {
+      start_paths[static_cast<size_t>(n.source)].node = static_cast<int>(i);
+      out.starts.push_back(static_cast<int>(i));
+    }
+    if (n.kind == RikcNodeKind::kTerminal) {
+      terminal_paths[static_cast<size_t>(n.source)].node = static_cast<int>(i);
+      out.terminals.push_back(static_cast<int>(i));
+    }
+  }
+
+  // routes: the directed paths from each start to each terminal (nodes are in topological order)
+  std::vector<std::vector<int>> successors(out.nodes.size());
+  for (const auto& e : out.edges) successors[static_cast<size_t>(e.from)].push_back(e.to);
+  std::vector<double> ways(out.nodes.size());
+  for (const auto& s : start_paths) {
+    std::fill(ways.begin(), ways.end(), 0.0);
+    ways[static_cast<size_t>(s.node)] = 1.0;
+    for (size_t i = static_cast<size_t>(s.node); i < out.nodes.size(); ++i)
+      if (ways[i] > 0.0)
+        for (const int j : successors[i]) ways[static_cast<size_t>(j)] += ways[i];
+    std::vector<double> row;
+    const auto elbow = static_cast<size_t>(out.nodes[static_cast<size_t>(s.node)].elbow);
+    for (const auto& e : terminal_paths) {
+      const double w = ways[static_cast<size_t>(e.node)];
+      row.push_back(w);
+      out.total += w;
+      out.total_by_elbow[elbow] += w;
+      if (e.manifold == s.manifold && std::max(e.lower, s.lower) <= std::min(e.upper, s.upper)) {
+        out.cyclic += w;
+        out.cyclic_by_elbow[elbow] += w;
+      }
+    }
+    out.routes.push_back(row);
+  }
+  return out;
+}
+
+std::string to_dot(const RikcRoadmap& r) {
+  std::ostringstream s;
+  s << "digraph rikc_roadmap {\n  rankdir=LR;\n  node [fontname=\"Helvetica\", fontsize=10];\n";
+  for (size_t i = 0; i < r.nodes.size(); ++i) {
+    const auto& n = r.nodes[i];
+    s << "  n" << i << " [label=\"" << n.label << "\", tooltip=\"t = " << number(n.t) << ", " << to_string(n.kind)
+      << (n.branch.empty() ? "" : " (" + n.branch + ")") << ", manifolds " << n.before.manifold << " -> " << n.after.manifold << "\"";
+    switch (n.kind) {
+      case RikcNodeKind::kStart:
+      case RikcNodeKind::kTerminal: s << ", shape=circle, style=filled, fillcolor=white"; break;
+      case RikcNodeKind::kSingularityBranch: s << ", shape=circle, style=filled, fillcolor=black, fontcolor=white"; break;
+      case RikcNodeKind::kJointLimitBranch: s << ", shape=circle, style=filled, fillcolor=gray60"; break;
+      case RikcNodeKind::kPrematureTermination: s << ", shape=circle, style=filled, fillcolor=white, xlabel=\"x\""; break;
+    }
+    s << ", t=" << number(n.t) << ", elbow=\"" << to_string(n.elbow) << "\"];\n";
+  }
+  for (const auto& e : r.edges) {
+    s << "  n" << e.from << " -> n" << e.to;
+    if (!e.via.empty()) {
+      s << " [label=\"";
+      for (size_t k = 0; k < e.via.size(); ++k)
+        s << (k ? "," : "") << "C" << e.via[k] + 1;
+      s << "\"]";
+    }
+    s << ";\n";
+  }
+  s << "}\n";
+  return s.str();
+}
+
+}  // namespace bb::arms
