@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <cstdio>
+#include <cstdlib>
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
@@ -26,6 +28,8 @@ namespace {
 constexpr double kEndClearance = 1e-6;  // as the sampled class count
 constexpr int kBoundSamples = 16;       // samples between a path's inside and the predicted bound
 constexpr double kMatchTolerance = 1e-10;
+constexpr double kApexWindow = 1e-5;    // a point of Sec. 4.4 this close to a coregular value belongs to its apex
+constexpr double kMaxGallop = 2e-3;     // largest step past a predicted bound (a gap narrower than it can hide)
 
 Elbow elbow_of(int id) { return id > 4 ? Elbow::kDown : Elbow::kUp; }
 
@@ -88,7 +92,8 @@ class Follower {
   }
 
   // The bound of the feasible path through `from` (feasible) towards dir, expected near `expected`:
-  // sampled up to it, then galloping beyond, then bisected to the last feasible offset.
+  // sampled up to it, then galloping beyond (steps growing to kMaxGallop), then bisected to the last
+  // feasible offset.
   [[nodiscard]] double bound(const Frame& f, double from, int dir, double expected) const {
     double a = from, b = std::numeric_limits<double>::quiet_NaN();
     const double span = (expected - from) * dir;
@@ -102,7 +107,7 @@ class Follower {
         a = x;
       }
     if (std::isnan(b))
-      for (double step = std::max(0.05 * std::abs(span), 1e-10);; step *= 1.25) {
+      for (double step = std::min(std::max(0.05 * std::abs(span), 1e-10), kMaxGallop);; step = std::min(1.25 * step, kMaxGallop)) {
         const double x = a + dir * step;
         if (x <= 0.0 || x >= f.width()) {
           b = dir > 0 ? f.width() : 0.0;
@@ -166,6 +171,7 @@ class Follower {
       }
       if (!ok) return Advance::kDied;
       changed = nb;
+      if (std::getenv("RM_TRACE")) std::fprintf(stderr, "change m%d t %.12f [%.9g %.9g] -> t %.12f [%.9g %.9g] pred [%.9g %.9g]\n", b.id, b.t, b.lower, b.upper, nb.t, nb.lower, nb.upper, pl, pu);
       return Advance::kChanged;
     }
     return Advance::kReached;
@@ -184,6 +190,8 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
                          const RikcRoadmapOptions& o) {
   if (!(o.coregular_offset > 0.0 && o.coregular_offset <= 1e-6) || !(o.limit_offset > 0.0 && o.limit_offset <= 1e-4))
     throw InvalidInput("rikc roadmap: need 0 < coregular_offset <= 1e-6 and 0 < limit_offset <= 1e-4");
+  if (!(o.probe_offset > 0.0 && o.probe_offset <= 1e-4))
+    throw InvalidInput("rikc roadmap: need 0 < probe_offset <= 1e-4, got " + std::to_string(o.probe_offset));
   if (o.end_samples < 16) throw InvalidInput("rikc roadmap: end_samples must be at least 16, got " + std::to_string(o.end_samples));
   if (!(o.min_step > 0.0 && o.min_step < o.max_step && o.max_step <= 0.5))
     throw InvalidInput("rikc roadmap: need 0 < min_step < max_step <= 0.5");
@@ -226,12 +234,25 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
   }
 
   // B_cr and C_f: the feasible parts of the branches of q(psi_c)
-  const double dc = o.coregular_offset;
-  const RikcAlignmentCrossings crossings = rikc_alignment_crossings(manifolds, task, coregular, dc);
+  // Each coregular value's sides are read at t* -+ its offset: coregular_offset, or beyond the
+  // points of Sec. 4.4 next to it on its manifolds (the fold of a compliance limit that vanishes at
+  // the singularity, Sec. 4.6.2's grey circles hiding triangles). Those points are inside the
+  // apex's window: the following forks at the crossing instead (see below), no probe is needed.
+  const auto within_window = [&](const RikcLimitPoint& p, const RikcCoregularValue& v) {
+    return p.elbow == v.elbow && (p.manifold == v.manifold_below || p.manifold == v.manifold_above) &&
+           std::abs(p.t - v.t) < kApexWindow;
+  };
+  std::vector<double> offsets(coregular.size(), o.coregular_offset);
+  for (size_t c = 0; c < coregular.size(); ++c)
+    for (const auto* list : {&limits.bifurcations, &limits.terminations})
+      for (const auto& p : *list)
+        if (within_window(p, coregular[c])) offsets[c] = std::max(offsets[c], 4.0 * std::abs(p.t - coregular[c].t));
+  const RikcAlignmentCrossings crossings = rikc_alignment_crossings(manifolds, task, coregular, o.coregular_offset);
   out.unresolved_crossings = crossings.unresolved;
   std::vector<bool> bifurcates(coregular.size(), false);
   for (const auto& br : crossings.branches) {
     const auto& v = coregular[static_cast<size_t>(br.value)];
+    const double dc = offsets[static_cast<size_t>(br.value)];
     const RikcNodeSide before{br.from, v.t - dc, alignment_psi(v, v.t - dc) - br.u * dc};
     const RikcNodeSide after{br.to, v.t + dc, alignment_psi(v, v.t + dc) + br.u * dc};
     if (!follow.feasible_psi(before.t, before.manifold, before.psi) || !follow.feasible_psi(after.t, after.manifold, after.psi)) {
@@ -251,13 +272,14 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
       n.after = after;
       out.nodes.push_back(n);
     } else {
-      out.crossings.push_back({br.value, br.upper, v.t, v.elbow, before, after});
+      out.crossings.push_back({br.value, br.upper, static_cast<int>(&br - crossings.branches.data()), v.t, v.elbow, before, after});
     }
   }
   // ... and the kinematic coregular self-motion path on either side of each feasible singularity
   for (size_t c = 0; c < coregular.size(); ++c) {
     if (!bifurcates[c]) continue;
     const auto& v = coregular[c];
+    const double dc = offsets[c];
     for (const int side : {-1, 1}) {
       const int id = side < 0 ? v.manifold_below : v.manifold_above;
       bool placed = false;
@@ -322,162 +344,235 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
 
   // edges: the path after each node followed to the first later node whose path before it is the
   // same. The joint-limit bifurcations (B_r) and deaths (P) it meets are nodes too, followed in turn.
+  // Checkpoints on the way: the nodes' paths before them, the C_f crossings, and a probe just after
+  // each point of Sec. 4.4 (a split opens inside a path from zero width, unseen by its bounds).
+  enum class Mark { kNode, kCrossing, kProbe };
   struct Checkpoint {
     double t;
     int manifold;
     double psi;
-    int index;  // node, or crossing
-    bool crossing;
+    int index;  // node, crossing, or probe
+    Mark mark;
   };
+  struct Probe {
+    double t;  // the listed point's
+    int manifold;
+    double psi;
+  };
+  std::vector<Probe> probes;  // every point; probed unless in an apex's window
+  std::vector<bool> probed;
+  for (const auto* list : {&limits.bifurcations, &limits.terminations})
+    for (const auto& p : *list) {
+      probes.push_back({p.t, p.manifold, p.q.head<3>().sum()});
+      probed.push_back(std::none_of(coregular.begin(), coregular.end(),
+                                    [&](const RikcCoregularValue& v) { return !v.tangency && within_window(p, v); }));
+    }
   std::vector<Checkpoint> checkpoints;
   for (size_t i = 0; i < out.nodes.size(); ++i)
     if (out.nodes[i].before.manifold)
-      checkpoints.push_back({out.nodes[i].before.t, out.nodes[i].before.manifold, out.nodes[i].before.psi, static_cast<int>(i), false});
+      checkpoints.push_back({out.nodes[i].before.t, out.nodes[i].before.manifold, out.nodes[i].before.psi, static_cast<int>(i), Mark::kNode});
   for (size_t i = 0; i < out.crossings.size(); ++i)
-    checkpoints.push_back({out.crossings[i].before.t, out.crossings[i].before.manifold, out.crossings[i].before.psi, static_cast<int>(i), true});
+    checkpoints.push_back(
+        {out.crossings[i].before.t, out.crossings[i].before.manifold, out.crossings[i].before.psi, static_cast<int>(i), Mark::kCrossing});
+  for (size_t i = 0; i < probes.size(); ++i)
+    if (probed[i] && probes[i].t + o.probe_offset < 1.0)
+      checkpoints.push_back({probes[i].t + o.probe_offset, probes[i].manifold, probes[i].psi, static_cast<int>(i), Mark::kProbe});
   std::stable_sort(checkpoints.begin(), checkpoints.end(), [](const auto& a, const auto& b) { return a.t < b.t; });
   const auto mid_psi = [&](const Band& b) { return follow.frame(b.t, b.id).psi(0.5 * (b.lower + b.upper)); };
   const auto describe = [&](int i) {
     const auto& n = out.nodes[static_cast<size_t>(i)];
     return "from the " + to_string(n.kind) + " at t = " + number(n.t) + ": ";
   };
-  // a node met by following, the same one whichever path meets it
-  const auto met = [&](RikcNodeKind kind, const std::string& branch, double t, int manifold) {
-    for (size_t i = 0; i < out.nodes.size(); ++i) {
-      const auto& n = out.nodes[i];
-      if (n.kind == kind && n.branch == branch && std::abs(n.t - t) < 1e-9 && (n.before.manifold == manifold || n.after.manifold == manifold))
-        return static_cast<int>(i);
-    }
-    return -1;
-  };
-  const auto listed = [&](const std::vector<RikcLimitPoint>& points, double t, int manifold) {
-    for (size_t k = 0; k < points.size(); ++k)
-      if (points[k].manifold == manifold && std::abs(points[k].t - t) < 1e-5) return static_cast<int>(k);
-    return -1;
+  // the point of Sec. 4.4 (either list: the classifier calls some fold merges premature) at t
+  const auto listed = [&](double t, int manifold) {
+    for (const auto& p : probes)
+      if (p.manifold == manifold && std::abs(p.t - t) < 1e-5) return &p;
+    return static_cast<const Probe*>(nullptr);
   };
   std::vector<int> work;
   for (size_t i = 0; i < out.nodes.size(); ++i)
     if (out.nodes[i].after.manifold) work.push_back(static_cast<int>(i));
   for (size_t w = 0; w < work.size(); ++w) {
     const int a = work[w];
-    Band band;
-    if (!follow.start(out.nodes[static_cast<size_t>(a)].after, band)) {
-      out.inconsistencies.push_back(describe(a) + "its path after it is not feasible");
-      continue;
-    }
-    std::vector<int> via;
-    const auto add_node = [&](RikcRoadmapNode n, bool follow_it) {
-      int i = met(n.kind, n.branch, n.t, n.before.manifold ? n.before.manifold : n.after.manifold);
+    // a node met by following, the same one whichever path meets it
+    const auto add_node = [&](RikcRoadmapNode n, bool follow_it, const std::vector<int>& via) {
+      const int manifold = n.before.manifold ? n.before.manifold : n.after.manifold;
+      int i = -1;
+      for (size_t k = 0; k < out.nodes.size() && i < 0; ++k) {
+        const auto& m = out.nodes[k];
+        if (m.kind == n.kind && m.branch == n.branch && std::abs(m.t - n.t) < 1e-9 &&
+            (m.before.manifold == manifold || m.after.manifold == manifold))
+          i = static_cast<int>(k);
+      }
       if (i < 0) {
         i = static_cast<int>(out.nodes.size());
         out.nodes.push_back(std::move(n));
         if (follow_it) work.push_back(i);
       }
+      if (i == a) {
+        out.inconsistencies.push_back(describe(a) + "its own change is met again after it");
+        return;
+      }
       out.edges.push_back({a, i, via});
     };
-    // a change of the followed path no checkpoint explains: a joint-limit bifurcation or a death
-    const auto changed_at = [&](const Band& before, const Band& after, bool died) {
-      const Elbow elbow = elbow_of(before.id);
+    // the side after a joint-limit node, read probe_offset after the change (right after a fold
+    // the bounds move like sqrt(t - t_b) and a gap narrower than the samples hides)
+    const auto later_side = [&](const Band& b) {
+      const Frame g = follow.frame(std::min(b.t + o.probe_offset, 1.0), b.id);
+      Band later;
+      for (int k = 0; k <= 8; ++k) {
+        const double inside = k == 0 ? 0.5 * (b.lower + b.upper) : b.lower + (b.upper - b.lower) * (k - 0.5) / 8.0;
+        if (follow.band_at(g, inside, b.lower, b.upper, later)) return RikcNodeSide{b.id, g.t, mid_psi(later)};
+      }
+      return RikcNodeSide{b.id, b.t, mid_psi(b)};
+    };
+    // a joint-limit node at t (the listed time when Sec. 4.4 has the point)
+    const auto limit_node = [&](RikcNodeKind kind, double t, int manifold) {
+      RikcRoadmapNode n;
+      n.kind = kind;
+      n.elbow = elbow_of(manifold);
+      const Probe* p = listed(t, manifold);
+      n.t = p ? p->t : t;
+      n.source = p ? static_cast<int>(p - probes.data()) : -1;
+      if (!p)
+        out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(manifold) + " " +
+                                      (kind == RikcNodeKind::kPrematureTermination ? "dies" : "splits or merges") + " at t = " +
+                                      number(t) + " where the boundary edges found no point");
+      return n;
+    };
+    // the two sides of a split: the paths through lower_inside and upper_inside at time t
+    const auto split = [&](const Band& before, double t, double lower_inside, double upper_inside, const std::vector<int>& via) {
+      const Frame f = follow.frame(t, before.id);
+      for (const bool lower : {true, false}) {
+        Band side;
+        if (!follow.band_at(f, lower ? lower_inside : upper_inside, lower ? lower_inside : upper_inside,
+                            lower ? lower_inside : upper_inside, side)) {
+          out.inconsistencies.push_back(describe(a) + "a side of the split at t = " + number(t) + " is not feasible");
+          continue;
+        }
+        RikcRoadmapNode n = limit_node(RikcNodeKind::kJointLimitBranch, before.t, before.id);
+        n.branch = lower ? "lower" : "upper";
+        n.before = {before.id, before.t, mid_psi(before)};
+        n.after = later_side(side);
+        add_node(std::move(n), true, via);
+      }
+    };
+    // a change of the followed path no checkpoint explains: a merge, a split, or a death
+    const auto changed_at = [&](const Band& before, const Band& after, bool died, const std::vector<int>& via) {
       if (died) {
-        RikcRoadmapNode n;
-        n.kind = RikcNodeKind::kPrematureTermination;
-        n.t = before.t;
-        n.elbow = elbow;
-        n.source = listed(limits.terminations, before.t, before.id);
-        if (n.source < 0)
-          out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) +
-                                        " dies at t = " + number(before.t) + " where the boundary edges found no termination");
+        RikcRoadmapNode n = limit_node(RikcNodeKind::kPrematureTermination, before.t, before.id);
         n.branch = "death";
         n.before = {before.id, before.t, mid_psi(before)};
-        add_node(std::move(n), false);
+        add_node(std::move(n), false, via);
         return;
       }
       const double tolerance = 0.3 * (before.upper - before.lower);
       const double up = after.upper - before.upper, down = after.lower - before.lower;
-      RikcRoadmapNode n;
-      n.kind = RikcNodeKind::kJointLimitBranch;
-      n.t = before.t;
-      n.elbow = elbow;
-      n.source = listed(limits.bifurcations, before.t, before.id);
-      if (n.source < 0)
-        out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) + " changes at t = " +
-                                      number(before.t) + " where the boundary edges found no joint-limit bifurcation");
-      n.before = {before.id, before.t, mid_psi(before)};
       if (up > tolerance || down < -tolerance) {  // a merge: the followed path is its lower or upper side
+        RikcRoadmapNode n = limit_node(RikcNodeKind::kJointLimitBranch, before.t, before.id);
         n.branch = up > tolerance ? "lower" : "upper";
-        n.after = {after.id, after.t, mid_psi(after)};
-        add_node(std::move(n), true);
+        n.before = {before.id, before.t, mid_psi(before)};
+        n.after = later_side(after);
+        add_node(std::move(n), true, via);
         return;
       }
       // a split: the followed path goes on as one side, the other is in the part cut off
       const bool lower_kept = up < -tolerance;
       const Frame f = follow.frame(after.t, after.id);
       const double a0 = lower_kept ? after.upper : before.lower, a1 = lower_kept ? before.upper : after.lower;
-      Band other;
-      bool found = false;
-      for (int k = 1; k < 256 && !found; ++k) {
+      for (int k = 1; k < 256; ++k) {
         const double inside = a0 + (a1 - a0) * k / 256.0;
-        found = follow.band_at(f, inside, inside, inside, other) && (lower_kept ? other.lower > after.upper : other.upper < after.lower);
-      }
-      RikcRoadmapNode kept = n;
-      kept.branch = lower_kept ? "lower" : "upper";
-      kept.after = {after.id, after.t, mid_psi(after)};
-      add_node(std::move(kept), true);
-      if (!found) {
-        out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) + " splits at t = " +
-                                      number(before.t) + " but the part cut off is not found");
+        if (!follow.feasible(f, inside)) continue;
+        const double kept = 0.5 * (after.lower + after.upper);
+        split(before, after.t, lower_kept ? kept : inside, lower_kept ? inside : kept, via);
         return;
       }
-      n.branch = lower_kept ? "upper" : "lower";
-      n.after = {other.id, other.t, mid_psi(other)};
-      add_node(std::move(n), true);
+      out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) + " splits at t = " +
+                                    number(before.t) + " but the part cut off is not found");
     };
-    for (bool searching = true; searching;) {
-      searching = false;
+    struct State {
+      Band band;
+      std::vector<int> via;  // the C_f crossings passed
+    };
+    std::vector<State> states(1);
+    if (!follow.start(out.nodes[static_cast<size_t>(a)].after, states[0].band)) {
+      out.inconsistencies.push_back(describe(a) + "its path after it is not feasible");
+      continue;
+    }
+    while (!states.empty()) {
+      State st = std::move(states.back());
+      states.pop_back();
+      Band& band = st.band;
       size_t c = static_cast<size_t>(std::upper_bound(checkpoints.begin(), checkpoints.end(), band.t,
                                                       [](double t, const Checkpoint& x) { return t < x.t; }) -
                                      checkpoints.begin());
-      bool ended = false;
-      while (!ended) {
+      for (bool ended = false; !ended;) {
         // the next checkpoint on the followed path's manifold (or the task end)
         while (c < checkpoints.size() && checkpoints[c].manifold != band.id) ++c;
         const double t = c < checkpoints.size() ? checkpoints[c].t : 1.0;
         Band changed;
         const auto reached = follow.advance(band, t, changed);
         if (reached != Follower::Advance::kReached) {
-          changed_at(band, changed, reached == Follower::Advance::kDied);
-          ended = true;
+          changed_at(band, changed, reached == Follower::Advance::kDied, st.via);
           break;
         }
         if (c >= checkpoints.size()) {
           out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(band.id) +
                                         " meets no node up to the task end");
-          ended = true;
           break;
         }
         const Frame f = follow.frame(t, band.id);
         size_t end = c;
         while (end < checkpoints.size() && checkpoints[end].t == t) ++end;
-        bool matched = false;
         for (size_t k = c; k < end && !ended; ++k) {
           const auto& x = checkpoints[k];
           if (x.manifold != band.id) continue;
           const double off = f.offset(x.psi);
           if (off < band.lower - kMatchTolerance || off > band.upper + kMatchTolerance) continue;
-          if (x.crossing) {  // C_f: on the other side of the alignment
-            via.push_back(x.index);
-            if (!follow.start(out.crossings[static_cast<size_t>(x.index)].after, band)) {
-              out.inconsistencies.push_back(describe(a) + "the path after a C_f crossing is not feasible");
-            } else {
-              searching = true;
-            }
+          if (x.mark == Mark::kProbe) {  // inside the path's bounds: a split if infeasible there
+            if (follow.feasible(f, off)) continue;
+            const double lo = follow.nearest_feasible(t, band.id, x.psi, -1, off - band.lower);
+            const double hi = follow.nearest_feasible(t, band.id, x.psi, 1, band.upper - off);
+            if (std::isnan(lo) || std::isnan(hi)) continue;  // a bound's side only: the bounds were not resolved
+            split(band, t, f.offset(lo), f.offset(hi), st.via);
             ended = true;
-            break;
+          } else if (x.mark == Mark::kCrossing) {
+            // C_f: through the apex to the other side of the alignment; and where the path is wider
+            // than the branch's wedge, it also goes on beside the apex (the wedge pinches off in a
+            // fold of a compliance limit within the offset of t*), from its far bound
+            const auto& cr = out.crossings[static_cast<size_t>(x.index)];
+            const auto& br = crossings.branches[static_cast<size_t>(cr.branch)];
+            const double wedge = 2.0 * std::abs(br.u_far) * (cr.t - band.t) + 1e-9;
+            const double near_alignment = std::min(band.lower, f.width() - band.upper);
+            const bool at_top = f.width() - band.upper < band.lower;
+            if (band.upper - band.lower - near_alignment > 2.0 * wedge) {
+              const Frame g = follow.frame(cr.after.t, band.id);
+              const double from = at_top ? band.lower + std::min(0.1 * (band.upper - band.lower), 1e-3)
+                                         : band.upper - std::min(0.1 * (band.upper - band.lower), 1e-3);
+              State beside{{}, st.via};
+              if (follow.band_at(g, from, from, from, beside.band))
+                states.push_back(std::move(beside));
+              else
+                out.inconsistencies.push_back(describe(a) + "the path beside the apex at t = " + number(cr.t) + " does not go on");
+            }
+            State across{{}, st.via};
+            across.via.push_back(x.index);
+            if (follow.start(cr.after, across.band))
+              states.push_back(std::move(across));
+            else
+              out.inconsistencies.push_back(describe(a) + "the path after a C_f crossing is not feasible");
+            ended = true;
+          } else {
+            out.edges.push_back({a, x.index, st.via});
+            ended = true;  // (the other nodes at t whose paths before them hold it are matched too)
+            for (size_t j = k + 1; j < end; ++j) {
+              const auto& y = checkpoints[j];
+              if (y.manifold != band.id || y.mark != Mark::kNode) continue;
+              const double oy = f.offset(y.psi);
+              if (oy >= band.lower - kMatchTolerance && oy <= band.upper + kMatchTolerance) out.edges.push_back({a, y.index, st.via});
+            }
           }
-          out.edges.push_back({a, x.index, via});
-          matched = true;
         }
-        if (matched) ended = true;
         c = end;
       }
     }

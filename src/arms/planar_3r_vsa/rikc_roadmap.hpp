@@ -54,6 +54,7 @@ struct RikcRoadmapNode {
 struct RikcCoregularCrossing {
   int value = 0;
   bool upper = false;
+  int branch = 0;  ///< index into rikc_alignment_crossings' branches
   double t = 0.0;
   Elbow elbow = Elbow::kUp;
   RikcNodeSide before, after;
@@ -65,8 +66,11 @@ struct RikcRoadmapEdge {
 };
 
 struct RikcRoadmapOptions {
-  double coregular_offset = 1e-9;  ///< a singularity branch's sides are read at t* -+ this
-  double limit_offset = 1e-7;      ///< a joint-limit node's sides at t -+ this (raised to 1e-4 until they differ)
+  /// a singularity branch's and a C_f crossing's sides are read at t* -+ this: beyond the folds of
+  /// a compliance limit next to an apex (Sec. 4.6.2's joint-limit points hiding C_f markers, ~1e-8 on the crank)
+  double coregular_offset = 1e-7;
+  double limit_offset = 1e-7;      ///< a birth's sides at t -+ this (raised to 1e-4 until they differ)
+  double probe_offset = 1e-6;      ///< a followed path is probed for a split this long after each point of Sec. 4.4
   int end_samples = 2048;          ///< samples per manifold for the feasible paths of S and T
   double max_step = 0.01;          ///< largest step in t of the following
   double min_step = 1e-12;         ///< a change of a followed path at a smaller step is an event no node explains
