@@ -29,6 +29,7 @@ constexpr double kEndClearance = 1e-6;  // as the sampled class count
 constexpr int kBoundSamples = 16;       // samples between a path's inside and the predicted bound
 constexpr double kMatchTolerance = 1e-10;
 constexpr double kApexWindow = 1e-5;    // a point of Sec. 4.4 this close to a coregular value belongs to its apex
+constexpr double kApexReach = 0.1;      // ... and this close in psi (the fold lies at q_c,limit / (2 dq_c/dpsi) from it)
 constexpr double kMaxGallop = 2e-3;     // largest step past a predicted bound (a gap narrower than it can hide)
 
 Elbow elbow_of(int id) { return id > 4 ? Elbow::kDown : Elbow::kUp; }
@@ -236,11 +237,11 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
   // B_cr and C_f: the feasible parts of the branches of q(psi_c)
   // Each coregular value's sides are read at t* -+ its offset: coregular_offset, or beyond the
   // points of Sec. 4.4 next to it on its manifolds (the fold of a compliance limit that vanishes at
-  // the singularity, Sec. 4.6.2's grey circles hiding triangles). Those points are inside the
+  // an infeasible singularity, Sec. 4.6.2's grey circles hiding triangles). Those points are inside the
   // apex's window: the following forks at the crossing instead (see below), no probe is needed.
   const auto within_window = [&](const RikcLimitPoint& p, const RikcCoregularValue& v) {
-    return p.elbow == v.elbow && (p.manifold == v.manifold_below || p.manifold == v.manifold_above) &&
-           std::abs(p.t - v.t) < kApexWindow;
+    return !v.tangency && !v.feasible && p.elbow == v.elbow && (p.manifold == v.manifold_below || p.manifold == v.manifold_above) &&
+           std::abs(p.t - v.t) < kApexWindow && std::abs(wrap_angle(p.q.head<3>().sum() - v.psi)) < kApexReach;
   };
   std::vector<double> offsets(coregular.size(), o.coregular_offset);
   for (size_t c = 0; c < coregular.size(); ++c)
@@ -249,6 +250,33 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
         if (within_window(p, coregular[c])) offsets[c] = std::max(offsets[c], 4.0 * std::abs(p.t - coregular[c].t));
   const RikcAlignmentCrossings crossings = rikc_alignment_crossings(manifolds, task, coregular, o.coregular_offset);
   out.unresolved_crossings = crossings.unresolved;
+  // At a feasible singularity the kinematic branches are read at psi* -+ s, s as large as the
+  // kinematic coregular path at t* stays feasible, and the offset well inside the kinematic regime
+  // of the wedge (|psi - psi*| / |t - t*| above 20 times every finite slope u of its branches).
+  std::vector<double> kinematic_reach(coregular.size(), 0.0);
+  for (size_t c = 0; c < coregular.size(); ++c) {
+    const auto& v = coregular[c];
+    if (!v.feasible || !v.singularity_located || v.tangency) continue;
+    TaskVector x;
+    task.evaluate(v.t, x);
+    const double psi_a = alignment_psi(v, v.t);
+    const auto kinematic_feasible = [&](double reach) {
+      for (const int side : {-1, 1}) {
+        JointVector q;
+        if (!manifolds.configuration(x, v.elbow, psi_a + side * reach, q) || !manifolds.within_limits(q)) return false;
+      }
+      return true;
+    };
+    for (double reach = 1e-3; reach >= 1e-7 * (1 - 1e-9); reach /= std::sqrt(10.0))
+      if (kinematic_feasible(reach)) {
+        kinematic_reach[c] = reach;
+        break;
+      }
+    double slope = 1.0;
+    for (const auto& br : crossings.branches)
+      if (br.value == static_cast<int>(c)) slope = std::max({slope, std::abs(br.u), std::abs(br.u_far), std::abs(br.u_near)});
+    if (kinematic_reach[c] > 0.0) offsets[c] = std::max(1e-13, std::min(offsets[c], kinematic_reach[c] / (20.0 * slope)));
+  }
   std::vector<bool> bifurcates(coregular.size(), false);
   for (const auto& br : crossings.branches) {
     const auto& v = coregular[static_cast<size_t>(br.value)];
@@ -283,10 +311,10 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
     for (const int side : {-1, 1}) {
       const int id = side < 0 ? v.manifold_below : v.manifold_above;
       bool placed = false;
-      for (double s = 1e-4; s >= 1e-6 && !placed; s *= 0.1) {
+      if (const double s = kinematic_reach[c]; s > 0.0) {
         const RikcNodeSide before{id, v.t - dc, alignment_psi(v, v.t - dc) + side * s};
         const RikcNodeSide after{id, v.t + dc, alignment_psi(v, v.t + dc) + side * s};
-        if (!follow.feasible_psi(before.t, id, before.psi) || !follow.feasible_psi(after.t, id, after.psi)) continue;
+        if (follow.feasible_psi(before.t, id, before.psi) && follow.feasible_psi(after.t, id, after.psi)) {
         RikcRoadmapNode n;
         n.kind = RikcNodeKind::kSingularityBranch;
         n.t = v.t;
@@ -297,6 +325,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
         n.after = after;
         out.nodes.push_back(n);
         placed = true;
+        }
       }
       if (!placed)
         out.inconsistencies.push_back("no feasible kinematic branch " + std::string(side < 0 ? "below" : "above") +
@@ -365,7 +394,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
     for (const auto& p : *list) {
       probes.push_back({p.t, p.manifold, p.q.head<3>().sum()});
       probed.push_back(std::none_of(coregular.begin(), coregular.end(),
-                                    [&](const RikcCoregularValue& v) { return !v.tangency && within_window(p, v); }));
+                                    [&](const RikcCoregularValue& v) { return within_window(p, v); }));
     }
   std::vector<Checkpoint> checkpoints;
   for (size_t i = 0; i < out.nodes.size(); ++i)
@@ -546,11 +575,16 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
             const double near_alignment = std::min(band.lower, f.width() - band.upper);
             const bool at_top = f.width() - band.upper < band.lower;
             if (band.upper - band.lower - near_alignment > 2.0 * wedge) {
+              // a point of the path after t*, from its far bound towards the apex
               const Frame g = follow.frame(cr.after.t, band.id);
-              const double from = at_top ? band.lower + std::min(0.1 * (band.upper - band.lower), 1e-3)
-                                         : band.upper - std::min(0.1 * (band.upper - band.lower), 1e-3);
+              const double far = at_top ? band.lower : band.upper, span = band.upper - band.lower - 2.0 * wedge;
               State beside{{}, st.via};
-              if (follow.band_at(g, from, from, from, beside.band))
+              bool found = false;
+              for (int j = 1; j < 256 && !found; ++j) {
+                const double from = far + (at_top ? 1 : -1) * span * j / 256.0;
+                found = follow.band_at(g, from, from, from, beside.band);
+              }
+              if (found)
                 states.push_back(std::move(beside));
               else
                 out.inconsistencies.push_back(describe(a) + "the path beside the apex at t = " + number(cr.t) + " does not go on");
