@@ -30,7 +30,12 @@ constexpr int kBoundSamples = 16;       // samples between a path's inside and t
 constexpr double kMatchTolerance = 1e-10;
 constexpr double kApexWindow = 1e-5;    // a point of Sec. 4.4 this close to a coregular value belongs to its apex
 constexpr double kApexReach = 0.1;      // ... and this close in psi (the fold lies at q_c,limit / (2 dq_c/dpsi) from it)
+constexpr double kJump = 1e-3;          // a bound of a followed path that jumps farther (rad) marks a change
 constexpr double kMaxGallop = 2e-3;     // largest step past a predicted bound (a gap narrower than it can hide)
+
+// A bound of a followed path of width w off its prediction by more than this at every step jumps
+// (where it moves smoothly the prediction's error falls as the step squared).
+double jump_tolerance(double w) { return std::min(0.3 * w, kJump) + 1e-13; }
 
 Elbow elbow_of(int id) { return id > 4 ? Elbow::kDown : Elbow::kUp; }
 
@@ -157,7 +162,7 @@ class Follower {
         const double inside = b.lower + w * k / 8.0;
         ok = band_at(f, inside, b.lower, b.upper, nb);
       }
-      const double tolerance = 0.3 * w + 1e-13;
+      const double tolerance = jump_tolerance(w);
       if (ok && std::abs(nb.lower - pl) <= tolerance && std::abs(nb.upper - pu) <= tolerance) {
         v_lower = (nb.lower - b.lower) / h;
         v_upper = (nb.upper - b.upper) / h;
@@ -495,7 +500,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
         add_node(std::move(n), false, via);
         return;
       }
-      const double tolerance = 0.3 * (before.upper - before.lower);
+      const double tolerance = jump_tolerance(before.upper - before.lower);
       const double up = after.upper - before.upper, down = after.lower - before.lower;
       if (up > tolerance || down < -tolerance) {  // a merge: the followed path is its lower or upper side
         RikcRoadmapNode n = limit_node(RikcNodeKind::kJointLimitBranch, before.t, before.id);
@@ -557,6 +562,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
           const auto& x = checkpoints[k];
           if (x.manifold != band.id) continue;
           const double off = f.offset(x.psi);
+          if (std::getenv("RM_TRACE")) std::fprintf(stderr, "checkpoint %d t %.10f m%d off %.6f band [%.6f %.6f] feasible %d\n", (int)x.mark, t, band.id, off, band.lower, band.upper, (int)follow.feasible(f, off));
           if (off < band.lower - kMatchTolerance || off > band.upper + kMatchTolerance) continue;
           if (x.mark == Mark::kProbe) {  // inside the path's bounds: a split if infeasible there
             if (follow.feasible(f, off)) continue;
