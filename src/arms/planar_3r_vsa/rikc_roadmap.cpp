@@ -125,6 +125,10 @@ class Follower {
         }
         a = x;
       }
+    return edge(f, a, b);
+  }
+  // The last feasible offset between a feasible one (a) and an infeasible one (b), by bisection.
+  [[nodiscard]] double edge(const Frame& f, double a, double b) const {
     for (int i = 0; i < 200 && std::abs(b - a) > 1e-15 * std::max(1.0, std::abs(a)); ++i) {
       const double mid = 0.5 * (a + b);
       if (mid == a || mid == b) break;
@@ -474,20 +478,13 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
                                       number(t) + " where the boundary edges found no point");
       return n;
     };
-    // the two sides of a split: the paths through lower_inside and upper_inside at time t
-    const auto split = [&](const Band& before, double t, double lower_inside, double upper_inside, const std::vector<int>& via) {
-      const Frame f = follow.frame(t, before.id);
+    // the two sides of a split
+    const auto split = [&](const Band& before, const Band& lower_side, const Band& upper_side, const std::vector<int>& via) {
       for (const bool lower : {true, false}) {
-        Band side;
-        if (!follow.band_at(f, lower ? lower_inside : upper_inside, lower ? lower_inside : upper_inside,
-                            lower ? lower_inside : upper_inside, side)) {
-          out.inconsistencies.push_back(describe(a) + "a side of the split at t = " + number(t) + " is not feasible");
-          continue;
-        }
         RikcRoadmapNode n = limit_node(RikcNodeKind::kJointLimitBranch, before.t, before.id);
         n.branch = lower ? "lower" : "upper";
         n.before = {before.id, before.t, mid_psi(before)};
-        n.after = later_side(side);
+        n.after = later_side(lower ? lower_side : upper_side);
         add_node(std::move(n), true, via);
       }
     };
@@ -514,11 +511,19 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
       const bool lower_kept = up < -tolerance;
       const Frame f = follow.frame(after.t, after.id);
       const double a0 = lower_kept ? after.upper : before.lower, a1 = lower_kept ? before.upper : after.lower;
+      const double gap = lower_kept ? after.upper + 1e-12 * std::max(1.0, after.upper) : after.lower - 1e-12 * std::max(1.0, after.lower);
       for (int k = 1; k < 256; ++k) {
         const double inside = a0 + (a1 - a0) * k / 256.0;
         if (!follow.feasible(f, inside)) continue;
-        const double kept = 0.5 * (after.lower + after.upper);
-        split(before, after.t, lower_kept ? kept : inside, lower_kept ? inside : kept, via);
+        Band other{after.t, after.id, 0.0, 0.0};
+        if (lower_kept) {
+          other.lower = follow.edge(f, inside, gap);
+          other.upper = follow.bound(f, inside, 1, before.upper);
+        } else {
+          other.lower = follow.bound(f, inside, -1, before.lower);
+          other.upper = follow.edge(f, inside, gap);
+        }
+        split(before, lower_kept ? after : other, lower_kept ? other : after, via);
         return;
       }
       out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) + " splits at t = " +
@@ -569,7 +574,9 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
             const double lo = follow.nearest_feasible(t, band.id, x.psi, -1, off - band.lower);
             const double hi = follow.nearest_feasible(t, band.id, x.psi, 1, band.upper - off);
             if (std::isnan(lo) || std::isnan(hi)) continue;  // a bound's side only: the bounds were not resolved
-            split(band, t, f.offset(lo), f.offset(hi), st.via);
+            const double ol = f.offset(lo), oh = f.offset(hi);
+            split(band, {t, band.id, follow.bound(f, ol, -1, band.lower), follow.edge(f, ol, off)},
+                  {t, band.id, follow.edge(f, oh, off), follow.bound(f, oh, 1, band.upper)}, st.via);
             ended = true;
           } else if (x.mark == Mark::kCrossing) {
             // C_f: through the apex to the other side of the alignment; and where the path is wider
