@@ -4,8 +4,6 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/angles.hpp"
 #include "core/error.hpp"
@@ -31,6 +29,9 @@ constexpr double kMatchTolerance = 1e-10;
 constexpr double kApexWindow = 1e-5;    // a point of Sec. 4.4 this close to a coregular value belongs to its apex
 constexpr double kApexReach = 0.1;      // ... and this close in psi (the fold lies at q_c,limit / (2 dq_c/dpsi) from it)
 constexpr double kJump = 1e-3;          // a bound of a followed path that jumps farther (rad) marks a change
+constexpr double kDeadWidth = 1e-9;     // a followed path this narrow (rad) that still changes is dying
+constexpr double kSettle = 1e-7;        // a change of a followed path undone this soon after is none
+constexpr double kSettleProbe = 1e-9;   // ... probed this far (rad) past the bound that changed
 constexpr double kMaxGallop = 2e-3;     // largest step past a predicted bound (a gap narrower than it can hide)
 
 // A bound of a followed path of width w off its prediction by more than this at every step jumps
@@ -98,7 +99,8 @@ class Follower {
   }
 
   // The bound of the feasible path through `from` (feasible) towards dir, expected near `expected`:
-  // sampled up to it, then galloping beyond (steps growing to kMaxGallop), then bisected to the last
+  // sampled up to it, then galloping beyond (steps growing from 1e-10 to kMaxGallop: a gap that
+  // just opened next to the expected bound is not stepped over), then bisected to the last
   // feasible offset.
   [[nodiscard]] double bound(const Frame& f, double from, int dir, double expected) const {
     double a = from, b = std::numeric_limits<double>::quiet_NaN();
@@ -113,7 +115,7 @@ class Follower {
         a = x;
       }
     if (std::isnan(b))
-      for (double step = std::min(std::max(0.05 * std::abs(span), 1e-10), kMaxGallop);; step = std::min(1.25 * step, kMaxGallop)) {
+      for (double step = 1e-10;; step = std::min(1.25 * step, kMaxGallop)) {
         const double x = a + dir * step;
         if (x <= 0.0 || x >= f.width()) {
           b = dir > 0 ? f.width() : 0.0;
@@ -179,9 +181,8 @@ class Follower {
         v_lower = v_upper = 0.0;
         continue;
       }
-      if (!ok) return Advance::kDied;
+      if (!ok || w < kDeadWidth) return Advance::kDied;  // (a path narrower than kDeadWidth is dying)
       changed = nb;
-      if (std::getenv("RM_TRACE")) std::fprintf(stderr, "change m%d t %.12f [%.9g %.9g] -> t %.12f [%.9g %.9g] pred [%.9g %.9g]\n", b.id, b.t, b.lower, b.upper, nb.t, nb.lower, nb.upper, pl, pu);
       return Advance::kChanged;
     }
     return Advance::kReached;
@@ -455,22 +456,29 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
     };
     // the side after a joint-limit node, read probe_offset after the change (right after a fold
     // the bounds move like sqrt(t - t_b) and a gap narrower than the samples hides)
+    // a little later than t on a manifold: by `offset`, and no more than a quarter of the way to its next checkpoint
+    const auto a_little_later = [&](int manifold, double t, double offset) {
+      double t_next = 1.0;
+      for (const auto& x : checkpoints)
+        if (x.manifold == manifold && x.t > t) {
+          t_next = x.t;
+          break;
+        }
+      return t + std::min(offset, 0.25 * (t_next - t));
+    };
     const auto later_side = [&](const Band& b) {
-      const Frame g = follow.frame(std::min(b.t + o.probe_offset, 1.0), b.id);
-      Band later;
-      for (int k = 0; k <= 8; ++k) {
-        const double inside = k == 0 ? 0.5 * (b.lower + b.upper) : b.lower + (b.upper - b.lower) * (k - 0.5) / 8.0;
-        if (follow.band_at(g, inside, b.lower, b.upper, later)) return RikcNodeSide{b.id, g.t, mid_psi(later)};
-      }
+      Band later = b, changed;
+      if (follow.advance(later, a_little_later(b.id, b.t, o.probe_offset), changed) == Follower::Advance::kReached)
+        return RikcNodeSide{b.id, later.t, mid_psi(later)};
       return RikcNodeSide{b.id, b.t, mid_psi(b)};
     };
-    // a joint-limit node at t (the listed time when Sec. 4.4 has the point)
+    // a joint-limit node at t (its source the point of Sec. 4.4 there, if any)
     const auto limit_node = [&](RikcNodeKind kind, double t, int manifold) {
       RikcRoadmapNode n;
       n.kind = kind;
       n.elbow = elbow_of(manifold);
       const Probe* p = listed(t, manifold);
-      n.t = p ? p->t : t;
+      n.t = t;
       n.source = p ? static_cast<int>(p - probes.data()) : -1;
       if (!p)
         out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(manifold) + " " +
@@ -489,33 +497,57 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
       }
     };
     // a change of the followed path no checkpoint explains: a merge, a split, or a death
-    const auto changed_at = [&](const Band& before, const Band& after, bool died, const std::vector<int>& via) {
+    // (false: not explained, the followed path goes on as `after`)
+    const auto changed_at = [&](const Band& before, const Band& after, bool died, const std::vector<int>& via, Band& goes_on) {
       if (died) {
         RikcRoadmapNode n = limit_node(RikcNodeKind::kPrematureTermination, before.t, before.id);
         n.branch = "death";
         n.before = {before.id, before.t, mid_psi(before)};
         add_node(std::move(n), false, via);
-        return;
+        return true;
       }
       const double tolerance = jump_tolerance(before.upper - before.lower);
       const double up = after.upper - before.upper, down = after.lower - before.lower;
-      if (up > tolerance || down < -tolerance) {  // a merge: the followed path is its lower or upper side
+      const bool merge = up > tolerance || down < -tolerance;
+      {  // a change undone a moment later (the numerics of a limit's tangency) is none: probed just
+         // past the old bound (a merge) or the new one (a split)
+        const Frame g = follow.frame(a_little_later(before.id, after.t, kSettle), before.id);
+        const double past = merge ? (up > tolerance ? before.upper + kSettleProbe : before.lower - kSettleProbe)
+                                  : (up < -tolerance ? after.upper + kSettleProbe : after.lower - kSettleProbe);
+        const Band& own = merge ? before : after;  // a point of the followed path's own part
+        Band settled;
+        if (follow.feasible(g, past) != merge && follow.band_at(g, 0.5 * (own.lower + own.upper), before.lower, before.upper, settled)) {
+          goes_on = settled;
+          return false;
+        }
+      }
+      goes_on = after;
+      if (merge) {  // the followed path is the merge's lower or upper side
         RikcRoadmapNode n = limit_node(RikcNodeKind::kJointLimitBranch, before.t, before.id);
         n.branch = up > tolerance ? "lower" : "upper";
         n.before = {before.id, before.t, mid_psi(before)};
         n.after = later_side(after);
         add_node(std::move(n), true, via);
-        return;
+        return true;
       }
-      // a split: the followed path goes on as one side, the other is in the part cut off
+      // a split: the followed path goes on as one side, the other is in the part cut off; both read
+      // a moment later, when the gap between them is wide enough to bound them at it
       const bool lower_kept = up < -tolerance;
-      const Frame f = follow.frame(after.t, after.id);
-      const double a0 = lower_kept ? after.upper : before.lower, a1 = lower_kept ? before.upper : after.lower;
-      const double gap = lower_kept ? after.upper + 1e-12 * std::max(1.0, after.upper) : after.lower - 1e-12 * std::max(1.0, after.lower);
-      for (int k = 1; k < 256; ++k) {
-        const double inside = a0 + (a1 - a0) * k / 256.0;
+      Frame f = follow.frame(a_little_later(before.id, after.t, kSettle), after.id);
+      Band kept;
+      if (!follow.band_at(f, 0.5 * (after.lower + after.upper), after.lower, after.upper, kept)) {
+        f = follow.frame(after.t, after.id);
+        kept = after;
+      }
+      const double a0 = lower_kept ? kept.upper : before.lower, a1 = lower_kept ? before.upper : kept.lower;
+      const double gap = lower_kept ? kept.upper + 1e-12 * std::max(1.0, kept.upper) : kept.lower - 1e-12 * std::max(1.0, kept.lower);
+      // looked for from the gap outwards (geometrically: the part may be thin), then uniformly
+      std::vector<double> candidates;
+      for (double d = 1e-9; d < std::abs(a1 - a0); d *= 1.2) candidates.push_back(lower_kept ? a0 + d : a1 - d);
+      for (int k = 1; k < 256; ++k) candidates.push_back(a0 + (a1 - a0) * k / 256.0);
+      for (const double inside : candidates) {
         if (!follow.feasible(f, inside)) continue;
-        Band other{after.t, after.id, 0.0, 0.0};
+        Band other{f.t, after.id, 0.0, 0.0};
         if (lower_kept) {
           other.lower = follow.edge(f, inside, gap);
           other.upper = follow.bound(f, inside, 1, before.upper);
@@ -523,11 +555,12 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
           other.lower = follow.bound(f, inside, -1, before.lower);
           other.upper = follow.edge(f, inside, gap);
         }
-        split(before, lower_kept ? after : other, lower_kept ? other : after, via);
-        return;
+        split(before, lower_kept ? kept : other, lower_kept ? other : kept, via);
+        return true;
       }
-      out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(before.id) + " splits at t = " +
-                                    number(before.t) + " but the part cut off is not found");
+      out.inconsistencies.push_back(describe(a) + "a bound of the followed path on manifold " + std::to_string(before.id) +
+                                    " jumps inwards at t = " + number(before.t) + " with no part cut off: followed on");
+      return false;
     };
     struct State {
       Band band;
@@ -552,8 +585,10 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
         Band changed;
         const auto reached = follow.advance(band, t, changed);
         if (reached != Follower::Advance::kReached) {
-          changed_at(band, changed, reached == Follower::Advance::kDied, st.via);
-          break;
+          Band goes_on;
+          if (changed_at(band, changed, reached == Follower::Advance::kDied, st.via, goes_on)) break;
+          band = goes_on;  // and on to the same checkpoint
+          continue;
         }
         if (c >= checkpoints.size()) {
           out.inconsistencies.push_back(describe(a) + "the followed path on manifold " + std::to_string(band.id) +
@@ -567,7 +602,6 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
           const auto& x = checkpoints[k];
           if (x.manifold != band.id) continue;
           const double off = f.offset(x.psi);
-          if (std::getenv("RM_TRACE")) std::fprintf(stderr, "checkpoint %d t %.10f m%d off %.6f band [%.6f %.6f] feasible %d\n", (int)x.mark, t, band.id, off, band.lower, band.upper, (int)follow.feasible(f, off));
           if (off < band.lower - kMatchTolerance || off > band.upper + kMatchTolerance) continue;
           if (x.mark == Mark::kProbe) {  // inside the path's bounds: a split if infeasible there
             if (follow.feasible(f, off)) continue;
