@@ -9,6 +9,7 @@
 
 #include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
 #include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
+#include "arms/planar_3r_vsa/rikc_roadmap.hpp"
 #include "arms/planar_3r_vsa/sampled_solution_surface.hpp"
 #include "arms/planar_3r_vsa/surface_classes.hpp"
 #include "cli_common.hpp"
@@ -218,7 +219,42 @@ int run_manifolds(const std::string& config_path, const std::string& out_dir, in
                               {"bifurcations", points_json(limits.bifurcations)},
                               {"terminations", points_json(limits.terminations)},
                               {"sampled_surface_events", grid_events}};
-  nlohmann::json summary{{"joint_limits", joint_limits},
+  // Sec. 4.5: the bb-roadmap, its routes beside the sampled surface's classes
+  const auto roadmap = arms::rikc_roadmap(m, task, values, limits);
+  nlohmann::json nodes = nlohmann::json::array(), roadmap_edges = nlohmann::json::array();
+  for (const auto& n : roadmap.nodes)
+    nodes.push_back({{"label", n.label},
+                     {"kind", arms::to_string(n.kind)},
+                     {"branch", n.branch},
+                     {"t", n.t},
+                     {"elbow", arms::to_string(n.elbow)},
+                     {"manifold_before", n.before.manifold},
+                     {"manifold_after", n.after.manifold}});
+  for (const auto& e : roadmap.edges) {
+    nlohmann::json via = nlohmann::json::array();
+    for (const int c : e.via) via.push_back(roadmap.crossings[static_cast<size_t>(c)].t);
+    roadmap_edges.push_back({{"from", roadmap.nodes[static_cast<size_t>(e.from)].label},
+                             {"to", roadmap.nodes[static_cast<size_t>(e.to)].label},
+                             {"crossings_at", via}});
+  }
+  const bool agrees = roadmap.total_by_elbow == classes.total_by_elbow && roadmap.cyclic_by_elbow == classes.cyclic_by_elbow;
+  nlohmann::json roadmap_json{{"nodes", nodes},
+                              {"edges", roadmap_edges},
+                              {"coregular_crossings", roadmap.crossings.size()},
+                              {"routes", roadmap.total},
+                              {"routes_elbow_up", roadmap.total_by_elbow[0]},
+                              {"routes_elbow_down", roadmap.total_by_elbow[1]},
+                              {"corners", roadmap.corners},
+                              {"unresolved_crossings", roadmap.unresolved_crossings},
+                              {"inconsistencies", roadmap.inconsistencies},
+                              {"agrees_with_sampled_classes", agrees}};
+  if (cyclic_task) {
+    roadmap_json["cyclic_routes"] = roadmap.cyclic;
+    roadmap_json["cyclic_routes_elbow_up"] = roadmap.cyclic_by_elbow[0];
+    roadmap_json["cyclic_routes_elbow_down"] = roadmap.cyclic_by_elbow[1];
+  }
+  nlohmann::json summary{{"roadmap", roadmap_json},
+                         {"joint_limits", joint_limits},
                          {"sampled_classes", sampled},
                          {"dexterous_radius", {m.dexterous_inner(), m.dexterous_outer()}},
                          {"coregular_values", coregular},
@@ -228,9 +264,13 @@ int run_manifolds(const std::string& config_path, const std::string& out_dir, in
                          {"end_paths", end_paths_json(m, task, 1.0, config.planner.criterion)},
                          {"surface", {{"times", times}, {"psi_samples", psi_samples}}}};
   add_provenance(summary, config, config_path);
-  write_outputs(out_dir, summary, {{"surface.csv", csv.str()}, {"alignments.csv", alignments.str()}});
-  std::fprintf(stderr, "bbplan: %zu coregular values (%d with a feasible singularity); the sampled surface's classes: %.0f routes "
-               "(elbow up %.0f, down %.0f)%s -> %s\n", values.size(), feasible, classes.total,
+  write_outputs(out_dir, summary,
+                {{"surface.csv", csv.str()}, {"alignments.csv", alignments.str()}, {"roadmap.dot", arms::to_dot(roadmap)}});
+  std::fprintf(stderr, "bbplan: %zu coregular values (%d with a feasible singularity); bb-roadmap: %zu nodes, %.0f routes (elbow up "
+               "%.0f, down %.0f)%s%s; the sampled surface's classes: %.0f routes "
+               "(elbow up %.0f, down %.0f)%s -> %s\n", values.size(), feasible, roadmap.nodes.size(), roadmap.total,
+               roadmap.total_by_elbow[0], roadmap.total_by_elbow[1], agrees ? ", the sampled classes" : ", NOT the sampled classes",
+               roadmap.inconsistencies.empty() ? "" : " (with inconsistencies: summary.json)", classes.total,
                classes.total_by_elbow[0], classes.total_by_elbow[1],
                classes.unresolved      ? ", some alignment crossings unresolved (sample finer)"
                : !converged            ? ", NOT the count of a grid twice as fine (sample finer: --class-times)"

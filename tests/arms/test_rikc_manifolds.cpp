@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -19,6 +20,8 @@
 #include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
 #include "arms/planar_3r_vsa/surface_classes.hpp"
 #include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
+#include "arms/planar_3r_vsa/rikc_roadmap.hpp"
+#include "core/error.hpp"
 #include "io/config.hpp"
 #include "rikc/forward_map.hpp"
 #include "selfmotion/manifold_search.hpp"
@@ -503,6 +506,113 @@ TEST(JointLimitBifurcations, TheBoundaryEdgesFindTheSplitsAndMergesOfTheSampledS
       EXPECT_EQ(e.result.edge.samples.back().t, e.forward ? 1.0 : 0.0);
     }
   }
+}
+
+}  // namespace
+}  // namespace bb::arms
+
+namespace bb::arms {
+namespace {
+
+struct RoadmapAndGrid {
+  RikcRoadmap roadmap;
+  SurfaceClasses coarse, fine;
+};
+
+RoadmapAndGrid roadmap_and_grid(const io::Config& c) {
+  const RikcSelfMotionManifolds m(*c.chain);
+  const auto values = rikc_coregular_values(m, *c.task);
+  feasible::BoundaryEdgeOptions edge_options;
+  edge_options.planner = c.planner;
+  RoadmapAndGrid out;
+  out.roadmap = rikc_roadmap(m, *c.task, values, rikc_joint_limit_bifurcations(m, *c.task, values, edge_options));
+  SurfaceClassOptions o;
+  // (200 uniform sigma samples miss a thin band on random crank 0 below: 55 classes for 79)
+  o.times = 403;
+  o.sigma_uniform = 400;
+  out.coarse = surface_classes(m, *c.task, values, o);
+  o.times = 501;
+  o.sigma_uniform = 800;
+  out.fine = surface_classes(m, *c.task, values, o);
+  return out;
+}
+
+void expect_well_formed(const RikcRoadmap& r) {
+  for (const auto& message : r.inconsistencies) ADD_FAILURE() << message;
+  EXPECT_EQ(r.unresolved_crossings, 0);
+  for (const auto& e : r.edges) {  // forward in t, between the paths of one elbow pose
+    EXPECT_LT(r.nodes[static_cast<size_t>(e.from)].t, r.nodes[static_cast<size_t>(e.to)].t);
+    EXPECT_EQ(r.nodes[static_cast<size_t>(e.from)].elbow, r.nodes[static_cast<size_t>(e.to)].elbow);
+  }
+}
+
+// Sec. 4.5 against item 5's check: the routes of the bb-roadmap (nodes from Secs. 4.2-4.4, edges
+// by following feasible paths) are the classes of the sampled surface, which knows nothing of
+// nodes; on the thesis's cranks they are Table 4.1's 9 (5 cyclic) for gamma = 2 and 60 (30) per
+// elbow for gamma = 10, and the same on both elbows (the task's mirror symmetry).
+TEST(RikcRoadmap, TheCranksRoutesAreTheSampledSurfacesClasses) {
+  for (const double gamma : {2.0, 10.0}) {
+    SCOPED_TRACE("gamma " + std::to_string(gamma));
+    const auto r = roadmap_and_grid(crank(gamma));
+    expect_well_formed(r.roadmap);
+    EXPECT_EQ(r.roadmap.total_by_elbow, r.fine.total_by_elbow);
+    EXPECT_EQ(r.roadmap.cyclic_by_elbow, r.fine.cyclic_by_elbow);
+    EXPECT_EQ(r.roadmap.total_by_elbow[0], gamma == 2.0 ? 9.0 : 60.0);
+    EXPECT_EQ(r.roadmap.cyclic_by_elbow[0], gamma == 2.0 ? 5.0 : 30.0);
+    EXPECT_EQ(r.roadmap.total_by_elbow[0], r.roadmap.total_by_elbow[1]);
+    EXPECT_EQ(r.roadmap.cyclic_by_elbow[0], r.roadmap.cyclic_by_elbow[1]);
+  }
+}
+
+// The same on random cranks (gamma log-uniform in [1, 20], another seed than the grid's own test):
+// where the grid agrees with itself at two resolutions the roadmap must give that count.
+TEST(RikcRoadmap, ItsRoutesAreTheSampledClassesOnRandomCranks) {
+  std::mt19937 rng(17);
+  int compared = 0;
+  for (int trial = 0; trial < 3; ++trial) {
+    const auto c = random_crank(rng);
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    const auto r = roadmap_and_grid(c);
+    expect_well_formed(r.roadmap);
+    if (r.coarse.total_by_elbow != r.fine.total_by_elbow || r.coarse.cyclic_by_elbow != r.fine.cyclic_by_elbow) continue;
+    EXPECT_EQ(r.roadmap.total_by_elbow, r.fine.total_by_elbow);
+    EXPECT_EQ(r.roadmap.cyclic_by_elbow, r.fine.cyclic_by_elbow);
+    std::printf("random crank %d: %.0f + %.0f routes, %.0f + %.0f cyclic, %zu nodes, %zu edges\n", trial, r.roadmap.total_by_elbow[0],
+                r.roadmap.total_by_elbow[1], r.roadmap.cyclic_by_elbow[0], r.roadmap.cyclic_by_elbow[1], r.roadmap.nodes.size(),
+                r.roadmap.edges.size());
+    ++compared;
+  }
+  EXPECT_GE(compared, 2);
+}
+
+TEST(RikcRoadmap, BadOptionsAreRefusedByName) {
+  const auto c = crank(2.0);
+  const RikcSelfMotionManifolds m(*c.chain);
+  const auto values = rikc_coregular_values(m, *c.task);
+  const RikcJointLimitAnalysis none;
+  for (const auto& [set, key] : std::vector<std::pair<std::function<void(RikcRoadmapOptions&)>, std::string>>{
+           {[](RikcRoadmapOptions& o) { o.coregular_offset = 0.0; }, "coregular_offset"},
+           {[](RikcRoadmapOptions& o) { o.probe_offset = 1.0; }, "probe_offset"},
+           {[](RikcRoadmapOptions& o) { o.end_samples = 2; }, "end_samples"},
+           {[](RikcRoadmapOptions& o) { o.min_step = 1.0; }, "min_step"}}) {
+    RikcRoadmapOptions o;
+    set(o);
+    try {
+      (void)rikc_roadmap(m, *c.task, values, none, o);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The DOT export draws every node with the thesis's style and every edge.
+TEST(RikcRoadmap, TheDotExportHasEveryNodeAndEdge) {
+  const auto r = roadmap_and_grid(crank(2.0)).roadmap;
+  const std::string dot = to_dot(r);
+  EXPECT_EQ(static_cast<size_t>(std::count(dot.begin(), dot.end(), '\n')), 4 + r.nodes.size() + r.edges.size());
+  EXPECT_NE(dot.find("fillcolor=black"), std::string::npos);  // singularity branches
+  EXPECT_NE(dot.find("label=\"S1\""), std::string::npos);
 }
 
 }  // namespace
