@@ -7,7 +7,7 @@ RESULTS_DIR holds `crank_gamma2_surface/surface.csv` (bbplan surface); each feas
 path is drawn over (t, tip orientation), the kinematic self-motion parameter of the 3R-VSA
 (Sec. 4.2.2). From `crank_gamma{2,10}_manifolds/` (bbplan manifolds) Figs. 4.10b and 4.11b: the
 closed-form surface, its alignments and coregular values, and the deformed cycle of
-`crank_gamma2_deformed/`. Needs numpy and matplotlib.
+`crank_gamma2_deformed/`, and Figs. 4.10a and 4.11a, the bb-roadmaps. Needs numpy and matplotlib.
 """
 import csv
 import os
@@ -130,9 +130,63 @@ def rikc_solution_space(results, figures, name, gamma, figure, deformed=None):
     print(out)
 
 
+def bb_roadmap(results, figures, name, gamma, figure):
+    """Figs. 4.10a / 4.11a: the bb-roadmap of the elbow-up pose (bbplan manifolds' summary.json,
+    the same graph as its roadmap.dot): nodes at their task time, on the lane of the manifold their
+    path is on (1-4), white start and terminal nodes, black singularity branches, grey joint-limit
+    branches, circled crosses at premature terminations; edges that cross an alignment at a C_f
+    are dashed."""
+    path = os.path.join(results, name, "summary.json")
+    if not os.path.exists(path):
+        sys.exit(f"ch4_figures: {path} is missing: run scripts/reproduce first")
+    import json
+
+    with open(path) as f:
+        r = json.load(f)["roadmap"]
+    nodes = {n["label"]: n for n in r["nodes"] if n["elbow"] == "up"}
+    seen = {}
+    pos = {}
+    for label, n in nodes.items():
+        lane = n["manifold_after"] or n["manifold_before"]
+        key = (round(n["t"], 6), lane)
+        k = seen.get(key, 0)
+        seen[key] = k + 1
+        pos[label] = (n["t"], lane + 0.18 * k)
+    fig, ax = plt.subplots(figsize=(11, 4.5))
+    for e in r["edges"]:
+        if e["from"] not in pos or e["to"] not in pos:
+            continue
+        (x0, y0), (x1, y1) = pos[e["from"]], pos[e["to"]]
+        ax.annotate("", xy=(x1, y1), xytext=(x0, y0),
+                    arrowprops=dict(arrowstyle="->", lw=0.8, color="0.3", linestyle="--" if e["crossings_at"] else "-",
+                                    shrinkA=6, shrinkB=6))
+    style = {"start": ("white", "o"), "terminal": ("white", "o"), "singularity branch": ("black", "o"),
+             "joint-limit branch": ("0.6", "o"), "premature termination": ("white", "X")}
+    for label, n in nodes.items():
+        colour, marker = style[n["kind"]]
+        x, y = pos[label]
+        ax.scatter([x], [y], s=110, c=colour, marker=marker, edgecolors="black", zorder=3)
+        ax.annotate(label, (x, y), textcoords="offset points", xytext=(0, 8), ha="center", fontsize=7)
+    ax.set_xlabel("t")
+    ax.set_ylabel("identification number of the path's manifold")
+    ax.set_yticks([1, 2, 3, 4])
+    ax.set_xlim(-0.05, 1.05)
+    title = f"Fig. {figure}a: bb-roadmap, crank gamma = {gamma}, elbow up: {r['routes_elbow_up']:.0f} routes"
+    if "cyclic_routes_elbow_up" in r:
+        title += f", {r['cyclic_routes_elbow_up']:.0f} cyclic"
+    ax.set_title(title + ("" if r["agrees_with_sampled_classes"] else " (NOT the sampled classes)"))
+    fig.tight_layout()
+    os.makedirs(figures, exist_ok=True)
+    out = os.path.join(figures, f"fig{figure.replace('.', '_')}a_crank_gamma{gamma}_bb_roadmap.png")
+    fig.savefig(out, dpi=120)
+    print(out)
+
+
 if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2])
     rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10", "crank_gamma2_deformed")
     rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11")
+    bb_roadmap(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10")
+    bb_roadmap(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11")
