@@ -12,6 +12,7 @@ add_executable(bbplan
   command_boundary.cpp
   command_deform.cpp
   command_global.cpp
+  command_rikc_solve.cpp
   command_sweep.cpp
   sweep_mpi.cpp
 )

@@ -57,6 +57,7 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir, std:
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget,
               std::optional<int> threads, bool quiet) {
   const io::Config config = io::load_config(config_path);
+  if (is_rikc_solve(config)) return run_rikc_solve(config, config_path, out_dir, time_budget, threads, quiet);
   global::SolveOptions o = config.bb;
   if (threads) {
     if (*threads < 0) throw InvalidInput("--threads: expected 0 (every core) or more threads");

@@ -8,6 +8,7 @@ add_library(bbplan_arms
   planar_3r_vsa/surface_classes.cpp
   planar_3r_vsa/rikc_joint_limit_bifurcations.cpp
   planar_3r_vsa/rikc_roadmap.cpp
+  planar_3r_vsa/rikc_routes.cpp
   arm_factory.cpp
 )
 add_library(bbplan::arms ALIAS bbplan_arms)

@@ -32,7 +32,8 @@ constexpr double kJump = 1e-3;          // a bound of a followed path that jumps
 constexpr double kDeadWidth = 1e-9;     // a followed path this narrow (rad) that still changes is dying
 constexpr double kSettle = 1e-7;        // a change of a followed path undone this soon after is none
 constexpr double kSettleProbe = 1e-9;   // ... probed this far (rad) past the bound that changed
-constexpr double kMaxGallop = 2e-3;     // largest step past a predicted bound (a gap narrower than it can hide)
+constexpr double kMaxGallop = 2e-3;
+constexpr double kTrailSpacing = 1e-3;  // of an edge's midline samples in t (seeds of the route's paths)     // largest step past a predicted bound (a gap narrower than it can hide)
 
 // A bound of a followed path of width w off its prediction by more than this at every step jumps
 // (where it moves smoothly the prediction's error falls as the step squared).
@@ -155,7 +156,9 @@ class Follower {
   enum class Advance { kReached, kDied, kChanged };
   // Follows the band to t_target. Where a bound jumps even at the smallest step (the path splits,
   // merges with another or dies), it stops: b is the path just before, `changed` just after.
-  Advance advance(Band& b, double t_target, Band& changed) const {
+  // Each step taken is appended to `trail` (the path's midline, no two points closer than
+  // kTrailSpacing in t but the last), where one is given.
+  Advance advance(Band& b, double t_target, Band& changed, std::vector<RikcNodeSide>* trail = nullptr) const {
     double dt = std::min(o_.max_step, t_target - b.t);
     double v_lower = 0.0, v_upper = 0.0;
     while (b.t < t_target) {
@@ -173,6 +176,8 @@ class Follower {
         v_lower = (nb.lower - b.lower) / h;
         v_upper = (nb.upper - b.upper) / h;
         b = nb;
+        if (trail && (trail->empty() || b.t >= t_target || b.t - trail->back().t >= kTrailSpacing))
+          trail->push_back({b.id, b.t, f.psi(0.5 * (b.lower + b.upper))});
         dt = std::min(2.0 * dt, o_.max_step);
         continue;
       }
@@ -434,7 +439,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
   for (size_t w = 0; w < work.size(); ++w) {
     const int a = work[w];
     // a node met by following, the same one whichever path meets it
-    const auto add_node = [&](RikcRoadmapNode n, bool follow_it, const std::vector<int>& via) {
+    const auto add_node = [&](RikcRoadmapNode n, bool follow_it, const RikcRoadmapEdge& way) {
       const int manifold = n.before.manifold ? n.before.manifold : n.after.manifold;
       int i = -1;
       for (size_t k = 0; k < out.nodes.size() && i < 0; ++k) {
@@ -452,7 +457,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
         out.inconsistencies.push_back(describe(a) + "its own change is met again after it");
         return;
       }
-      out.edges.push_back({a, i, via});
+      out.edges.push_back({a, i, way.via, way.path});
     };
     // the side after a joint-limit node, read probe_offset after the change (right after a fold
     // the bounds move like sqrt(t - t_b) and a gap narrower than the samples hides)
@@ -487,23 +492,23 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
       return n;
     };
     // the two sides of a split
-    const auto split = [&](const Band& before, const Band& lower_side, const Band& upper_side, const std::vector<int>& via) {
+    const auto split = [&](const Band& before, const Band& lower_side, const Band& upper_side, const RikcRoadmapEdge& way) {
       for (const bool lower : {true, false}) {
         RikcRoadmapNode n = limit_node(RikcNodeKind::kJointLimitBranch, before.t, before.id);
         n.branch = lower ? "lower" : "upper";
         n.before = {before.id, before.t, mid_psi(before)};
         n.after = later_side(lower ? lower_side : upper_side);
-        add_node(std::move(n), true, via);
+        add_node(std::move(n), true, way);
       }
     };
     // a change of the followed path no checkpoint explains: a merge, a split, or a death
     // (false: not explained, the followed path goes on as `after`)
-    const auto changed_at = [&](const Band& before, const Band& after, bool died, const std::vector<int>& via, Band& goes_on) {
+    const auto changed_at = [&](const Band& before, const Band& after, bool died, const RikcRoadmapEdge& way, Band& goes_on) {
       if (died) {
         RikcRoadmapNode n = limit_node(RikcNodeKind::kPrematureTermination, before.t, before.id);
         n.branch = "death";
         n.before = {before.id, before.t, mid_psi(before)};
-        add_node(std::move(n), false, via);
+        add_node(std::move(n), false, way);
         return true;
       }
       const double tolerance = jump_tolerance(before.upper - before.lower);
@@ -527,7 +532,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
         n.branch = up > tolerance ? "lower" : "upper";
         n.before = {before.id, before.t, mid_psi(before)};
         n.after = later_side(after);
-        add_node(std::move(n), true, via);
+        add_node(std::move(n), true, way);
         return true;
       }
       // a split: the followed path goes on as one side, the other is in the part cut off; both read
@@ -555,7 +560,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
           other.lower = follow.bound(f, inside, -1, before.lower);
           other.upper = follow.edge(f, inside, gap);
         }
-        split(before, lower_kept ? kept : other, lower_kept ? other : kept, via);
+        split(before, lower_kept ? kept : other, lower_kept ? other : kept, way);
         return true;
       }
       out.inconsistencies.push_back(describe(a) + "a bound of the followed path on manifold " + std::to_string(before.id) +
@@ -564,7 +569,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
     };
     struct State {
       Band band;
-      std::vector<int> via;  // the C_f crossings passed
+      RikcRoadmapEdge way;  // the C_f crossings passed and the midline followed so far
     };
     std::vector<State> states(1);
     if (!follow.start(out.nodes[static_cast<size_t>(a)].after, states[0].band)) {
@@ -575,6 +580,8 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
       State st = std::move(states.back());
       states.pop_back();
       Band& band = st.band;
+      if (st.way.path.empty() || st.way.path.back().t < band.t)
+        st.way.path.push_back({band.id, band.t, mid_psi(band)});
       size_t c = static_cast<size_t>(std::upper_bound(checkpoints.begin(), checkpoints.end(), band.t,
                                                       [](double t, const Checkpoint& x) { return t < x.t; }) -
                                      checkpoints.begin());
@@ -583,10 +590,10 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
         while (c < checkpoints.size() && checkpoints[c].manifold != band.id) ++c;
         const double t = c < checkpoints.size() ? checkpoints[c].t : 1.0;
         Band changed;
-        const auto reached = follow.advance(band, t, changed);
+        const auto reached = follow.advance(band, t, changed, &st.way.path);
         if (reached != Follower::Advance::kReached) {
           Band goes_on;
-          if (changed_at(band, changed, reached == Follower::Advance::kDied, st.via, goes_on)) break;
+          if (changed_at(band, changed, reached == Follower::Advance::kDied, st.way, goes_on)) break;
           band = goes_on;  // and on to the same checkpoint
           continue;
         }
@@ -610,7 +617,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
             if (std::isnan(lo) || std::isnan(hi)) continue;  // a bound's side only: the bounds were not resolved
             const double ol = f.offset(lo), oh = f.offset(hi);
             split(band, {t, band.id, follow.bound(f, ol, -1, band.lower), follow.edge(f, ol, off)},
-                  {t, band.id, follow.edge(f, oh, off), follow.bound(f, oh, 1, band.upper)}, st.via);
+                  {t, band.id, follow.edge(f, oh, off), follow.bound(f, oh, 1, band.upper)}, st.way);
             ended = true;
           } else if (x.mark == Mark::kCrossing) {
             // C_f: through the apex to the other side of the alignment; and where the path is wider
@@ -625,7 +632,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
               // a point of the path after t*, from its far bound towards the apex
               const Frame g = follow.frame(cr.after.t, band.id);
               const double far = at_top ? band.lower : band.upper, span = band.upper - band.lower - 2.0 * wedge;
-              State beside{{}, st.via};
+              State beside{{}, st.way};
               bool found = false;
               for (int j = 1; j < 256 && !found; ++j) {
                 const double from = far + (at_top ? 1 : -1) * span * j / 256.0;
@@ -636,21 +643,21 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
               else
                 out.inconsistencies.push_back(describe(a) + "the path beside the apex at t = " + number(cr.t) + " does not go on");
             }
-            State across{{}, st.via};
-            across.via.push_back(x.index);
+            State across{{}, st.way};
+            across.way.via.push_back(x.index);
             if (follow.start(cr.after, across.band))
               states.push_back(std::move(across));
             else
               out.inconsistencies.push_back(describe(a) + "the path after a C_f crossing is not feasible");
             ended = true;
           } else {
-            out.edges.push_back({a, x.index, st.via});
+            out.edges.push_back({a, x.index, st.way.via, st.way.path});
             ended = true;  // (the other nodes at t whose paths before them hold it are matched too)
             for (size_t j = k + 1; j < end; ++j) {
               const auto& y = checkpoints[j];
               if (y.manifold != band.id || y.mark != Mark::kNode) continue;
               const double oy = f.offset(y.psi);
-              if (oy >= band.lower - kMatchTolerance && oy <= band.upper + kMatchTolerance) out.edges.push_back({a, y.index, st.via});
+              if (oy >= band.lower - kMatchTolerance && oy <= band.upper + kMatchTolerance) out.edges.push_back({a, y.index, st.way.via, st.way.path});
             }
           }
         }
@@ -705,6 +712,7 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
       if (ways[i] > 0.0)
         for (const int j : successors[i]) ways[static_cast<size_t>(j)] += ways[i];
     std::vector<double> row;
+    std::vector<int> closing;
     const auto elbow = static_cast<size_t>(out.nodes[static_cast<size_t>(s.node)].elbow);
     for (const auto& e : terminal_paths) {
       const double w = ways[static_cast<size_t>(e.node)];
@@ -714,9 +722,11 @@ RikcRoadmap rikc_roadmap(const RikcSelfMotionManifolds& manifolds, const rikc::T
       if (e.manifold == s.manifold && std::max(e.lower, s.lower) <= std::min(e.upper, s.upper)) {
         out.cyclic += w;
         out.cyclic_by_elbow[elbow] += w;
+        closing.push_back(e.node);
       }
     }
     out.routes.push_back(row);
+    out.closing_terminals.push_back(closing);
   }
   return out;
 }

@@ -63,6 +63,10 @@ struct RikcCoregularCrossing {
 struct RikcRoadmapEdge {
   int from = 0, to = 0;   ///< nodes
   std::vector<int> via;   ///< the C_f crossings the path passes, in order
+  /// The followed path's midline, increasing in t: from the side after `from` to the last point
+  /// followed before `to` (on the manifolds the crossings pass into), at most 1e-3 apart in t but
+  /// where a step of the following was longer (up to max_step). The seeds of a route's joint paths.
+  std::vector<RikcNodeSide> path;
 };
 
 struct RikcRoadmapOptions {
@@ -82,6 +86,8 @@ struct RikcRoadmap {
   std::vector<RikcRoadmapEdge> edges;
   std::vector<int> starts, terminals;        ///< nodes
   std::vector<std::vector<double>> routes;   ///< per start, per terminal
+  /// per start: the terminals on its own feasible path (t = 1 is t = 0 on a periodic task)
+  std::vector<std::vector<int>> closing_terminals;
   double total = 0.0, cyclic = 0.0;          ///< routes; cyclic: from a start to the terminal on the same feasible path
   std::array<double, 2> total_by_elbow{0.0, 0.0}, cyclic_by_elbow{0.0, 0.0};
   int corners = 0;  ///< terminations of boundary edges where the feasible path goes on (two limits meet): no nodes

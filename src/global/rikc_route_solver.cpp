@@ -1,0 +1,340 @@
+#include "global/rikc_route_solver.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <functional>
+#include <mutex>
+#include <numbers>
+#include <thread>
+
+#include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
+#include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
+#include "core/angles.hpp"
+#include "core/error.hpp"
+#include "global/joint_path.hpp"
+#include "rikc/actuator_map.hpp"
+
+namespace bb::global {
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::array<int, 3> turns_of(const std::vector<instant::PathSample>& path) {
+  std::array<int, 3> turns{0, 0, 0};
+  if (path.size() < 2) return turns;
+  for (int i = 0; i < 3; ++i)
+    turns[static_cast<size_t>(i)] = static_cast<int>(std::lround((path.back().q[i] - path.front().q[i]) / (2.0 * std::numbers::pi)));
+  return turns;
+}
+
+}  // namespace
+
+void RikcSolveOptions::validate() const {
+  deform.validate();
+  if (deform.boundary != deform::PathBoundary::kFree && deform.boundary != deform::PathBoundary::kPeriodic)
+    throw InvalidInput("deform.boundary: the 3R-VSA route solve takes free or periodic ends, got " + std::string(rikc::to_string(deform.boundary)) +
+                       " (fixed ends on the Ch. 4 roadmap are not built yet)");
+  if (max_routes < 1) throw InvalidInput("max_routes: expected at least 1");
+  if (!(min_event_gap > 0.0 && min_event_gap < 0.1))
+    throw InvalidInput("min_event_gap: expected a time in (0, 0.1), got " + std::to_string(min_event_gap));
+  if (!(same_optimum > 0.0 && same_optimum < 1.0))
+    throw InvalidInput("same_optimum: expected a relative tolerance in (0, 1), got " + std::to_string(same_optimum));
+  if (threads < 0) throw InvalidInput("threads: expected 0 (every core) or more threads, got " + std::to_string(threads));
+}
+
+std::vector<double> rikc_node_times(const std::vector<double>& events, int nodes, double min_gap) {
+  if (nodes < 2) throw InvalidInput("deform.nodes: expected at least 2, got " + std::to_string(nodes));
+  std::vector<double> ends{0.0};
+  for (const double e : events)
+    if (e > 0.0 && e < 1.0) ends.push_back(e);
+  ends.push_back(1.0);
+  std::vector<double> out{0.0};
+  for (size_t k = 0; k + 1 < ends.size(); ++k) {
+    const double a = ends[k], b = ends[k + 1], gap = b - a;
+    if (gap <= min_gap) continue;
+    const int n = std::max(1, static_cast<int>(std::lround(gap * (nodes - 1))));
+    for (int j = 0; j < n; ++j) out.push_back(a + gap * (j + 0.5) / n);
+  }
+  out.push_back(1.0);
+  return out;
+}
+
+RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, const RikcSolveOptions& options,
+                           const RunControl& control) {
+  options.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto& space = task.space();
+  if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
+    throw InvalidInput("solve: the 3R-VSA route solve needs a particle_planar task with compliance, got a " + space.name() + " task");
+  const bool periodic = options.deform.boundary == deform::PathBoundary::kPeriodic;
+  if (periodic) {
+    TaskVector x0, x1;
+    task.evaluate(0.0, x0);
+    task.evaluate(1.0, x1);
+    if ((x1 - x0).norm() > 1e-9)
+      throw InvalidInput("deform.boundary: periodic ends need a task that returns to its start, but x(1) is " +
+                         std::to_string((x1 - x0).norm()) + " from x(0)");
+  }
+  const auto report = [&](const std::string& stage, const std::string& detail, double done, double total) {
+    control.report({"solve", stage, detail, done, total, since(t0)});
+  };
+  RikcSolveResult out;
+  // Step 1: the roadmap (Secs. 4.3-4.5)
+  report("step 1", "coregular values, joint-limit bifurcations, roadmap", 0, 1);
+  const arms::RikcSelfMotionManifolds manifolds(chain);
+  const auto coregular = arms::rikc_coregular_values(manifolds, task);
+  feasible::BoundaryEdgeOptions edge_options = options.boundary_edges;
+  const auto limits = arms::rikc_joint_limit_bifurcations(manifolds, task, coregular, edge_options);
+  const arms::RikcRoadmap roadmap = arms::rikc_roadmap(manifolds, task, coregular, limits, options.roadmap);
+  out.coregular_values = static_cast<int>(coregular.size());
+  out.roadmap_nodes = static_cast<int>(roadmap.nodes.size());
+  out.roadmap_edges = static_cast<int>(roadmap.edges.size());
+  out.roadmap_inconsistencies = roadmap.inconsistencies;
+  out.event_times = arms::rikc_event_times(roadmap);
+  for (size_t k = 0; k + 1 < out.event_times.size(); ++k)
+    if (out.event_times[k + 1] - out.event_times[k] <= options.min_event_gap) ++out.unpinned_event_gaps;
+  out.roadmap_seconds = since(t0);
+  // Step 2: the routes
+  const arms::RikcRoutes listed = arms::rikc_routes(roadmap, periodic, options.max_routes);
+  if (!listed.complete)
+    throw InvalidInput("max_routes: the roadmap has more than " + std::to_string(options.max_routes) + " routes");
+  const auto& routes = listed.routes;
+  const size_t n = routes.size();
+  report("step 1", std::to_string(n) + (periodic ? " cyclic" : "") + " routes", 1, 1);
+  const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = options.threads > 0 ? options.threads : hw;
+  std::mutex mutex;
+  // in parallel, one index at a time in increasing order; the first exception is rethrown
+  const auto parallel = [&](size_t count, const std::function<void(size_t)>& body) {
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    const auto work = [&] {
+      try {
+        for (size_t i; (i = next++) < count;) {
+          if (control.stop.should_stop()) return;
+          body(i);
+        }
+      } catch (...) {  // exception boundary
+        const std::lock_guard lock(mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    };
+    {
+      std::vector<std::jthread> pool;
+      for (int i = 1; i < std::min<int>(threads, static_cast<int>(std::max<size_t>(count, 1))); ++i) pool.emplace_back(work);
+      work();
+    }
+    if (failure) std::rethrow_exception(failure);
+  };
+
+  // Steps 2-3: the sub-task classes and their optima on windows (sub-tasks shorter than
+  // min_event_gap have none: their cost counts 0)
+  std::vector<double> ends{0.0};
+  for (const double e : out.event_times)
+    if (e > 0.0 && e < 1.0) ends.push_back(e);
+  ends.push_back(1.0);
+  struct SubtaskClass {
+    size_t window = 0;
+    int manifold = 0, path = -1;
+    size_t route = 0;  // the first route in it: its joint path is the seed
+    double optimum = 0.0;
+    bool converged = false;
+  };
+  std::vector<SubtaskClass> classes;
+  std::vector<std::vector<int>> route_classes(n);
+  {
+    const auto t_sub = std::chrono::steady_clock::now();
+    for (size_t w = 0; w + 1 < ends.size(); ++w) {
+      if (ends[w + 1] - ends[w] <= options.min_event_gap) continue;
+      const double tm = 0.5 * (ends[w] + ends[w + 1]);
+      TaskVector x;
+      task.evaluate(tm, x);
+      const auto paths = manifolds.feasible_paths(x, 4096);
+      const Vector2 p(x[0], x[1]);
+      for (size_t r = 0; r < n; ++r) {
+        const arms::RikcNodeSide at = arms::rikc_route_point(roadmap, routes[r], tm);
+        const auto m = manifolds.manifold(p, at.manifold);
+        const double o = wrap_to_period(at.psi - m.psi_lower, kTwoPi);
+        int path = -1;
+        for (size_t k = 0; k < paths.size() && path < 0; ++k) {
+          if (paths[k].manifold != at.manifold) continue;
+          const double lo = wrap_to_period(paths[k].lower.psi - m.psi_lower, kTwoPi), hi = wrap_to_period(paths[k].upper.psi - m.psi_lower, kTwoPi);
+          if (o >= std::min(lo, hi) - 1e-9 && o <= std::max(lo, hi) + 1e-9) path = static_cast<int>(k);
+        }
+        int id = -1;
+        for (size_t c = 0; c < classes.size() && id < 0 && path >= 0; ++c)
+          if (classes[c].window == w && classes[c].manifold == at.manifold && classes[c].path == path) id = static_cast<int>(c);
+        if (id < 0) {  // (a point in no sampled path: a class of its own)
+          id = static_cast<int>(classes.size());
+          classes.push_back({w, at.manifold, path, r, 0.0, false});
+        }
+        route_classes[r].push_back(id);
+      }
+    }
+    out.subtask_classes = static_cast<int>(classes.size());
+    report("steps 2-3", std::to_string(classes.size()) + " sub-task classes in " + std::to_string(ends.size() - 1) + " sub-tasks", 0,
+           static_cast<double>(classes.size()));
+    std::atomic<size_t> done{0};
+    parallel(classes.size(), [&](size_t c) {
+      auto& sc = classes[c];
+      const double len = ends[sc.window + 1] - ends[sc.window], margin = std::min(options.window_margin, 0.1 * len);
+      const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, routes[sc.route], false);
+      // the route's configuration at t in closed form (on the task), if feasible there
+      const auto at = [&](double t, instant::PathSample& s) {
+        s.t = t;
+        const JointVector near = interpolate(seed, t);
+        const arms::RikcNodeSide side = arms::rikc_route_point(roadmap, routes[sc.route], t);
+        TaskVector x;
+        task.evaluate(t, x);
+        if (!manifolds.configuration(x, manifolds.manifold(Vector2(x[0], x[1]), side.manifold).elbow, side.psi, s.q) ||
+            !manifolds.within_limits(s.q))
+          return false;
+        for (int i = 0; i < chain.kinematic_joints(); ++i) s.q[i] = near[i] + std::remainder(s.q[i] - near[i], kTwoPi);
+        rikc::actuator_map(chain, s.q, s.phi);
+        return true;
+      };
+      Samples window;
+      instant::PathSample end;
+      double a = ends[sc.window] + margin, b = ends[sc.window + 1] - margin;
+      if (!at(a, end)) {  // else the window starts at the seed's first point after a (the seed's points are feasible)
+        const auto it = std::find_if(seed.begin(), seed.end(), [&](const auto& s) { return s.t > a; });
+        if (it != seed.end()) end = *it;
+        a = end.t;
+      }
+      window.push_back(end);
+      if (!at(b, end)) {
+        const auto it = std::find_if(seed.rbegin(), seed.rend(), [&](const auto& s) { return s.t < b; });
+        if (it != seed.rend()) end = *it;
+        b = end.t;
+      }
+      for (const auto& s : seed)
+        if (s.t > a && s.t < b) window.push_back(s);
+      window.push_back(end);
+      if (!(b - a > 0.5 * len)) {  // (the seed's points too sparse here: no window, bound 0)
+        sc.converged = false;
+        sc.optimum = 0.0;
+        const std::lock_guard lock(mutex);
+        report("steps 2-3", "sub-task at t = " + std::to_string(ends[sc.window]) + ": no window (bound 0)", static_cast<double>(++done),
+               static_cast<double>(classes.size()));
+        return;
+      }
+      deform::DeformOptions d = options.deform;
+      d.boundary = deform::PathBoundary::kFree;
+      d.node_times.clear();
+      d.required_times.clear();
+      d.nodes = std::max(options.subtask_nodes, static_cast<int>(std::lround((b - a) * (options.deform.nodes - 1))) + 1);
+      const deform::DeformOutcome r = deform::deform_path(chain, task.window(a, b), to_window(window, a, b), d, control.stop);
+      sc.converged = r.converged && r.stayed_in_class;
+      sc.optimum = sc.converged ? r.cost / (b - a) : 0.0;  // (3.2) over [a, b]; a failure bounds nothing: 0
+      const std::lock_guard lock(mutex);
+      report("steps 2-3", "sub-task [" + std::to_string(a) + ", " + std::to_string(b) + "] manifold " + std::to_string(sc.manifold) +
+                              ": " + std::to_string(sc.optimum) + (sc.converged ? "" : " (not converged: bound 0: " + std::string(deform::to_string(r.status)) + " " + r.message + ")"),
+             static_cast<double>(++done), static_cast<double>(classes.size()));
+    });
+    for (const auto& c : classes) out.subtask_failures += c.converged ? 0 : 1;
+    out.subtask_seconds = since(t_sub);
+  }
+  std::vector<double> bound(n, 0.0);
+  for (size_t r = 0; r < n; ++r)
+    for (const int c : route_classes[r]) bound[r] += classes[static_cast<size_t>(c)].optimum;
+  std::vector<size_t> order(n);
+  for (size_t r = 0; r < n; ++r) order[r] = r;
+  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return bound[a] < bound[b]; });
+
+  // Steps 4-5: in increasing bound, each route deformed unless its bound is no better than the
+  // best cost so far (the best can only fall, so such a route stays culled at the end)
+  deform::DeformOptions deform = options.deform;
+  deform.node_times = rikc_node_times(out.event_times, options.deform.nodes, options.min_event_gap);
+  deform.required_times.clear();
+  out.routes.resize(n);
+  std::atomic<size_t> finished{0};
+  double best_so_far = std::numeric_limits<double>::infinity();
+  const auto t_deform = std::chrono::steady_clock::now();
+  parallel(n, [&](size_t i) {
+    const auto& route = routes[order[i]];
+    RikcRouteOutcome& r = out.routes[i];
+    r.route = route.text;
+    r.elbow = route.elbow;
+    r.cyclic = route.cyclic;
+    r.lower_bound = bound[order[i]];
+    {
+      const std::lock_guard lock(mutex);
+      if (options.cull && r.lower_bound >= best_so_far) return;
+    }
+    const auto t_route = std::chrono::steady_clock::now();
+    const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic);
+    const deform::DeformOutcome d = deform::deform_path(chain, task, seed, deform, control.stop.within(options.route_time_budget));
+    r.deformed = true;
+    r.seed_cost = d.cost_initial;
+    r.cost = d.cost;
+    r.status = d.status;
+    r.converged = d.status == deform::DeformStatus::kConverged;
+    r.stayed_in_class = d.stayed_in_class;
+    r.nodes = d.nodes;
+    r.message = d.message;
+    r.path = d.path;
+    r.turns = turns_of(d.path);
+    r.seconds = since(t_route);
+    const std::lock_guard lock(mutex);
+    if (r.converged && r.stayed_in_class) best_so_far = std::min(best_so_far, r.cost);
+    report("step 5", "route " + r.route + " (bound " + std::to_string(r.lower_bound) + "): " + std::to_string(r.cost) +
+                         (r.converged ? "" : " (not converged)") + ", " + std::to_string(r.nodes) + " nodes",
+           static_cast<double>(++finished), static_cast<double>(n));
+  });
+  out.deform_seconds = since(t_deform);
+  out.terminated = control.stop.should_stop();
+  // the outcome, independent of the order the threads finished in: the best of the converged,
+  // then every route with a bound below it counts as searched (deformed) or not
+  std::vector<int> good;
+  for (size_t i = 0; i < n; ++i)
+    if (out.routes[i].deformed && out.routes[i].converged && out.routes[i].stayed_in_class) good.push_back(static_cast<int>(i));
+  std::stable_sort(good.begin(), good.end(), [&](int a, int b) { return out.routes[static_cast<size_t>(a)].cost < out.routes[static_cast<size_t>(b)].cost; });
+  const double best = good.empty() ? std::numeric_limits<double>::infinity() : out.routes[static_cast<size_t>(good.front())].cost;
+  for (size_t i = 0; i < n; ++i) {
+    auto& r = out.routes[i];
+    if (r.deformed && r.converged && r.stayed_in_class && r.cost < r.lower_bound - 1e-6 * std::max(1.0, r.cost)) ++out.bound_violations;
+    if (options.cull && r.lower_bound >= best && !(good.size() && static_cast<int>(i) == good.front())) {
+      // culled by the final best: whether a thread deformed it before the best was known is
+      // timing, so its deformation is not reported
+      RikcRouteOutcome culled;
+      culled.route = r.route;
+      culled.elbow = r.elbow;
+      culled.cyclic = r.cyclic;
+      culled.lower_bound = r.lower_bound;
+      r = std::move(culled);
+      continue;
+    }
+    ++out.promising;
+    if (!r.deformed || !r.converged) ++out.not_converged;
+    else if (!r.stayed_in_class) ++out.left_class;
+    if (!(r.deformed && r.converged && r.stayed_in_class)) out.lower_bound_not_deformed = std::min(out.lower_bound_not_deformed, r.lower_bound);
+  }
+  good.erase(std::remove_if(good.begin(), good.end(), [&](int i) { return !out.routes[static_cast<size_t>(i)].deformed; }), good.end());
+  for (const int i : good) {
+    const auto& r = out.routes[static_cast<size_t>(i)];
+    RikcLocalOptimum* same = nullptr;
+    for (auto& o : out.local_optima)
+      if (o.elbow == r.elbow && o.turns == r.turns && std::abs(o.cost - r.cost) <= options.same_optimum * std::max(1.0, std::abs(o.cost)))
+        same = &o;
+    if (same) {
+      same->routes.push_back(i);
+    } else {
+      out.local_optima.push_back({r.cost, r.elbow, r.turns, {i}});
+    }
+    auto& b = out.best_by_elbow[static_cast<size_t>(r.elbow)];
+    if (b < 0) b = i;
+    if (out.best < 0) out.best = i;
+  }
+  if (out.best >= 0) out.best_cost = best;
+  out.gap = std::isfinite(out.lower_bound_not_deformed) ? best - out.lower_bound_not_deformed : 0.0;
+  out.certified = out.best >= 0 && !out.terminated && out.promising > 0 && out.not_converged == 0 && out.left_class == 0;
+  out.seconds = since(t0);
+  return out;
+}
+
+}  // namespace bb::global
