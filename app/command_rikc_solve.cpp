@@ -1,6 +1,7 @@
 // bbplan solve on a 3R-VSA compliance task (Ch. 4): the route solve of global/rikc_route_solver
 // on the bb-roadmap of Sec. 4.5, with the config's deform section (free or periodic ends) and
 // bb.threads / bb.time_budget.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -48,6 +49,7 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
                       {"stayed_in_class", x.stayed_in_class},
                       {"turns", turns_json(x.turns)},
                       {"nodes", x.nodes},
+                      {"max_limit_violation", x.max_limit_violation},
                       {"seconds", x.seconds},
                       {"message", x.message}});
   nlohmann::json optima = nlohmann::json::array();

@@ -1,6 +1,7 @@
 #include "deform/path_cost.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace bb::deform {
 namespace {
@@ -24,7 +25,7 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
 }  // namespace
 
 PathCost::PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, const JointPathSpline& spline, int gauss_points)
-    : chain_(chain), criterion_(criterion), spline_(spline) {
+    : chain_(chain), criterion_(criterion), spline_(spline), np_vsa_(chain.has_vsa() ? chain.kinematic_joints() : -1) {
   std::vector<double> gx, gw;
   gauss_legendre(gauss_points, gx, gw);
   const auto& knots = spline.times();
@@ -55,6 +56,10 @@ double PathCost::evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift
       q += l.cy1 * shift;
       qd += l.dy1 * shift;
     }
+    // outside the actuator map's domain (a joint compliance <= 0, where the spline between nodes
+    // on a compliance limit overshoots it) the cost is undefined: NaN, and the optimiser steps back
+    for (Eigen::Index i = np_vsa_; np_vsa_ >= 0 && i < n; ++i)
+      if (!(q[i] > 0.0)) return std::numeric_limits<double>::quiet_NaN();
     rikc::weighting_matrix(chain_, criterion_, q, W);
     Wqd = W * qd;
     G += w_[j] * 0.5 * qd.dot(Wqd);  // (3.2)
@@ -90,6 +95,7 @@ bool PathCost::hessian(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, s
       double q = Q(j, col), qd = Qd(j, col);
       if (shift.size() == n) q += c[j] * shift[col], qd += dc[j] * shift[col];
       double w, dw, ddw;
+      if (np_vsa_ >= 0 && col >= np_vsa_ && !(q > 0.0)) return false;  // outside the actuator map's domain
       if (!rikc::separable_weight(chain_, criterion_, static_cast<int>(col), q, w, dw, ddw)) return false;
       const double a = w_[static_cast<size_t>(j)];
       s0[j] = a * w, s1[j] = a * dw * qd, s2[j] = a * 0.5 * ddw * qd * qd;  // d^2/dy dy of 1/2 w(q) qdot^2

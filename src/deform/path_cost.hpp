@@ -38,6 +38,7 @@ class PathCost {
   JointPathSpline spline_;  // a copy (cheap: sparse, its factors shared)
   std::vector<double> t_, w_;
   std::vector<LocalWeights> local_;
+  int np_vsa_ = -1;  ///< the first joint compliance coordinate (-1: no VSAs)
 };
 
 }  // namespace bb::deform

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <numbers>
 
 #include "deform/nlopt_deformation.hpp"
@@ -23,6 +24,23 @@ instant::StartProjection on_task(const rikc::PlanarChain& chain, const rikc::Tas
   p.tolerance = 1.0;
   p.subject = "the path";
   return instant::project_onto_task_point(chain, task.space(), x, guess, p, "t = " + std::to_string(t));
+}
+
+// The same from the first of several guesses that projects within the limits: the guess clamped
+// into the limits (a spline between nodes on a limit dips past it by rounding), then the others
+// (configurations of the path next to t, feasible, on the same self-motion path where the
+// feasible set is too thin for a spline between them). The first failure's message stands.
+instant::StartProjection on_task_from(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task, double t,
+                                      const JointVector& guess, std::initializer_list<const JointVector*> others) {
+  JointVector clamped = guess;
+  for (int i = 0; i < chain.joint_coordinates(); ++i) clamped[i] = std::clamp(clamped[i], chain.lower_limit(i), chain.upper_limit(i));
+  auto first = on_task(chain, task, t, clamped);
+  if (first.ok()) return first;
+  for (const JointVector* q : others) {
+    auto p = on_task(chain, task, t, *q);
+    if (p.ok()) return p;
+  }
+  return first;
 }
 
 }  // namespace
@@ -100,7 +118,11 @@ PathNodes discretise_initial_path_at(const rikc::PlanarChain& chain, const rikc:
       out.configurations.row(i) = (i == 0 ? initial.front().q : initial.back().q).transpose();
       continue;
     }
-    const auto p = on_task(chain, task, t, instant::interpolate(initial, t));
+    // (guesses: the initial path's samples around t where its interpolation does not project)
+    const auto after = std::lower_bound(initial.begin(), initial.end(), t, [](const auto& s, double v) { return s.t < v; });
+    const JointVector& q_after = (after == initial.end() ? initial.back() : *after).q;
+    const JointVector& q_before = (after == initial.begin() ? initial.front() : *(after - 1)).q;
+    const auto p = on_task_from(chain, task, t, instant::interpolate(initial, t), {&q_before, &q_after});
     if (!p.ok()) {
       out.projected = false;
       out.message = "deform: node " + std::to_string(i) + " at t = " + std::to_string(t) + ": " + p.message;
@@ -214,14 +236,27 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     out.path.clear();
     out.task_error = 0.0;
     out.max_task_error = 0.0;
+    out.max_limit_violation = 0.0;
     out.min_relative_singular = 1e300;
     const Eigen::MatrixXd M = problem.spline().second_derivatives(Y, shift);  // the spline's local form: O(k)
     Eigen::VectorXd qv(n), qdv(n);
     double prev_e2 = 0.0;
+    bool outside_domain = false;
+    double t_outside = 0.0;
     for (int j = 0; j <= mesh; ++j) {
       const double t = static_cast<double>(j) / mesh;
       problem.spline().evaluate(Y, M, shift, t, qv, &qdv);
-      const JointVector q = qv;
+      JointVector q = qv;
+      for (int i = 0; i < n; ++i)
+        out.max_limit_violation = std::max({out.max_limit_violation, chain.lower_limit(i) - q[i], q[i] - chain.upper_limit(i)});
+      // a spline between nodes on a compliance limit can overshoot it past 0, where no actuator
+      // map exists: clamped to the limit here (its task error shows), refined, or not converged
+      for (int i = np; chain.has_vsa() && i < n; ++i)
+        if (!(q[i] > 0.0)) {
+          if (!outside_domain) t_outside = t;
+          outside_domain = true;
+          q[i] = chain.lower_limit(i);
+        }
       TaskVector x, f, e;
       task.evaluate(t, x);
       TaskJacobian J;
@@ -247,10 +282,16 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     }
     out.stayed_in_class = !at_bifurcation && out.min_relative_singular > 1e-5;
     out.at_singularity = at_bifurcation;
-    if (out.task_error <= options.task_error_threshold || out.refinements >= options.max_refinements || stopped) {
+    if ((out.task_error <= options.task_error_threshold && !outside_domain) || out.refinements >= options.max_refinements || stopped) {
       if (stopped && out.status == DeformStatus::kConverged && out.task_error > options.task_error_threshold) {
         out.status = DeformStatus::kTerminated;  // converged, but its task error was never refined below the threshold
         out.converged = false;
+      }
+      if (outside_domain && out.status == DeformStatus::kConverged) {
+        out.status = DeformStatus::kNotConverged;
+        out.converged = false;
+        out.message = "deform: the path leaves the actuator map's domain (a joint compliance <= 0) between its nodes at t = " +
+                      std::to_string(t_outside) + " after " + std::to_string(out.refinements) + " refinements";
       }
       out.nodes = k;
       out.node_configurations.clear();
@@ -274,7 +315,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       problem.spline().evaluate(Y, M, shift, tm, qv);
       const JointVector q = qv;
       t2.push_back(tm);
-      const auto p = on_task(chain, task, tm, q);
+      const auto p = on_task_from(chain, task, tm, q, {&node_q[static_cast<size_t>(i)], &node_q[static_cast<size_t>(i + 1)]});
       if (!p.ok()) {
         out.status = DeformStatus::kNodeOffTask;
         out.converged = false;

@@ -58,6 +58,10 @@ struct DeformOutcome {
   int nodes = 0;
   double task_error = 0.0;                ///< (3.14) on the dense mesh
   double max_task_error = 0.0;            ///< max |x(t) - f(q(t))| on the dense mesh
+  /// max over the dense mesh of how far a coordinate leaves its limits (0: inside). The nodes keep
+  /// their limits; the spline between them is not constrained (Sec. 3.6), and where a feasible set
+  /// pinches between two nodes (a C_f apex of Ch. 4) it can pass outside.
+  double max_limit_violation = 0.0;
   bool converged = false;
   std::vector<double> nodes_at_bound;     ///< times of nodes on a limit or bifurcation bound
   int recentrings = 0;

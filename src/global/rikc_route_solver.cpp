@@ -183,38 +183,26 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     parallel(classes.size(), [&](size_t c) {
       auto& sc = classes[c];
       const double len = ends[sc.window + 1] - ends[sc.window], margin = std::min(options.window_margin, 0.1 * len);
-      const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, routes[sc.route], false);
-      // the route's configuration at t in closed form (on the task), if feasible there
-      const auto at = [&](double t, instant::PathSample& s) {
-        s.t = t;
-        const JointVector near = interpolate(seed, t);
-        const arms::RikcNodeSide side = arms::rikc_route_point(roadmap, routes[sc.route], t);
-        TaskVector x;
-        task.evaluate(t, x);
-        if (!manifolds.configuration(x, manifolds.manifold(Vector2(x[0], x[1]), side.manifold).elbow, side.psi, s.q) ||
-            !manifolds.within_limits(s.q))
-          return false;
-        for (int i = 0; i < chain.kinematic_joints(); ++i) s.q[i] = near[i] + std::remainder(s.q[i] - near[i], kTwoPi);
-        rikc::actuator_map(chain, s.q, s.phi);
-        return true;
-      };
-      Samples window;
-      instant::PathSample end;
       double a = ends[sc.window] + margin, b = ends[sc.window + 1] - margin;
-      if (!at(a, end)) {  // else the window starts at the seed's first point after a (the seed's points are feasible)
+      const int nodes = std::max(options.subtask_nodes, static_cast<int>(std::lround((b - a) * (options.deform.nodes - 1))) + 1);
+      std::vector<double> times;
+      for (int j = 0; j < nodes; ++j) times.push_back(a + (b - a) * j / (nodes - 1));
+      // the seed with the route's configurations at the window's nodes, where they are feasible
+      const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, routes[sc.route], false, times);
+      const auto exact = [&](double t) {
+        return std::any_of(seed.begin(), seed.end(), [&](const auto& s) { return std::abs(s.t - t) < 1e-12; });
+      };
+      if (!exact(a)) {  // else the window starts at the seed's first point after a (the seed's points are feasible)
         const auto it = std::find_if(seed.begin(), seed.end(), [&](const auto& s) { return s.t > a; });
-        if (it != seed.end()) end = *it;
-        a = end.t;
+        if (it != seed.end()) a = it->t;
       }
-      window.push_back(end);
-      if (!at(b, end)) {
+      if (!exact(b)) {
         const auto it = std::find_if(seed.rbegin(), seed.rend(), [&](const auto& s) { return s.t < b; });
-        if (it != seed.rend()) end = *it;
-        b = end.t;
+        if (it != seed.rend()) b = it->t;
       }
+      Samples window;
       for (const auto& s : seed)
-        if (s.t > a && s.t < b) window.push_back(s);
-      window.push_back(end);
+        if (s.t >= a - 1e-12 && s.t <= b + 1e-12) window.push_back(s);
       if (!(b - a > 0.5 * len)) {  // (the seed's points too sparse here: no window, bound 0)
         sc.converged = false;
         sc.optimum = 0.0;
@@ -225,9 +213,11 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       }
       deform::DeformOptions d = options.deform;
       d.boundary = deform::PathBoundary::kFree;
-      d.node_times.clear();
       d.required_times.clear();
-      d.nodes = std::max(options.subtask_nodes, static_cast<int>(std::lround((b - a) * (options.deform.nodes - 1))) + 1);
+      d.node_times = {0.0};  // the nodes the seed holds configurations at (in the window's time)
+      for (const double t : times)
+        if (t > a + 1e-9 && t < b - 1e-9) d.node_times.push_back((t - a) / (b - a));
+      d.node_times.push_back(1.0);
       const deform::DeformOutcome r = deform::deform_path(chain, task.window(a, b), to_window(window, a, b), d, control.stop);
       sc.converged = r.converged && r.stayed_in_class;
       sc.optimum = sc.converged ? r.cost / (b - a) : 0.0;  // (3.2) over [a, b]; a failure bounds nothing: 0
@@ -267,7 +257,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (options.cull && r.lower_bound >= best_so_far) return;
     }
     const auto t_route = std::chrono::steady_clock::now();
-    const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic);
+    const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times);
     const deform::DeformOutcome d = deform::deform_path(chain, task, seed, deform, control.stop.within(options.route_time_budget));
     r.deformed = true;
     r.seed_cost = d.cost_initial;
@@ -276,6 +266,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     r.converged = d.status == deform::DeformStatus::kConverged;
     r.stayed_in_class = d.stayed_in_class;
     r.nodes = d.nodes;
+    r.max_limit_violation = d.max_limit_violation;
     r.message = d.message;
     r.path = d.path;
     r.turns = turns_of(d.path);

@@ -55,6 +55,7 @@ struct RikcRouteOutcome {
   bool converged = false, stayed_in_class = false;
   std::array<int, 3> turns{0, 0, 0};  ///< whole turns of q_p1..q_p3 from t = 0 to 1 (periodic ends)
   int nodes = 0;
+  double max_limit_violation = 0.0;   ///< of the deformed path between its nodes (deform::DeformOutcome)
   double seconds = 0.0;
   std::string message;
   std::vector<instant::PathSample> path;  ///< the deformed path (dense mesh)

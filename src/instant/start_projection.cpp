@@ -43,6 +43,16 @@ StartProjection project_onto_task(const rikc::PlanarChain& chain, const rikc::Ta
   return p;
 }
 
+namespace {
+// The forward map's domain: every joint compliance positive (the actuator map (2.1) takes its log).
+bool in_domain(const rikc::PlanarChain& chain, const JointVector& q) {
+  if (!chain.has_vsa()) return true;
+  for (int i = chain.kinematic_joints(); i < chain.joint_coordinates(); ++i)
+    if (!(q[i] > 0.0)) return false;
+  return true;
+}
+}  // namespace
+
 StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const rikc::TaskSpace& space,
                                         const TaskVector& xt, const JointVector& q_guess,
                                         const ProjectionOptions& options, const std::string& where) {
@@ -80,6 +90,7 @@ StartProjection project_onto_task_point(const rikc::PlanarChain& chain, const ri
     JointVector trial;
     for (int k = 0; k < 30; ++k, step *= 0.5) {
       trial = q + step * delta;
+      if (!in_domain(chain, trial)) continue;  // a joint compliance <= 0: no actuator map there, shorter step
       rikc::forward_map(chain, space, trial, x, nullptr);
       rikc::task_difference(space, x, xt, e);
       after = e.norm();

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 
+#include "core/angles.hpp"
 #include "core/error.hpp"
 #include "rikc/actuator_map.hpp"
 
@@ -63,7 +64,8 @@ RikcRoutes rikc_routes(const RikcRoadmap& roadmap, bool cyclic_only, std::size_t
 }
 
 std::vector<instant::PathSample> rikc_route_seed(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
-                                                 const RikcRoadmap& roadmap, const RikcRoute& route, bool close) {
+                                                 const RikcRoadmap& roadmap, const RikcRoute& route, bool close,
+                                                 const std::vector<double>& at_times) {
   std::vector<instant::PathSample> out;
   const auto& chain = manifolds.chain();
   const int np = chain.kinematic_joints();
@@ -77,11 +79,6 @@ std::vector<instant::PathSample> rikc_route_seed(const RikcSelfMotionManifolds& 
       s.t = side.t;
       if (!manifolds.configuration(x, manifolds.manifold(p, side.manifold).elbow, side.psi, s.q))
         throw InvalidInput("route " + route.text + ": no configuration at t = " + std::to_string(side.t) + " (on a twist alignment)");
-      if (!out.empty())  // the kinematic angles continued from the point before
-        for (int i = 0; i < np; ++i) {
-          const double prev = out.back().q[i];
-          s.q[i] = prev + std::remainder(s.q[i] - prev, 2.0 * std::numbers::pi);
-        }
       out.push_back(std::move(s));
     }
   }
@@ -89,6 +86,21 @@ std::vector<instant::PathSample> rikc_route_seed(const RikcSelfMotionManifolds& 
     throw InvalidInput("route " + route.text + ": its followed paths do not span t = 0 to 1");
   out.front().t = 0.0;
   out.back().t = 1.0;
+  for (const double t : at_times) {  // exact configurations at the requested times
+    instant::PathSample s;
+    s.t = std::clamp(t, 0.0, 1.0);
+    if (!rikc_route_configuration(manifolds, task, roadmap, route, s.t, s.q)) continue;
+    auto it = std::lower_bound(out.begin(), out.end(), s.t, [](const auto& a, double v) { return a.t < v; });
+    if (it != out.end() && std::abs(it->t - s.t) < 1e-12)
+      it->q = s.q;
+    else
+      out.insert(it, std::move(s));
+  }
+  for (size_t k = 1; k < out.size(); ++k)  // the kinematic angles continued from the point before
+    for (int i = 0; i < np; ++i) {
+      const double prev = out[k - 1].q[i];
+      out[k].q[i] = prev + std::remainder(out[k].q[i] - prev, 2.0 * std::numbers::pi);
+    }
   if (close) {
     JointVector q = out.front().q;
     for (int i = 0; i < np; ++i) {
@@ -99,6 +111,50 @@ std::vector<instant::PathSample> rikc_route_seed(const RikcSelfMotionManifolds& 
   }
   for (auto& s : out) rikc::actuator_map(chain, s.q, s.phi);
   return out;
+}
+
+bool rikc_route_configuration(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                              const RikcRoadmap& roadmap, const RikcRoute& route, double t, JointVector& q) {
+  const RikcNodeSide side = rikc_route_point(roadmap, route, t);
+  TaskVector x;
+  task.evaluate(t, x);
+  const RikcManifold m = manifolds.manifold(Vector2(x[0], x[1]), side.manifold);
+  const double width = m.psi_upper - m.psi_lower;
+  JointVector trial;
+  const auto feasible = [&](double o) {
+    return o > 0.0 && o < width && manifolds.configuration(x, m.elbow, m.psi_lower + o, trial) && manifolds.within_limits(trial);
+  };
+  double o = wrap_to_period(side.psi - m.psi_lower, kTwoPi);
+  if (!feasible(o)) {
+    double found = std::numeric_limits<double>::quiet_NaN();
+    for (double d = 1e-10; d < 0.5 && std::isnan(found); d *= 1.3) {
+      if (feasible(o - d))
+        found = o - d;
+      else if (feasible(o + d))
+        found = o + d;
+    }
+    if (std::isnan(found)) return false;
+    o = found;
+  }
+  const auto bound = [&](int dir) {  // steps growing from 1e-10 to the first infeasible one, then bisection
+    double a = o, b = std::numeric_limits<double>::quiet_NaN();
+    for (double step = 1e-10; std::isnan(b); step = std::min(1.5 * step, 1e-2)) {
+      const double next = a + dir * step;
+      if (next <= 0.0 || next >= width || !feasible(next))
+        b = std::clamp(next, 0.0, width);
+      else
+        a = next;
+    }
+    while (std::abs(b - a) > 1e-12) {
+      const double mid = 0.5 * (a + b);
+      (feasible(mid) ? a : b) = mid;
+    }
+    return a;
+  };
+  const double mid = 0.5 * (bound(-1) + bound(1));
+  if (!feasible(mid)) return false;  // (a band that is not convex in psi cannot be: bounds are its ends)
+  q = trial;
+  return true;
 }
 
 RikcNodeSide rikc_route_point(const RikcRoadmap& roadmap, const RikcRoute& route, double t) {

@@ -30,14 +30,22 @@ struct RikcRoutes {
 [[nodiscard]] RikcRoutes rikc_routes(const RikcRoadmap& roadmap, bool cyclic_only, std::size_t max_routes);
 
 /// A joint path in the route's class: the followed midlines of its edges, each point's
-/// configuration in closed form, the kinematic angles continued (no jumps of 2 pi), from t = 0 to
-/// t = 1. With `close` (a cyclic route) the last configuration is set to the first plus the whole
-/// turns its kinematic angles made (periodic ends, (3.3)). Throws bb::InvalidInput when a point is
-/// not a configuration (on an alignment), naming its time.
+/// configuration in closed form, and a configuration at each of `at_times` (the middle of the
+/// route's feasible path there, rikc_route_configuration), the kinematic angles continued (no
+/// jumps of 2 pi), from t = 0 to t = 1. With `close` (a cyclic route) the last configuration is set
+/// to the first plus the whole turns its kinematic angles made (periodic ends, (3.3)). Throws
+/// bb::InvalidInput when a followed point is not a configuration (on an alignment), naming its time.
 [[nodiscard]] std::vector<instant::PathSample> rikc_route_seed(const RikcSelfMotionManifolds& manifolds,
                                                                const rikc::TaskManipulationPath& task,
                                                                const RikcRoadmap& roadmap, const RikcRoute& route,
-                                                               bool close);
+                                                               bool close, const std::vector<double>& at_times = {});
+
+/// The middle of the route's feasible self-motion path at time t, in closed form: from the followed
+/// point at t (rikc_route_point), or the nearest feasible psi of its manifold within 0.5 rad where
+/// that point is not feasible, both bounds of its feasible path bisected (to 1e-12 rad). False
+/// (q unset) where no feasible psi is that near.
+bool rikc_route_configuration(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                              const RikcRoadmap& roadmap, const RikcRoute& route, double t, JointVector& q);
 
 /// The route's followed point at time t (its manifold and psi there): psi linear in t between the
 /// followed points around t on one manifold, else the followed point nearest to t.

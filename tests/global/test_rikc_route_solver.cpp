@@ -1,0 +1,203 @@
+// The Ch. 4 route solve (global/rikc_route_solver) and the routes it is built on: every route of
+// the bb-roadmap listed once and seeded with a joint path that realises the task inside the
+// limits; on the gamma = 2 crank (Sec. 4.6) the periodic solve is certified at the thesis's 7.90
+// on both elbows (the task's mirror symmetry), every bound holds, and the result does not depend
+// on the thread count; bad options are refused by name.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <sstream>
+#include <string>
+
+#include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
+#include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
+#include "arms/planar_3r_vsa/rikc_routes.hpp"
+#include "core/error.hpp"
+#include "global/rikc_route_solver.hpp"
+#include "io/config.hpp"
+#include "rikc/forward_map.hpp"
+
+namespace bb::global {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+io::Config crank2() { return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml"); }
+
+// the crank family of Sec. 4.6 (as tests/arms): a circle about a centre 0.3-0.65 from the base,
+// gamma log-uniform in [1, 20], the small compliance tangential
+io::Config random_crank(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const double d = 0.3 + 0.35 * u(rng), a = 2 * kPi * u(rng);
+  const double radius = std::min(0.08 + 0.17 * u(rng), 0.95 * std::min(d - 0.14, 0.78 - d));
+  const double gamma = std::exp(std::log(20.0) * u(rng));
+  std::ostringstream y;
+  y.precision(12);
+  y << "robot: {links: [0.46, 0.43, 0.11], vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}}\n"
+    << "task:\n  space: particle_planar\n  motion: {type: circle, center: [" << d * std::cos(a) << ", " << d * std::sin(a)
+    << "], radius: " << radius << ", phase: " << a << "}\n"
+    << "  compliance: {type: eigen, lambda2: 0.1, aspect_ratio: " << gamma << ", angle: {linear: [" << a + kPi / 2 << ", "
+    << a + 5 * kPi / 2 << "]}}\n";
+  return io::parse_config(YAML::Load(y.str()), "random crank");
+}
+
+// Every route once (the roadmap's own count), each seed a joint path on the task (closed-form
+// configurations: task error at rounding), inside the limits, continuous in its angles, and the
+// cyclic ones closed.
+void expect_routes_and_seeds(const io::Config& c) {
+  const arms::RikcSelfMotionManifolds m(*c.chain);
+  const auto values = arms::rikc_coregular_values(m, *c.task);
+  const auto limits = arms::rikc_joint_limit_bifurcations(m, *c.task, values);
+  const auto roadmap = arms::rikc_roadmap(m, *c.task, values, limits);
+  const auto all = arms::rikc_routes(roadmap, false, 100000), cyclic = arms::rikc_routes(roadmap, true, 100000);
+  ASSERT_TRUE(all.complete);
+  EXPECT_EQ(static_cast<double>(all.routes.size()), roadmap.total);
+  EXPECT_EQ(static_cast<double>(cyclic.routes.size()), roadmap.cyclic);
+  ASSERT_GT(cyclic.routes.size(), 0u);
+  const auto events = arms::rikc_event_times(roadmap);
+  const auto nodes = rikc_node_times(events, 25, 1e-3);
+  for (const auto& route : cyclic.routes) {
+    SCOPED_TRACE(route.text);
+    ASSERT_TRUE(route.cyclic);
+    const auto seed = arms::rikc_route_seed(m, *c.task, roadmap, route, true, nodes);
+    ASSERT_GE(seed.size(), 2u);
+    EXPECT_EQ(seed.front().t, 0.0);
+    EXPECT_EQ(seed.back().t, 1.0);
+    double worst = 0.0, jump = 0.0;
+    for (size_t k = 0; k < seed.size(); ++k) {
+      const auto& s = seed[k];
+      if (k + 1 < seed.size()) {  // the end is the start plus whole turns: checked below
+        TaskVector x, f, e;
+        c.task->evaluate(s.t, x);
+        rikc::forward_map(*c.chain, c.task->space(), s.q, f);
+        rikc::task_difference(c.task->space(), f, x, e);
+        worst = std::max(worst, e.norm());
+        EXPECT_TRUE(m.within_limits(s.q)) << "t = " << s.t;
+      }
+      if (k > 0) {
+        EXPECT_GT(s.t, seed[k - 1].t);
+        // (across an event the seed goes from the middle of one feasible path to the middle of
+        // the next: the joint path passes the apex or the singular point between them)
+        const bool across_event = std::any_of(events.begin(), events.end(), [&](double e) { return e >= seed[k - 1].t - 1e-9 && e <= s.t + 1e-9; });
+        if (!across_event) jump = std::max(jump, (s.q.head(3) - seed[k - 1].q.head(3)).cwiseAbs().maxCoeff());
+      }
+    }
+    EXPECT_LT(worst, 1e-9);  // closed form: the task error is rounding
+    EXPECT_LT(jump, 0.5);    // no 2 pi jumps, no jump to another feasible path between the events
+    const JointVector d = seed.back().q - seed.front().q;
+    for (int i = 0; i < 6; ++i)
+      EXPECT_NEAR(d[i], i < 3 ? 2 * kPi * std::round(d[i] / (2 * kPi)) : 0.0, 1e-12);
+  }
+}
+
+TEST(RikcRoutes, EveryRouteOnceAndItsSeedRealisesTheTaskOnTheCrank) { expect_routes_and_seeds(crank2()); }
+
+TEST(RikcRoutes, EveryRouteOnceAndItsSeedRealisesTheTaskOnRandomCranks) {
+  std::mt19937 rng(23);
+  for (int trial = 0; trial < 2; ++trial) {
+    SCOPED_TRACE("trial " + std::to_string(trial));
+    expect_routes_and_seeds(random_crank(rng));
+  }
+}
+
+TEST(RikcRouteSolve, NodeTimesPutANodeInEveryGapWiderThanTheMinimum) {
+  const std::vector<double> events{0.0, 0.1, 0.1005, 0.37, 0.9, 1.0};
+  const auto t = rikc_node_times(events, 11, 1e-3);
+  EXPECT_EQ(t.front(), 0.0);
+  EXPECT_EQ(t.back(), 1.0);
+  for (size_t k = 1; k < t.size(); ++k) EXPECT_GT(t[k], t[k - 1]);
+  for (size_t k = 0; k + 1 < events.size(); ++k) {
+    const int inside = static_cast<int>(std::count_if(t.begin(), t.end(), [&](double v) { return v > events[k] && v < events[k + 1]; }));
+    if (events[k + 1] - events[k] > 1e-3)
+      EXPECT_GE(inside, 1) << events[k];
+    else
+      EXPECT_EQ(inside, 0) << events[k];
+  }
+  EXPECT_THROW((void)rikc_node_times(events, 1, 1e-3), InvalidInput);
+}
+
+// Sec. 4.6: the gamma = 2 crank's optimal cycle costs 7.90 (the thesis, to two decimals); the
+// solve certifies it on both elbow poses, whose optima are equal (the task is its own mirror image
+// about the x axis with t -> -t, which swaps the elbows); every route's optimum is above its bound.
+TEST(RikcRouteSolve, TheGamma2CrankIsCertifiedAtTheThesisOptimumOnBothElbows) {
+  const auto c = crank2();
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  const auto r = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(r.certified);
+  EXPECT_TRUE(r.roadmap_inconsistencies.empty());
+  EXPECT_EQ(r.routes.size(), 10u);  // 5 cyclic per elbow (Table 4.1)
+  EXPECT_NEAR(r.best_cost, 7.90, 0.005);
+  ASSERT_GE(r.best_by_elbow[0], 0);
+  ASSERT_GE(r.best_by_elbow[1], 0);
+  const double up = r.routes[static_cast<size_t>(r.best_by_elbow[0])].cost, down = r.routes[static_cast<size_t>(r.best_by_elbow[1])].cost;
+  EXPECT_NEAR(up, down, 1e-6 * up);  // the mirror image (deformations to Ipopt's tolerance)
+  EXPECT_EQ(r.bound_violations, 0);
+  EXPECT_EQ(r.subtask_failures, 0);
+  EXPECT_LT(r.promising, 10);  // the bounds cull
+  for (const auto& x : r.routes) {
+    if (!x.deformed) {
+      EXPECT_GE(x.lower_bound, r.best_cost) << x.route;
+      continue;
+    }
+    EXPECT_TRUE(x.converged) << x.route << ": " << x.message;
+    EXPECT_LE(x.lower_bound, x.cost) << x.route;
+    EXPECT_EQ(x.turns, (std::array<int, 3>{0, 0, 0})) << x.route;  // the crank circles outside the base
+  }
+}
+
+TEST(RikcRouteSolve, ItsResultDoesNotDependOnTheThreadCount) {
+  const auto c = crank2();
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  o.threads = 1;
+  const auto one = rikc_solve(*c.chain, *c.task, o);
+  o.threads = 2;
+  const auto two = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_EQ(one.best_cost, two.best_cost);
+  EXPECT_EQ(one.promising, two.promising);
+  ASSERT_EQ(one.routes.size(), two.routes.size());
+  for (size_t i = 0; i < one.routes.size(); ++i) {
+    EXPECT_EQ(one.routes[i].route, two.routes[i].route);
+    EXPECT_EQ(one.routes[i].lower_bound, two.routes[i].lower_bound);
+    EXPECT_EQ(one.routes[i].deformed, two.routes[i].deformed);
+    EXPECT_EQ(one.routes[i].cost, two.routes[i].cost);
+  }
+}
+
+TEST(RikcRouteSolve, BadOptionsAndTasksAreRefusedByName) {
+  const auto c = crank2();
+  const auto refused = [&](RikcSolveOptions o, const io::Config& config, const std::string& key) {
+    try {
+      (void)rikc_solve(*config.chain, *config.task, o);
+      ADD_FAILURE() << key << " accepted";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  auto fixed = o;
+  fixed.deform.boundary = deform::PathBoundary::kFixed;
+  refused(fixed, c, "deform.boundary");
+  auto gap = o;
+  gap.min_event_gap = 0.0;
+  refused(gap, c, "min_event_gap");
+  auto threads = o;
+  threads.threads = -1;
+  refused(threads, c, "threads");
+  // periodic ends on a task that does not return to its start
+  const auto open = io::parse_config(YAML::Load(
+                                         "robot: {links: [0.46, 0.43, 0.11], vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}}\n"
+                                         "task:\n  space: particle_planar\n  motion: {type: linear, start: [0.5, 0.0], end: [0.55, 0.05]}\n"
+                                         "  compliance: {type: eigen, lambda2: 0.1, aspect_ratio: 2, angle: 0.3}\n"),
+                                     "open task");
+  refused(o, open, "periodic");
+}
+
+}  // namespace
+}  // namespace bb::global
