@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   std::optional<int> threads;
   std::optional<int> ms_seeds;
   bool quiet = false;
+  bool every_class = false;
   auto* rm = app.add_subcommand("roadmap", "the bb-roadmap of the task (Step 1 of Sec. 3.3): coregular values, sub-tasks, classes");
   rm->add_option("config", config_path, "YAML config")->required();
   rm->add_option("--out", out_dir, "output folder for summary.json, roadmap.dot and node_paths.csv")->required();
@@ -96,6 +97,7 @@ int main(int argc, char** argv) {
   solve->add_option("--time-budget", budget, "seconds " + default_of("bb.time_budget"));
   solve->add_option("--threads", threads, "threads of Steps 2-3 (0: every core) " + default_of("bb.threads"));
   solve->add_flag("--quiet", quiet, "no progress on stderr");
+  solve->add_flag("--every-class", every_class, "a 3R-VSA compliance task (Ch. 4): deform every class, whatever its bound (every local optimum)");
   auto* ms = app.add_subcommand("multistart", "the multi-start baseline (Sec. 3.7.3)");
   ms->add_option("config", config_path, "YAML config")->required();
   ms->add_option("--seeds", ms_seeds, "equally spaced starts on the start self-motion " + default_of("multistart.seeds"));
@@ -164,7 +166,7 @@ int main(int argc, char** argv) {
       if (*boundary) return bb::app::run_boundary(config_path, out_dir, t_opt, seeds);
       if (*deform) return bb::app::run_deform(config_path, initial_path, out_dir, budget);
       if (*rm) return bb::app::run_roadmap(config_path, out_dir, budget);
-      if (*solve) return bb::app::run_solve(config_path, out_dir, budget, threads, quiet);
+      if (*solve) return bb::app::run_solve(config_path, out_dir, budget, threads, quiet, every_class);
       if (*ms) return bb::app::run_multistart(config_path, out_dir, ms_seeds, budget, quiet);
       if (*dp) return bb::app::run_dp(config_path, out_dir, budget, quiet);
     } catch (const bb::InvalidInput& e) {

@@ -55,9 +55,10 @@ int run_roadmap(const std::string& config_path, const std::string& out_dir, std:
 }
 
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget,
-              std::optional<int> threads, bool quiet) {
+              std::optional<int> threads, bool quiet, bool every_class) {
   const io::Config config = io::load_config(config_path);
-  if (is_rikc_solve(config)) return run_rikc_solve(config, config_path, out_dir, time_budget, threads, quiet);
+  if (is_rikc_solve(config)) return run_rikc_solve(config, config_path, out_dir, time_budget, threads, quiet, every_class);
+  if (every_class) throw InvalidInput("--every-class: only for the Ch. 4 solve of a 3R-VSA compliance task");
   global::SolveOptions o = config.bb;
   if (threads) {
     if (*threads < 0) throw InvalidInput("--threads: expected 0 (every core) or more threads");

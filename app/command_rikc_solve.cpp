@@ -14,6 +14,8 @@
 namespace bb::app {
 namespace {
 
+nlohmann::json finite_or_null(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
 nlohmann::json turns_json(const std::array<int, 3>& t) { return nlohmann::json::array({t[0], t[1], t[2]}); }
 
 }  // namespace
@@ -23,8 +25,9 @@ bool is_rikc_solve(const io::Config& config) {
 }
 
 int run_rikc_solve(const io::Config& config, const std::string& config_path, const std::string& out_dir,
-                   std::optional<double> time_budget, std::optional<int> threads, bool quiet) {
+                   std::optional<double> time_budget, std::optional<int> threads, bool quiet, bool every_class) {
   global::RikcSolveOptions o;
+  o.cull = !every_class;
   o.deform = config.deform;
   o.boundary_edges.planner = config.planner;
   o.threads = threads ? *threads : config.bb.threads;
@@ -42,8 +45,8 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
                       {"cyclic", x.cyclic},
                       {"lower_bound", x.lower_bound},
                       {"deformed", x.deformed},
-                      {"seed_cost", x.seed_cost},
-                      {"cost", x.cost},
+                      {"seed_cost", finite_or_null(x.seed_cost)},
+                      {"cost", x.deformed ? finite_or_null(x.cost) : nlohmann::json(nullptr)},
                       {"status", deform::to_string(x.status)},
                       {"converged", x.converged},
                       {"stayed_in_class", x.stayed_in_class},
@@ -76,6 +79,7 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
       {"best_turns", found ? turns_json(r.routes[static_cast<size_t>(r.best)].turns) : nlohmann::json(nullptr)},
       {"best_by_elbow", by_elbow},
       {"certified", r.certified},
+      {"every_class", every_class},
       {"terminated", r.terminated},
       {"roadmap", {{"coregular_values", r.coregular_values}, {"nodes", r.roadmap_nodes}, {"edges", r.roadmap_edges},
                    {"inconsistencies", r.roadmap_inconsistencies}, {"events", r.event_times.size()},

@@ -22,13 +22,13 @@ int run_boundary(const std::string& config_path, const std::string& out_dir, std
 
 int run_roadmap(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget);
 int run_solve(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget,
-              std::optional<int> threads, bool quiet);
+              std::optional<int> threads, bool quiet, bool every_class = false);
 int run_multistart(const std::string& config_path, const std::string& out_dir, std::optional<int> seeds,
                    std::optional<double> time_budget, bool quiet);
 /// A 3R-VSA on a compliance task: `solve` runs the Ch. 4 route solve (command_rikc_solve.cpp).
 bool is_rikc_solve(const io::Config& config);
 int run_rikc_solve(const io::Config& config, const std::string& config_path, const std::string& out_dir,
-                   std::optional<double> time_budget, std::optional<int> threads, bool quiet);
+                   std::optional<double> time_budget, std::optional<int> threads, bool quiet, bool every_class);
 int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet);
 int run_sweep(const std::string& sweep_path, const std::string& out_dir, std::optional<int> jobs, bool quiet);
 int run_sweep_status(const std::string& out_dir);

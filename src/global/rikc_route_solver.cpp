@@ -263,7 +263,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     r.seed_cost = d.cost_initial;
     r.cost = d.cost;
     r.status = d.status;
-    r.converged = d.status == deform::DeformStatus::kConverged;
+    r.converged = d.status == deform::DeformStatus::kConverged && std::isfinite(d.cost);
     r.stayed_in_class = d.stayed_in_class;
     r.nodes = d.nodes;
     r.max_limit_violation = d.max_limit_violation;
@@ -273,7 +273,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     r.seconds = since(t_route);
     const std::lock_guard lock(mutex);
     if (r.converged && r.stayed_in_class) best_so_far = std::min(best_so_far, r.cost);
-    report("step 5", "route " + r.route + " (bound " + std::to_string(r.lower_bound) + "): " + std::to_string(r.cost) +
+    report("step 5", "route " + r.route + " (bound " + std::to_string(r.lower_bound) + "): " + (std::isfinite(r.cost) ? std::to_string(r.cost) : std::string("no finite cost")) +
                          (r.converged ? "" : " (not converged)") + ", " + std::to_string(r.nodes) + " nodes",
            static_cast<double>(++finished), static_cast<double>(n));
   });
