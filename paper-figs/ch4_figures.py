@@ -6,8 +6,9 @@ usage: ch4_figures.py RESULTS_DIR FIGURES_DIR
 RESULTS_DIR holds `crank_gamma2_surface/surface.csv` (bbplan surface); each feasible self-motion
 path is drawn over (t, tip orientation), the kinematic self-motion parameter of the 3R-VSA
 (Sec. 4.2.2). From `crank_gamma{2,10}_manifolds/` (bbplan manifolds) Figs. 4.10b and 4.11b: the
-closed-form surface, its alignments and coregular values, and the deformed cycle of
-`crank_gamma2_deformed/`, and Figs. 4.10a and 4.11a, the bb-roadmaps. Needs numpy and matplotlib.
+closed-form surface, its alignments and coregular values, the deformed cycle of
+`crank_gamma2_deformed/` and every locally optimal cycle of `crank_gamma2_solve/` (bbplan solve
+--every-class), and Figs. 4.10a and 4.11a, the bb-roadmaps. Needs numpy and matplotlib.
 """
 import csv
 import os
@@ -51,11 +52,12 @@ def main(results, figures):
     print(out)
 
 
-def rikc_solution_space(results, figures, name, gamma, figure, deformed=None):
+def rikc_solution_space(results, figures, name, gamma, figure, deformed=None, solved=None):
     """Figs. 4.10b / 4.11b: the sampled feasible surface over (t, psi), elbow up and down, coloured
     RGB = phi_c / phi_c,max, white where infeasible; the twist alignments dashed; the coregular
     values: a filled circle at a feasible singularity, a triangle where only q(psi_c) is feasible,
-    an open circle where neither is; a locally optimal cycle where one was computed."""
+    an open circle where neither is; the cycle deformed from one initial path, and every locally
+    optimal cycle of `bbplan solve --every-class` with its cost (the global one in black)."""
     folder = os.path.join(results, name)
     path = os.path.join(folder, "surface.csv")
     if not os.path.exists(path):
@@ -116,6 +118,26 @@ def rikc_solution_space(results, figures, name, gamma, figure, deformed=None):
                     ax.plot(seg_t, seg_p, "k-", lw=2.5)
                 ax.annotate(f"{cost:.4f}", (t[len(t) // 2], psi[len(psi) // 2]), fontsize=10, weight="bold",
                             xytext=(5, 5), textcoords="offset points")
+        # every locally optimal cycle of the Ch. 4 solve (--every-class), the global one thickest
+        if solved and os.path.exists(os.path.join(results, solved, "summary.json")):
+            with open(os.path.join(results, solved, "summary.json")) as f:
+                optima = json.load(f)["local_optima"]
+            for k, o in enumerate(optima[:20]):
+                path = os.path.join(results, solved, f"optimum_{k + 1}.csv")
+                if o["elbow"] != elbow or not os.path.exists(path):
+                    continue
+                with open(path) as f:
+                    rows = list(csv.DictReader(f))
+                t = np.array([float(r["t"]) for r in rows])
+                psi = np.array([float(r["qp1"]) + float(r["qp2"]) + float(r["qp3"]) for r in rows])
+                psi = (psi + np.pi) % (2 * np.pi) - np.pi
+                jumps = np.where(np.abs(np.diff(psi)) > np.pi)[0] + 1
+                best = k < 2 and abs(o["cost"] - optima[0]["cost"]) <= 1e-6 * optima[0]["cost"]
+                for seg_t, seg_p in zip(np.split(t, jumps), np.split(psi, jumps)):
+                    ax.plot(seg_t, seg_p, "-", color="k" if best else "0.35", lw=2.0 if best else 1.2)
+                m = len(t) // 3
+                ax.annotate(f"{o['cost']:.3f}", (t[m], psi[m]), fontsize=8, weight="bold" if best else "normal",
+                            xytext=(4, -10), textcoords="offset points")
         c = s["sampled_classes"]
         ax.set_title(f"elbow {elbow}: {c[f'routes_elbow_{elbow}']:.0f} classes, "
                      f"{c.get(f'cyclic_routes_elbow_{elbow}', 0):.0f} cyclic")
@@ -186,7 +208,8 @@ if __name__ == "__main__":
     if len(sys.argv) != 3:
         sys.exit(__doc__)
     main(sys.argv[1], sys.argv[2])
-    rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10", "crank_gamma2_deformed")
+    rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10", "crank_gamma2_deformed",
+                        "crank_gamma2_solve")
     rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11")
     bb_roadmap(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10")
     bb_roadmap(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11")
