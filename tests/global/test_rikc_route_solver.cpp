@@ -150,6 +150,24 @@ TEST(RikcRouteSolve, TheGamma2CrankIsCertifiedAtTheThesisOptimumOnBothElbows) {
   }
 }
 
+// gamma is a config value: another aspect ratio of the same crank is solved and certified without
+// retuning, with equal optima on both elbows (the mirror symmetry)
+TEST(RikcRouteSolve, AnotherAspectRatioIsCertifiedWithEqualElbows) {
+  auto y = YAML::LoadFile(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
+  y["task"]["compliance"]["aspect_ratio"] = 1.5;
+  const auto c = io::parse_config(y, "crank gamma 1.5");
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  const auto r = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(r.certified);
+  EXPECT_EQ(r.bound_violations, 0);
+  ASSERT_GE(r.best_by_elbow[0], 0);
+  ASSERT_GE(r.best_by_elbow[1], 0);
+  const double up = r.routes[static_cast<size_t>(r.best_by_elbow[0])].cost, down = r.routes[static_cast<size_t>(r.best_by_elbow[1])].cost;
+  EXPECT_NEAR(up, down, 1e-6 * up);
+  EXPECT_LT(r.best_cost, 7.90);  // a rounder compliance turns with less compliance motion (5.927 measured)
+}
+
 TEST(RikcRouteSolve, ItsResultDoesNotDependOnTheThreadCount) {
   const auto c = crank2();
   RikcSolveOptions o;
