@@ -18,6 +18,7 @@
 #include "arms/planar_3r_vsa/rikc_routes.hpp"
 #include "core/error.hpp"
 #include "global/rikc_route_solver.hpp"
+#include "common/random_crank.hpp"
 #include "io/config.hpp"
 #include "rikc/forward_map.hpp"
 
@@ -28,22 +29,7 @@ constexpr double kPi = std::numbers::pi;
 
 io::Config crank2() { return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml"); }
 
-// the crank family of Sec. 4.6 (as tests/arms): a circle about a centre 0.3-0.65 from the base,
-// gamma log-uniform in [1, 20], the small compliance tangential
-io::Config random_crank(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const double d = 0.3 + 0.35 * u(rng), a = 2 * kPi * u(rng);
-  const double radius = std::min(0.08 + 0.17 * u(rng), 0.95 * std::min(d - 0.14, 0.78 - d));
-  const double gamma = std::exp(std::log(20.0) * u(rng));
-  std::ostringstream y;
-  y.precision(12);
-  y << "robot: {links: [0.46, 0.43, 0.11], vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}}\n"
-    << "task:\n  space: particle_planar\n  motion: {type: circle, center: [" << d * std::cos(a) << ", " << d * std::sin(a)
-    << "], radius: " << radius << ", phase: " << a << "}\n"
-    << "  compliance: {type: eigen, lambda2: 0.1, aspect_ratio: " << gamma << ", angle: {linear: [" << a + kPi / 2 << ", "
-    << a + 5 * kPi / 2 << "]}}\n";
-  return io::parse_config(YAML::Load(y.str()), "random crank");
-}
+using testing::random_crank;
 
 // Every route once (the roadmap's own count), each seed a joint path on the task (closed-form
 // configurations: task error at rounding), inside the limits, continuous in its angles, and the
