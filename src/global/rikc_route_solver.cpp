@@ -6,6 +6,7 @@
 #include <cmath>
 #include <exception>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <numbers>
 #include <thread>
@@ -156,6 +157,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       task.evaluate(tm, x);
       const auto paths = manifolds.feasible_paths(x, 4096);
       const Vector2 p(x[0], x[1]);
+      std::map<std::pair<int, int>, int> class_of;  // (manifold, feasible path) -> class, in this window
       for (size_t r = 0; r < n; ++r) {
         const arms::RikcNodeSide at = arms::rikc_route_point(roadmap, routes[r], tm);
         const auto m = manifolds.manifold(p, at.manifold);
@@ -166,12 +168,12 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
           const double lo = wrap_to_period(paths[k].lower.psi - m.psi_lower, kTwoPi), hi = wrap_to_period(paths[k].upper.psi - m.psi_lower, kTwoPi);
           if (o >= std::min(lo, hi) - 1e-9 && o <= std::max(lo, hi) + 1e-9) path = static_cast<int>(k);
         }
-        int id = -1;
-        for (size_t c = 0; c < classes.size() && id < 0 && path >= 0; ++c)
-          if (classes[c].window == w && classes[c].manifold == at.manifold && classes[c].path == path) id = static_cast<int>(c);
-        if (id < 0) {  // (a point in no sampled path: a class of its own)
-          id = static_cast<int>(classes.size());
+        // (a point in no sampled path: a class of its own)
+        const auto known = path >= 0 ? class_of.find({at.manifold, path}) : class_of.end();
+        const int id = known != class_of.end() ? known->second : static_cast<int>(classes.size());
+        if (id == static_cast<int>(classes.size())) {
           classes.push_back({w, at.manifold, path, r, 0.0, false});
+          if (path >= 0) class_of[{at.manifold, path}] = id;
         }
         route_classes[r].push_back(id);
       }
