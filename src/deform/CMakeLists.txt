@@ -1,5 +1,6 @@
 add_library(bbplan_deform
   joint_path_spline.cpp
+  spline_coordinates.cpp
   path_cost.cpp
   sparse_deformation.cpp
   reduced_deformation.cpp

@@ -24,8 +24,13 @@ void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
 }
 }  // namespace
 
-PathCost::PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, const JointPathSpline& spline, int gauss_points)
-    : chain_(chain), criterion_(criterion), spline_(spline), np_vsa_(chain.has_vsa() ? chain.kinematic_joints() : -1) {
+PathCost::PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, const JointPathSpline& spline, int gauss_points,
+                   SplineCoordinates coordinates)
+    : chain_(chain),
+      criterion_(criterion),
+      spline_(spline),
+      np_vsa_(chain.has_vsa() ? chain.kinematic_joints() : -1),
+      coordinates_(coordinates) {
   std::vector<double> gx, gw;
   gauss_legendre(gauss_points, gx, gw);
   const auto& knots = spline.times();
@@ -47,7 +52,7 @@ double PathCost::evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift
   const bool shifted = shift.size() == n;
   double G = 0.0;
   JointMatrix W;
-  JointVector q(n), qd(n), g, Wqd;
+  JointVector q(n), qd(n), g, Wqd, gq(n);
   for (size_t j = 0; j < local_.size(); ++j) {
     const LocalWeights& l = local_[j];
     q = (l.cy0 * Y.row(l.a) + l.cy1 * Y.row(l.b) + l.cm0 * M.row(l.a) + l.cm1 * M.row(l.b)).transpose();
@@ -56,6 +61,7 @@ double PathCost::evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift
       q += l.cy1 * shift;
       qd += l.dy1 * shift;
     }
+    coordinates_.to_joint(q, qd);  // (s, sdot) -> (q, qdot); the identity unless compliances are in log
     // outside the actuator map's domain (a joint compliance <= 0, where the spline between nodes
     // on a compliance limit overshoots it) the cost is undefined: NaN, and the optimiser steps back
     for (Eigen::Index i = np_vsa_; np_vsa_ >= 0 && i < n; ++i)
@@ -65,12 +71,14 @@ double PathCost::evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift
     G += w_[j] * 0.5 * qd.dot(Wqd);  // (3.2)
     if (!dG_dY) continue;
     rikc::weighting_gradient(chain_, criterion_, q, qd, g);
-    // dG/dq = w 1/2 g, dG/dqdot = w W qdot, through the local weights
+    // dL/dq = 1/2 g, dL/dqdot = W qdot, in spline coordinates, then through the local weights
+    gq = 0.5 * g;
+    coordinates_.gradient_to_spline(q, qd, gq, Wqd);
     const double a = w_[j];
-    dG_dY->row(l.a) += a * (0.5 * l.cy0 * g + l.dy0 * Wqd).transpose();
-    dG_dY->row(l.b) += a * (0.5 * l.cy1 * g + l.dy1 * Wqd).transpose();
-    dG_dM.row(l.a) += a * (0.5 * l.cm0 * g + l.dm0 * Wqd).transpose();
-    dG_dM.row(l.b) += a * (0.5 * l.cm1 * g + l.dm1 * Wqd).transpose();
+    dG_dY->row(l.a) += a * (l.cy0 * gq + l.dy0 * Wqd).transpose();
+    dG_dY->row(l.b) += a * (l.cy1 * gq + l.dy1 * Wqd).transpose();
+    dG_dM.row(l.a) += a * (l.cm0 * gq + l.dm0 * Wqd).transpose();
+    dG_dM.row(l.b) += a * (l.cm1 * gq + l.dm1 * Wqd).transpose();
   }
   if (dG_dY) spline_.add_through_second_derivatives(dG_dM, *dG_dY);
   return G;
@@ -95,8 +103,9 @@ bool PathCost::hessian(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, s
       double q = Q(j, col), qd = Qd(j, col);
       if (shift.size() == n) q += c[j] * shift[col], qd += dc[j] * shift[col];
       double w, dw, ddw;
-      if (np_vsa_ >= 0 && col >= np_vsa_ && !(q > 0.0)) return false;  // outside the actuator map's domain
-      if (!rikc::separable_weight(chain_, criterion_, static_cast<int>(col), q, w, dw, ddw)) return false;
+      const int ci = static_cast<int>(col);
+      if (np_vsa_ >= 0 && col >= np_vsa_ && !coordinates_.is_log(ci) && !(q > 0.0)) return false;  // outside the actuator map's domain
+      if (!coordinates_.separable_weight(chain_, criterion_, ci, q, w, dw, ddw)) return false;
       const double a = w_[static_cast<size_t>(j)];
       s0[j] = a * w, s1[j] = a * dw * qd, s2[j] = a * 0.5 * ddw * qd * qd;  // d^2/dy dy of 1/2 w(q) qdot^2
     }

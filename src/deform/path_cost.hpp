@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "deform/joint_path_spline.hpp"
+#include "deform/spline_coordinates.hpp"
 #include "rikc/actuator_map.hpp"
 #include "rikc/planar_chain.hpp"
 
@@ -15,14 +16,18 @@ namespace bb::deform {
 
 class PathCost {
  public:
-  /// gauss_points per knot interval (1 to 5); 4 integrate the cost exactly for constant W.
-  PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, const JointPathSpline& spline, int gauss_points = 4);
+  /// gauss_points per knot interval (1 to 5); 4 integrate the cost exactly for constant W. The
+  /// spline runs in `coordinates` (spline_coordinates.hpp; default: the joint coordinates).
+  PathCost(const rikc::PlanarChain& chain, rikc::Criterion criterion, const JointPathSpline& spline, int gauss_points = 4,
+           SplineCoordinates coordinates = {});
 
-  /// Y: one row per independent node (k, or k - 1 when periodic), one column per joint coordinate;
-  /// shift: q_k - q_1 for a periodic spline (ignored otherwise). With dG_dY given, also the gradient.
+  /// Y: one row per independent node (k, or k - 1 when periodic), one column per coordinate, in
+  /// spline coordinates (coordinates().to_spline of the node configurations); shift: s_k - s_1 for
+  /// a periodic spline (ignored otherwise). With dG_dY given, also the gradient in Y.
   double evaluate(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, Eigen::MatrixXd* dG_dY = nullptr) const;
-  /// The exact Hessian of G in the node values where W is separable (rikc::separable_weight): one
-  /// m x m block per joint coordinate (coordinates do not couple). False where W is not separable.
+  /// The exact Hessian of G in the node values (spline coordinates) where W is separable
+  /// (rikc::separable_weight): one m x m block per coordinate (coordinates do not couple). False
+  /// where W is not separable.
   bool hessian(const Eigen::MatrixXd& Y, const Eigen::VectorXd& shift, std::vector<Eigen::MatrixXd>& blocks) const;
   /// The quadrature: times, weights and the spline's local form at each time.
   [[nodiscard]] const std::vector<double>& times() const { return t_; }
@@ -31,6 +36,7 @@ class PathCost {
   [[nodiscard]] const JointPathSpline& spline() const { return spline_; }
   [[nodiscard]] const rikc::PlanarChain& chain() const { return chain_; }
   [[nodiscard]] rikc::Criterion criterion() const { return criterion_; }
+  [[nodiscard]] const SplineCoordinates& coordinates() const { return coordinates_; }
 
  private:
   const rikc::PlanarChain& chain_;
@@ -39,6 +45,7 @@ class PathCost {
   std::vector<double> t_, w_;
   std::vector<LocalWeights> local_;
   int np_vsa_ = -1;  ///< the first joint compliance coordinate (-1: no VSAs)
+  SplineCoordinates coordinates_;
 };
 
 }  // namespace bb::deform

@@ -191,7 +191,8 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       }
       paths.push_back(std::move(*traced.path));
     }
-    const ReducedDeformation problem(chain, options.criterion, times, paths, options.boundary, shift);
+    const ReducedDeformation problem(chain, options.criterion, times, paths, options.boundary, shift,
+                                     options.compliance_spline);
     if (first) out.cost_initial = problem.cost(problem.initial());
     first = false;
     const DeformationResult r =
@@ -238,14 +239,16 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     out.max_task_error = 0.0;
     out.max_limit_violation = 0.0;
     out.min_relative_singular = 1e300;
-    const Eigen::MatrixXd M = problem.spline().second_derivatives(Y, shift);  // the spline's local form: O(k)
+    const Eigen::MatrixXd S = problem.coordinates().to_spline(Y);  // the values the spline interpolates
+    const Eigen::MatrixXd M = problem.spline().second_derivatives(S, shift);  // the spline's local form: O(k)
     Eigen::VectorXd qv(n), qdv(n);
     double prev_e2 = 0.0;
     bool outside_domain = false;
     double t_outside = 0.0;
     for (int j = 0; j <= mesh; ++j) {
       const double t = static_cast<double>(j) / mesh;
-      problem.spline().evaluate(Y, M, shift, t, qv, &qdv);
+      problem.spline().evaluate(S, M, shift, t, qv, &qdv);
+      problem.coordinates().to_joint(qv, qdv);
       JointVector q = qv;
       for (int i = 0; i < n; ++i)
         out.max_limit_violation = std::max({out.max_limit_violation, chain.lower_limit(i) - q[i], q[i] - chain.upper_limit(i)});
@@ -312,7 +315,8 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       q2.push_back(node_q[static_cast<size_t>(i)]);
       if (i + 1 == k) break;
       const double tm = 0.5 * (times[static_cast<size_t>(i)] + times[static_cast<size_t>(i + 1)]);
-      problem.spline().evaluate(Y, M, shift, tm, qv);
+      problem.spline().evaluate(S, M, shift, tm, qv, &qdv);
+      problem.coordinates().to_joint(qv, qdv);
       const JointVector q = qv;
       t2.push_back(tm);
       const auto p = on_task_from(chain, task, tm, q, {&node_q[static_cast<size_t>(i)], &node_q[static_cast<size_t>(i + 1)]});

@@ -24,6 +24,10 @@ struct DeformOptions {
   /// `required_times` (the bb-algorithm places nodes per sub-task).
   std::vector<double> node_times;
   double arc_half_width = 1.0;          ///< s: each node's self-motion path spans at most [-s, s]
+  /// The joint compliances' spline (VSA arms; spline_coordinates.hpp): in log q_c it stays inside
+  /// q_c > 0 between the nodes, which the spline in q_c of Sec. 3.6 does not where the feasible set
+  /// pinches (the C_f apexes of Ch. 4).
+  ComplianceSpline compliance_spline = ComplianceSpline::kLog;
   double task_error_threshold = 1e-9;   ///< of (3.14), the integral of |x - f(q)|^2 (thesis: 1e-9)
   int max_refinements = 4;              ///< doublings of the nodes
   int max_recentrings = 8;

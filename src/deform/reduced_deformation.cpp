@@ -4,10 +4,10 @@ namespace bb::deform {
 
 ReducedDeformation::ReducedDeformation(const rikc::PlanarChain& chain, rikc::Criterion criterion, std::vector<double> times,
                                        std::vector<selfmotion::SelfMotionPath> node_paths, PathBoundary boundary,
-                                       Eigen::VectorXd shift)
+                                       Eigen::VectorXd shift, ComplianceSpline compliance)
     : chain_(chain),
       spline_(std::move(times), boundary == PathBoundary::kPeriodic ? SplineEnds::kPeriodic : SplineEnds::kNotAKnot),
-      cost_(chain, criterion, spline_),
+      cost_(chain, criterion, spline_, 4, SplineCoordinates(chain, compliance)),
       paths_(std::move(node_paths)),
       shift_(std::move(shift)) {
   const int m = spline_.independent_nodes();
@@ -16,6 +16,7 @@ ReducedDeformation::ReducedDeformation(const rikc::PlanarChain& chain, rikc::Cri
                        std::to_string(paths_.size()));
   const int n = chain_.joint_coordinates();
   if (boundary == PathBoundary::kPeriodic && shift_.size() != n) shift_ = Eigen::VectorXd::Zero(n);
+  if (shift_.size() == n) (void)coordinates().shift_to_spline(shift_);  // throws where a compliance would wind
   node_variable_.assign(static_cast<size_t>(m), -1);
   for (int i = 0; i < m; ++i) {
     const bool fixed = (i == 0 && holds_end(boundary, 0)) || (i == m - 1 && holds_end(boundary, 1));
@@ -56,30 +57,41 @@ Eigen::MatrixXd ReducedDeformation::nodes(const Eigen::VectorXd& u) const {
   return Y;
 }
 
+void ReducedDeformation::node_derivatives(int v, const Eigen::VectorXd& u, const Eigen::MatrixXd& Q, Eigen::VectorXd& d1,
+                                          Eigen::VectorXd& d2) const {
+  const int i = variable_node_[static_cast<size_t>(v)];
+  const auto& p = paths_[static_cast<size_t>(i)];
+  d1 = p.derivative(u[v]);
+  d2 = p.second_derivative(u[v]);
+  coordinates().curve_to_spline(Q.row(i).transpose(), d1, d2);
+}
+
 double ReducedDeformation::cost(const Eigen::VectorXd& u, Eigen::VectorXd* grad) const {
-  const Eigen::MatrixXd Y = nodes(u);
+  const Eigen::MatrixXd Q = nodes(u);
+  const Eigen::MatrixXd Y = coordinates().to_spline(Q);
   if (!grad) return cost_.evaluate(Y, shift_);
   Eigen::MatrixXd dY;
   const double G = cost_.evaluate(Y, shift_, &dY);
   grad->resize(variables());
+  Eigen::VectorXd d1, d2;
   for (int v = 0; v < variables(); ++v) {
-    const int i = variable_node_[static_cast<size_t>(v)];
-    const Eigen::VectorXd dq = paths_[static_cast<size_t>(i)].derivative(u[v]);
-    (*grad)[v] = dY.row(i).dot(dq.transpose());
+    node_derivatives(v, u, Q, d1, d2);
+    (*grad)[v] = dY.row(variable_node_[static_cast<size_t>(v)]).dot(d1.transpose());
   }
   return G;
 }
 
 bool ReducedDeformation::hessian(const Eigen::VectorXd& u, Eigen::MatrixXd& H) const {
-  const Eigen::MatrixXd Y = nodes(u);
+  const Eigen::MatrixXd Q = nodes(u);
+  const Eigen::MatrixXd Y = coordinates().to_spline(Q);
   std::vector<Eigen::MatrixXd> blocks;
   if (!cost_.hessian(Y, shift_, blocks)) return false;
   Eigen::MatrixXd dY;
   cost_.evaluate(Y, shift_, &dY);
   const int nv = variables();
   H.setZero(nv, nv);
-  std::vector<Eigen::VectorXd> d1(static_cast<size_t>(nv));
-  for (int v = 0; v < nv; ++v) d1[static_cast<size_t>(v)] = paths_[static_cast<size_t>(variable_node_[static_cast<size_t>(v)])].derivative(u[v]);
+  std::vector<Eigen::VectorXd> d1(static_cast<size_t>(nv)), d2(static_cast<size_t>(nv));
+  for (int v = 0; v < nv; ++v) node_derivatives(v, u, Q, d1[static_cast<size_t>(v)], d2[static_cast<size_t>(v)]);
   for (int a = 0; a < nv; ++a)
     for (int b = 0; b < nv; ++b) {
       const int ia = variable_node_[static_cast<size_t>(a)], ib = variable_node_[static_cast<size_t>(b)];
@@ -88,11 +100,8 @@ bool ReducedDeformation::hessian(const Eigen::VectorXd& u, Eigen::MatrixXd& H) c
         h += blocks[c](ia, ib) * d1[static_cast<size_t>(a)][static_cast<Eigen::Index>(c)] * d1[static_cast<size_t>(b)][static_cast<Eigen::Index>(c)];
       H(a, b) = h;
     }
-  for (int a = 0; a < nv; ++a) {
-    const int i = variable_node_[static_cast<size_t>(a)];
-    const Eigen::VectorXd d2 = paths_[static_cast<size_t>(i)].second_derivative(u[a]);
-    H(a, a) += dY.row(i).dot(d2.transpose());
-  }
+  for (int a = 0; a < nv; ++a)
+    H(a, a) += dY.row(variable_node_[static_cast<size_t>(a)]).dot(d2[static_cast<size_t>(a)].transpose());
   return true;
 }
 

@@ -23,22 +23,29 @@ class ReducedDeformation {
  public:
   /// times: the k node times; node_paths: one bounded self-motion path per node (k - 1 when
   /// periodic: the last node is the first shifted by `shift`), each with psi = 0 at the initial
-  /// path's node. Throws bb::InvalidInput when the sizes do not fit.
+  /// path's node; compliance: the coordinates of the joint compliances' spline
+  /// (spline_coordinates.hpp). Throws bb::InvalidInput when the sizes do not fit.
   ReducedDeformation(const rikc::PlanarChain& chain, rikc::Criterion criterion, std::vector<double> times,
                      std::vector<selfmotion::SelfMotionPath> node_paths, PathBoundary boundary,
-                     Eigen::VectorXd shift = {});
+                     Eigen::VectorXd shift = {}, ComplianceSpline compliance = ComplianceSpline::kLinear);
 
   [[nodiscard]] int variables() const { return static_cast<int>(variable_node_.size()); }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
   [[nodiscard]] Eigen::VectorXd initial() const { return Eigen::VectorXd::Zero(variables()); }
-  /// G(u) and, when grad is given, dG/du = dG/dq_i . dq_i/dpsi_i (the chain rule through the spline).
+  /// G(u) and, when grad is given, dG/du = dG/ds_i . ds_i/dpsi_i (the chain rule through the spline,
+  /// s the spline coordinates of node i's configuration q_i(psi_i)).
   double cost(const Eigen::VectorXd& u, Eigen::VectorXd* grad = nullptr) const;
   /// The exact Hessian d^2G/du^2 where W is separable: the node Hessian through dq_i/dpsi_i, plus
   /// dG/dq_i . d^2q_i/dpsi_i^2 on the diagonal. False where W is not separable.
   bool hessian(const Eigen::VectorXd& u, Eigen::MatrixXd& H) const;
   /// The node configurations (one row per independent node) for u.
   [[nodiscard]] Eigen::MatrixXd nodes(const Eigen::VectorXd& u) const;
+  /// The same in spline coordinates: the values the spline interpolates (spline().evaluate of them
+  /// and shift() gives (s, sdot) at t, coordinates().to_joint turns it into (q, qdot)).
+  [[nodiscard]] Eigen::MatrixXd spline_nodes(const Eigen::VectorXd& u) const { return coordinates().to_spline(nodes(u)); }
+  [[nodiscard]] const SplineCoordinates& coordinates() const { return cost_.coordinates(); }
   [[nodiscard]] const JointPathSpline& spline() const { return spline_; }
+  /// q_k - q_1 for periodic ends; the same in spline coordinates (joint compliances do not wind).
   [[nodiscard]] const Eigen::VectorXd& shift() const { return shift_; }
   [[nodiscard]] const selfmotion::SelfMotionPath& node_path(int i) const { return paths_[static_cast<size_t>(i)]; }
   [[nodiscard]] int node_of_variable(int v) const { return variable_node_[static_cast<size_t>(v)]; }
@@ -52,6 +59,9 @@ class ReducedDeformation {
 
  private:
   [[nodiscard]] double psi_of(int node, const Eigen::VectorXd& u) const;
+  // d s_i / dpsi and d^2 s_i / dpsi^2 of variable v's node in spline coordinates (Q: nodes(u))
+  void node_derivatives(int v, const Eigen::VectorXd& u, const Eigen::MatrixXd& Q, Eigen::VectorXd& d1,
+                        Eigen::VectorXd& d2) const;
   const rikc::PlanarChain& chain_;
   JointPathSpline spline_;
   PathCost cost_;

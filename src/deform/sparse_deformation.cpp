@@ -89,7 +89,7 @@ void SparseDeformation::bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) c
 
 Eigen::VectorXd SparseDeformation::initial() const {
   Eigen::VectorXd x = Eigen::VectorXd::Zero(variables());
-  const Eigen::MatrixXd Y = problem_.nodes(x.head(nu_));
+  const Eigen::MatrixXd Y = problem_.spline_nodes(x.head(nu_));
   const Eigen::MatrixXd M = problem_.spline().second_derivatives(Y, problem_.shift());
   for (int s = 0; s < m_; ++s)
     for (int c = 0; c < n_; ++c) x[mi(s, c)] = M(s, c);
@@ -104,11 +104,15 @@ void SparseDeformation::nodes(const Eigen::Ref<const Eigen::VectorXd>& x, NodeSt
     const int v = var_[static_cast<size_t>(s)];
     const auto& path = problem_.node_path(s);
     const double psi = v < 0 ? 0.0 : x[v];
-    st.Y.row(s) = Eigen::VectorXd(path.configuration(psi)).transpose();
+    const Eigen::VectorXd q = path.configuration(psi);
+    st.Y.row(s) = q.transpose();
     if (v < 0) continue;
-    st.D1.row(s) = Eigen::VectorXd(path.derivative(psi)).transpose();
-    st.D2.row(s) = Eigen::VectorXd(path.second_derivative(psi)).transpose();
+    Eigen::VectorXd d1 = path.derivative(psi), d2 = path.second_derivative(psi);
+    problem_.coordinates().curve_to_spline(q, d1, d2);
+    st.D1.row(s) = d1.transpose();
+    st.D2.row(s) = d2.transpose();
   }
+  st.Y = problem_.coordinates().to_spline(st.Y);
 }
 
 namespace {
@@ -144,7 +148,7 @@ double SparseDeformation::objective(const Eigen::Ref<const Eigen::VectorXd>& x, 
     for (int c = 0; c < n_; ++c) {
       const Point p = at(lw[j], x, st, c, n_, nu_, problem_.shift());
       double wc, dw, ddw;
-      rikc::separable_weight(problem_.chain(), cost.criterion(), c, p.q, wc, dw, ddw);
+      cost.coordinates().separable_weight(problem_.chain(), cost.criterion(), c, p.q, wc, dw, ddw);
       G += w[j] * 0.5 * wc * p.qd * p.qd;  // (3.2), W diagonal
       if (!grad) continue;
       const double gq = w[j] * 0.5 * dw * p.qd * p.qd, gqd = w[j] * wc * p.qd;
@@ -191,7 +195,7 @@ void SparseDeformation::hessian_values(const Eigen::Ref<const Eigen::VectorXd>& 
     for (int c = 0; c < n_; ++c) {
       const Point p = at(l, x, st, c, n_, nu_, problem_.shift());
       double wc, dw, ddw;
-      rikc::separable_weight(problem_.chain(), cost.criterion(), c, p.q, wc, dw, ddw);
+      cost.coordinates().separable_weight(problem_.chain(), cost.criterion(), c, p.q, wc, dw, ddw);
       const double a = w[j];
       gY(l.a, c) += a * (wc * p.qd * p.beta[0] + 0.5 * dw * p.qd * p.qd * p.alpha[0]);
       gY(l.b, c) += a * (wc * p.qd * p.beta[1] + 0.5 * dw * p.qd * p.qd * p.alpha[1]);

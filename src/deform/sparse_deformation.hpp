@@ -18,7 +18,8 @@ namespace bb::deform {
 class SparseDeformation {
  public:
   /// The nodes' configurations and their first and second derivatives along their self-motion
-  /// paths at one x (zero derivatives for a fixed node): shared by every evaluation at that x.
+  /// paths at one x (zero derivatives for a fixed node), in spline coordinates
+  /// (spline_coordinates.hpp): shared by every evaluation at that x.
   struct NodeState {
     Eigen::MatrixXd Y, D1, D2;
   };

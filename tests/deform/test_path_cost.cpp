@@ -68,13 +68,19 @@ TEST(PathCost, IsExactForAStraightPathWithConstantWeight) {
 // three end conditions. The cost is smooth in Y; h = 1e-6 gives truncation ~1e-12 and rounding
 // ~1e-16 G / 1e-6: the bound 1e-6 relative to the gradient's size is generous and still sharp
 // against a wrong term (those show up at 1e-2 and above).
+// The spline in the joint coordinates, and (VSA arms) with the compliances' spline in log q_c
+// (spline_coordinates.hpp): Y is then in spline coordinates, and the gradient too. The gravity arms'
+// W is not separable, so the general chain rule (gradient_to_spline) is checked there.
 TEST(PathCost, GradientMatchesFiniteDifferences) {
   std::mt19937 rng(11);
   const auto cases = testing::robot_cases();
-  for (const auto& rc : cases) {
+  for (const auto& rc : cases)
+    for (auto compliance : {ComplianceSpline::kLinear, ComplianceSpline::kLog})
     for (auto ends : {SplineEnds::kNotAKnot, SplineEnds::kNatural, SplineEnds::kPeriodic}) {
+      if (compliance == ComplianceSpline::kLog && !rc.chain.has_vsa()) continue;
       const JointPathSpline s(uneven_knots(6, 0.25, 5), ends);
-      const PathCost cost(rc.chain, rikc::Criterion::kActuatorVelocity, s);
+      const SplineCoordinates coords(rc.chain, compliance);
+      const PathCost cost(rc.chain, rikc::Criterion::kActuatorVelocity, s, 4, coords);
       const int m = s.independent_nodes(), n = rc.chain.joint_coordinates();
       Eigen::MatrixXd Y(m, n);
       for (int i = 0; i < m; ++i) Y.row(i) = Eigen::VectorXd(testing::random_configuration(rc.chain, rng)).transpose();
@@ -82,6 +88,7 @@ TEST(PathCost, GradientMatchesFiniteDifferences) {
       if (rc.chain.has_vsa())
         for (int i = 0; i < m; ++i)
           for (int c = n / 2; c < n; ++c) Y(i, c) = 0.5 + 0.2 * std::sin(1.3 * i + c);
+      Y = coords.to_spline(Y);
       Eigen::VectorXd shift = Eigen::VectorXd::Zero(n);
       if (ends == SplineEnds::kPeriodic) shift[0] = 2 * std::numbers::pi;
       Eigen::MatrixXd grad;
@@ -97,9 +104,49 @@ TEST(PathCost, GradientMatchesFiniteDifferences) {
           worst = std::max(worst, std::abs(fd - grad(i, c)));
           scale = std::max(scale, std::abs(fd));
         }
-      EXPECT_LT(worst, 1e-6 * std::max(1.0, scale)) << rc.name << " ends " << static_cast<int>(ends);
+      EXPECT_LT(worst, 1e-6 * std::max(1.0, scale)) << rc.name << " ends " << static_cast<int>(ends) << " "
+                                                     << to_string(compliance);
     }
+}
+
+// The compliances' log spline realises the same configurations at the nodes and never leaves
+// q_c > 0 between them, even through nodes at the compliance limit 0.001 where a cubic in q_c
+// undershoots past 0.
+TEST(SplineCoordinates, TheLogComplianceSplineStaysPositiveWhereTheLinearOneDoesNot) {
+  const rikc::PlanarChain chain = testing::robot_cases().front().chain.has_vsa() ? testing::robot_cases().front().chain
+                                                                                 : testing::robot_cases()[1].chain;
+  ASSERT_TRUE(chain.has_vsa());
+  const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
+  const JointPathSpline s(uneven_knots(7, 0.2, 3));
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Constant(7, n, 0.5);
+  // one compliance drops to the limit and rises steeply again: the cubic overshoots below 0
+  const double qc[7] = {2.0, 1.0, 0.001, 0.001, 1.5, 3.0, 3.0};
+  for (int i = 0; i < 7; ++i) Q(i, np) = qc[i];
+  const Eigen::VectorXd none;
+  for (auto compliance : {ComplianceSpline::kLinear, ComplianceSpline::kLog}) {
+    const SplineCoordinates coords(chain, compliance);
+    const Eigen::MatrixXd S = coords.to_spline(Q), M = s.second_derivatives(S, none);
+    double lowest = 1e300, node_error = 0.0;
+    Eigen::VectorXd q(n), qd(n);
+    for (int j = 0; j <= 600; ++j) {
+      s.evaluate(S, M, none, j / 600.0, q, &qd);
+      coords.to_joint(q, qd);
+      lowest = std::min(lowest, q[np]);
+    }
+    for (int i = 0; i < 7; ++i) {
+      s.evaluate(S, M, none, s.times()[static_cast<size_t>(i)], q, &qd);
+      coords.to_joint(q, qd);
+      node_error = std::max(node_error, std::abs(q[np] - Q(i, np)) / Q(i, np));
+    }
+    EXPECT_LT(node_error, 1e-12) << to_string(compliance);
+    if (compliance == ComplianceSpline::kLog)
+      EXPECT_GT(lowest, 0.0);
+    else
+      EXPECT_LT(lowest, 0.0) << "the cubic in q_c no longer undershoots: this case tests nothing";
   }
+  EXPECT_THROW((void)SplineCoordinates(chain, ComplianceSpline::kLog).to_spline(Eigen::MatrixXd::Zero(1, n)), InvalidInput);
+  EXPECT_EQ(compliance_spline_from_string("log", "deform.compliance_spline"), ComplianceSpline::kLog);
+  EXPECT_THROW((void)compliance_spline_from_string("cubic", "deform.compliance_spline"), InvalidInput);
 }
 
 }  // namespace

@@ -40,14 +40,23 @@ struct Case {
   std::string name;
   rikc::PlanarChain chain;
   PathBoundary boundary;
+  ComplianceSpline compliance = ComplianceSpline::kLinear;
+  rikc::Criterion criterion = rikc::Criterion::kActuatorVelocity;
 };
 
 std::vector<Case> cases() {
   std::vector<Case> out;
   for (const auto& rc : testing::robot_cases()) {
     if (rc.chain.has_gravity() || rc.chain.kinematic_joints() != 3 || rc.space.kind != rikc::TaskKind::kParticlePlanar) continue;
-    for (auto b : {PathBoundary::kFree, PathBoundary::kFixed, PathBoundary::kFixedStart, PathBoundary::kPeriodic})
+    for (auto b : {PathBoundary::kFree, PathBoundary::kFixed, PathBoundary::kFixedStart, PathBoundary::kPeriodic}) {
       out.push_back({rc.name + "_" + rikc::to_string(b), rc.chain, b});
+      // the joint compliances' spline in log q_c too (spline_coordinates.hpp): under the actuator
+      // criterion their weight is constant in s; under the joint-velocity one it is q_c^2 = e^2s
+      if (rc.chain.has_vsa())
+        for (auto criterion : {rikc::Criterion::kActuatorVelocity, rikc::Criterion::kJointVelocity})
+          out.push_back({rc.name + "_" + rikc::to_string(b) + (criterion == rikc::Criterion::kJointVelocity ? "_log_joint" : "_log_actuator"), rc.chain, b,
+                         ComplianceSpline::kLog, criterion});
+    }
   }
   return out;
 }
@@ -62,7 +71,7 @@ ReducedDeformation make_problem(const Case& c, int k, unsigned seed) {
   for (int i = 0; i < (periodic ? k - 1 : k); ++i) paths.push_back(synthetic_path(c.chain, rng));
   Eigen::VectorXd shift = Eigen::VectorXd::Zero(c.chain.joint_coordinates());
   if (periodic) shift[0] = 2 * std::numbers::pi;
-  return ReducedDeformation(c.chain, rikc::Criterion::kActuatorVelocity, t, std::move(paths), c.boundary, shift);
+  return ReducedDeformation(c.chain, c.criterion, t, std::move(paths), c.boundary, shift, c.compliance);
 }
 
 Eigen::VectorXd random_point(const SparseDeformation& sp, std::mt19937& rng) {
@@ -84,7 +93,7 @@ TEST(SparseDeformation, CostEqualsTheReducedCostOnTheSplineEquations) {
     // x = [u; M(u)]: feasible, so the constraints vanish and the costs agree (rounding only)
     Eigen::VectorXd x(sp.variables());
     x.head(u.size()) = u;
-    const Eigen::MatrixXd M = problem.spline().second_derivatives(problem.nodes(u), problem.shift());
+    const Eigen::MatrixXd M = problem.spline().second_derivatives(problem.spline_nodes(u), problem.shift());
     for (int s = 0; s < M.rows(); ++s)
       for (int j = 0; j < M.cols(); ++j) x[u.size() + s * M.cols() + j] = M(s, j);
     SparseDeformation::NodeState st;
@@ -163,6 +172,36 @@ TEST(SparseDeformation, DerivativesMatchFiniteDifferences) {
     }
     EXPECT_LT(worst_grad, 1e-6 * std::max(1.0, scale_grad)) << c.name;
     EXPECT_LT(worst_jac, 1e-6 * std::max(1.0, scale_jac)) << c.name;
+    EXPECT_LT(worst_h, 1e-6 * std::max(1.0, scale_h)) << c.name;
+  }
+}
+
+// The reduced (dense) form's gradient and exact Hessian against central differences, h = 1e-6 (as
+// above: 1e-6 relative covers truncation and rounding, a missing chain-rule term of the log
+// compliance spline gives >= 1e-3).
+TEST(ReducedDeformation, DerivativesMatchFiniteDifferencesInEverySplineCoordinate) {
+  for (const auto& c : cases()) {
+    const ReducedDeformation problem = make_problem(c, 8, 13);
+    std::mt19937 rng(17);
+    Eigen::VectorXd u(problem.variables()), g0;
+    for (int v = 0; v < u.size(); ++v) u[v] = std::uniform_real_distribution<double>(-0.7, 0.7)(rng);
+    problem.cost(u, &g0);
+    Eigen::MatrixXd H;
+    ASSERT_TRUE(problem.hessian(u, H)) << c.name;
+    double worst_g = 0, scale_g = 0, worst_h = 0, scale_h = 0;
+    for (int v = 0; v < u.size(); ++v) {
+      const double h = 1e-6;
+      Eigen::VectorXd p = u, m = u, gp, gm;
+      p[v] += h;
+      m[v] -= h;
+      const double fd = (problem.cost(p, &gp) - problem.cost(m, &gm)) / (2 * h);
+      worst_g = std::max(worst_g, std::abs(fd - g0[v]));
+      scale_g = std::max(scale_g, std::abs(fd));
+      const Eigen::VectorXd hfd = (gp - gm) / (2 * h);
+      worst_h = std::max(worst_h, (hfd - H.col(v)).cwiseAbs().maxCoeff());
+      scale_h = std::max(scale_h, hfd.cwiseAbs().maxCoeff());
+    }
+    EXPECT_LT(worst_g, 1e-6 * std::max(1.0, scale_g)) << c.name;
     EXPECT_LT(worst_h, 1e-6 * std::max(1.0, scale_h)) << c.name;
   }
 }
