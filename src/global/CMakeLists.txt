@@ -9,6 +9,7 @@ add_library(bbplan_global
   solver.cpp
   multistart.cpp
   dynamic_programming.cpp
+  rikc_route_dp.cpp
   rikc_route_solver.cpp
 )
 add_library(bbplan::global ALIAS bbplan_global)

@@ -46,6 +46,7 @@ void RikcSolveOptions::validate() const {
   if (!(same_optimum > 0.0 && same_optimum < 1.0))
     throw InvalidInput("same_optimum: expected a relative tolerance in (0, 1), got " + std::to_string(same_optimum));
   if (threads < 0) throw InvalidInput("threads: expected 0 (every core) or more threads, got " + std::to_string(threads));
+  dp.validate();
 }
 
 std::vector<double> rikc_node_times(const std::vector<double>& events, int nodes, double min_gap) {
@@ -259,7 +260,15 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (options.cull && r.lower_bound >= best_so_far) return;
     }
     const auto t_route = std::chrono::steady_clock::now();
-    const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times);
+    std::vector<instant::PathSample> seed;
+    if (options.dp_seed) {
+      auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times,
+                                   deform.node_times, options.dp);
+      r.dp_cost = dp.cost;
+      seed = std::move(dp.path);
+    } else {
+      seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times);
+    }
     const deform::DeformOutcome d = deform::deform_path(chain, task, seed, deform, control.stop.within(options.route_time_budget));
     r.deformed = true;
     r.seed_cost = d.cost_initial;

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "arms/planar_3r_vsa/rikc_routes.hpp"
+#include "global/rikc_route_dp.hpp"
 #include "core/run_control.hpp"
 #include "deform/path_deformer.hpp"
 #include "feasible/boundary_edge_planner.hpp"
@@ -40,6 +41,10 @@ struct RikcSolveOptions {
   double window_margin = 1e-4;       ///< a window stops this short of its events (at most a tenth of its sub-task)
   double route_time_budget = 300.0;  ///< seconds of one complete deformation (then: not converged)
   bool cull = true;                  ///< false: every route deformed, whatever its bound
+  /// Step 5's seed of a route: the DP over its feasible paths (rikc_route_dp.hpp; true) or the
+  /// followed midlines (rikc_route_seed)
+  bool dp_seed = true;
+  RikcRouteDpOptions dp;
   void validate() const;
 };
 
@@ -50,6 +55,7 @@ struct RikcRouteOutcome {
   double lower_bound = 0.0;           ///< the sum of its sub-task classes' optima (Steps 2-3)
   bool deformed = false;              ///< false: culled (lower_bound >= the best cost) or terminated first
   double seed_cost = 0.0;             ///< of the spline through the seed's nodes
+  double dp_cost = 0.0;               ///< the DP seed's own cost (rikc_route_dp.hpp; 0 with the midline seed)
   double cost = 0.0;
   deform::DeformStatus status = deform::DeformStatus::kNotConverged;
   bool converged = false, stayed_in_class = false;

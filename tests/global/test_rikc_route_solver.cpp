@@ -1,6 +1,7 @@
 // The Ch. 4 route solve (global/rikc_route_solver) and the routes it is built on: every route of
 // the bb-roadmap listed once and seeded with a joint path that realises the task inside the
-// limits; on the gamma = 2 crank (Sec. 4.6) the periodic solve is certified at the thesis's 7.90
+// limits, and the DP seed of Step 5 the cheapest on its grid; on the gamma = 2 crank (Sec. 4.6)
+// the periodic solve is certified at 7.9077 (the thesis's 7.90)
 // on both elbows (the task's mirror symmetry), every bound holds, and the result does not depend
 // on the thread count; bad options are refused by name.
 #include <gtest/gtest.h>
@@ -30,6 +31,71 @@ constexpr double kPi = std::numbers::pi;
 io::Config crank2() { return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml"); }
 
 using testing::random_crank;
+
+// The DP seed (rikc_route_dp.hpp) of a cyclic route: on the task at every sample, inside the
+// limits, a sample at every node time, no 2 pi jumps, closed (the end the start plus whole turns);
+// and its cost the least on its grid: no path that keeps one sample index throughout (recomputed
+// here with the step cost written out: positions linear, compliances log-linear, W at the middle)
+// is cheaper.
+void expect_dp_seed(const io::Config& c, const arms::RikcSelfMotionManifolds& m, const arms::RikcRoadmap& roadmap,
+                    const arms::RikcRoute& route, const std::vector<double>& events, const std::vector<double>& nodes) {
+  RikcRouteDpOptions o;
+  o.slices = 60;
+  o.samples = 7;
+  const auto dp = rikc_route_dp_seed(m, *c.task, roadmap, route, rikc::Criterion::kActuatorVelocity, true, events, nodes, o);
+  const auto& path = dp.path;
+  ASSERT_GE(path.size(), 61u);
+  EXPECT_EQ(path.front().t, 0.0);
+  EXPECT_EQ(path.back().t, 1.0);
+  double worst = 0.0, jump = 0.0;
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    TaskVector x, f, e;
+    c.task->evaluate(path[k].t, x);
+    rikc::forward_map(*c.chain, c.task->space(), path[k].q, f);
+    rikc::task_difference(c.task->space(), f, x, e);
+    worst = std::max(worst, e.norm());
+    EXPECT_TRUE(m.within_limits(path[k].q)) << "t = " << path[k].t;
+    EXPECT_GT(path[k + 1].t, path[k].t);
+    jump = std::max(jump, (path[k + 1].q.head(3) - path[k].q.head(3)).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(jump, kPi);  // the angles continued
+  for (const double t : nodes)
+    EXPECT_TRUE(std::any_of(path.begin(), path.end(), [&](const auto& s) { return std::abs(s.t - t) < 1e-9; })) << "node " << t;
+  const JointVector d = path.back().q - path.front().q;
+  for (int i = 0; i < 6; ++i) EXPECT_NEAR(d[i], i < 3 ? 2 * kPi * std::round(d[i] / (2 * kPi)) : 0.0, 1e-12);
+  EXPECT_TRUE(std::isfinite(dp.cost) && dp.cost > 0.0);
+  // the constant-index paths on the same slices
+  const int np = 3;
+  std::vector<arms::RikcFeasibleInterval> intervals(path.size());
+  for (size_t j = 0; j < path.size(); ++j)
+    ASSERT_TRUE(arms::rikc_route_feasible_interval(m, *c.task, roadmap, route, path[j].t, intervals[j]));
+  for (int k = 0; k < o.samples; ++k) {
+    double cost = 0.0;
+    JointVector prev;
+    for (size_t j = 0; j < path.size(); ++j) {
+      const arms::RikcFeasibleInterval& iv = intervals[j];
+      TaskVector x;
+      c.task->evaluate(path[j].t, x);
+      JointVector q(6);
+      ASSERT_TRUE(m.configuration(x, iv.elbow, iv.psi_lower + (iv.psi_upper - iv.psi_lower) * (k + 0.5) / o.samples, q));
+      if (j > 0) {
+        const double dt = path[j].t - path[j - 1].t;
+        JointVector qm(6), qd(6);
+        for (int i = 0; i < 6; ++i) {
+          const double delta = i < np ? std::remainder(q[i] - prev[i], 2 * kPi) : std::log(q[i] / prev[i]);
+          qm[i] = i < np ? prev[i] + 0.5 * delta : std::sqrt(q[i] * prev[i]);
+          qd[i] = (i < np ? delta : qm[i] * delta) / dt;
+        }
+        JointMatrix W;
+        rikc::weighting_matrix(*c.chain, rikc::Criterion::kActuatorVelocity, qm, W);
+        cost += 0.5 * qd.dot(W * qd) * dt;
+      }
+      prev = q;
+    }
+    EXPECT_LE(dp.cost, cost * (1.0 + 1e-12)) << "sample index " << k;
+  }
+}
 
 // Every route once (the roadmap's own count), each seed a joint path on the task (closed-form
 // configurations: task error at rounding), inside the limits, continuous in its angles, and the
@@ -77,6 +143,7 @@ void expect_routes_and_seeds(const io::Config& c) {
     const JointVector d = seed.back().q - seed.front().q;
     for (int i = 0; i < 6; ++i)
       EXPECT_NEAR(d[i], i < 3 ? 2 * kPi * std::round(d[i] / (2 * kPi)) : 0.0, 1e-12);
+    expect_dp_seed(c, m, roadmap, route, events, nodes);
   }
 }
 
@@ -104,11 +171,23 @@ TEST(RikcRouteSolve, NodeTimesPutANodeInEveryGapWiderThanTheMinimum) {
       EXPECT_EQ(inside, 0) << events[k];
   }
   EXPECT_THROW((void)rikc_node_times(events, 1, 1e-3), InvalidInput);
+  RikcRouteDpOptions dp;
+  dp.samples = 0;
+  EXPECT_THROW(dp.validate(), InvalidInput);
+  dp = {};
+  dp.event_offsets = {0.5};
+  EXPECT_THROW(dp.validate(), InvalidInput);
 }
 
 // Sec. 4.6: the gamma = 2 crank's optimal cycle costs 7.90 (the thesis, to two decimals); the
 // solve certifies it on both elbow poses, whose optima are equal (the task is its own mirror image
 // about the x axis with t -> -t, which swaps the elbows); every route's optimum is above its bound.
+// The optimum converged in the nodes is 7.9077 (task error threshold 1e-13: 105 nodes, 7.907716
+// with the log compliance spline, 7.907748 with the linear one); at the default threshold 1e-9 the
+// log spline stops at 53 nodes with 7.90682 (the linear one at 27 with 7.90435: its spline leaves
+// the task between the nodes and cuts the corner). So the value is checked against 7.9077 to 2e-3
+// (the discretisation at the default threshold, 9e-4 measured), and the thesis's 7.90 within 0.01
+// (docs/reproduction.md: its deformation's own discretisation).
 TEST(RikcRouteSolve, TheGamma2CrankIsCertifiedAtTheThesisOptimumOnBothElbows) {
   const auto c = crank2();
   RikcSolveOptions o;
@@ -117,7 +196,8 @@ TEST(RikcRouteSolve, TheGamma2CrankIsCertifiedAtTheThesisOptimumOnBothElbows) {
   EXPECT_TRUE(r.certified);
   EXPECT_TRUE(r.roadmap_inconsistencies.empty());
   EXPECT_EQ(r.routes.size(), 10u);  // 5 cyclic per elbow (Table 4.1)
-  EXPECT_NEAR(r.best_cost, 7.90, 0.005);
+  EXPECT_NEAR(r.best_cost, 7.9077, 2e-3);
+  EXPECT_NEAR(r.best_cost, 7.90, 0.01);
   ASSERT_GE(r.best_by_elbow[0], 0);
   ASSERT_GE(r.best_by_elbow[1], 0);
   const double up = r.routes[static_cast<size_t>(r.best_by_elbow[0])].cost, down = r.routes[static_cast<size_t>(r.best_by_elbow[1])].cost;

@@ -113,8 +113,9 @@ std::vector<instant::PathSample> rikc_route_seed(const RikcSelfMotionManifolds& 
   return out;
 }
 
-bool rikc_route_configuration(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
-                              const RikcRoadmap& roadmap, const RikcRoute& route, double t, JointVector& q) {
+bool rikc_route_feasible_interval(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                                  const RikcRoadmap& roadmap, const RikcRoute& route, double t,
+                                  RikcFeasibleInterval& interval) {
   const RikcNodeSide side = rikc_route_point(roadmap, route, t);
   TaskVector x;
   task.evaluate(t, x);
@@ -151,8 +152,23 @@ bool rikc_route_configuration(const RikcSelfMotionManifolds& manifolds, const ri
     }
     return a;
   };
-  const double mid = 0.5 * (bound(-1) + bound(1));
-  if (!feasible(mid)) return false;  // (a band that is not convex in psi cannot be: bounds are its ends)
+  interval.manifold = side.manifold;
+  interval.elbow = m.elbow;
+  interval.psi_lower = m.psi_lower + bound(-1);
+  interval.psi_upper = m.psi_lower + bound(1);
+  return true;
+}
+
+bool rikc_route_configuration(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                              const RikcRoadmap& roadmap, const RikcRoute& route, double t, JointVector& q) {
+  RikcFeasibleInterval interval;
+  if (!rikc_route_feasible_interval(manifolds, task, roadmap, route, t, interval)) return false;
+  TaskVector x;
+  task.evaluate(t, x);
+  JointVector trial;
+  const double mid = 0.5 * (interval.psi_lower + interval.psi_upper);
+  // (a band that is not convex in psi cannot be: its bounds are its ends)
+  if (!(manifolds.configuration(x, interval.elbow, mid, trial) && manifolds.within_limits(trial))) return false;
   q = trial;
   return true;
 }

@@ -40,6 +40,20 @@ struct RikcRoutes {
                                                                const RikcRoadmap& roadmap, const RikcRoute& route,
                                                                bool close, const std::vector<double>& at_times = {});
 
+/// The route's feasible self-motion path at one time: psi in [psi_lower, psi_upper] on a manifold.
+struct RikcFeasibleInterval {
+  int manifold = 0;
+  Elbow elbow = Elbow::kUp;
+  double psi_lower = 0.0, psi_upper = 0.0;  ///< feasible bounds (every psi strictly between is feasible)
+};
+
+/// The route's feasible self-motion path at time t: the one that holds its followed point at t
+/// (rikc_route_point) or, where that point is not feasible, the nearest feasible psi of its
+/// manifold within 0.5 rad; both bounds bisected to 1e-12 rad. False where no feasible psi is that near.
+bool rikc_route_feasible_interval(const RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                                  const RikcRoadmap& roadmap, const RikcRoute& route, double t,
+                                  RikcFeasibleInterval& interval);
+
 /// The middle of the route's feasible self-motion path at time t, in closed form: from the followed
 /// point at t (rikc_route_point), or the nearest feasible psi of its manifold within 0.5 rad where
 /// that point is not feasible, both bounds of its feasible path bisected (to 1e-12 rad). False

@@ -1,0 +1,157 @@
+#include "global/rikc_route_dp.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "core/error.hpp"
+
+namespace bb::global {
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+}  // namespace
+
+void RikcRouteDpOptions::validate() const {
+  if (slices < 2) throw InvalidInput("dp_seed.slices: expected at least 2, got " + std::to_string(slices));
+  if (samples < 1) throw InvalidInput("dp_seed.samples: expected at least 1, got " + std::to_string(samples));
+  for (const double o : event_offsets)
+    if (!(o > 0.0 && o < 0.1)) throw InvalidInput("dp_seed.event_offsets: expected times in (0, 0.1), got " + std::to_string(o));
+}
+
+RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                                   const arms::RikcRoadmap& roadmap, const arms::RikcRoute& route, rikc::Criterion criterion,
+                                   bool close, const std::vector<double>& events, const std::vector<double>& at_times,
+                                   const RikcRouteDpOptions& options) {
+  options.validate();
+  const auto& chain = manifolds.chain();
+  const int np = chain.kinematic_joints(), n = chain.joint_coordinates(), N = options.samples;
+  // the slice times: uniform, requested, beside every event; none within 1e-7 of an event inside
+  // (0, 1), where a feasible path may pinch to a point or the route change manifolds
+  std::vector<double> t;
+  for (int j = 0; j <= options.slices; ++j) t.push_back(static_cast<double>(j) / options.slices);
+  for (const double a : at_times) t.push_back(std::clamp(a, 0.0, 1.0));
+  for (const double e : events)
+    for (const double o : options.event_offsets) t.push_back(e - o), t.push_back(e + o);
+  std::sort(t.begin(), t.end());
+  std::vector<double> times;
+  for (const double v : t) {
+    if (v < 0.0 || v > 1.0 || (!times.empty() && v - times.back() < 1e-9)) continue;
+    const bool at_event = v > 0.0 && v < 1.0 &&
+                          std::any_of(events.begin(), events.end(), [&](double e) { return std::abs(v - e) < 1e-7; });
+    if (!at_event) times.push_back(v);
+  }
+  // each slice's samples (a slice whose feasible path is not found is dropped)
+  struct Slice {
+    double t = 0.0;
+    std::vector<JointVector> q;
+  };
+  std::vector<Slice> slices;
+  for (const double ti : times) {
+    arms::RikcFeasibleInterval iv;
+    if (!arms::rikc_route_feasible_interval(manifolds, task, roadmap, route, ti, iv)) {
+      if (ti == 0.0 || ti == 1.0)
+        throw InvalidInput("route " + route.text + ": no feasible self-motion path at t = " + std::to_string(ti));
+      continue;
+    }
+    TaskVector x;
+    task.evaluate(ti, x);
+    Slice s;
+    s.t = ti;
+    for (int k = 0; k < N; ++k) {
+      const double psi = iv.psi_lower + (iv.psi_upper - iv.psi_lower) * (k + 0.5) / N;
+      JointVector q(n);
+      if (!manifolds.configuration(x, iv.elbow, psi, q)) q.setConstant(std::numeric_limits<double>::quiet_NaN());
+      s.q.push_back(q);
+    }
+    slices.push_back(std::move(s));
+  }
+  const int S = static_cast<int>(slices.size());
+  // the steps' costs (3.2): positions linear in t, compliances log-linear, W at the middle
+  std::vector<std::vector<double>> step(static_cast<size_t>(S - 1), std::vector<double>(static_cast<size_t>(N * N), kInf));
+  JointVector qm(n), qd(n);
+  JointMatrix W;
+  for (int j = 0; j + 1 < S; ++j) {
+    const double dt = slices[static_cast<size_t>(j + 1)].t - slices[static_cast<size_t>(j)].t;
+    for (int a = 0; a < N; ++a)
+      for (int b = 0; b < N; ++b) {
+        const JointVector& qa = slices[static_cast<size_t>(j)].q[static_cast<size_t>(a)];
+        const JointVector& qb = slices[static_cast<size_t>(j + 1)].q[static_cast<size_t>(b)];
+        if (!qa.allFinite() || !qb.allFinite()) continue;
+        for (int i = 0; i < n; ++i) {
+          if (i < np) {
+            const double d = std::remainder(qb[i] - qa[i], 2.0 * std::numbers::pi);
+            qm[i] = qa[i] + 0.5 * d;
+            qd[i] = d / dt;
+          } else {
+            qm[i] = std::sqrt(qa[i] * qb[i]);
+            qd[i] = qm[i] * std::log(qb[i] / qa[i]) / dt;
+          }
+        }
+        rikc::weighting_matrix(chain, criterion, qm, W);
+        step[static_cast<size_t>(j)][static_cast<size_t>(a * N + b)] = 0.5 * qd.dot(W * qd) * dt;
+      }
+  }
+  // forward passes: from every start sample when the ends must agree (a cyclic route: t = 0 and
+  // t = 1 are one task point, the same feasible path, so the same samples), else from all at once
+  const bool equal_ends = close;
+  std::vector<double> V(static_cast<size_t>(N)), next(static_cast<size_t>(N));
+  std::vector<std::vector<int>> pred(static_cast<size_t>(S), std::vector<int>(static_cast<size_t>(N), -1));
+  const auto run = [&](int start, bool keep) {
+    for (int a = 0; a < N; ++a) V[static_cast<size_t>(a)] = start < 0 || a == start ? 0.0 : kInf;
+    for (int j = 0; j + 1 < S; ++j) {
+      std::fill(next.begin(), next.end(), kInf);
+      const auto& c = step[static_cast<size_t>(j)];
+      for (int a = 0; a < N; ++a) {
+        const double va = V[static_cast<size_t>(a)];
+        if (!(va < kInf)) continue;
+        for (int b = 0; b < N; ++b) {
+          const double v = va + c[static_cast<size_t>(a * N + b)];
+          if (v < next[static_cast<size_t>(b)]) {
+            next[static_cast<size_t>(b)] = v;
+            if (keep) pred[static_cast<size_t>(j + 1)][static_cast<size_t>(b)] = a;
+          }
+        }
+      }
+      V.swap(next);
+    }
+  };
+  int best_start = -1, best_end = -1;
+  double best = kInf;
+  if (equal_ends) {
+    for (int a = 0; a < N; ++a) {
+      run(a, false);
+      if (V[static_cast<size_t>(a)] < best) best = V[static_cast<size_t>(a)], best_start = a, best_end = a;
+    }
+    if (best_start >= 0) run(best_start, true);
+  } else {
+    run(-1, true);
+    for (int b = 0; b < N; ++b)
+      if (V[static_cast<size_t>(b)] < best) best = V[static_cast<size_t>(b)], best_end = b;
+  }
+  if (best_end < 0) throw InvalidInput("route " + route.text + ": no finite-cost path through its feasible self-motion paths");
+  RikcRouteDpSeed out;
+  out.cost = best;
+  out.path.resize(static_cast<size_t>(S));
+  for (int j = S - 1, b = best_end; j >= 0; --j) {
+    instant::PathSample& s = out.path[static_cast<size_t>(j)];
+    s.t = slices[static_cast<size_t>(j)].t;
+    s.q = slices[static_cast<size_t>(j)].q[static_cast<size_t>(b)];
+    if (j > 0) b = pred[static_cast<size_t>(j)][static_cast<size_t>(b)];
+  }
+  for (size_t k = 1; k < out.path.size(); ++k)  // the kinematic angles continued from the sample before
+    for (int i = 0; i < np; ++i) {
+      const double prev = out.path[k - 1].q[i];
+      out.path[k].q[i] = prev + std::remainder(out.path[k].q[i] - prev, 2.0 * std::numbers::pi);
+    }
+  if (close) {
+    JointVector q = out.path.front().q;
+    for (int i = 0; i < np; ++i)
+      q[i] += 2.0 * std::numbers::pi * std::round((out.path.back().q[i] - q[i]) / (2.0 * std::numbers::pi));
+    out.path.back().q = q;
+  }
+  for (auto& s : out.path) rikc::actuator_map(chain, s.q, s.phi);
+  return out;
+}
+
+}  // namespace bb::global

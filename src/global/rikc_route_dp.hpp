@@ -1,0 +1,41 @@
+#pragma once
+// A low-cost joint path in a route's class of the 3R-VSA's bb-roadmap, the seed of its complete
+// deformation (Step 5): dynamic programming over the route's feasible self-motion paths. At each
+// slice time the route's feasible path (rikc_route_feasible_interval) is sampled at `samples`
+// interior psi values; a step between two samples of consecutive slices costs (3.2) on the segment
+// between them (positions linear, compliances log-linear in t, W at its middle); the cheapest
+// sequence is kept, with equal ends for a cyclic route (periodic ends). Every sample lies inside
+// the route's feasible paths, so the seed stays in its class wherever the slices are dense enough
+// that a step cannot skip a pinch; the seed has no jumps at events, which the midline seed
+// (rikc_route_seed, the middle of each feasible path) has where a feasible path's middle moves
+// fast (at a C_f apex or a singularity branch).
+#include <vector>
+
+#include "arms/planar_3r_vsa/rikc_routes.hpp"
+#include "rikc/actuator_map.hpp"
+
+namespace bb::global {
+
+struct RikcRouteDpOptions {
+  int slices = 200;   ///< uniform slices on [0, 1] (plus the requested times and those beside every event)
+  int samples = 25;   ///< psi samples across the feasible path at each slice
+  std::vector<double> event_offsets{1e-4, 1e-3};  ///< slices this far before and after every event
+  void validate() const;
+};
+
+struct RikcRouteDpSeed {
+  std::vector<instant::PathSample> path;  ///< from t = 0 to 1, on the task at every sample
+  double cost = 0.0;                      ///< the DP's cost of it (the sum of its steps)
+};
+
+/// events: the roadmap's event times (rikc_event_times); at_times: times the path must hold a
+/// sample at (the deformation's nodes). close: a cyclic route, the last configuration the first
+/// plus its whole turns. Throws bb::InvalidInput when the route's feasible path cannot be found
+/// at t = 0 or 1 (naming the route).
+[[nodiscard]] RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifolds,
+                                                 const rikc::TaskManipulationPath& task, const arms::RikcRoadmap& roadmap,
+                                                 const arms::RikcRoute& route, rikc::Criterion criterion, bool close,
+                                                 const std::vector<double>& events, const std::vector<double>& at_times,
+                                                 const RikcRouteDpOptions& options = {});
+
+}  // namespace bb::global
