@@ -47,6 +47,7 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
                       {"deformed", x.deformed},
                       {"seed_cost", finite_or_null(x.seed_cost)},
                       {"dp_cost", finite_or_null(x.dp_cost)},
+                      {"seed", x.seed},
                       {"cost", x.deformed ? finite_or_null(x.cost) : nlohmann::json(nullptr)},
                       {"status", deform::to_string(x.status)},
                       {"converged", x.converged},

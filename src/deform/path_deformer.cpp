@@ -1,5 +1,6 @@
 #include "deform/path_deformer.hpp"
 
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <chrono>
@@ -26,6 +27,54 @@ instant::StartProjection on_task(const rikc::PlanarChain& chain, const rikc::Tas
   return instant::project_onto_task_point(chain, task.space(), x, guess, p, "t = " + std::to_string(t));
 }
 
+// A guess projected onto x(t) with the coordinates it would push past a limit held there: Newton
+// steps (least squares) in the other coordinates, a coordinate that crosses its limit on the way
+// held from then on. Where the optimum runs along a limit (a compliance at 0.001) the plain
+// projection of a refined node lands just past it; this lands on the limit. Not ok() when it does
+// not converge to 1e-12 within 30 steps or moves farther than 1 from the guess.
+instant::StartProjection on_task_holding_limits(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                                                double t, const JointVector& guess) {
+  instant::StartProjection out;
+  out.status = instant::ProjectionStatus::kNotConverged;
+  out.message = "the projection holding its limits did not converge at t = " + std::to_string(t);
+  const int n = chain.joint_coordinates();
+  TaskVector x, f, e;
+  task.evaluate(t, x);
+  TaskJacobian J;
+  JointVector q = guess;
+  std::vector<bool> held(static_cast<size_t>(n), false);
+  for (int i = 0; i < n; ++i)
+    if (q[i] <= chain.lower_limit(i) || q[i] >= chain.upper_limit(i)) {
+      q[i] = std::clamp(q[i], chain.lower_limit(i), chain.upper_limit(i));
+      held[static_cast<size_t>(i)] = true;
+    }
+  for (int it = 0; it < 30; ++it) {
+    rikc::forward_map(chain, task.space(), q, f, &J);
+    rikc::task_difference(task.space(), f, x, e);
+    if (e.cwiseAbs().maxCoeff() <= 1e-12) {
+      if ((q - guess).norm() > 1.0) return out;
+      out.status = instant::ProjectionStatus::kProjected;
+      out.message.clear();
+      out.q = q;
+      out.task_error = e.norm();
+      out.iterations = it;
+      return out;
+    }
+    for (int i = 0; i < n; ++i)
+      if (held[static_cast<size_t>(i)]) J.col(i).setZero();
+    const Eigen::MatrixXd Jd = J;
+    const Eigen::VectorXd dq = Jd.completeOrthogonalDecomposition().solve(-Eigen::VectorXd(e));
+    for (int i = 0; i < n; ++i) {
+      q[i] += dq[i];
+      if (q[i] < chain.lower_limit(i) || q[i] > chain.upper_limit(i)) {
+        q[i] = std::clamp(q[i], chain.lower_limit(i), chain.upper_limit(i));
+        held[static_cast<size_t>(i)] = true;
+      }
+    }
+  }
+  return out;
+}
+
 // The same from the first of several guesses that projects within the limits: the guess clamped
 // into the limits (a spline between nodes on a limit dips past it by rounding), then the others
 // (configurations of the path next to t, feasible, on the same self-motion path where the
@@ -40,6 +89,10 @@ instant::StartProjection on_task_from(const rikc::PlanarChain& chain, const rikc
     auto p = on_task(chain, task, t, *q);
     if (p.ok()) return p;
   }
+  // (a node on a limit whose projection leaves it by a little: held on the limit)
+  if (auto p = on_task_holding_limits(chain, task, t, clamped); p.ok()) return p;
+  for (const JointVector* q : others)
+    if (auto p = on_task_holding_limits(chain, task, t, *q); p.ok()) return p;
   return first;
 }
 

@@ -14,7 +14,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 void RikcRouteDpOptions::validate() const {
   if (slices < 2) throw InvalidInput("dp_seed.slices: expected at least 2, got " + std::to_string(slices));
-  if (samples < 1) throw InvalidInput("dp_seed.samples: expected at least 1, got " + std::to_string(samples));
+  if (!(psi_step > 0.0 && psi_step <= 0.5)) throw InvalidInput("dp_seed.psi_step: expected a step in (0, 0.5] rad, got " + std::to_string(psi_step));
+  if (!(max_psi_step >= psi_step && max_psi_step <= 2.0 * std::numbers::pi))
+    throw InvalidInput("dp_seed.max_psi_step: expected a step in [psi_step, 2 pi] rad, got " + std::to_string(max_psi_step));
   for (const double o : event_offsets)
     if (!(o > 0.0 && o < 0.1)) throw InvalidInput("dp_seed.event_offsets: expected times in (0, 0.1), got " + std::to_string(o));
 }
@@ -25,7 +27,7 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
                                    const RikcRouteDpOptions& options) {
   options.validate();
   const auto& chain = manifolds.chain();
-  const int np = chain.kinematic_joints(), n = chain.joint_coordinates(), N = options.samples;
+  const int np = chain.kinematic_joints(), n = chain.joint_coordinates();
   // the slice times: uniform, requested, beside every event; none within 1e-7 of an event inside
   // (0, 1), where a feasible path may pinch to a point or the route change manifolds
   std::vector<double> t;
@@ -41,12 +43,15 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
                           std::any_of(events.begin(), events.end(), [&](double e) { return std::abs(v - e) < 1e-7; });
     if (!at_event) times.push_back(v);
   }
-  // each slice's samples (a slice whose feasible path is not found is dropped)
+  // each slice's samples: the grid points k psi_step inside its feasible path (its middle when
+  // none is); a slice whose feasible path is not found is dropped
   struct Slice {
     double t = 0.0;
+    std::vector<double> psi;
     std::vector<JointVector> q;
   };
   std::vector<Slice> slices;
+  const double h = options.psi_step;
   for (const double ti : times) {
     arms::RikcFeasibleInterval iv;
     if (!arms::rikc_route_feasible_interval(manifolds, task, roadmap, route, ti, iv)) {
@@ -58,8 +63,12 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
     task.evaluate(ti, x);
     Slice s;
     s.t = ti;
-    for (int k = 0; k < N; ++k) {
-      const double psi = iv.psi_lower + (iv.psi_upper - iv.psi_lower) * (k + 0.5) / N;
+    // (the grid of psi modulo 2 pi: the same orientation gets the same point on every slice)
+    const double turn = 2.0 * std::numbers::pi * std::floor((iv.psi_lower + std::numbers::pi) / (2.0 * std::numbers::pi));
+    for (double k = std::floor((iv.psi_lower - turn) / h) + 1.0; turn + k * h < iv.psi_upper; k += 1.0)
+      s.psi.push_back(turn + k * h);
+    if (s.psi.empty()) s.psi.push_back(0.5 * (iv.psi_lower + iv.psi_upper));
+    for (const double psi : s.psi) {
       JointVector q(n);
       if (!manifolds.configuration(x, iv.elbow, psi, q)) q.setConstant(std::numeric_limits<double>::quiet_NaN());
       s.q.push_back(q);
@@ -67,16 +76,26 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
     slices.push_back(std::move(s));
   }
   const int S = static_cast<int>(slices.size());
-  // the steps' costs (3.2): positions linear in t, compliances log-linear, W at the middle
-  std::vector<std::vector<double>> step(static_cast<size_t>(S - 1), std::vector<double>(static_cast<size_t>(N * N), kInf));
+  const auto size_of = [&](int j) { return static_cast<int>(slices[static_cast<size_t>(j)].q.size()); };
+  // the steps' costs (3.2): positions linear in t, compliances log-linear, W at the middle;
+  // infinite beyond max_psi_step
+  std::vector<std::vector<double>> step(static_cast<size_t>(std::max(S - 1, 0)));
   JointVector qm(n), qd(n);
   JointMatrix W;
   for (int j = 0; j + 1 < S; ++j) {
-    const double dt = slices[static_cast<size_t>(j + 1)].t - slices[static_cast<size_t>(j)].t;
-    for (int a = 0; a < N; ++a)
-      for (int b = 0; b < N; ++b) {
-        const JointVector& qa = slices[static_cast<size_t>(j)].q[static_cast<size_t>(a)];
-        const JointVector& qb = slices[static_cast<size_t>(j + 1)].q[static_cast<size_t>(b)];
+    const Slice& A = slices[static_cast<size_t>(j)];
+    const Slice& B = slices[static_cast<size_t>(j + 1)];
+    const int na = size_of(j), nb = size_of(j + 1);
+    auto& c = step[static_cast<size_t>(j)];
+    c.assign(static_cast<size_t>(na * nb), kInf);
+    const double dt = B.t - A.t;
+    for (int a = 0; a < na; ++a)
+      for (int b = 0; b < nb; ++b) {
+        if (std::abs(std::remainder(B.psi[static_cast<size_t>(b)] - A.psi[static_cast<size_t>(a)], 2.0 * std::numbers::pi)) >
+            options.max_psi_step)
+          continue;
+        const JointVector& qa = A.q[static_cast<size_t>(a)];
+        const JointVector& qb = B.q[static_cast<size_t>(b)];
         if (!qa.allFinite() || !qb.allFinite()) continue;
         for (int i = 0; i < n; ++i) {
           if (i < np) {
@@ -89,24 +108,28 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
           }
         }
         rikc::weighting_matrix(chain, criterion, qm, W);
-        step[static_cast<size_t>(j)][static_cast<size_t>(a * N + b)] = 0.5 * qd.dot(W * qd) * dt;
+        c[static_cast<size_t>(a * nb + b)] = 0.5 * qd.dot(W * qd) * dt;
       }
   }
   // forward passes: from every start sample when the ends must agree (a cyclic route: t = 0 and
-  // t = 1 are one task point, the same feasible path, so the same samples), else from all at once
-  const bool equal_ends = close;
-  std::vector<double> V(static_cast<size_t>(N)), next(static_cast<size_t>(N));
-  std::vector<std::vector<int>> pred(static_cast<size_t>(S), std::vector<int>(static_cast<size_t>(N), -1));
+  // t = 1 are one task point and the same feasible path, so the same samples), else from all
+  const bool equal_ends = close && S > 1 && size_of(0) == size_of(S - 1);
+  std::vector<double> V, next;
+  std::vector<std::vector<int>> pred(static_cast<size_t>(S));
+  for (int j = 0; j < S; ++j) pred[static_cast<size_t>(j)].assign(static_cast<size_t>(size_of(j)), -1);
   const auto run = [&](int start, bool keep) {
-    for (int a = 0; a < N; ++a) V[static_cast<size_t>(a)] = start < 0 || a == start ? 0.0 : kInf;
+    V.assign(static_cast<size_t>(size_of(0)), kInf);
+    for (int a = 0; a < size_of(0); ++a)
+      if (start < 0 || a == start) V[static_cast<size_t>(a)] = 0.0;
     for (int j = 0; j + 1 < S; ++j) {
-      std::fill(next.begin(), next.end(), kInf);
+      const int na = size_of(j), nb = size_of(j + 1);
+      next.assign(static_cast<size_t>(nb), kInf);
       const auto& c = step[static_cast<size_t>(j)];
-      for (int a = 0; a < N; ++a) {
+      for (int a = 0; a < na; ++a) {
         const double va = V[static_cast<size_t>(a)];
         if (!(va < kInf)) continue;
-        for (int b = 0; b < N; ++b) {
-          const double v = va + c[static_cast<size_t>(a * N + b)];
+        for (int b = 0; b < nb; ++b) {
+          const double v = va + c[static_cast<size_t>(a * nb + b)];
           if (v < next[static_cast<size_t>(b)]) {
             next[static_cast<size_t>(b)] = v;
             if (keep) pred[static_cast<size_t>(j + 1)][static_cast<size_t>(b)] = a;
@@ -119,14 +142,14 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
   int best_start = -1, best_end = -1;
   double best = kInf;
   if (equal_ends) {
-    for (int a = 0; a < N; ++a) {
+    for (int a = 0; a < size_of(0); ++a) {
       run(a, false);
       if (V[static_cast<size_t>(a)] < best) best = V[static_cast<size_t>(a)], best_start = a, best_end = a;
     }
     if (best_start >= 0) run(best_start, true);
   } else {
     run(-1, true);
-    for (int b = 0; b < N; ++b)
+    for (int b = 0; b < size_of(S - 1); ++b)
       if (V[static_cast<size_t>(b)] < best) best = V[static_cast<size_t>(b)], best_end = b;
   }
   if (best_end < 0) throw InvalidInput("route " + route.text + ": no finite-cost path through its feasible self-motion paths");

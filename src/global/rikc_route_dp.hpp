@@ -1,14 +1,15 @@
 #pragma once
 // A low-cost joint path in a route's class of the 3R-VSA's bb-roadmap, the seed of its complete
 // deformation (Step 5): dynamic programming over the route's feasible self-motion paths. At each
-// slice time the route's feasible path (rikc_route_feasible_interval) is sampled at `samples`
-// interior psi values; a step between two samples of consecutive slices costs (3.2) on the segment
-// between them (positions linear, compliances log-linear in t, W at its middle); the cheapest
-// sequence is kept, with equal ends for a cyclic route (periodic ends). Every sample lies inside
-// the route's feasible paths, so the seed stays in its class wherever the slices are dense enough
-// that a step cannot skip a pinch; the seed has no jumps at events, which the midline seed
-// (rikc_route_seed, the middle of each feasible path) has where a feasible path's middle moves
-// fast (at a C_f apex or a singularity branch).
+// slice time the route's feasible path (rikc_route_feasible_interval) is sampled on a fixed grid
+// in psi (multiples of psi_step, so that a path that keeps its psi pays nothing for moving
+// samples); a step between two samples of consecutive slices, at most max_psi_step apart, costs
+// (3.2) on the segment between them (positions linear, compliances log-linear in t, W at its
+// middle); the cheapest sequence is kept, with equal ends for a cyclic route (periodic ends). Every
+// sample lies inside the route's feasible paths, so the seed stays in its class where the slices
+// are dense enough that a step cannot skip a pinch; it has no jumps at events, which the midline
+// seed (rikc_route_seed, the middle of each feasible path) has where a feasible path's middle
+// moves fast (at a C_f apex or a singularity branch).
 #include <vector>
 
 #include "arms/planar_3r_vsa/rikc_routes.hpp"
@@ -17,8 +18,9 @@
 namespace bb::global {
 
 struct RikcRouteDpOptions {
-  int slices = 200;   ///< uniform slices on [0, 1] (plus the requested times and those beside every event)
-  int samples = 25;   ///< psi samples across the feasible path at each slice
+  int slices = 200;          ///< uniform slices on [0, 1] (plus the requested times and those beside every event)
+  double psi_step = 0.02;    ///< the psi grid (rad); a feasible path narrower than it: its middle
+  double max_psi_step = 0.5; ///< largest change of psi between consecutive slices (rad)
   std::vector<double> event_offsets{1e-4, 1e-3};  ///< slices this far before and after every event
   void validate() const;
 };

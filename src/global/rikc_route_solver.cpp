@@ -260,16 +260,28 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (options.cull && r.lower_bound >= best_so_far) return;
     }
     const auto t_route = std::chrono::steady_clock::now();
-    std::vector<instant::PathSample> seed;
+    // the DP seed first; where its deformation does not converge in class, the midline seed too
+    // (sharing the route's time budget), and the better of the two kept
+    const TerminationCondition route_stop = control.stop.within(options.route_time_budget);
+    const auto in_class = [](const deform::DeformOutcome& x) {
+      return x.status == deform::DeformStatus::kConverged && std::isfinite(x.cost) && x.stayed_in_class;
+    };
+    deform::DeformOutcome d;
+    r.seed = options.dp_seed ? "dp" : "midline";
     if (options.dp_seed) {
       auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times,
                                    deform.node_times, options.dp);
       r.dp_cost = dp.cost;
-      seed = std::move(dp.path);
-    } else {
-      seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times);
+      d = deform::deform_path(chain, task, dp.path, deform, route_stop);
     }
-    const deform::DeformOutcome d = deform::deform_path(chain, task, seed, deform, control.stop.within(options.route_time_budget));
+    if (!options.dp_seed || (!in_class(d) && !route_stop.should_stop())) {
+      deform::DeformOutcome m = deform::deform_path(
+          chain, task, arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times), deform, route_stop);
+      if (!options.dp_seed || in_class(m) || (!in_class(d) && m.cost < d.cost)) {
+        d = std::move(m);
+        r.seed = "midline";
+      }
+    }
     r.deformed = true;
     r.seed_cost = d.cost_initial;
     r.cost = d.cost;

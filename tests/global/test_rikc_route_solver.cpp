@@ -34,20 +34,32 @@ using testing::random_crank;
 
 // The DP seed (rikc_route_dp.hpp) of a cyclic route: on the task at every sample, inside the
 // limits, a sample at every node time, no 2 pi jumps, closed (the end the start plus whole turns);
-// and its cost the least on its grid: no path that keeps one sample index throughout (recomputed
-// here with the step cost written out: positions linear, compliances log-linear, W at the middle)
-// is cheaper.
+// and its cost the least on its grid against every change of one sample (the step cost written
+// out here: positions linear, compliances log-linear, W at the middle), which a wrong
+// predecessor, a wrong step cost or a missed grid point breaks.
+double dp_step(const io::Config& c, const JointVector& qa, const JointVector& qb, double dt) {
+  JointVector qm(6), qd(6);
+  for (int i = 0; i < 6; ++i) {
+    const double delta = i < 3 ? std::remainder(qb[i] - qa[i], 2 * kPi) : std::log(qb[i] / qa[i]);
+    qm[i] = i < 3 ? qa[i] + 0.5 * delta : std::sqrt(qa[i] * qb[i]);
+    qd[i] = (i < 3 ? delta : qm[i] * delta) / dt;
+  }
+  JointMatrix W;
+  rikc::weighting_matrix(*c.chain, rikc::Criterion::kActuatorVelocity, qm, W);
+  return 0.5 * qd.dot(W * qd) * dt;
+}
+
 void expect_dp_seed(const io::Config& c, const arms::RikcSelfMotionManifolds& m, const arms::RikcRoadmap& roadmap,
                     const arms::RikcRoute& route, const std::vector<double>& events, const std::vector<double>& nodes) {
   RikcRouteDpOptions o;
   o.slices = 60;
-  o.samples = 7;
+  o.psi_step = 0.1;
   const auto dp = rikc_route_dp_seed(m, *c.task, roadmap, route, rikc::Criterion::kActuatorVelocity, true, events, nodes, o);
   const auto& path = dp.path;
   ASSERT_GE(path.size(), 61u);
   EXPECT_EQ(path.front().t, 0.0);
   EXPECT_EQ(path.back().t, 1.0);
-  double worst = 0.0, jump = 0.0;
+  double worst = 0.0, jump = 0.0, total = 0.0;
   for (size_t k = 0; k + 1 < path.size(); ++k) {
     TaskVector x, f, e;
     c.task->evaluate(path[k].t, x);
@@ -57,6 +69,7 @@ void expect_dp_seed(const io::Config& c, const arms::RikcSelfMotionManifolds& m,
     EXPECT_TRUE(m.within_limits(path[k].q)) << "t = " << path[k].t;
     EXPECT_GT(path[k + 1].t, path[k].t);
     jump = std::max(jump, (path[k + 1].q.head(3) - path[k].q.head(3)).cwiseAbs().maxCoeff());
+    total += dp_step(c, path[k].q, path[k + 1].q, path[k + 1].t - path[k].t);
   }
   EXPECT_LT(worst, 1e-9);
   EXPECT_LT(jump, kPi);  // the angles continued
@@ -64,36 +77,27 @@ void expect_dp_seed(const io::Config& c, const arms::RikcSelfMotionManifolds& m,
     EXPECT_TRUE(std::any_of(path.begin(), path.end(), [&](const auto& s) { return std::abs(s.t - t) < 1e-9; })) << "node " << t;
   const JointVector d = path.back().q - path.front().q;
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(d[i], i < 3 ? 2 * kPi * std::round(d[i] / (2 * kPi)) : 0.0, 1e-12);
-  EXPECT_TRUE(std::isfinite(dp.cost) && dp.cost > 0.0);
-  // the constant-index paths on the same slices
-  const int np = 3;
-  std::vector<arms::RikcFeasibleInterval> intervals(path.size());
-  for (size_t j = 0; j < path.size(); ++j)
-    ASSERT_TRUE(arms::rikc_route_feasible_interval(m, *c.task, roadmap, route, path[j].t, intervals[j]));
-  for (int k = 0; k < o.samples; ++k) {
-    double cost = 0.0;
-    JointVector prev;
-    for (size_t j = 0; j < path.size(); ++j) {
-      const arms::RikcFeasibleInterval& iv = intervals[j];
-      TaskVector x;
-      c.task->evaluate(path[j].t, x);
+  EXPECT_NEAR(dp.cost, total, 1e-9 * total);  // the reported cost is the path's
+  // no interior sample can be swapped for another grid point of its slice (within max_psi_step of
+  // both neighbours) at a lower cost
+  for (size_t j = 1; j + 1 < path.size(); ++j) {
+    arms::RikcFeasibleInterval iv;
+    ASSERT_TRUE(arms::rikc_route_feasible_interval(m, *c.task, roadmap, route, path[j].t, iv));
+    TaskVector x;
+    c.task->evaluate(path[j].t, x);
+    const double dt0 = path[j].t - path[j - 1].t, dt1 = path[j + 1].t - path[j].t;
+    const double here = dp_step(c, path[j - 1].q, path[j].q, dt0) + dp_step(c, path[j].q, path[j + 1].q, dt1);
+    const double turn = 2 * kPi * std::floor((iv.psi_lower + kPi) / (2 * kPi));
+    for (double k = std::floor((iv.psi_lower - turn) / o.psi_step) + 1.0; turn + k * o.psi_step < iv.psi_upper; k += 1.0) {
       JointVector q(6);
-      ASSERT_TRUE(m.configuration(x, iv.elbow, iv.psi_lower + (iv.psi_upper - iv.psi_lower) * (k + 0.5) / o.samples, q));
-      if (j > 0) {
-        const double dt = path[j].t - path[j - 1].t;
-        JointVector qm(6), qd(6);
-        for (int i = 0; i < 6; ++i) {
-          const double delta = i < np ? std::remainder(q[i] - prev[i], 2 * kPi) : std::log(q[i] / prev[i]);
-          qm[i] = i < np ? prev[i] + 0.5 * delta : std::sqrt(q[i] * prev[i]);
-          qd[i] = (i < np ? delta : qm[i] * delta) / dt;
-        }
-        JointMatrix W;
-        rikc::weighting_matrix(*c.chain, rikc::Criterion::kActuatorVelocity, qm, W);
-        cost += 0.5 * qd.dot(W * qd) * dt;
-      }
-      prev = q;
+      ASSERT_TRUE(m.configuration(x, iv.elbow, turn + k * o.psi_step, q));
+      const auto psi_of = [](const JointVector& v) { return v[0] + v[1] + v[2]; };
+      if (std::abs(std::remainder(psi_of(q) - psi_of(path[j - 1].q), 2 * kPi)) > o.max_psi_step ||
+          std::abs(std::remainder(psi_of(path[j + 1].q) - psi_of(q), 2 * kPi)) > o.max_psi_step)
+        continue;
+      const double there = dp_step(c, path[j - 1].q, q, dt0) + dp_step(c, q, path[j + 1].q, dt1);
+      EXPECT_GE(there, here * (1.0 - 1e-12)) << "t = " << path[j].t << ", psi " << turn + k * o.psi_step;
     }
-    EXPECT_LE(dp.cost, cost * (1.0 + 1e-12)) << "sample index " << k;
   }
 }
 
@@ -172,7 +176,10 @@ TEST(RikcRouteSolve, NodeTimesPutANodeInEveryGapWiderThanTheMinimum) {
   }
   EXPECT_THROW((void)rikc_node_times(events, 1, 1e-3), InvalidInput);
   RikcRouteDpOptions dp;
-  dp.samples = 0;
+  dp.psi_step = 0.0;
+  EXPECT_THROW(dp.validate(), InvalidInput);
+  dp = {};
+  dp.max_psi_step = 0.01;  // below psi_step
   EXPECT_THROW(dp.validate(), InvalidInput);
   dp = {};
   dp.event_offsets = {0.5};
