@@ -80,19 +80,22 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
   // the steps' costs (3.2): positions linear in t, compliances log-linear, W at the middle;
   // infinite beyond max_psi_step
   std::vector<std::vector<double>> step(static_cast<size_t>(std::max(S - 1, 0)));
+  std::vector<bool> windowed(static_cast<size_t>(std::max(S - 1, 0)), true);
   JointVector qm(n), qd(n);
   JointMatrix W;
-  for (int j = 0; j + 1 < S; ++j) {
+  // the costs of slice j to j + 1; within max_psi_step only unless `all`
+  const auto fill = [&](int j, bool all) {
     const Slice& A = slices[static_cast<size_t>(j)];
     const Slice& B = slices[static_cast<size_t>(j + 1)];
     const int na = size_of(j), nb = size_of(j + 1);
     auto& c = step[static_cast<size_t>(j)];
     c.assign(static_cast<size_t>(na * nb), kInf);
+    windowed[static_cast<size_t>(j)] = !all;
     const double dt = B.t - A.t;
     for (int a = 0; a < na; ++a)
       for (int b = 0; b < nb; ++b) {
-        if (std::abs(std::remainder(B.psi[static_cast<size_t>(b)] - A.psi[static_cast<size_t>(a)], 2.0 * std::numbers::pi)) >
-            options.max_psi_step)
+        if (!all && std::abs(std::remainder(B.psi[static_cast<size_t>(b)] - A.psi[static_cast<size_t>(a)], 2.0 * std::numbers::pi)) >
+                        options.max_psi_step)
           continue;
         const JointVector& qa = A.q[static_cast<size_t>(a)];
         const JointVector& qb = B.q[static_cast<size_t>(b)];
@@ -110,7 +113,8 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
         rikc::weighting_matrix(chain, criterion, qm, W);
         c[static_cast<size_t>(a * nb + b)] = 0.5 * qd.dot(W * qd) * dt;
       }
-  }
+  };
+  for (int j = 0; j + 1 < S; ++j) fill(j, false);
   // forward passes: from every start sample when the ends must agree (a cyclic route: t = 0 and
   // t = 1 are one task point and the same feasible path, so the same samples), else from all
   const bool equal_ends = close && S > 1 && size_of(0) == size_of(S - 1);
@@ -123,17 +127,26 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
       if (start < 0 || a == start) V[static_cast<size_t>(a)] = 0.0;
     for (int j = 0; j + 1 < S; ++j) {
       const int na = size_of(j), nb = size_of(j + 1);
-      next.assign(static_cast<size_t>(nb), kInf);
-      const auto& c = step[static_cast<size_t>(j)];
-      for (int a = 0; a < na; ++a) {
-        const double va = V[static_cast<size_t>(a)];
-        if (!(va < kInf)) continue;
-        for (int b = 0; b < nb; ++b) {
-          const double v = va + c[static_cast<size_t>(a * nb + b)];
-          if (v < next[static_cast<size_t>(b)]) {
-            next[static_cast<size_t>(b)] = v;
-            if (keep) pred[static_cast<size_t>(j + 1)][static_cast<size_t>(b)] = a;
+      for (bool again = true; again;) {
+        again = false;
+        next.assign(static_cast<size_t>(nb), kInf);
+        const auto& c = step[static_cast<size_t>(j)];
+        for (int a = 0; a < na; ++a) {
+          const double va = V[static_cast<size_t>(a)];
+          if (!(va < kInf)) continue;
+          for (int b = 0; b < nb; ++b) {
+            const double v = va + c[static_cast<size_t>(a * nb + b)];
+            if (v < next[static_cast<size_t>(b)]) {
+              next[static_cast<size_t>(b)] = v;
+              if (keep) pred[static_cast<size_t>(j + 1)][static_cast<size_t>(b)] = a;
+            }
           }
+        }
+        // where the route's feasible path moves farther than max_psi_step between two slices (across
+        // an event), every step between them is allowed
+        if (windowed[static_cast<size_t>(j)] && std::none_of(next.begin(), next.end(), [](double v) { return v < kInf; })) {
+          fill(j, true);
+          again = true;
         }
       }
       V.swap(next);

@@ -20,8 +20,10 @@ namespace bb::global {
 struct RikcRouteDpOptions {
   int slices = 200;          ///< uniform slices on [0, 1] (plus the requested times and those beside every event)
   double psi_step = 0.02;    ///< the psi grid (rad); a feasible path narrower than it: its middle
-  double max_psi_step = 0.5; ///< largest change of psi between consecutive slices (rad)
-  std::vector<double> event_offsets{1e-4, 1e-3};  ///< slices this far before and after every event
+  /// largest change of psi between consecutive slices (rad), but where none is that small (the
+  /// route's feasible path jumps across an event) every step is allowed
+  double max_psi_step = 0.5;
+  std::vector<double> event_offsets{};  ///< slices this far before and after every event
   void validate() const;
 };
 
