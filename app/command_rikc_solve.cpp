@@ -28,6 +28,7 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
                    std::optional<double> time_budget, std::optional<int> threads, bool quiet, bool every_class) {
   global::RikcSolveOptions o;
   o.cull = !every_class;
+  o.dp_seed = config.bb.route_dp_seed;
   o.deform = config.deform;
   o.boundary_edges.planner = config.planner;
   o.threads = threads ? *threads : config.bb.threads;

@@ -39,6 +39,9 @@ struct SolveOptions {
   bool prime_with_dp = true;
   DpOptions dp;
   bool cull = true;                      ///< false: deform every class (all local optima of a small task)
+  /// The 3R-VSA route solve (rikc_route_solver.hpp): Step 5 seeds a route with the DP over its
+  /// feasible self-motion paths, the midlines where that does not converge (false: the midlines only)
+  bool route_dp_seed = true;
   /// Sub-tasks per window of the window bounds (global/window_bounds.hpp, our addition) that cull the
   /// routes taken from the queue; 1: the sub-task bounds alone (the thesis)
   int bound_window = 3;
