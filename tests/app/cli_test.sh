@@ -56,6 +56,12 @@ grep -q "^digraph rikc_roadmap" "$work/mf/roadmap.dot" && ok || bad "manifolds r
 "$bbplan" solve "$src/experiments/ch4_crank_gamma2.yaml" --out "$work/s4" --quiet 2>/dev/null && ok || bad "solve of the crank exited non-zero"
 [ "$(json_get "$work/s4/summary.json" "(d['certified'], abs(d['best_cost'] - 7.9077) < 2e-3, round(d['best_by_elbow']['up']['cost'], 5) == round(d['best_by_elbow']['down']['cost'], 5), d['routes_total'], d['bound_violations'])")" = "(True, True, True, 10, 0)" ] && ok || bad "solve of the crank: $(json_get "$work/s4/summary.json" "(d['certified'], d['best_cost'], d['routes_total'])")"
 [ "$(head -1 "$work/s4/best_path.csv" | cut -d, -f1-2)" = "t,qp1" ] && ok || bad "solve of the crank: best_path.csv header $(head -1 "$work/s4/best_path.csv")"
+# a solve its time budget stops before any route converged: exit 3, a complete summary with the
+# infinite gap and best cost written as null, no best_path.csv
+rc=0; "$bbplan" solve "$src/experiments/ch4_crank_gamma10.yaml" --out "$work/s10" --time-budget 2 --quiet 2>/dev/null || rc=$?
+[ "$rc" = 3 ] && ok || bad "solve stopped by its budget: exit $rc, expected 3"
+[ "$(json_get "$work/s10/summary.json" "(d['terminated'], d['gap'], d['best_cost'], d['certified'])")" = "(True, None, None, False)" ] && ok || bad "solve stopped by its budget: $(head -c 300 "$work/s10/summary.json")"
+[ ! -e "$work/s10/best_path.csv" ] && ok || bad "solve stopped by its budget wrote best_path.csv"
 [ "$(json_get "$work/bd/summary.json" "len(d['boundary_edges']) > 0 and all(e['end'] in ('task_end', 'premature_two_saturated', 'premature_tangency', 'joint_limit_bifurcation') for e in d['boundary_edges'])")" = True ] && ok || bad "boundary summary"
 "$bbplan" instantaneous "$ch3" --out "$work/di" 2>/dev/null && "$bbplan" deform "$ch3" --initial "$work/di/path.csv" --out "$work/df" 2>/dev/null && ok || bad "deform exited non-zero"
 [ "$(json_get "$work/df/summary.json" "(d['converged'], d['cost'] <= d['cost_initial'], d['max_task_error'] < 1e-4, d['task_error'] <= 1e-9, d['nodes'] >= 21, all(k in d for k in ('iterations', 'at_bound', 'seconds')))")" = "(True, True, True, True, True, True)" ] && ok || bad "deform summary: $(head -c 400 "$work/df/summary.json")"
