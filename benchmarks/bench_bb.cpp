@@ -4,13 +4,20 @@
 // can be seen to grow with the classes taken, not with the classes that exist. On the four-crossing
 // task (5 sub-tasks, Steps 2-3 done once outside the timing): Step 3 of one sub-task (its classes'
 // deformations), one window bound (3 sub-tasks, computed afresh) and one complete deformation of
-// the cheapest route (issue 15: where a solve's time goes, stage by stage).
+// the cheapest route (issue 15: where a solve's time goes, stage by stage). On the 3R-VSA cranks
+// (Sec. 4.6, gamma = 2 and 10): the DP seed of a route (rikc_route_dp.hpp, Step 5 of the Ch. 4
+// solve), per route, against the complete deformation it seeds.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <random>
 
+#include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
+#include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
+#include "global/rikc_route_dp.hpp"
+#include "global/rikc_route_solver.hpp"
 #include "global/route_joiner.hpp"
 #include "global/route_search.hpp"
 #include "global/solver.hpp"
@@ -149,6 +156,43 @@ void BM_CompleteDeformation(benchmark::State& state) {  // the cheapest route's 
 
 }  // namespace
 
+// The crank's roadmap and cyclic routes, built once per gamma (outside the timing)
+struct CrankRoutes {
+  io::Config config;
+  std::unique_ptr<arms::RikcSelfMotionManifolds> manifolds;
+  arms::RikcRoadmap roadmap;
+  std::vector<arms::RikcRoute> routes;
+  std::vector<double> events, nodes;
+};
+const CrankRoutes& crank(int gamma) {
+  static std::map<int, CrankRoutes> cache;
+  auto it = cache.find(gamma);
+  if (it != cache.end()) return it->second;
+  CrankRoutes c;
+  c.config = io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma" + std::to_string(gamma) + ".yaml");
+  c.manifolds = std::make_unique<arms::RikcSelfMotionManifolds>(*c.config.chain);
+  const auto values = arms::rikc_coregular_values(*c.manifolds, *c.config.task);
+  const auto limits = arms::rikc_joint_limit_bifurcations(*c.manifolds, *c.config.task, values);
+  c.roadmap = arms::rikc_roadmap(*c.manifolds, *c.config.task, values, limits);
+  c.routes = arms::rikc_routes(c.roadmap, true, 100000).routes;
+  c.events = arms::rikc_event_times(c.roadmap);
+  c.nodes = global::rikc_node_times(c.events, 25, 1e-3);
+  return cache.emplace(gamma, std::move(c)).first->second;
+}
+
+void BM_RikcRouteDpSeed(benchmark::State& state) {  // every cyclic route's DP seed, per route
+  const CrankRoutes& c = crank(static_cast<int>(state.range(0)));
+  size_t r = 0;
+  for (auto _ : state) {
+    const auto seed = global::rikc_route_dp_seed(*c.manifolds, *c.config.task, c.roadmap, c.routes[r], rikc::Criterion::kActuatorVelocity,
+                                                 true, c.events, c.nodes);
+    benchmark::DoNotOptimize(seed.cost);
+    r = (r + 1) % c.routes.size();
+  }
+  state.counters["routes"] = static_cast<double>(c.routes.size());
+}
+
+BENCHMARK(BM_RikcRouteDpSeed)->Arg(2)->Arg(10)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SubtaskDeformation)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WindowBound)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CompleteDeformation)->Unit(benchmark::kMillisecond);
