@@ -268,16 +268,22 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     };
     deform::DeformOutcome d;
     r.seed = options.dp_seed ? "dp" : "midline";
+    bool have_dp = false;
     if (options.dp_seed) {
-      auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times,
-                                   deform.node_times, options.dp);
-      r.dp_cost = dp.cost;
-      d = deform::deform_path(chain, task, dp.path, deform, route_stop);
+      try {  // (a route the DP finds no finite path through: the midline seed alone)
+        auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times,
+                                     deform.node_times, options.dp);
+        r.dp_cost = dp.cost;
+        d = deform::deform_path(chain, task, dp.path, deform, route_stop);
+        have_dp = true;
+      } catch (const InvalidInput& e) {
+        d.message = e.what();
+      }
     }
-    if (!options.dp_seed || (!in_class(d) && !route_stop.should_stop())) {
+    if (!have_dp || (!in_class(d) && !route_stop.should_stop())) {
       deform::DeformOutcome m = deform::deform_path(
           chain, task, arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times), deform, route_stop);
-      if (!options.dp_seed || in_class(m) || (!in_class(d) && m.cost < d.cost)) {
+      if (!have_dp || in_class(m) || (!in_class(d) && m.cost < d.cost)) {
         d = std::move(m);
         r.seed = "midline";
       }
