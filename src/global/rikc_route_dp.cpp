@@ -165,8 +165,9 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
     for (int b = 0; b < size_of(S - 1); ++b)
       if (V[static_cast<size_t>(b)] < best) best = V[static_cast<size_t>(b)], best_end = b;
   }
-  if (best_end < 0) throw InvalidInput("route " + route.text + ": no finite-cost path through its feasible self-motion paths");
   RikcRouteDpSeed out;
+  if (best_end < 0) return out;  // no finite-cost path on the grid
+  out.found = true;
   out.cost = best;
   out.path.resize(static_cast<size_t>(S));
   for (int j = S - 1, b = best_end; j >= 0; --j) {

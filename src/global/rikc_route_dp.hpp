@@ -28,14 +28,15 @@ struct RikcRouteDpOptions {
 };
 
 struct RikcRouteDpSeed {
+  bool found = false;                     ///< false: no finite-cost path on the grid (path empty)
   std::vector<instant::PathSample> path;  ///< from t = 0 to 1, on the task at every sample
   double cost = 0.0;                      ///< the DP's cost of it (the sum of its steps)
 };
 
 /// events: the roadmap's event times (rikc_event_times); at_times: times the path must hold a
 /// sample at (the deformation's nodes). close: a cyclic route, the last configuration the first
-/// plus its whole turns. Throws bb::InvalidInput when the route's feasible path cannot be found
-/// at t = 0 or 1 (naming the route).
+/// plus its whole turns. Not found where no finite-cost path exists on the grid. Throws
+/// bb::InvalidInput when the route's feasible path cannot be found at t = 0 or 1 (naming the route).
 [[nodiscard]] RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifolds,
                                                  const rikc::TaskManipulationPath& task, const arms::RikcRoadmap& roadmap,
                                                  const arms::RikcRoute& route, rikc::Criterion criterion, bool close,

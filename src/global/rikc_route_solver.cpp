@@ -270,14 +270,13 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     r.seed = options.dp_seed ? "dp" : "midline";
     bool have_dp = false;
     if (options.dp_seed) {
-      try {  // (a route the DP finds no finite path through: the midline seed alone)
-        auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times,
-                                     deform.node_times, options.dp);
+      // (a route the DP finds no finite-cost path through: the midline seed alone)
+      auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times,
+                                   deform.node_times, options.dp);
+      if (dp.found) {
         r.dp_cost = dp.cost;
         d = deform::deform_path(chain, task, dp.path, deform, route_stop);
         have_dp = true;
-      } catch (const InvalidInput& e) {
-        d.message = e.what();
       }
     }
     if (!have_dp || (!in_class(d) && !route_stop.should_stop())) {

@@ -55,6 +55,7 @@ void expect_dp_seed(const io::Config& c, const arms::RikcSelfMotionManifolds& m,
   o.slices = 60;
   o.psi_step = 0.1;
   const auto dp = rikc_route_dp_seed(m, *c.task, roadmap, route, rikc::Criterion::kActuatorVelocity, true, events, nodes, o);
+  ASSERT_TRUE(dp.found);
   const auto& path = dp.path;
   ASSERT_GE(path.size(), 61u);
   EXPECT_EQ(path.front().t, 0.0);
