@@ -55,6 +55,8 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
                       {"stayed_in_class", x.stayed_in_class},
                       {"turns", turns_json(x.turns)},
                       {"nodes", x.nodes},
+                      {"iterations", x.iterations},
+                      {"dense_after_sparse", x.dense_after_sparse},
                       {"max_limit_violation", x.max_limit_violation},
                       {"seconds", x.seconds},
                       {"message", x.message}});

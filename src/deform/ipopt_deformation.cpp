@@ -6,9 +6,9 @@
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <mutex>
-#include <optional>
 #include <cmath>
 
 namespace bb::deform {
@@ -20,9 +20,10 @@ using Ipopt::Number;
 // The adapter: raw Ipopt arrays in, Eigen maps to our problem; evaluations cached on new_x.
 class DeformationNlp : public Ipopt::TNLP {
  public:
+  /// start: the initial self-motion positions (empty: the problem's, its nodes' own configurations)
   DeformationNlp(const ReducedDeformation& problem, DeformationResult& result, bool exact_hessian,
-                 const TerminationCondition& stop)
-      : problem_(problem), result_(result), exact_hessian_(exact_hessian), stop_(stop) {}
+                 const TerminationCondition& stop, Eigen::VectorXd start = {})
+      : problem_(problem), result_(result), start_(std::move(start)), exact_hessian_(exact_hessian), stop_(stop) {}
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = problem_.variables();
@@ -39,7 +40,7 @@ class DeformationNlp : public Ipopt::TNLP {
     return true;
   }
   bool get_starting_point(Index n, bool init_x, Number* x, bool, Number*, Number*, Index, bool, Number*) override {
-    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = problem_.initial();
+    if (init_x) Eigen::Map<Eigen::VectorXd>(x, n) = start_.size() == n ? start_ : problem_.initial();
     return true;
   }
   bool eval_f(Index n, const Number* x, bool new_x, Number& obj_value) override {
@@ -91,6 +92,7 @@ class DeformationNlp : public Ipopt::TNLP {
   }
   const ReducedDeformation& problem_;
   DeformationResult& result_;
+  Eigen::VectorXd start_;
   double f_ = 0.0;
   Eigen::VectorXd g_;
   bool evaluated_ = false;
@@ -102,8 +104,12 @@ class DeformationNlp : public Ipopt::TNLP {
 // exact banded Hessian of the Lagrangian. Node configurations cached per x.
 class SparseDeformationNlp : public Ipopt::TNLP {
  public:
-  SparseDeformationNlp(const SparseDeformation& problem, DeformationResult& result, const TerminationCondition& stop)
-      : problem_(problem), result_(result), stop_(stop) {}
+  /// crawl_limit > 0: stop (crawled() true, not terminated) after that many consecutive iterations
+  /// whose step needed a regularised Hessian (DeformationForm)
+  SparseDeformationNlp(const SparseDeformation& problem, DeformationResult& result, const TerminationCondition& stop,
+                       int crawl_limit = 0)
+      : problem_(problem), result_(result), stop_(stop), crawl_limit_(crawl_limit) {}
+  [[nodiscard]] bool crawled() const { return crawled_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = problem_.variables();
@@ -159,8 +165,13 @@ class SparseDeformationNlp : public Ipopt::TNLP {
     problem_.hessian_values(Eigen::Map<const Eigen::VectorXd>(x, n), state_, obj_factor, lambda, values);
     return Eigen::Map<const Eigen::VectorXd>(values, nele).allFinite();
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number, Number,
-                             Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number regularization_size,
+                             Number, Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    regularised_ = regularization_size > 0.0 ? regularised_ + 1 : 0;
+    if (crawl_limit_ > 0 && regularised_ >= crawl_limit_) {
+      crawled_ = true;
+      return false;
+    }
     return !stop_.should_stop();
   }
   void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
@@ -169,7 +180,7 @@ class SparseDeformationNlp : public Ipopt::TNLP {
     result_.u = Eigen::Map<const Eigen::VectorXd>(x, problem_.self_motion_variables());
     result_.cost = obj_value;
     result_.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
-    result_.terminated = status == Ipopt::USER_REQUESTED_STOP;
+    result_.terminated = status == Ipopt::USER_REQUESTED_STOP && !crawled_;
   }
 
  private:
@@ -181,6 +192,8 @@ class SparseDeformationNlp : public Ipopt::TNLP {
   const SparseDeformation& problem_;
   DeformationResult& result_;
   const TerminationCondition& stop_;
+  int crawl_limit_ = 0, regularised_ = 0;
+  bool crawled_ = false;
   SparseDeformation::NodeState state_;
   bool evaluated_ = false;
 };
@@ -194,19 +207,35 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
   result.cost_initial = problem.cost(problem.initial());
   IpoptOptions o = options;
   o.exact_hessian = o.exact_hessian && problem.separable();  // only where W is separable
-  const bool sparse = o.exact_hessian && o.form == DeformationForm::kSparse;
-  std::optional<SparseDeformation> sparse_problem;
-  Ipopt::SmartPtr<Ipopt::TNLP> nlp;
+  const bool sparse = o.exact_hessian && o.form != DeformationForm::kDense;
+  const bool automatic = o.form == DeformationForm::kAuto;
+  result.form = sparse ? DeformationForm::kSparse : DeformationForm::kDense;
+  IpoptRun run;
+  bool crawled = false;
   if (sparse) {
-    sparse_problem.emplace(problem);
-    nlp = new SparseDeformationNlp(*sparse_problem, result, stop);
+    SparseDeformation sparse_problem(problem);
+    auto* raw = new SparseDeformationNlp(sparse_problem, result, stop, automatic ? o.crawl_iterations : 0);
+    const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
+    run = run_ipopt(nlp, o, "deformation");
+    crawled = raw->crawled();
+    // the sparse form's iterate satisfies the spline equations to Ipopt's tolerance: the cost is
+    // that of the exact spline through its nodes
+    if (result.u.size() == problem.variables()) result.cost = problem.cost(result.u);
   } else {
-    nlp = new DeformationNlp(problem, result, o.exact_hessian, stop);
+    run = run_ipopt(new DeformationNlp(problem, result, o.exact_hessian, stop), o, "deformation");
   }
-  const IpoptRun run = run_ipopt(nlp, o, "deformation");
-  // the sparse form's iterate satisfies the spline equations to Ipopt's tolerance: the cost is
-  // that of the exact spline through its nodes
-  if (sparse && result.u.size() == problem.variables()) result.cost = problem.cost(result.u);
+  if (crawled) {
+    // kAuto: the dense form from the sparse solve's last iterate (see DeformationForm)
+    const int sparse_iterations = run.iterations;
+    Eigen::VectorXd start;
+    if (result.u.size() == problem.variables() && std::isfinite(problem.cost(result.u))) start = result.u;
+    result = DeformationResult{};
+    result.cost_initial = problem.cost(problem.initial());
+    run = run_ipopt(new DeformationNlp(problem, result, o.exact_hessian, stop, std::move(start)), o, "deformation");
+    run.iterations += sparse_iterations;
+    result.form = DeformationForm::kDense;
+    result.dense_after_sparse = true;
+  }
   result.status = run.status;
   result.iterations = run.iterations;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -222,6 +251,22 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
 }  // namespace bb::deform
 
 namespace bb::deform {
+
+const char* to_string(DeformationForm form) {
+  switch (form) {
+    case DeformationForm::kAuto: return "auto";
+    case DeformationForm::kSparse: return "sparse";
+    case DeformationForm::kDense: return "dense";
+  }
+  return "auto";
+}
+
+DeformationForm deformation_form_from_string(const std::string& text, const std::string& key) {
+  for (const DeformationForm f : {DeformationForm::kAuto, DeformationForm::kSparse, DeformationForm::kDense})
+    if (text == to_string(f)) return f;
+  throw InvalidInput(key + ": expected auto, sparse or dense, got '" + text + "'");
+}
+
 namespace {
 const char* status_text(Ipopt::ApplicationReturnStatus s) {
   switch (s) {

@@ -12,8 +12,16 @@ namespace bb::deform {
 
 /// How the reduced problem reaches Ipopt where the Hessian is exact: sparse (the knot second
 /// derivatives as variables, a banded Hessian: O(k) per iteration) or dense (the node positions
-/// only, a dense Hessian: O(k^3)). Both have the same optima.
-enum class DeformationForm { kSparse, kDense };
+/// only, a dense Hessian: O(k^3)). Both have the same optima, but not the same iterations: the
+/// sparse form's Lagrangian carries the curvature of every node's self-motion path through
+/// multipliers Ipopt has to estimate, and where that curvature is large (near the singularity
+/// branches of Ch. 4) its Hessian is indefinite at nearly every iterate, Ipopt regularises every
+/// step and crawls (4000 iterations without converging on a crank route the dense form solves in
+/// 26). kAuto: sparse, and a sparse solve that regularises crawl_iterations consecutive steps
+/// continues in the dense form from its last iterate.
+enum class DeformationForm { kAuto, kSparse, kDense };
+[[nodiscard]] const char* to_string(DeformationForm form);
+[[nodiscard]] DeformationForm deformation_form_from_string(const std::string& text, const std::string& key);
 
 struct IpoptOptions {
   double tolerance = 1e-9;   ///< Ipopt's tol (scaled KKT error)
@@ -23,7 +31,8 @@ struct IpoptOptions {
   bool derivative_test_second_order = true;  ///< check the Hessian too (when it is exact)
   double derivative_test_perturbation = 1e-6;  ///< the checker's relative forward-difference step
   bool exact_hessian = true;   ///< the exact Hessian where W is separable (25x faster on the quarter turn); limited-memory otherwise
-  DeformationForm form = DeformationForm::kSparse;
+  DeformationForm form = DeformationForm::kAuto;
+  int crawl_iterations = 25;   ///< kAuto: this many consecutive regularised sparse steps, then dense
 };
 
 struct DeformationResult {
@@ -36,6 +45,9 @@ struct DeformationResult {
   std::string status;         ///< the optimiser's return status, as text
   double seconds = 0.0;
   std::vector<int> at_bound;  ///< variables that ended on their self-motion bounds
+  /// the form of the last solve, and whether kAuto's sparse solve continued in the dense form
+  DeformationForm form = DeformationForm::kDense;
+  bool dense_after_sparse = false;
 };
 
 /// `stop` is polled after every Ipopt iteration; when it fires, the result is the last iterate.

@@ -126,6 +126,8 @@ void DeformOptions::validate() const {
   if (max_recentrings < 0) throw InvalidInput("deform.max_recentrings: expected 0 or more, got " + std::to_string(max_recentrings));
   if (!(ipopt.tolerance > 0.0 && ipopt.tolerance < 1.0))
     throw InvalidInput("deform.tolerance: expected a number in (0, 1), got " + std::to_string(ipopt.tolerance));
+  if (ipopt.crawl_iterations < 1)
+    throw InvalidInput("deform.crawl_iterations: expected at least 1 iteration, got " + std::to_string(ipopt.crawl_iterations));
   if (ipopt.max_iterations < 0)  // 0: Ipopt evaluates the start only (its derivative checker)
     throw InvalidInput("deform.max_iterations: expected 0 or more, got " + std::to_string(ipopt.max_iterations));
   for (const double t : required_times)  // checked here, so that every command refuses them alike
@@ -252,6 +254,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
         options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, options.ipopt, stop)
                                                : deform_with_nlopt(problem, options.optimizer, 1e-12, 20000, stop);
     out.iterations += r.iterations;
+    out.dense_after_sparse += r.dense_after_sparse ? 1 : 0;
     out.optimizer_seconds += r.seconds;
     out.converged = r.converged;
     out.status = r.converged ? DeformStatus::kConverged : r.terminated ? DeformStatus::kTerminated : DeformStatus::kNotConverged;

@@ -59,6 +59,8 @@ struct DeformOutcome {
   double cost_initial = 0.0;              ///< of the spline through the initial nodes
   double cost = 0.0;
   int iterations = 0;                     ///< optimiser iterations, all restarts
+  /// optimiser runs of form kAuto whose sparse solve crawled and continued dense (DeformationForm)
+  int dense_after_sparse = 0;
   int nodes = 0;
   double task_error = 0.0;                ///< (3.14) on the dense mesh
   double max_task_error = 0.0;            ///< max |x(t) - f(q(t))| on the dense mesh

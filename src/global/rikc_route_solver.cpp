@@ -294,6 +294,8 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     r.converged = d.status == deform::DeformStatus::kConverged && std::isfinite(d.cost);
     r.stayed_in_class = d.stayed_in_class;
     r.nodes = d.nodes;
+    r.iterations = d.iterations;
+    r.dense_after_sparse = d.dense_after_sparse;
     r.max_limit_violation = d.max_limit_violation;
     r.message = d.message;
     r.path = d.path;

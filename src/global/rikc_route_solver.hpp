@@ -65,6 +65,8 @@ struct RikcRouteOutcome {
   bool converged = false, stayed_in_class = false;
   std::array<int, 3> turns{0, 0, 0};  ///< whole turns of q_p1..q_p3 from t = 0 to 1 (periodic ends)
   int nodes = 0;
+  int iterations = 0;                 ///< the optimiser's, every refinement and re-centring of the deformation reported
+  int dense_after_sparse = 0;         ///< of its optimiser runs, those that continued in the dense form (deform::DeformationForm)
   double max_limit_violation = 0.0;   ///< of the deformed path between its nodes (deform::DeformOutcome)
   double seconds = 0.0;
   std::string message;

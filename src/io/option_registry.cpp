@@ -159,6 +159,13 @@ std::vector<Option> deform_options() {
              [](deform::Optimizer o) { return deform::to_string(o); }),
       d("tolerance", "Ipopt's tol", [](auto& c) -> auto& { return c.deform.ipopt.tolerance; }),
       d("max_iterations", "Ipopt's max_iter", [](auto& c) -> auto& { return c.deform.ipopt.max_iterations; }),
+      choice("deform", "form",
+             "Ipopt's problem where the Hessian is exact: auto (sparse, then dense from its iterate after crawl_iterations consecutive regularised steps), sparse or dense",
+             [](auto& c) -> auto& { return c.deform.ipopt.form; },
+             std::vector<deform::DeformationForm>{deform::DeformationForm::kAuto, deform::DeformationForm::kSparse, deform::DeformationForm::kDense},
+             [](deform::DeformationForm f) { return deform::to_string(f); }),
+      d("crawl_iterations", "form auto: consecutive regularised sparse steps before the dense form takes over",
+        [](auto& c) -> auto& { return c.deform.ipopt.crawl_iterations; }),
       flag("deform", "exact_hessian", "Ipopt with the exact Hessian where W is separable; limited-memory otherwise or when false",
            [](auto& c) -> auto& { return c.deform.ipopt.exact_hessian; }),
   };

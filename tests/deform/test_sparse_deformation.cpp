@@ -231,6 +231,7 @@ TEST(SparseDeformation, IpoptReachesFirstOrderPointsAndTheDenseFormsOptimum) {
   for (const auto& c : cases()) {
     const ReducedDeformation problem = make_problem(c, 15, 11);
     IpoptOptions sparse, dense;
+    sparse.form = DeformationForm::kSparse;
     dense.form = DeformationForm::kDense;
     const DeformationResult a = deform_with_ipopt(problem, sparse), b = deform_with_ipopt(problem, dense);
     ASSERT_TRUE(a.converged) << c.name << ": " << a.status;
@@ -244,6 +245,40 @@ TEST(SparseDeformation, IpoptReachesFirstOrderPointsAndTheDenseFormsOptimum) {
       EXPECT_LT((a.u - b.u).cwiseAbs().maxCoeff(), 1e-4) << c.name;
     }
   }
+}
+
+// kAuto (the default): the sparse form, continued in the dense form from its iterate once it has
+// regularised crawl_iterations consecutive steps. At the default (25) none of these small problems
+// crawls, so kAuto is the sparse solve itself; at crawl_iterations = 1 every problem whose first
+// sparse step needs a regularised Hessian continues dense, and must reach a first-order point
+// with the dense form's optimum (rigid arms; with VSAs the synthetic problems have several).
+TEST(SparseDeformation, TheAutomaticFormContinuesDenseAfterACrawlAndReachesTheSameOptimum) {
+  int continued = 0;
+  for (const auto& c : cases()) {
+    const ReducedDeformation problem = make_problem(c, 15, 11);
+    IpoptOptions sparse, dense, automatic, eager;
+    sparse.form = DeformationForm::kSparse;
+    dense.form = DeformationForm::kDense;
+    eager.crawl_iterations = 1;
+    ASSERT_EQ(automatic.form, DeformationForm::kAuto);
+    const DeformationResult a = deform_with_ipopt(problem, automatic), s = deform_with_ipopt(problem, sparse);
+    EXPECT_FALSE(a.dense_after_sparse) << c.name;
+    EXPECT_EQ(a.iterations, s.iterations) << c.name;
+    EXPECT_EQ(a.cost, s.cost) << c.name;
+    const DeformationResult e = deform_with_ipopt(problem, eager);
+    ASSERT_TRUE(e.converged) << c.name << ": " << e.status;
+    if (!e.dense_after_sparse) continue;
+    ++continued;
+    EXPECT_EQ(e.form, DeformationForm::kDense) << c.name;
+    std::string why;
+    EXPECT_TRUE(first_order_point(problem, e.u, &why)) << c.name << ": " << why;
+    EXPECT_LE(e.cost, e.cost_initial + 1e-12) << c.name;
+    if (!c.chain.has_vsa()) {
+      const DeformationResult d = deform_with_ipopt(problem, dense);
+      EXPECT_NEAR(e.cost, d.cost, 1e-8 * std::max(1.0, d.cost)) << c.name;
+    }
+  }
+  EXPECT_GT(continued, 0) << "no problem regularised its first sparse step: the dense continuation went untested";
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -240,6 +241,57 @@ TEST(RikcRouteSolve, AnotherAspectRatioIsCertifiedWithEqualElbows) {
   const double up = r.routes[static_cast<size_t>(r.best_by_elbow[0])].cost, down = r.routes[static_cast<size_t>(r.best_by_elbow[1])].cost;
   EXPECT_NEAR(up, down, 1e-6 * up);
   EXPECT_LT(r.best_cost, 7.90);  // a rounder compliance turns with less compliance motion (5.927 measured)
+}
+
+// gamma = 3, which the solve could not certify while its deformations ran in the sparse form alone
+// (150 s budget, 5 of 8 routes at Ipopt's iteration limit): the sparse form's regularised steps
+// crawl on routes through the singularity branches, and the automatic form continues them dense
+// (ipopt_deformation.hpp). 17.1027 measured on both elbows; 2e-3 as for gamma = 2 (the
+// discretisation at the default task error threshold).
+TEST(RikcRouteSolve, TheGamma3CrankIsCertifiedWithEqualElbows) {
+  auto y = YAML::LoadFile(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
+  y["task"]["compliance"]["aspect_ratio"] = 3;
+  const auto c = io::parse_config(y, "crank gamma 3");
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  const auto r = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(r.certified) << "gap " << r.gap;
+  EXPECT_EQ(r.bound_violations, 0);
+  EXPECT_EQ(r.not_converged, 0);
+  EXPECT_NEAR(r.best_cost, 17.1027, 2e-3);
+  ASSERT_GE(r.best_by_elbow[0], 0);
+  ASSERT_GE(r.best_by_elbow[1], 0);
+  const double up = r.routes[static_cast<size_t>(r.best_by_elbow[0])].cost, down = r.routes[static_cast<size_t>(r.best_by_elbow[1])].cost;
+  EXPECT_NEAR(up, down, 1e-6 * up);
+}
+
+// A crank of my own whose compliance axis is 8e-4 rad off tangential (the mirror symmetry broken a
+// little): route S4 B2 B6 T4 stopped at Ipopt's iteration limit from both seeds in the sparse form
+// (gap 0.354, uncertified), its near-mirror S2 B10 B14 T2 converged to 7.2428. Every deformed route
+// must converge, and the two near-mirror routes agree to 1e-3 relative (the asymmetry's size).
+TEST(RikcRouteSolve, ACrankWithItsSymmetryBrokenIsCertified) {
+  const auto c = io::parse_config(YAML::Load(R"(
+robot: {links: [0.46, 0.43, 0.11], vsa: {c0: 0.001, xi: 5.86, compliance_limits: [0.001, 10]}}
+task:
+  space: particle_planar
+  motion: {type: circle, center: [0.2, 0.35], radius: 0.12, phase: 1.05}
+  compliance: {type: eigen, lambda2: 0.1, aspect_ratio: 1.8, angle: {linear: [2.62, 2.62+2*pi]}}
+planner: {criterion: actuator}
+deform: {boundary: periodic, nodes: 25, arc_half_width: 0.5}
+)"), "asymmetric crank");
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  const auto r = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(r.certified) << "gap " << r.gap;
+  EXPECT_NEAR(r.best_cost, 3.5827, 2e-3);
+  std::map<std::string, double> cost;
+  for (const auto& x : r.routes) {
+    if (!x.deformed) continue;
+    EXPECT_TRUE(x.converged) << x.route << ": " << x.message;
+    cost[x.route] = x.cost;
+  }
+  ASSERT_TRUE(cost.count("S4 B2 B6 T4") && cost.count("S2 B10 B14 T2"));
+  EXPECT_NEAR(cost["S4 B2 B6 T4"], cost["S2 B10 B14 T2"], 1e-3 * cost["S2 B10 B14 T2"]);
 }
 
 TEST(RikcRouteSolve, ItsResultDoesNotDependOnTheThreadCount) {
