@@ -8,7 +8,8 @@ path is drawn over (t, tip orientation), the kinematic self-motion parameter of 
 (Sec. 4.2.2). From `crank_gamma{2,10}_manifolds/` (bbplan manifolds) Figs. 4.10b and 4.11b: the
 closed-form surface, its alignments and coregular values, the deformed cycle of
 `crank_gamma2_deformed/` and every locally optimal cycle of `crank_gamma2_solve/` (bbplan solve
---every-class), and Figs. 4.10a and 4.11a, the bb-roadmaps. Needs numpy and matplotlib.
+--every-class; for gamma = 10 the local optima of the routes its bounds did not cull,
+`crank_gamma10_solve/`), and Figs. 4.10a and 4.11a, the bb-roadmaps. Needs numpy and matplotlib.
 """
 import csv
 import os
@@ -210,6 +211,6 @@ if __name__ == "__main__":
     main(sys.argv[1], sys.argv[2])
     rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10", "crank_gamma2_deformed",
                         "crank_gamma2_solve")
-    rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11")
+    rikc_solution_space(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11", None, "crank_gamma10_solve")
     bb_roadmap(sys.argv[1], sys.argv[2], "crank_gamma2_manifolds", 2, "4.10")
     bb_roadmap(sys.argv[1], sys.argv[2], "crank_gamma10_manifolds", 10, "4.11")

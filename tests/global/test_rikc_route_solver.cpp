@@ -1,7 +1,8 @@
 // The Ch. 4 route solve (global/rikc_route_solver) and the routes it is built on: every route of
 // the bb-roadmap listed once and seeded with a joint path that realises the task inside the
 // limits, and the DP seed of Step 5 the cheapest on its grid; on the gamma = 2 crank (Sec. 4.6)
-// the periodic solve is certified at 7.9077 (the thesis's 7.90)
+// the periodic solve is certified at 7.9077 (the thesis's 7.90), on gamma = 10 at 32.2328 (32.23),
+// on gamma = 3 and a crank with its symmetry broken,
 // on both elbows (the task's mirror symmetry), every bound holds, and the result does not depend
 // on the thread count; bad options are refused by name.
 #include <gtest/gtest.h>
@@ -263,6 +264,29 @@ TEST(RikcRouteSolve, TheGamma3CrankIsCertifiedWithEqualElbows) {
   ASSERT_GE(r.best_by_elbow[1], 0);
   const double up = r.routes[static_cast<size_t>(r.best_by_elbow[0])].cost, down = r.routes[static_cast<size_t>(r.best_by_elbow[1])].cost;
   EXPECT_NEAR(up, down, 1e-6 * up);
+}
+
+// Sec. 4.6, gamma = 10 (experiments/ch4_crank_gamma10.yaml): 30 cyclic routes per elbow (Table
+// 4.1), the bounds cull all but a few, and the certified optimum is the thesis's 32.23 (32.2328
+// measured, both elbows; 2e-3 as for gamma = 2), the distal link turning once (its winding).
+TEST(RikcRouteSolve, TheGamma10CrankIsCertifiedAtTheThesisOptimum) {
+  const auto c = io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma10.yaml");
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  const auto r = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(r.certified) << "gap " << r.gap;
+  EXPECT_EQ(r.bound_violations, 0);
+  EXPECT_EQ(r.routes.size(), 60u);
+  EXPECT_EQ(std::count_if(r.routes.begin(), r.routes.end(), [](const auto& x) { return x.elbow == arms::Elbow::kUp; }), 30);
+  EXPECT_LT(r.promising, 15);
+  EXPECT_NEAR(r.best_cost, 32.2328, 2e-3);
+  EXPECT_NEAR(r.best_cost, 32.23, 0.01);
+  ASSERT_GE(r.best_by_elbow[0], 0);
+  ASSERT_GE(r.best_by_elbow[1], 0);
+  const auto& up = r.routes[static_cast<size_t>(r.best_by_elbow[0])];
+  const auto& down = r.routes[static_cast<size_t>(r.best_by_elbow[1])];
+  EXPECT_NEAR(up.cost, down.cost, 1e-6 * up.cost);
+  EXPECT_EQ(r.routes[static_cast<size_t>(r.best)].turns, (std::array<int, 3>{0, 0, 1}));
 }
 
 // A crank of my own whose compliance axis is 8e-4 rad off tangential (the mirror symmetry broken a
