@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "run_control.hpp"
 #include "commands.hpp"
+#include "global/rikc_multistart.hpp"
 #include "rikc/actuator_map.hpp"
 #include "arms/arm_factory.hpp"
 #include "io/global_summaries.hpp"
@@ -99,7 +100,11 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
     if (!(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
     ms.time_budget = *time_budget;
   }
-  const auto r = global::multistart(io::make_problem(config), config.bb, ms, command_line_control(std::nullopt, quiet));
+  // a 3R-VSA compliance task (Ch. 4): the seeds on its start's feasible self-motion paths, free or
+  // periodic ends; otherwise the Ch. 3 baseline on the bifurcation model's roadmap
+  const auto r = is_rikc_solve(config)
+                     ? global::rikc_multistart(*config.chain, *config.task, config.deform, ms, command_line_control(std::nullopt, quiet))
+                     : global::multistart(io::make_problem(config), config.bb, ms, command_line_control(std::nullopt, quiet));
   nlohmann::json summary = io::multistart_summary(r);
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"best_path.csv", csv(config, r.best_path)}});

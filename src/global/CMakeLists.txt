@@ -8,6 +8,7 @@ add_library(bbplan_global
   boundary_task.cpp
   solver.cpp
   multistart.cpp
+  rikc_multistart.cpp
   dynamic_programming.cpp
   rikc_route_dp.cpp
   rikc_route_solver.cpp

@@ -56,6 +56,9 @@ grep -q "^digraph rikc_roadmap" "$work/mf/roadmap.dot" && ok || bad "manifolds r
 "$bbplan" solve "$src/experiments/ch4_crank_gamma2.yaml" --out "$work/s4" --quiet 2>/dev/null && ok || bad "solve of the crank exited non-zero"
 [ "$(json_get "$work/s4/summary.json" "(d['certified'], abs(d['best_cost'] - 7.9077) < 2e-3, round(d['best_by_elbow']['up']['cost'], 5) == round(d['best_by_elbow']['down']['cost'], 5), d['routes_total'], d['bound_violations'])")" = "(True, True, True, 10, 0)" ] && ok || bad "solve of the crank: $(json_get "$work/s4/summary.json" "(d['certified'], d['best_cost'], d['routes_total'])")"
 [ "$(head -1 "$work/s4/best_path.csv" | cut -d, -f1-2)" = "t,qp1" ] && ok || bad "solve of the crank: best_path.csv header $(head -1 "$work/s4/best_path.csv")"
+# the multi-start baseline on the crank (periodic ends: seeds closed by the bi-directional planner)
+"$bbplan" multistart "$src/experiments/ch4_crank_gamma2.yaml" --seeds 4 --out "$work/m4" --quiet 2>/dev/null && ok || bad "multistart of the crank exited non-zero"
+[ "$(json_get "$work/m4/summary.json" "(d['seeds'], d['completed'], abs(d['best_cost'] - 7.9077) < 2e-3, d['best_route'].endswith('turns 0 0 0'))")" = "(4, 4, True, True)" ] && ok || bad "multistart of the crank: $(json_get "$work/m4/summary.json" "(d['seeds'], d['completed'], d['best_cost'], d['best_route'])")"
 # a solve its time budget stops before any route converged: exit 3, a complete summary with the
 # infinite gap and best cost written as null, no best_path.csv
 rc=0; "$bbplan" solve "$src/experiments/ch4_crank_gamma10.yaml" --out "$work/s10" --time-budget 2 --quiet 2>/dev/null || rc=$?

@@ -1,0 +1,132 @@
+#include "global/rikc_multistart.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
+#include "core/error.hpp"
+#include "instant/bidirectional_planner.hpp"
+#include "instant/instantaneous_planner.hpp"
+
+namespace bb::global {
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+}  // namespace
+
+MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
+                                 const deform::DeformOptions& deform, const MultistartOptions& ms, const RunControl& control) {
+  ms.validate();
+  deform.validate();
+  const auto& space = task.space();
+  if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
+    throw InvalidInput("multistart: the 3R-VSA multi-start needs a particle_planar task with compliance, got a " + space.name() + " task");
+  const bool periodic = deform.boundary == deform::PathBoundary::kPeriodic;
+  if (!periodic && deform.boundary != deform::PathBoundary::kFree)
+    throw InvalidInput("deform.boundary: the 3R-VSA multi-start takes free or periodic ends, got " + std::string(rikc::to_string(deform.boundary)));
+  TaskVector x0, x1;
+  task.evaluate(0.0, x0);
+  task.evaluate(1.0, x1);
+  if (periodic && (x1 - x0).norm() > 1e-9)
+    throw InvalidInput("deform.boundary: periodic ends need a task that returns to its start, but x(1) is " +
+                       std::to_string((x1 - x0).norm()) + " from x(0)");
+  const auto t0 = std::chrono::steady_clock::now();
+  const TerminationCondition stop = control.stop.within(ms.time_budget);
+  MultistartResult out;
+  const arms::RikcSelfMotionManifolds manifolds(chain);
+  manifolds.require_dexterous(Vector2(x0[0], x0[1]), 0.0);
+  const auto paths = manifolds.feasible_paths(x0, 4096);
+  // the seeds, equally spaced in psi over every feasible path of the start (a path's psi interval
+  // may wrap past pi: its upper bound is then below its lower one)
+  std::vector<double> widths;
+  double total = 0.0;
+  for (const auto& p : paths) {
+    double w = p.upper.psi - p.lower.psi;
+    if (w < 0.0) w += kTwoPi;
+    widths.push_back(w);
+    total += w;
+  }
+  out.seconds_roadmap = since(t0);
+  if (!(total > 0.0)) throw InvalidInput("multistart: the task start has no feasible self-motion path (every configuration leaves the limits)");
+  instant::InstantaneousOptions io;
+  io.criterion = deform.criterion;
+  instant::InstantaneousPlanner planner(chain, task, io);
+  instant::BidirectionalOptions bo;
+  bo.criterion = deform.criterion;
+  instant::BidirectionalPlanner closer(chain, task, bo);
+  for (int i = 0; i < ms.seeds; ++i) {
+    if (stop.should_stop()) {
+      out.terminated = true;
+      break;
+    }
+    ++out.seeds;
+    if (i % 50 == 0)
+      control.report({"multistart", "seeds", std::to_string(i) + " of " + std::to_string(ms.seeds) + " done", static_cast<double>(i),
+                      static_cast<double>(ms.seeds), since(t0)});
+    double s = total * (i + 0.5) / ms.seeds;
+    size_t m = 0;
+    while (m + 1 < paths.size() && s > widths[m]) s -= widths[m++];
+    JointVector q0;
+    if (!manifolds.configuration(x0, paths[m].elbow, paths[m].lower.psi + s, q0)) continue;  // (on an alignment)
+    const auto ti = std::chrono::steady_clock::now();
+    const auto r = planner.plan(q0, stop);
+    std::vector<instant::PathSample> initial;
+    double initial_cost = r.cost;
+    if (periodic) {
+      // closed at the same configuration turned by the instantaneous path's whole turns (0 where it
+      // did not reach the end)
+      JointVector q1 = q0;
+      if (r.completed())
+        for (int j = 0; j < chain.kinematic_joints(); ++j)
+          q1[j] += kTwoPi * std::round((r.samples.back().q[j] - q0[j]) / kTwoPi);
+      const auto c = closer.connect(0.0, q0, 1.0, q1);
+      out.seconds_instantaneous += since(ti);
+      if (!c.met) continue;
+      initial = c.samples;
+      initial_cost = c.cost;
+    } else {
+      out.seconds_instantaneous += since(ti);
+      if (!r.completed()) continue;
+      initial = r.samples;
+    }
+    ++out.completed;
+    out.initial_cost_min = std::min(out.initial_cost_min, initial_cost);
+    out.initial_cost_max = std::max(out.initial_cost_max, initial_cost);
+    const auto td = std::chrono::steady_clock::now();
+    const deform::DeformOutcome d = deform::deform_path(chain, task, initial, deform, stop);
+    out.seconds_deformation += since(td);
+    if (d.status == deform::DeformStatus::kTerminated) out.terminated = true;
+    if (!(d.converged && d.stayed_in_class && std::isfinite(d.cost))) continue;
+    ++out.deformed;
+    out.costs.push_back(d.cost);
+    // the class in words: the seed's elbow pose (the dexterous W-sheet has no kinematic singularity
+    // a path could change it at) and the whole turns of every joint
+    std::string text = "elbow " + arms::to_string(paths[m].elbow) + ", turns";
+    for (int j = 0; j < chain.kinematic_joints(); ++j)
+      text += " " + std::to_string(static_cast<int>(std::lround((d.path.back().q[j] - d.path.front().q[j]) / kTwoPi)));
+    auto it = std::find_if(out.distinct_optima.begin(), out.distinct_optima.end(), [&](const auto& o) {
+      return o.route == text && std::abs(o.cost - d.cost) <= ms.optimum_tolerance * std::max(1.0, d.cost);
+    });
+    if (it == out.distinct_optima.end()) out.distinct_optima.push_back({text, d.cost, 1, d.path});
+    else ++it->seeds;
+    if (d.cost < out.best_cost) {
+      out.best_cost = d.cost;
+      out.best_path = d.path;
+      out.best_route = text;
+    }
+  }
+  std::sort(out.distinct_optima.begin(), out.distinct_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+  out.seconds_total = since(t0);
+  return out;
+}
+
+}  // namespace bb::global

@@ -1,0 +1,75 @@
+// The multi-start baseline on the 3R-VSA (global/rikc_multistart): with periodic ends on the
+// gamma = 2 crank its seeds are closed by the bi-directional planner and deformed; the best of 8
+// seeds reaches the certified optimum of the route solve (7.9077, the test of rikc_route_solver)
+// on both elbows, and no seed beats it: the baseline is the certificate's cross-check. Free ends
+// and bad ends are refused or run by name.
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "core/error.hpp"
+#include "global/rikc_multistart.hpp"
+#include "io/config.hpp"
+
+namespace bb::global {
+namespace {
+
+io::Config crank2() { return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml"); }
+
+// 7.9077: the optimum converged in the nodes (7.9068 at the default task error threshold from the
+// route solve, 7.9071 from the bi-directional cycle): 2e-3 as in the route solve's test. No local
+// optimum may lie below it by more than that, or the certificate would be wrong.
+TEST(RikcMultistart, ItsBestCyclesOnTheCrankAreTheCertifiedOptimumOnBothElbows) {
+  const auto c = crank2();
+  MultistartOptions ms;
+  ms.seeds = 8;
+  const auto r = rikc_multistart(*c.chain, *c.task, c.deform, ms);
+  EXPECT_EQ(r.seeds, 8);
+  EXPECT_EQ(r.completed, 8);  // every seed closed by the bi-directional planner
+  EXPECT_GE(r.deformed, 6);
+  EXPECT_NEAR(r.best_cost, 7.9077, 2e-3);
+  ASSERT_FALSE(r.distinct_optima.empty());
+  double up = 0.0, down = 0.0;
+  for (const auto& o : r.distinct_optima) {
+    EXPECT_GE(o.cost, 7.9077 - 2e-3) << o.route;
+    EXPECT_EQ(o.route.substr(o.route.find("turns")), "turns 0 0 0") << o.route;  // the crank circles outside the base
+    if (o.route.rfind("elbow up", 0) == 0 && up == 0.0) up = o.cost;
+    if (o.route.rfind("elbow down", 0) == 0 && down == 0.0) down = o.cost;
+  }
+  EXPECT_NEAR(up, down, 1e-6 * up);  // the mirror symmetry: the same best cycle on both elbows
+  ASSERT_FALSE(r.best_path.empty());
+  EXPECT_EQ(r.best_path.front().t, 0.0);
+  EXPECT_EQ(r.best_path.back().t, 1.0);
+  EXPECT_LT((r.best_path.back().q - r.best_path.front().q).norm(), 1e-6);  // closed
+}
+
+TEST(RikcMultistart, OtherEndsAndOtherTasksAreRefusedByName) {
+  auto c = crank2();
+  MultistartOptions ms;
+  ms.seeds = 2;
+  c.deform.boundary = deform::PathBoundary::kFixed;
+  try {
+    (void)rikc_multistart(*c.chain, *c.task, c.deform, ms);
+    ADD_FAILURE() << "fixed ends accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("deform.boundary"), std::string::npos) << e.what();
+  }
+  c.deform.boundary = deform::PathBoundary::kPeriodic;
+  ms.seeds = 0;
+  EXPECT_THROW((void)rikc_multistart(*c.chain, *c.task, c.deform, ms), InvalidInput);
+  auto y = YAML::LoadFile(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
+  y["task"]["motion"]["radius"] = 0.02;
+  y["task"]["motion"]["center"][0] = 0.1;  // starts at |p| = 0.12, inside the dexterous W-sheet's inner edge 0.14
+  const auto off = io::parse_config(y, "crank near the base");
+  ms.seeds = 2;
+  try {
+    (void)rikc_multistart(*off.chain, *off.task, off.deform, ms);
+    ADD_FAILURE() << "a start outside the dexterous W-sheet accepted";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("at t = 0"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace bb::global
