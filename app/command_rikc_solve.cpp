@@ -30,6 +30,8 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
   o.cull = !every_class;
   o.dp_seed = config.bb.route_dp_seed;
   o.deform = config.deform;
+  if (o.deform.boundary != deform::PathBoundary::kFree && o.deform.boundary != deform::PathBoundary::kPeriodic)
+    o.ends = io::make_problem(config).ends();  // the fixed configurations, projected onto the task
   o.boundary_edges.planner = config.planner;
   o.threads = threads ? *threads : config.bb.threads;
   const double budget = time_budget ? *time_budget : config.bb.time_budget;

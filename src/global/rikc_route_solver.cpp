@@ -9,6 +9,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <thread>
 
 #include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
@@ -37,9 +38,10 @@ std::array<int, 3> turns_of(const std::vector<instant::PathSample>& path) {
 
 void RikcSolveOptions::validate() const {
   deform.validate();
-  if (deform.boundary != deform::PathBoundary::kFree && deform.boundary != deform::PathBoundary::kPeriodic)
-    throw InvalidInput("deform.boundary: the 3R-VSA route solve takes free or periodic ends, got " + std::string(rikc::to_string(deform.boundary)) +
-                       " (fixed ends on the Ch. 4 roadmap are not built yet)");
+  for (int end = 0; end < 2; ++end)
+    if (rikc::holds_end(deform.boundary, end) && !(end == 0 ? ends.start : ends.end))
+      throw InvalidInput(std::string(end == 0 ? "start" : "end") + ": required by deform.boundary " + rikc::to_string(deform.boundary) +
+                         " (the fixed " + (end == 0 ? "start" : "end") + " configuration)");
   if (max_routes < 1) throw InvalidInput("max_routes: expected at least 1");
   if (!(min_event_gap > 0.0 && min_event_gap < 0.1))
     throw InvalidInput("min_event_gap: expected a time in (0, 0.1), got " + std::to_string(min_event_gap));
@@ -105,7 +107,59 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   const arms::RikcRoutes listed = arms::rikc_routes(roadmap, periodic, options.max_routes);
   if (!listed.complete)
     throw InvalidInput("max_routes: the roadmap has more than " + std::to_string(options.max_routes) + " routes");
-  const auto& routes = listed.routes;
+  // fixed ends: the routes whose feasible self-motion path at that end holds its configuration
+  std::vector<arms::RikcRoute> routes;
+  std::array<std::optional<JointVector>, 2> fixed;
+  for (int end = 0; end < 2; ++end)
+    if (rikc::holds_end(options.deform.boundary, end)) fixed[static_cast<size_t>(end)] = end == 0 ? options.ends.start : options.ends.end;
+  std::array<std::pair<int, int>, 2> fixed_path{{{0, -1}, {0, -1}}};  // (manifold, feasible path) of each fixed end
+  const auto path_at = [&](double t, int manifold, double psi) {  // the feasible path of (manifold, psi) at t, or -1
+    TaskVector x;
+    task.evaluate(t, x);
+    const Vector2 p(x[0], x[1]);
+    const auto m = manifolds.manifold(p, manifold);
+    const double o = wrap_to_period(psi - m.psi_lower, kTwoPi);
+    const auto paths = manifolds.feasible_paths(x, 4096);
+    for (size_t k = 0; k < paths.size(); ++k) {
+      if (paths[k].manifold != manifold) continue;
+      const double lo = wrap_to_period(paths[k].lower.psi - m.psi_lower, kTwoPi), hi = wrap_to_period(paths[k].upper.psi - m.psi_lower, kTwoPi);
+      if (o >= std::min(lo, hi) - 1e-9 && o <= std::max(lo, hi) + 1e-9) return static_cast<int>(k);
+    }
+    return -1;
+  };
+  for (int end = 0; end < 2; ++end) {
+    const auto& q = fixed[static_cast<size_t>(end)];
+    if (!q) continue;
+    const double t = end;
+    TaskVector x;
+    task.evaluate(t, x);
+    const Vector2 p(x[0], x[1]);
+    const double psi = (*q)[0] + (*q)[1] + (*q)[2];
+    // its elbow pose: the one whose kinematic configuration at psi is q_p (up to whole turns)
+    int manifold = 0;
+    for (const auto elbow : {arms::Elbow::kUp, arms::Elbow::kDown}) {
+      Eigen::Vector3d qp;
+      manifolds.kinematic_configuration(p, elbow, psi, qp);
+      double d = 0.0;
+      for (int j = 0; j < 3; ++j) d = std::max(d, std::abs(wrap_angle(qp[j] - (*q)[j])));
+      if (d < 1e-6) manifold = manifolds.manifold_id(p, elbow, psi);
+    }
+    const int path = manifold > 0 ? path_at(t, manifold, psi) : -1;
+    if (path < 0)
+      throw InvalidInput(std::string(end == 0 ? "start" : "end") + ": the fixed configuration at t = " + std::to_string(end) +
+                         " lies on no feasible self-motion path of the task (outside the limits or on a twist alignment)");
+    fixed_path[static_cast<size_t>(end)] = {manifold, path};
+  }
+  for (const auto& route : listed.routes) {
+    bool keep = true;
+    for (int end = 0; end < 2 && keep; ++end) {
+      if (!fixed[static_cast<size_t>(end)]) continue;
+      const arms::RikcNodeSide at = arms::rikc_route_point(roadmap, route, static_cast<double>(end));
+      keep = at.manifold == fixed_path[static_cast<size_t>(end)].first &&
+             path_at(static_cast<double>(end), at.manifold, at.psi) == fixed_path[static_cast<size_t>(end)].second;
+    }
+    if (keep) routes.push_back(route);
+  }
   const size_t n = routes.size();
   report("step 1", std::to_string(n) + (periodic ? " cyclic" : "") + " routes", 1, 1);
   const int hw = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
@@ -245,6 +299,13 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   deform.node_times = rikc_node_times(out.event_times, options.deform.nodes, options.min_event_gap);
   deform.required_times.clear();
   out.routes.resize(n);
+  // a seed of a route with fixed ends starts (ends) at the fixed configuration: the route's feasible
+  // path there holds it, so the seed stays on the route's paths
+  const auto hold_fixed_ends = [&](std::vector<instant::PathSample>& seed) {
+    if (seed.empty()) return;
+    if (fixed[0]) seed.front().q = *fixed[0];
+    if (fixed[1]) seed.back().q = *fixed[1];
+  };
   std::atomic<size_t> finished{0};
   double best_so_far = std::numeric_limits<double>::infinity();
   const auto t_deform = std::chrono::steady_clock::now();
@@ -275,13 +336,15 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
                                    deform.node_times, options.dp);
       if (dp.found) {
         r.dp_cost = dp.cost;
+        hold_fixed_ends(dp.path);
         d = deform::deform_path(chain, task, dp.path, deform, route_stop);
         have_dp = true;
       }
     }
     if (!have_dp || (!in_class(d) && !route_stop.should_stop())) {
-      deform::DeformOutcome m = deform::deform_path(
-          chain, task, arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times), deform, route_stop);
+      auto seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times);
+      hold_fixed_ends(seed);
+      deform::DeformOutcome m = deform::deform_path(chain, task, seed, deform, route_stop);
       if (!have_dp || in_class(m) || (!in_class(d) && m.cost < d.cost)) {
         d = std::move(m);
         r.seed = "midline";

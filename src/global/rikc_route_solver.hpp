@@ -24,13 +24,17 @@
 #include "core/run_control.hpp"
 #include "deform/path_deformer.hpp"
 #include "feasible/boundary_edge_planner.hpp"
+#include "rikc/end_conditions.hpp"
 
 namespace bb::global {
 
 struct RikcSolveOptions {
-  /// boundary: free (every route) or periodic (the cyclic routes, on a periodic task); nodes: the
-  /// uniform spacing the nodes between events approximate
+  /// boundary: free (every route), periodic (the cyclic routes, on a periodic task), or fixed,
+  /// fixed_start, fixed_end (the routes whose end feasible self-motion paths hold the fixed
+  /// configurations); nodes: the uniform spacing the nodes between events approximate
   deform::DeformOptions deform;
+  /// the fixed configurations where deform.boundary holds an end (on the task: rikc::Problem's)
+  rikc::EndConditions ends;
   arms::RikcRoadmapOptions roadmap;
   feasible::BoundaryEdgeOptions boundary_edges;
   std::size_t max_routes = 5000;     ///< more routes than this: InvalidInput (naming the count)
@@ -105,8 +109,9 @@ struct RikcSolveResult {
 };
 
 /// The global optimum of a 3R-VSA compliance task (particle_planar with compliance, dexterous).
-/// Throws bb::InvalidInput for options out of range, ends other than free and periodic, periodic
-/// ends on a task that does not return to its start, or more routes than max_routes.
+/// Throws bb::InvalidInput for options out of range, periodic ends on a task that does not return
+/// to its start, a fixed end without its configuration or off every feasible self-motion path, or
+/// more routes than max_routes.
 [[nodiscard]] RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
                                          const RikcSolveOptions& options, const RunControl& control = {});
 

@@ -318,6 +318,47 @@ deform: {boundary: periodic, nodes: 25, arc_half_width: 0.5}
   EXPECT_NEAR(cost["S4 B2 B6 T4"], cost["S2 B10 B14 T2"], 1e-3 * cost["S2 B10 B14 T2"]);
 }
 
+// Fixed ends (3.2) on the Ch. 4 roadmap: only the routes whose end feasible paths hold the fixed
+// configurations, seeds that start and end at them. Fixed at the free-end optimum's own ends, the
+// optimum must be the free one (it is feasible, and the free problem relaxes the fixed one), on a
+// fraction of the routes; fixed elsewhere (the thesis's start at both ends) it can only cost more.
+// 1e-5 relative: both deform the same class to Ipopt's tolerance from different seeds (7.906659 and
+// 7.906659 measured).
+TEST(RikcRouteSolve, FixedEndsAtTheFreeOptimumsEndsGiveTheFreeOptimum) {
+  auto c = crank2();
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  o.deform.boundary = deform::PathBoundary::kFree;
+  const auto free = rikc_solve(*c.chain, *c.task, o);
+  ASSERT_TRUE(free.certified);
+  ASSERT_GE(free.best, 0);
+  const auto& path = free.routes[static_cast<size_t>(free.best)].path;
+  RikcSolveOptions f = o;
+  f.deform.boundary = deform::PathBoundary::kFixed;
+  f.ends.start = path.front().q;
+  f.ends.end = path.back().q;
+  const auto fixed = rikc_solve(*c.chain, *c.task, f);
+  EXPECT_TRUE(fixed.certified);
+  EXPECT_LT(fixed.routes.size(), free.routes.size());
+  EXPECT_NEAR(fixed.best_cost, free.best_cost, 1e-5 * free.best_cost);
+  ASSERT_GE(fixed.best, 0);
+  const auto& held = fixed.routes[static_cast<size_t>(fixed.best)].path;
+  EXPECT_LT((held.front().q - path.front().q).norm(), 1e-9);
+  EXPECT_LT((held.back().q - path.back().q).norm(), 1e-9);
+  // both ends at the thesis's start configuration (projected onto the task by make_problem)
+  c.deform.boundary = deform::PathBoundary::kFixed;
+  c.end = c.start;
+  const auto problem = io::make_problem(c);
+  f.ends = problem.ends();
+  const auto start = rikc_solve(*c.chain, *c.task, f);
+  EXPECT_TRUE(start.certified);
+  EXPECT_GE(start.best_cost, free.best_cost - 1e-5 * free.best_cost);
+  ASSERT_GE(start.best, 0);
+  const auto& s = start.routes[static_cast<size_t>(start.best)].path;
+  EXPECT_LT((s.front().q - *f.ends.start).norm(), 1e-9);
+  EXPECT_LT((s.back().q - *f.ends.end).norm(), 1e-9);
+}
+
 TEST(RikcRouteSolve, ItsResultDoesNotDependOnTheThreadCount) {
   const auto c = crank2();
   RikcSolveOptions o;
@@ -351,7 +392,15 @@ TEST(RikcRouteSolve, BadOptionsAndTasksAreRefusedByName) {
   o.deform = c.deform;
   auto fixed = o;
   fixed.deform.boundary = deform::PathBoundary::kFixed;
-  refused(fixed, c, "deform.boundary");
+  refused(fixed, c, "start: required by deform.boundary fixed");
+  auto fixed_end = o;
+  fixed_end.deform.boundary = deform::PathBoundary::kFixedEnd;
+  refused(fixed_end, c, "end: required by deform.boundary fixed_end");
+  // a fixed start that is no configuration of the task's start point
+  fixed.ends.start = JointVector::Zero(6);
+  fixed.ends.start.value()[3] = fixed.ends.start.value()[4] = fixed.ends.start.value()[5] = 1.0;
+  fixed.ends.end = fixed.ends.start;
+  refused(fixed, c, "start: the fixed configuration at t = 0 lies on no feasible self-motion path");
   auto gap = o;
   gap.min_event_gap = 0.0;
   refused(gap, c, "min_event_gap");
