@@ -321,8 +321,8 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (options.cull && r.lower_bound >= best_so_far) return;
     }
     const auto t_route = std::chrono::steady_clock::now();
-    // the DP seed first; where its deformation does not converge in class, the midline seed too
-    // (sharing the route's time budget), and the better of the two kept
+    // the DP seed first; where its deformation does not converge in class, the midline seed too,
+    // then the DP seed at twice the nodes (sharing the route's time budget); the best kept
     const TerminationCondition route_stop = control.stop.within(options.route_time_budget);
     const auto in_class = [](const deform::DeformOutcome& x) {
       return x.status == deform::DeformStatus::kConverged && std::isfinite(x.cost) && x.stayed_in_class;
@@ -348,6 +348,21 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (!have_dp || in_class(m) || (!in_class(d) && m.cost < d.cost)) {
         d = std::move(m);
         r.seed = "midline";
+      }
+    }
+    if (options.dp_seed && !in_class(d) && !route_stop.should_stop()) {
+      // neither converged in class (a refined node the spline had taken off the task, or Ipopt's
+      // limit): the DP seed again at twice the node density, which the refinement may not reach
+      deform::DeformOptions fine = deform;
+      fine.node_times = rikc_node_times(out.event_times, 2 * options.deform.nodes - 1, options.min_event_gap);
+      auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times, fine.node_times, options.dp);
+      if (dp.found) {
+        hold_fixed_ends(dp.path);
+        deform::DeformOutcome m = deform::deform_path(chain, task, dp.path, fine, route_stop);
+        if (in_class(m) || (!in_class(d) && std::isfinite(m.cost) && !(m.cost >= d.cost))) {
+          d = std::move(m);
+          r.seed = "dp_fine";
+        }
       }
     }
     r.deformed = true;

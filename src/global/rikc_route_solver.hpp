@@ -45,9 +45,9 @@ struct RikcSolveOptions {
   double window_margin = 1e-4;       ///< a window stops this short of its events (at most a tenth of its sub-task)
   double route_time_budget = 300.0;  ///< seconds of one complete deformation (then: not converged)
   bool cull = true;                  ///< false: every route deformed, whatever its bound
-  /// Step 5's seed of a route: the DP over its feasible paths (rikc_route_dp.hpp; true), and the
-  /// followed midlines (rikc_route_seed) where that deformation does not converge in class; false:
-  /// the midlines only
+  /// Step 5's seed of a route: the DP over its feasible paths (rikc_route_dp.hpp; true), the
+  /// followed midlines (rikc_route_seed) where that deformation does not converge in class, and the
+  /// DP seed at twice the nodes where neither does; false: the midlines only
   bool dp_seed = true;
   RikcRouteDpOptions dp;
   void validate() const;
@@ -61,8 +61,9 @@ struct RikcRouteOutcome {
   bool deformed = false;              ///< false: culled (lower_bound >= the best cost) or terminated first
   double seed_cost = 0.0;             ///< of the spline through the seed's nodes
   double dp_cost = 0.0;               ///< the DP seed's own cost (rikc_route_dp.hpp; 0 without it)
-  /// the seed of the deformation reported: "dp", or "midline" (dp_seed off, or the DP seed's
-  /// deformation did not converge in class and the midline seed's did better)
+  /// the seed of the deformation reported: "dp", "midline" (dp_seed off, or the DP seed's
+  /// deformation did not converge in class and the midline seed's did better), or "dp_fine" (neither
+  /// converged in class: the DP seed at twice the nodes, 2 deform.nodes - 1)
   std::string seed;
   double cost = 0.0;
   deform::DeformStatus status = deform::DeformStatus::kNotConverged;
