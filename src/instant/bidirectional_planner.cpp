@@ -1,5 +1,7 @@
 #include "instant/bidirectional_planner.hpp"
 
+#include "rikc/actuator_map.hpp"
+
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -40,6 +42,7 @@ BidirectionalPlanner::BidirectionalPlanner(const rikc::PlanarChain& chain, const
 
 bool BidirectionalPlanner::half_velocity(double t, const JointVector& q, double sign, const JointVector& preferred,
                                          JointVector& u, double& rate) {
+  if (!rikc::in_actuator_domain(chain_, q)) return false;  // a trial point past q_c = 0: no W there
   rikc::forward_map(chain_, task_.space(), q, x_, &J_);
   rikc::weighting_matrix(chain_, options_.criterion, q, W_);
   task_.evaluate(t, xt_, &xdot_);
@@ -59,6 +62,7 @@ bool BidirectionalPlanner::correct(double t, JointVector& q) {
     rikc::task_difference(task_.space(), x_, xt_, e_);
     if (e_.lpNorm<Eigen::Infinity>() <= options_.newton_tolerance) return true;
     if (it == options_.max_newton_iterations) return e_.norm() <= 1e-10;
+    if (!rikc::in_actuator_domain(chain_, q)) return false;  // a Newton iterate past q_c = 0
     rikc::weighting_matrix(chain_, options_.criterion, q, W_);
     const auto info = pinv_.factor(J_, W_);
     if (!info.positive_definite_weight || info.rank < J_.rows()) return false;
@@ -187,6 +191,13 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
       h *= 0.5;
       continue;
     }
+    if (!rikc::in_actuator_domain(chain_, qa) || !rikc::in_actuator_domain(chain_, qb)) {
+      // on the task past q_c = 0 (the compliance synthesis allows it; the actuator map does not)
+      result.status = ConnectStatus::kLeftLimits;
+      result.message = "a half left the actuator map's domain (a compliance <= 0) at tau = " + format("%.6g", tau + h);
+      tau = tau_end + 1.0;  // stop, as at a limit
+      break;
+    }
     tau += h;
     y.head(n) = qa;
     y.tail(n) = qb;
@@ -217,6 +228,8 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
     if (half_velocity(t_B - tau, qb, -1.0, JointVector::Zero(n), ub, r)) qb += rest * ub;
     correct(result.t_meet, qa);
     correct(result.t_meet, qb);
+    if (!rikc::in_actuator_domain(chain_, qa)) qa = forward.back().q;  // (the last sample's, then: the halves miss)
+    if (!rikc::in_actuator_domain(chain_, qb)) qb = backward.back().q;
     forward.back() = sample(result.t_meet, qa, forward.back().cost_rate);
     backward.back() = sample(result.t_meet, qb, backward.back().cost_rate);
   }

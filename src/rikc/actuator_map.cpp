@@ -18,6 +18,14 @@ void check_positive_compliance(const PlanarChain& chain, const Eigen::Ref<const 
 
 }  // namespace
 
+bool in_actuator_domain(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q) {
+  if (!chain.has_vsa()) return true;
+  const int np = chain.kinematic_joints();
+  for (int i = 0; i < np; ++i)
+    if (!(q[np + i] > 0.0)) return false;
+  return true;
+}
+
 void gravity_torque(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicVector& g,
                     KinematicMatrix* dg_dq) {
   const int np = chain.kinematic_joints();

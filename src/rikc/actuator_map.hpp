@@ -13,6 +13,11 @@ namespace bb::rikc {
 void gravity_torque(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, KinematicVector& g,
                     KinematicMatrix* dg_dq = nullptr);
 
+/// True when q lies in the actuator map's domain: every joint compliance positive (a rigid arm:
+/// always). The integrators' trial points can step past q_c = 0; they test this instead of letting
+/// the map throw.
+[[nodiscard]] bool in_actuator_domain(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q);
+
 /// phi = h(q): rigid arm phi = rho o q; VSA arm phi_p = rho o (q_p + C_q g(q_p)) (2.24),
 /// phi_c = ln(q_c / c0) / xi (2.28). Throws bb::InvalidInput for a non-positive compliance.
 void actuator_map(const PlanarChain& chain, const Eigen::Ref<const Eigen::VectorXd>& q, JointVector& phi);

@@ -44,6 +44,21 @@ TEST(RikcMultistart, ItsBestCyclesOnTheCrankAreTheCertifiedOptimumOnBothElbows) 
   EXPECT_LT((r.best_path.back().q - r.best_path.front().q).norm(), 1e-6);  // closed
 }
 
+// With 1000 seeds the first lies 1/2000 of the psi range from a bound of its feasible path, next to
+// a compliance limit: the bi-directional planner's trial steps went past q_c = 0 there and the
+// actuator map threw out of the whole baseline (the session 14 bug). Now such a half stops as at a
+// limit and the seed counts as not closed. A budget of 1 s runs the first seeds only.
+TEST(RikcMultistart, ASeedNextToACompliancePathBoundDoesNotEndTheBaseline) {
+  const auto c = crank2();
+  MultistartOptions ms;
+  ms.seeds = 1000;
+  ms.time_budget = 1.0;
+  const auto r = rikc_multistart(*c.chain, *c.task, c.deform, ms);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_GE(r.seeds, 1);
+  EXPECT_LE(r.completed, r.seeds);
+}
+
 TEST(RikcMultistart, OtherEndsAndOtherTasksAreRefusedByName) {
   auto c = crank2();
   MultistartOptions ms;
