@@ -3,6 +3,7 @@
 #include "core/stopwatch.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 
@@ -17,6 +18,20 @@ void MultistartOptions::validate() const {
   if (seeds < 1) throw InvalidInput("multistart.seeds (or --seeds): expected at least 1, got " + std::to_string(seeds));
   if (!(optimum_tolerance > 0.0)) throw InvalidInput("multistart.optimum_tolerance: expected a positive number");
   if (!(time_budget > 0.0)) throw InvalidInput("multistart time_budget: expected a positive number of seconds");
+}
+
+void record_seed_optimum(MultistartResult& out, const std::string& route, double cost, const Samples& path, double tolerance) {
+  out.costs.push_back(cost);
+  auto it = std::find_if(out.distinct_optima.begin(), out.distinct_optima.end(), [&](const auto& o) {
+    return o.route == route && std::abs(o.cost - cost) <= tolerance * std::max(1.0, cost);
+  });
+  if (it == out.distinct_optima.end()) out.distinct_optima.push_back({route, cost, 1, path});
+  else ++it->seeds;
+  if (cost < out.best_cost) {
+    out.best_cost = cost;
+    out.best_path = path;
+    out.best_route = route;
+  }
 }
 
 MultistartResult multistart(const rikc::Problem& problem_in, const SolveOptions& options_in, const MultistartOptions& ms,
@@ -71,19 +86,8 @@ MultistartResult multistart(const rikc::Problem& problem_in, const SolveOptions&
     if (d.status == deform::DeformStatus::kTerminated) out.terminated = true;
     if (!d.converged) continue;
     ++out.deformed;
-    out.costs.push_back(d.cost);
     const auto route = problem.route_of(d.path);
-    const std::string text = route ? problem.route_text(*route) : "";
-    auto it = std::find_if(out.distinct_optima.begin(), out.distinct_optima.end(), [&](const auto& o) {
-      return o.route == text && std::abs(o.cost - d.cost) <= ms.optimum_tolerance * std::max(1.0, d.cost);
-    });
-    if (it == out.distinct_optima.end()) out.distinct_optima.push_back({text, d.cost, 1, d.path});
-    else ++it->seeds;
-    if (d.cost < out.best_cost) {
-      out.best_cost = d.cost;
-      out.best_path = d.path;
-      out.best_route = text;
-    }
+    record_seed_optimum(out, route ? problem.route_text(*route) : "", d.cost, d.path, ms.optimum_tolerance);
     if ((i + 1) % 50 == 0) {
       char line[160];
       std::snprintf(line, sizeof line, "%zu distinct optima, best cost %.6g", out.distinct_optima.size(), out.best_cost);

@@ -41,6 +41,10 @@ struct MultistartResult {
   [[nodiscard]] const char* stop_reason() const { return terminated ? "time budget" : "all seeds"; }
 };
 
+/// Records one converged seed: its cost, a new distinct optimum unless one of the same route lies
+/// within `tolerance` (relative) of its cost, and the best so far (both multi-starts).
+void record_seed_optimum(MultistartResult& out, const std::string& route, double cost, const Samples& path, double tolerance);
+
 /// roadmap: its nodes at t = 0 give the start manifolds, its routes the classes. control.stop (with
 /// ms.time_budget) ends it after the seeds done so far (their deformations stop with it);
 /// control.progress hears of every 50th seed.

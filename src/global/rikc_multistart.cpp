@@ -107,22 +107,12 @@ MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::Tas
     if (d.status == deform::DeformStatus::kTerminated) out.terminated = true;
     if (!(d.converged && d.stayed_in_class && std::isfinite(d.cost))) continue;
     ++out.deformed;
-    out.costs.push_back(d.cost);
     // the class in words: the seed's elbow pose (the dexterous W-sheet has no kinematic singularity
     // a path could change it at) and the whole turns of every joint
     std::string text = "elbow " + arms::to_string(paths[m].elbow) + ", turns";
     for (int j = 0; j < chain.kinematic_joints(); ++j)
       text += " " + std::to_string(static_cast<int>(std::lround((d.path.back().q[j] - d.path.front().q[j]) / kTwoPi)));
-    auto it = std::find_if(out.distinct_optima.begin(), out.distinct_optima.end(), [&](const auto& o) {
-      return o.route == text && std::abs(o.cost - d.cost) <= ms.optimum_tolerance * std::max(1.0, d.cost);
-    });
-    if (it == out.distinct_optima.end()) out.distinct_optima.push_back({text, d.cost, 1, d.path});
-    else ++it->seeds;
-    if (d.cost < out.best_cost) {
-      out.best_cost = d.cost;
-      out.best_path = d.path;
-      out.best_route = text;
-    }
+    record_seed_optimum(out, text, d.cost, d.path, ms.optimum_tolerance);
   }
   std::sort(out.distinct_optima.begin(), out.distinct_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
   out.seconds_total = since(t0);
