@@ -32,6 +32,13 @@ constexpr double kPi = std::numbers::pi;
 
 io::Config crank2() { return io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml"); }
 
+// the same crank with another aspect ratio gamma (a config value: nothing else changes)
+io::Config crank_with_aspect_ratio(double gamma) {
+  auto y = YAML::LoadFile(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
+  y["task"]["compliance"]["aspect_ratio"] = gamma;
+  return io::parse_config(y, "crank gamma " + std::to_string(gamma));
+}
+
 using testing::random_crank;
 
 // The DP seed (rikc_route_dp.hpp) of a cyclic route: on the task at every sample, inside the
@@ -229,9 +236,7 @@ TEST(RikcRouteSolve, TheGamma2CrankIsCertifiedAtTheThesisOptimumOnBothElbows) {
 // gamma is a config value: another aspect ratio of the same crank is solved and certified without
 // retuning, with equal optima on both elbows (the mirror symmetry)
 TEST(RikcRouteSolve, AnotherAspectRatioIsCertifiedWithEqualElbows) {
-  auto y = YAML::LoadFile(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
-  y["task"]["compliance"]["aspect_ratio"] = 1.5;
-  const auto c = io::parse_config(y, "crank gamma 1.5");
+  const auto c = crank_with_aspect_ratio(1.5);
   RikcSolveOptions o;
   o.deform = c.deform;
   const auto r = rikc_solve(*c.chain, *c.task, o);
@@ -250,9 +255,7 @@ TEST(RikcRouteSolve, AnotherAspectRatioIsCertifiedWithEqualElbows) {
 // (ipopt_deformation.hpp). 17.1027 measured on both elbows; 2e-3 as for gamma = 2 (the
 // discretisation at the default task error threshold).
 TEST(RikcRouteSolve, TheGamma3CrankIsCertifiedWithEqualElbows) {
-  auto y = YAML::LoadFile(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch4_crank_gamma2.yaml");
-  y["task"]["compliance"]["aspect_ratio"] = 3;
-  const auto c = io::parse_config(y, "crank gamma 3");
+  const auto c = crank_with_aspect_ratio(3);
   RikcSolveOptions o;
   o.deform = c.deform;
   const auto r = rikc_solve(*c.chain, *c.task, o);
