@@ -11,6 +11,7 @@
 #include "cli_common.hpp"
 #include "run_control.hpp"
 #include "commands.hpp"
+#include "global/rikc_dynamic_programming.hpp"
 #include "global/rikc_multistart.hpp"
 #include "rikc/actuator_map.hpp"
 #include "arms/arm_factory.hpp"
@@ -120,7 +121,17 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
 int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet) {
   const io::Config config = io::load_config(config_path);
   if (time_budget && !(*time_budget > 0.0)) throw InvalidInput("--time-budget: expected a positive number of seconds");
-  const auto r = global::dynamic_programming(io::make_problem(config), config.bb, config.dp, command_line_control(time_budget, quiet));
+  // a 3R-VSA compliance task (Ch. 4): the roadmap-free grid over both elbow poses, any ends;
+  // otherwise the Ch. 3 ladder graph on the self-motion manifolds, free ends
+  const auto control = command_line_control(time_budget, quiet);
+  const auto r = is_rikc_solve(config)
+                     ? global::rikc_dynamic_programming(*config.chain, *config.task, config.deform,
+                                                        config.deform.boundary == deform::PathBoundary::kFree ||
+                                                                config.deform.boundary == deform::PathBoundary::kPeriodic
+                                                            ? rikc::EndConditions{config.deform.boundary, {}, {}}
+                                                            : io::make_problem(config).ends(),
+                                                        config.dp, control)
+                     : global::dynamic_programming(io::make_problem(config), config.bb, config.dp, control);
   nlohmann::json summary = io::dp_summary(r, config.dp);
   add_provenance(summary, config, config_path);
   write_outputs(out_dir, summary, {{"grid_path.csv", csv(config, r.grid_path)}, {"best_path.csv", csv(config, r.path)}});

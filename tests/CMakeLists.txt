@@ -36,7 +36,7 @@ bbplan_test(test_arms arms/test_rikc_manifolds.cpp)
 target_link_libraries(test_arms PRIVATE bbplan::selfmotion)
 bbplan_test(test_roadmap roadmap/test_roadmap.cpp)
 target_link_libraries(test_roadmap PRIVATE bbplan::roadmap)
-bbplan_test(test_global global/test_solver.cpp global/test_termination.cpp global/test_rikc_route_solver.cpp global/test_rikc_multistart.cpp)
+bbplan_test(test_global global/test_solver.cpp global/test_termination.cpp global/test_rikc_route_solver.cpp global/test_rikc_multistart.cpp global/test_rikc_dynamic_programming.cpp)
 target_link_libraries(test_global PRIVATE bbplan::global bbplan::sweep)
 # wall-clock budgets: alone on the machine
 add_executable(test_budgets global/test_budgets.cpp)

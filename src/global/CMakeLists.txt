@@ -10,6 +10,7 @@ add_library(bbplan_global
   multistart.cpp
   rikc_multistart.cpp
   dynamic_programming.cpp
+  rikc_dynamic_programming.cpp
   rikc_route_dp.cpp
   rikc_route_solver.cpp
 )

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "core/error.hpp"
+#include "global/rikc_step_cost.hpp"
 
 namespace bb::global {
 namespace {
@@ -81,8 +82,7 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
   // infinite beyond max_psi_step
   std::vector<std::vector<double>> step(static_cast<size_t>(std::max(S - 1, 0)));
   std::vector<bool> windowed(static_cast<size_t>(std::max(S - 1, 0)), true);
-  JointVector qm(n), qd(n);
-  JointMatrix W;
+  RikcStepScratch scratch;
   // the costs of slice j to j + 1; within max_psi_step only unless `all`
   const auto fill = [&](int j, bool all) {
     const Slice& A = slices[static_cast<size_t>(j)];
@@ -100,18 +100,7 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
         const JointVector& qa = A.q[static_cast<size_t>(a)];
         const JointVector& qb = B.q[static_cast<size_t>(b)];
         if (!qa.allFinite() || !qb.allFinite()) continue;
-        for (int i = 0; i < n; ++i) {
-          if (i < np) {
-            const double d = std::remainder(qb[i] - qa[i], 2.0 * std::numbers::pi);
-            qm[i] = qa[i] + 0.5 * d;
-            qd[i] = d / dt;
-          } else {
-            qm[i] = std::sqrt(qa[i] * qb[i]);
-            qd[i] = qm[i] * std::log(qb[i] / qa[i]) / dt;
-          }
-        }
-        rikc::weighting_matrix(chain, criterion, qm, W);
-        c[static_cast<size_t>(a * nb + b)] = 0.5 * qd.dot(W * qd) * dt;
+        c[static_cast<size_t>(a * nb + b)] = rikc_step_cost(chain, criterion, qa, qb, dt, scratch);
       }
   };
   for (int j = 0; j + 1 < S; ++j) fill(j, false);

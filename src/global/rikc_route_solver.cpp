@@ -136,14 +136,8 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     const Vector2 p(x[0], x[1]);
     const double psi = (*q)[0] + (*q)[1] + (*q)[2];
     // its elbow pose: the one whose kinematic configuration at psi is q_p (up to whole turns)
-    int manifold = 0;
-    for (const auto elbow : {arms::Elbow::kUp, arms::Elbow::kDown}) {
-      Eigen::Vector3d qp;
-      manifolds.kinematic_configuration(p, elbow, psi, qp);
-      double d = 0.0;
-      for (int j = 0; j < 3; ++j) d = std::max(d, std::abs(wrap_angle(qp[j] - (*q)[j])));
-      if (d < 1e-6) manifold = manifolds.manifold_id(p, elbow, psi);
-    }
+    const auto elbow = manifolds.elbow_of(p, Eigen::Vector3d((*q)[0], (*q)[1], (*q)[2]));
+    const int manifold = elbow ? manifolds.manifold_id(p, *elbow, psi) : 0;
     const int path = manifold > 0 ? path_at(t, manifold, psi) : -1;
     if (path < 0)
       throw InvalidInput(std::string(end == 0 ? "start" : "end") + ": the fixed configuration at t = " + std::to_string(end) +

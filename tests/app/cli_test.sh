@@ -59,6 +59,9 @@ grep -q "^digraph rikc_roadmap" "$work/mf/roadmap.dot" && ok || bad "manifolds r
 # the multi-start baseline on the crank (periodic ends: seeds closed by the bi-directional planner)
 "$bbplan" multistart "$src/experiments/ch4_crank_gamma2.yaml" --seeds 4 --out "$work/m4" --quiet 2>/dev/null && ok || bad "multistart of the crank exited non-zero"
 [ "$(json_get "$work/m4/summary.json" "(d['seeds'], d['completed'], abs(d['best_cost'] - 7.9077) < 2e-3, d['best_route'].endswith('turns 0 0 0'))")" = "(4, 4, True, True)" ] && ok || bad "multistart of the crank: $(json_get "$work/m4/summary.json" "(d['seeds'], d['completed'], d['best_cost'], d['best_route'])")"
+# the DP baseline on the crank (periodic ends: the cheapest cycle on the grid, then deformed)
+"$bbplan" dp "$src/experiments/ch4_crank_gamma2.yaml" --out "$work/dp4" --quiet 2>/dev/null && ok || bad "dp of the crank exited non-zero"
+[ "$(json_get "$work/dp4/summary.json" "(d['deformed'], abs(d['best_cost'] - 7.9077) < 2e-3, d['grid_cost'] >= d['best_cost'], d['route'].endswith('turns 0 0 0'))")" = "(True, True, True, True)" ] && ok || bad "dp of the crank: $(json_get "$work/dp4/summary.json" "(d['deformed'], d['best_cost'], d['grid_cost'], d['route'])")"
 # a solve its time budget stops before any route converged: exit 3, a complete summary with the
 # infinite gap and best cost written as null, no best_path.csv
 rc=0; "$bbplan" solve "$src/experiments/ch4_crank_gamma10.yaml" --out "$work/s10" --time-budget 2 --quiet 2>/dev/null || rc=$?

@@ -238,6 +238,18 @@ bool RikcSelfMotionManifolds::configuration(const TaskVector& x, Elbow elbow, do
   return true;
 }
 
+std::optional<Elbow> RikcSelfMotionManifolds::elbow_of(const Vector2& p, const Eigen::Vector3d& q_p, double tol) const {
+  const double psi = q_p.sum();
+  for (const Elbow elbow : {Elbow::kUp, Elbow::kDown}) {
+    Eigen::Vector3d q;
+    kinematic_configuration(p, elbow, psi, q);
+    double d = 0.0;
+    for (int j = 0; j < 3; ++j) d = std::max(d, std::abs(wrap_angle(q[j] - q_p[j])));
+    if (d < tol) return elbow;
+  }
+  return std::nullopt;
+}
+
 bool RikcSelfMotionManifolds::within_limits(const JointVector& q) const {
   for (int i = 0; i < 6; ++i)
     if (!(q[i] >= chain_.lower_limit(i) && q[i] <= chain_.upper_limit(i))) return false;

@@ -12,6 +12,7 @@
 // bounds (where a compliance reaches its VSA limit), found by sampling and root finding.
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -85,6 +86,9 @@ class RikcSelfMotionManifolds {
   [[nodiscard]] std::array<RikcManifold, 4> manifolds(const Vector2& p, Elbow elbow) const;
   /// The identification number of psi (any real) on an elbow pose's kinematic manifold at p.
   [[nodiscard]] int manifold_id(const Vector2& p, Elbow elbow, double psi) const;
+  /// The elbow pose of a kinematic configuration at tip p: the one whose q_p(psi), psi = the sum of
+  /// q_p, is q_p up to whole turns (to tol rad per joint); none when neither is (q_p not at p).
+  [[nodiscard]] std::optional<Elbow> elbow_of(const Vector2& p, const Eigen::Vector3d& q_p, double tol = 1e-6) const;
   /// The manifold with an identification number at p.
   [[nodiscard]] RikcManifold manifold(const Vector2& p, int id) const;
 
