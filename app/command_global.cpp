@@ -104,7 +104,8 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
   // a 3R-VSA compliance task (Ch. 4): the seeds on its start's feasible self-motion paths, free or
   // periodic ends; otherwise the Ch. 3 baseline on the bifurcation model's roadmap
   const auto r = is_rikc_solve(config)
-                     ? global::rikc_multistart(*config.chain, *config.task, config.deform, ms, command_line_control(std::nullopt, quiet))
+                     ? global::rikc_multistart(*config.chain, *config.task, config.deform, ms, command_line_control(std::nullopt, quiet),
+                                               rikc_ends(config))
                      : global::multistart(io::make_problem(config), config.bb, ms, command_line_control(std::nullopt, quiet));
   nlohmann::json summary = io::multistart_summary(r);
   add_provenance(summary, config, config_path);
@@ -125,12 +126,7 @@ int run_dp(const std::string& config_path, const std::string& out_dir, std::opti
   // otherwise the Ch. 3 ladder graph on the self-motion manifolds, free ends
   const auto control = command_line_control(time_budget, quiet);
   const auto r = is_rikc_solve(config)
-                     ? global::rikc_dynamic_programming(*config.chain, *config.task, config.deform,
-                                                        config.deform.boundary == deform::PathBoundary::kFree ||
-                                                                config.deform.boundary == deform::PathBoundary::kPeriodic
-                                                            ? rikc::EndConditions{config.deform.boundary, {}, {}}
-                                                            : io::make_problem(config).ends(),
-                                                        config.dp, control)
+                     ? global::rikc_dynamic_programming(*config.chain, *config.task, config.deform, rikc_ends(config), config.dp, control)
                      : global::dynamic_programming(io::make_problem(config), config.bb, config.dp, control);
   nlohmann::json summary = io::dp_summary(r, config.dp);
   add_provenance(summary, config, config_path);

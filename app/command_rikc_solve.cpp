@@ -24,14 +24,19 @@ bool is_rikc_solve(const io::Config& config) {
   return config.chain->kinematic_joints() == 3 && config.chain->has_vsa() && config.task->space().compliance;
 }
 
+rikc::EndConditions rikc_ends(const io::Config& config) {
+  const auto b = config.deform.boundary;
+  if (b == deform::PathBoundary::kFree || b == deform::PathBoundary::kPeriodic) return {b, {}, {}};
+  return io::make_problem(config).ends();
+}
+
 int run_rikc_solve(const io::Config& config, const std::string& config_path, const std::string& out_dir,
                    std::optional<double> time_budget, std::optional<int> threads, bool quiet, bool every_class) {
   global::RikcSolveOptions o;
   o.cull = !every_class;
   o.dp_seed = config.bb.route_dp_seed;
   o.deform = config.deform;
-  if (o.deform.boundary != deform::PathBoundary::kFree && o.deform.boundary != deform::PathBoundary::kPeriodic)
-    o.ends = io::make_problem(config).ends();  // the fixed configurations, projected onto the task
+  o.ends = rikc_ends(config);
   o.boundary_edges.planner = config.planner;
   o.threads = threads ? *threads : config.bb.threads;
   const double budget = time_budget ? *time_budget : config.bb.time_budget;

@@ -4,6 +4,8 @@
 #include <optional>
 #include <string>
 
+#include "rikc/end_conditions.hpp"
+
 #include "io/config.hpp"
 
 namespace bb::app {
@@ -27,6 +29,9 @@ int run_multistart(const std::string& config_path, const std::string& out_dir, s
                    std::optional<double> time_budget, bool quiet);
 /// A 3R-VSA on a compliance task: `solve` runs the Ch. 4 route solve (command_rikc_solve.cpp).
 bool is_rikc_solve(const io::Config& config);
+/// The ends of a 3R-VSA compliance task's solve and baselines: the fixed configurations projected
+/// onto the task where deform.boundary holds an end (a missing one named), none for free or periodic.
+rikc::EndConditions rikc_ends(const io::Config& config);
 int run_rikc_solve(const io::Config& config, const std::string& config_path, const std::string& out_dir,
                    std::optional<double> time_budget, std::optional<int> threads, bool quiet, bool every_class);
 int run_dp(const std::string& config_path, const std::string& out_dir, std::optional<double> time_budget, bool quiet);

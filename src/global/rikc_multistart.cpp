@@ -5,11 +5,13 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
 
 #include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
 #include "core/error.hpp"
 #include "instant/bidirectional_planner.hpp"
+#include "global/joint_path.hpp"
 #include "instant/instantaneous_planner.hpp"
 
 namespace bb::global {
@@ -24,15 +26,20 @@ constexpr double kTwoPi = 2.0 * std::numbers::pi;
 }  // namespace
 
 MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::TaskManipulationPath& task,
-                                 const deform::DeformOptions& deform, const MultistartOptions& ms, const RunControl& control) {
+                                 const deform::DeformOptions& deform, const MultistartOptions& ms, const RunControl& control,
+                                 const rikc::EndConditions& ends) {
   ms.validate();
   deform.validate();
   const auto& space = task.space();
   if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
     throw InvalidInput("multistart: the 3R-VSA multi-start needs a particle_planar task with compliance, got a " + space.name() + " task");
-  const bool periodic = deform.boundary == deform::PathBoundary::kPeriodic;
-  if (!periodic && deform.boundary != deform::PathBoundary::kFree)
-    throw InvalidInput("deform.boundary: the 3R-VSA multi-start takes free or periodic ends, got " + std::string(rikc::to_string(deform.boundary)));
+  const auto boundary = deform.boundary;
+  const bool periodic = boundary == deform::PathBoundary::kPeriodic;
+  const bool fixed_start = boundary == deform::PathBoundary::kFixed || boundary == deform::PathBoundary::kFixedStart;
+  const bool fixed_end = boundary == deform::PathBoundary::kFixed || boundary == deform::PathBoundary::kFixedEnd;
+  const std::string boundary_name = rikc::to_string(boundary);
+  if (fixed_start && !ends.start) throw InvalidInput("start: required by deform.boundary " + boundary_name);
+  if (fixed_end && !ends.end) throw InvalidInput("end: required by deform.boundary " + boundary_name);
   TaskVector x0, x1;
   task.evaluate(0.0, x0);
   task.evaluate(1.0, x1);
@@ -43,8 +50,28 @@ MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::Tas
   const TerminationCondition stop = control.stop.within(ms.time_budget);
   MultistartResult out;
   const arms::RikcSelfMotionManifolds manifolds(chain);
-  manifolds.require_dexterous(Vector2(x0[0], x0[1]), 0.0);
-  const auto paths = manifolds.feasible_paths(x0, 4096);
+  // a fixed configuration: its elbow pose (the seeds' too), inside the limits
+  std::optional<arms::Elbow> fixed_elbow;
+  const auto check_fixed = [&](const JointVector& q, double t, const char* name) {
+    TaskVector x;
+    task.evaluate(t, x);
+    const auto elbow = manifolds.elbow_of(Vector2(x[0], x[1]), Eigen::Vector3d(q[0], q[1], q[2]));
+    if (!elbow || !manifolds.within_limits(q))
+      throw InvalidInput(std::string(name) + ": the fixed configuration at t = " + std::to_string(t) +
+                         " is no feasible configuration of the task (off the task's self-motion manifolds or outside the limits)");
+    if (fixed_elbow && *fixed_elbow != *elbow)
+      throw InvalidInput("end: the fixed configurations at t = 0 and 1 have different elbow poses (no path in the dexterous W-sheet joins them)");
+    fixed_elbow = elbow;
+  };
+  if (fixed_start) check_fixed(*ends.start, 0.0, "start");
+  if (fixed_end) check_fixed(*ends.end, 1.0, "end");
+  // the seeds' time: the task start, or the other end of a fixed one, or the middle of two
+  const double t_seed = fixed_start && fixed_end ? 0.5 : (fixed_start ? 1.0 : 0.0);
+  TaskVector xs;
+  task.evaluate(t_seed, xs);
+  manifolds.require_dexterous(Vector2(xs[0], xs[1]), t_seed);
+  auto paths = manifolds.feasible_paths(xs, 4096);
+  if (fixed_elbow) std::erase_if(paths, [&](const arms::RikcFeasiblePath& p) { return p.elbow != *fixed_elbow; });
   // the seeds, equally spaced in psi over every feasible path of the start (a path's psi interval
   // may wrap past pi: its upper bound is then below its lower one)
   std::vector<double> widths;
@@ -56,13 +83,23 @@ MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::Tas
     total += w;
   }
   out.seconds_roadmap = since(t0);
-  if (!(total > 0.0)) throw InvalidInput("multistart: the task start has no feasible self-motion path (every configuration leaves the limits)");
+  if (!(total > 0.0))
+    throw InvalidInput("multistart: the task has no feasible self-motion path" + std::string(fixed_elbow ? " of the fixed configuration's elbow pose" : "") +
+                       " at t = " + std::to_string(t_seed) + " (every configuration leaves the limits)");
   instant::InstantaneousOptions io;
   io.criterion = deform.criterion;
   instant::InstantaneousPlanner planner(chain, task, io);
   instant::BidirectionalOptions bo;
   bo.criterion = deform.criterion;
   instant::BidirectionalPlanner closer(chain, task, bo);
+  // the class in words: the seed's elbow pose (the dexterous W-sheet has no kinematic singularity a
+  // path could change it at) and the whole turns of every joint
+  const auto class_text = [&](arms::Elbow elbow, const std::vector<instant::PathSample>& path) {
+    std::string text = "elbow " + arms::to_string(elbow) + ", turns";
+    for (int j = 0; j < chain.kinematic_joints(); ++j)
+      text += " " + std::to_string(static_cast<int>(std::lround((path.back().q[j] - path.front().q[j]) / kTwoPi)));
+    return text;
+  };
   for (int i = 0; i < ms.seeds; ++i) {
     if (stop.should_stop()) {
       out.terminated = true;
@@ -76,12 +113,22 @@ MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::Tas
     size_t m = 0;
     while (m + 1 < paths.size() && s > widths[m]) s -= widths[m++];
     JointVector q0;
-    if (!manifolds.configuration(x0, paths[m].elbow, paths[m].lower.psi + s, q0)) continue;  // (on an alignment)
+    if (!manifolds.configuration(xs, paths[m].elbow, paths[m].lower.psi + s, q0)) continue;  // (on an alignment)
     const auto ti = std::chrono::steady_clock::now();
-    const auto r = planner.plan(q0, stop);
     std::vector<instant::PathSample> initial;
-    double initial_cost = r.cost;
-    if (periodic) {
+    double initial_cost = 0.0;
+    if (fixed_start || fixed_end) {
+      // joined to the fixed configuration(s), the seed at the turn nearest to it
+      const JointVector& ref = fixed_start ? *ends.start : *ends.end;
+      const JointVector seed = lift_near(q0, ref, chain.kinematic_joints());
+      const auto c = fixed_start && fixed_end ? closer.connect_via(0.0, *ends.start, 0.5, seed, 1.0, *ends.end)
+                     : fixed_start            ? closer.connect(0.0, *ends.start, 1.0, seed, stop)
+                                              : closer.connect(0.0, seed, 1.0, *ends.end, stop);
+      out.seconds_instantaneous += since(ti);
+      if (!c.met) continue;
+      initial = c.samples;
+      initial_cost = c.cost;
+    } else if (const auto r = planner.plan(q0, stop); periodic) {
       // closed at the same configuration turned by the instantaneous path's whole turns (0 where it
       // did not reach the end)
       JointVector q1 = q0;
@@ -97,6 +144,7 @@ MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::Tas
       out.seconds_instantaneous += since(ti);
       if (!r.completed()) continue;
       initial = r.samples;
+      initial_cost = r.cost;
     }
     ++out.completed;
     out.initial_cost_min = std::min(out.initial_cost_min, initial_cost);
@@ -107,12 +155,7 @@ MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::Tas
     if (d.status == deform::DeformStatus::kTerminated) out.terminated = true;
     if (!(d.converged && d.stayed_in_class && std::isfinite(d.cost))) continue;
     ++out.deformed;
-    // the class in words: the seed's elbow pose (the dexterous W-sheet has no kinematic singularity
-    // a path could change it at) and the whole turns of every joint
-    std::string text = "elbow " + arms::to_string(paths[m].elbow) + ", turns";
-    for (int j = 0; j < chain.kinematic_joints(); ++j)
-      text += " " + std::to_string(static_cast<int>(std::lround((d.path.back().q[j] - d.path.front().q[j]) / kTwoPi)));
-    record_seed_optimum(out, text, d.cost, d.path, ms.optimum_tolerance);
+    record_seed_optimum(out, class_text(paths[m].elbow, d.path), d.cost, d.path, ms.optimum_tolerance);
   }
   std::sort(out.distinct_optima.begin(), out.distinct_optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
   out.seconds_total = since(t0);

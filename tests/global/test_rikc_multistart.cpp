@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
 #include "global/rikc_multistart.hpp"
 #include "io/config.hpp"
 
@@ -59,17 +60,76 @@ TEST(RikcMultistart, ASeedNextToACompliancePathBoundDoesNotEndTheBaseline) {
   EXPECT_LE(r.completed, r.seeds);
 }
 
+// Fixed ends (the thesis's start at both ends): the seeds at t = 1/2 joined to it by the
+// bi-directional planner through a via point. The route solve with these ends certifies 7.93943
+// (docs/reproduction.md): the best seed reaches it (2e-3, the nodes' tolerance as above) and none
+// lies below it; every optimum starts and ends at the fixed configuration.
+TEST(RikcMultistart, FixedEndsJoinTheSeedsToTheFixedConfigurationAndReachTheFixedOptimum) {
+  auto c = crank2();
+  c.deform.boundary = deform::PathBoundary::kFixedStart;  // (the config's start, projected onto the task)
+  const JointVector q = *io::make_problem(c).ends().start;
+  c.deform.boundary = deform::PathBoundary::kFixed;
+  MultistartOptions ms;
+  ms.seeds = 6;
+  const auto r = rikc_multistart(*c.chain, *c.task, c.deform, ms, {}, {c.deform.boundary, q, q});
+  // a seed on a feasible path at t = 1/2 that no path from the fixed start reaches is not joined
+  // (3 of the 6 measured)
+  EXPECT_GE(r.completed, 2);
+  EXPECT_GE(r.deformed, 2);
+  EXPECT_NEAR(r.best_cost, 7.9394, 2e-3);
+  const arms::RikcSelfMotionManifolds m(*c.chain);
+  TaskVector x0;
+  c.task->evaluate(0.0, x0);
+  const auto pose = m.elbow_of(Vector2(x0[0], x0[1]), Eigen::Vector3d(q[0], q[1], q[2]));
+  ASSERT_TRUE(pose.has_value());
+  for (const auto& o : r.distinct_optima) {
+    EXPECT_GE(o.cost, 7.9394 - 2e-3) << o.route;
+    EXPECT_EQ(o.route.rfind("elbow " + arms::to_string(*pose), 0), 0u) << o.route;  // the fixed configuration's pose
+  }
+  ASSERT_FALSE(r.best_path.empty());
+  EXPECT_LT((r.best_path.front().q - q).norm(), 1e-9);
+  EXPECT_LT((r.best_path.back().q - q).norm(), 1e-9);
+  // one fixed end: the seeds at the other end, its cost no more than with both ends fixed
+  c.deform.boundary = deform::PathBoundary::kFixedStart;
+  const auto from = rikc_multistart(*c.chain, *c.task, c.deform, ms, {}, {c.deform.boundary, q, {}});
+  EXPECT_GE(from.deformed, 2);
+  EXPECT_LE(from.best_cost, r.best_cost + 2e-3);
+  ASSERT_FALSE(from.best_path.empty());
+  EXPECT_LT((from.best_path.front().q - q).norm(), 1e-9);
+}
+
 TEST(RikcMultistart, OtherEndsAndOtherTasksAreRefusedByName) {
   auto c = crank2();
   MultistartOptions ms;
   ms.seeds = 2;
+  const auto expect_refusal = [&](const rikc::EndConditions& ends, const std::string& key) {
+    try {
+      (void)rikc_multistart(*c.chain, *c.task, c.deform, ms, {}, ends);
+      ADD_FAILURE() << "accepted (expected an error naming " << key << ")";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    }
+  };
+  c.deform.boundary = deform::PathBoundary::kFixedStart;
+  const JointVector q = *io::make_problem(c).ends().start;
   c.deform.boundary = deform::PathBoundary::kFixed;
-  try {
-    (void)rikc_multistart(*c.chain, *c.task, c.deform, ms);
-    ADD_FAILURE() << "fixed ends accepted";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("deform.boundary"), std::string::npos) << e.what();
-  }
+  expect_refusal({c.deform.boundary, {}, q}, "start: required");
+  expect_refusal({c.deform.boundary, q, {}}, "end: required");
+  JointVector bad = q;
+  bad[4] = 0.0005;  // a compliance below its limit 0.001
+  expect_refusal({c.deform.boundary, q, bad}, "end: the fixed configuration at t = 1");
+  // the other elbow pose at t = 1: the same psi on the elbow-down kinematic configuration
+  const arms::RikcSelfMotionManifolds m(*c.chain);
+  TaskVector x1;
+  c.task->evaluate(1.0, x1);
+  const auto pose = m.elbow_of(Vector2(x1[0], x1[1]), Eigen::Vector3d(q[0], q[1], q[2]));
+  ASSERT_TRUE(pose.has_value());
+  JointVector other(6);
+  const auto flip = *pose == arms::Elbow::kUp ? arms::Elbow::kDown : arms::Elbow::kUp;
+  bool found = false;  // a feasible configuration of the other pose at t = 1
+  for (int k = 0; k < 720 && !found; ++k) found = m.configuration(x1, flip, -3.14159 + k * 6.2831 / 720, other) && m.within_limits(other);
+  ASSERT_TRUE(found);
+  expect_refusal({c.deform.boundary, q, other}, "different elbow poses");
   c.deform.boundary = deform::PathBoundary::kPeriodic;
   ms.seeds = 0;
   EXPECT_THROW((void)rikc_multistart(*c.chain, *c.task, c.deform, ms), InvalidInput);
