@@ -35,6 +35,7 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
   global::RikcSolveOptions o;
   o.cull = !every_class;
   o.dp_seed = config.bb.route_dp_seed;
+  o.bound_window = config.bb.route_bound_window;
   o.deform = config.deform;
   o.ends = rikc_ends(config);
   o.boundary_edges.planner = config.planner;
@@ -52,6 +53,7 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
                       {"elbow", arms::to_string(x.elbow)},
                       {"cyclic", x.cyclic},
                       {"lower_bound", x.lower_bound},
+                      {"subtask_bound", x.subtask_bound},
                       {"deformed", x.deformed},
                       {"seed_cost", finite_or_null(x.seed_cost)},
                       {"dp_cost", finite_or_null(x.dp_cost)},
@@ -99,6 +101,8 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
       {"routes_total", r.routes.size()},
       {"subtask_classes", r.subtask_classes},
       {"subtask_failures", r.subtask_failures},
+      {"window_bounds", r.window_bounds},
+      {"window_failures", r.window_failures},
       {"promising", r.promising},
       {"routes_deformed", deformed},
       {"lower_bound_not_deformed", std::isfinite(r.lower_bound_not_deformed) ? nlohmann::json(r.lower_bound_not_deformed) : nlohmann::json(nullptr)},
@@ -108,7 +112,8 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
       {"left_class", r.left_class},
       {"local_optima", optima},
       {"routes", routes},
-      {"seconds", {{"total", r.seconds}, {"roadmap", r.roadmap_seconds}, {"subtasks", r.subtask_seconds}, {"deformations", r.deform_seconds}}}};
+      {"seconds", {{"total", r.seconds}, {"roadmap", r.roadmap_seconds}, {"subtasks", r.subtask_seconds}, {"windows", r.window_seconds},
+                   {"deformations", r.deform_seconds}}}};
   add_provenance(summary, config, config_path);
   std::vector<std::pair<std::string, std::string>> files;
   if (found) files.push_back({"best_path.csv", csv(r.routes[static_cast<size_t>(r.best)].path)});

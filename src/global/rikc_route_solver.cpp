@@ -48,6 +48,9 @@ void RikcSolveOptions::validate() const {
   if (!(same_optimum > 0.0 && same_optimum < 1.0))
     throw InvalidInput("same_optimum: expected a relative tolerance in (0, 1), got " + std::to_string(same_optimum));
   if (threads < 0) throw InvalidInput("threads: expected 0 (every core) or more threads, got " + std::to_string(threads));
+  if (bound_window < 1 || bound_window > 100) throw InvalidInput("bb.route_bound_window: expected 1 to 100 sub-tasks, got " + std::to_string(bound_window));
+  if (!(window_bound_margin >= 0.0 && window_bound_margin < 0.1))
+    throw InvalidInput("window_bound_margin: expected a relative margin in [0, 0.1), got " + std::to_string(window_bound_margin));
   dp.validate();
 }
 
@@ -182,6 +185,53 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     if (failure) std::rethrow_exception(failure);
   };
 
+  // The free-end optimum of a route's piece (3.2) over [times.front(), times.back()], deformed from
+  // the route's own joint path (the followed midlines) with a node at each of `times` that is
+  // feasible on the route: the bound of the route's classes there. The piece shrinks to the seed's
+  // first and last feasible points inside it; shorter than min_length: none.
+  struct PieceOptimum {
+    bool converged = false;
+    double cost = 0.0;
+    std::string message;
+  };
+  const auto piece_optimum = [&](const Samples& seed, const std::vector<double>& times, double min_length) {
+    PieceOptimum out_piece;
+    double a = times.front(), b = times.back();
+    const auto exact = [&](double t) {
+      return std::any_of(seed.begin(), seed.end(), [&](const auto& s) { return std::abs(s.t - t) < 1e-12; });
+    };
+    if (!exact(a)) {  // else the piece starts at the seed's first point after a (the seed's points are feasible)
+      const auto it = std::find_if(seed.begin(), seed.end(), [&](const auto& s) { return s.t > a; });
+      if (it != seed.end()) a = it->t;
+    }
+    if (!exact(b)) {
+      const auto it = std::find_if(seed.rbegin(), seed.rend(), [&](const auto& s) { return s.t < b; });
+      if (it != seed.rend()) b = it->t;
+    }
+    if (!(b - a > min_length)) {
+      out_piece.message = "the route's seed too sparse on the piece";
+      return out_piece;
+    }
+    Samples piece;
+    for (const auto& s : seed)
+      if (s.t >= a - 1e-12 && s.t <= b + 1e-12) piece.push_back(s);
+    deform::DeformOptions d = options.deform;
+    d.boundary = deform::PathBoundary::kFree;
+    d.required_times.clear();
+    d.node_times = {0.0};  // the nodes the seed holds configurations at (in the piece's time)
+    for (const double t : times)
+      if (t > a + 1e-9 && t < b - 1e-9) d.node_times.push_back((t - a) / (b - a));
+    d.node_times.push_back(1.0);
+    const deform::DeformOutcome r = deform::deform_path(chain, task.window(a, b), to_window(piece, a, b), d, control.stop);
+    out_piece.converged = r.converged && r.stayed_in_class;
+    out_piece.cost = r.cost / (b - a);  // (3.2) over [a, b]
+    if (!out_piece.converged) out_piece.message = std::string(deform::to_string(r.status)) + " " + r.message;
+    return out_piece;
+  };
+
+  // the nodes of a complete deformation: in every gap between events (Step 5, and the window bounds)
+  const std::vector<double> deform_node_times = rikc_node_times(out.event_times, options.deform.nodes, options.min_event_gap);
+
   // Steps 2-3: the sub-task classes and their optima on windows (sub-tasks shorter than
   // min_event_gap have none: their cost counts 0)
   std::vector<double> ends{0.0};
@@ -234,47 +284,16 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     parallel(classes.size(), [&](size_t c) {
       auto& sc = classes[c];
       const double len = ends[sc.window + 1] - ends[sc.window], margin = std::min(options.window_margin, 0.1 * len);
-      double a = ends[sc.window] + margin, b = ends[sc.window + 1] - margin;
+      const double a = ends[sc.window] + margin, b = ends[sc.window + 1] - margin;
       const int nodes = std::max(options.subtask_nodes, static_cast<int>(std::lround((b - a) * (options.deform.nodes - 1))) + 1);
       std::vector<double> times;
       for (int j = 0; j < nodes; ++j) times.push_back(a + (b - a) * j / (nodes - 1));
-      // the seed with the route's configurations at the window's nodes, where they are feasible
-      const auto seed = arms::rikc_route_seed(manifolds, task, roadmap, routes[sc.route], false, times);
-      const auto exact = [&](double t) {
-        return std::any_of(seed.begin(), seed.end(), [&](const auto& s) { return std::abs(s.t - t) < 1e-12; });
-      };
-      if (!exact(a)) {  // else the window starts at the seed's first point after a (the seed's points are feasible)
-        const auto it = std::find_if(seed.begin(), seed.end(), [&](const auto& s) { return s.t > a; });
-        if (it != seed.end()) a = it->t;
-      }
-      if (!exact(b)) {
-        const auto it = std::find_if(seed.rbegin(), seed.rend(), [&](const auto& s) { return s.t < b; });
-        if (it != seed.rend()) b = it->t;
-      }
-      Samples window;
-      for (const auto& s : seed)
-        if (s.t >= a - 1e-12 && s.t <= b + 1e-12) window.push_back(s);
-      if (!(b - a > 0.5 * len)) {  // (the seed's points too sparse here: no window, bound 0)
-        sc.converged = false;
-        sc.optimum = 0.0;
-        const std::lock_guard lock(mutex);
-        report("steps 2-3", "sub-task at t = " + std::to_string(ends[sc.window]) + ": no window (bound 0)", static_cast<double>(++done),
-               static_cast<double>(classes.size()));
-        return;
-      }
-      deform::DeformOptions d = options.deform;
-      d.boundary = deform::PathBoundary::kFree;
-      d.required_times.clear();
-      d.node_times = {0.0};  // the nodes the seed holds configurations at (in the window's time)
-      for (const double t : times)
-        if (t > a + 1e-9 && t < b - 1e-9) d.node_times.push_back((t - a) / (b - a));
-      d.node_times.push_back(1.0);
-      const deform::DeformOutcome r = deform::deform_path(chain, task.window(a, b), to_window(window, a, b), d, control.stop);
-      sc.converged = r.converged && r.stayed_in_class;
-      sc.optimum = sc.converged ? r.cost / (b - a) : 0.0;  // (3.2) over [a, b]; a failure bounds nothing: 0
+      const PieceOptimum r = piece_optimum(arms::rikc_route_seed(manifolds, task, roadmap, routes[sc.route], false, times), times, 0.5 * len);
+      sc.converged = r.converged;
+      sc.optimum = r.converged ? r.cost : 0.0;  // a failure bounds nothing: 0
       const std::lock_guard lock(mutex);
       report("steps 2-3", "sub-task [" + std::to_string(a) + ", " + std::to_string(b) + "] manifold " + std::to_string(sc.manifold) +
-                              ": " + std::to_string(sc.optimum) + (sc.converged ? "" : " (not converged: bound 0: " + std::string(deform::to_string(r.status)) + " " + r.message + ")"),
+                              ": " + std::to_string(sc.optimum) + (sc.converged ? "" : " (not converged: bound 0: " + r.message + ")"),
              static_cast<double>(++done), static_cast<double>(classes.size()));
     });
     for (const auto& c : classes) out.subtask_failures += c.converged ? 0 : 1;
@@ -283,6 +302,113 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   std::vector<double> bound(n, 0.0);
   for (size_t r = 0; r < n; ++r)
     for (const int c : route_classes[r]) bound[r] += classes[static_cast<size_t>(c)].optimum;
+  const std::vector<double> subtask_bound = bound;
+
+  // The window bounds: the free-end optimum over `bound_window` consecutive sub-tasks of a route,
+  // continuous at the events inside, bounds the route there; any partition of its sub-tasks into
+  // such windows (the thesis's sub-task optimum where a piece is one sub-task) sums to a lower bound
+  // of the route (the cost (3.2) is an integral of a non-negative rate). A route's bound is the
+  // largest over the partitions of offsets 0 .. bound_window - 1, and never below the sub-task
+  // bound; a window without a converged optimum in class counts as its sub-tasks' sum. Computed
+  // for every route before Step 5, so that they do not depend on the thread count.
+  if (options.bound_window >= 2 && n > 0) {
+    const auto t_win = std::chrono::steady_clock::now();
+    const size_t width = static_cast<size_t>(options.bound_window);
+    struct Window {
+      size_t route = 0;  // the first route with these classes: its joint path is the seed
+      size_t k0 = 0, len = 0;
+      PieceOptimum optimum;
+    };
+    std::vector<Window> windows;
+    std::map<std::vector<int>, size_t> window_of;  // (k0, then the classes) -> window
+    // each route's partitions: per offset, its pieces as (k0, len)
+    const auto pieces_of = [&](size_t r, size_t offset) {
+      std::vector<std::pair<size_t, size_t>> out_pieces;
+      const size_t K = route_classes[r].size();
+      size_t k = 0;
+      if (offset > 0) out_pieces.push_back({0, std::min(offset, K)}), k = std::min(offset, K);
+      for (; k < K; k += width) out_pieces.push_back({k, std::min(width, K - k)});
+      return out_pieces;
+    };
+    const auto key_of = [&](size_t r, size_t k0, size_t len) {
+      std::vector<int> key{static_cast<int>(k0)};
+      for (size_t k = k0; k < k0 + len; ++k) key.push_back(route_classes[r][k]);
+      return key;
+    };
+    for (size_t r = 0; r < n; ++r)
+      for (size_t o = 0; o < width; ++o)
+        for (const auto& [k0, len] : pieces_of(r, o)) {
+          if (len < 2) continue;
+          if (window_of.emplace(key_of(r, k0, len), windows.size()).second) windows.push_back({r, k0, len, {}});
+        }
+    // the windows' times: their ends, a margin inside the events, and the complete deformation's nodes
+    const auto window_ends = [&](const Window& w) {
+      const auto& first = classes[static_cast<size_t>(route_classes[w.route][w.k0])];
+      const auto& last = classes[static_cast<size_t>(route_classes[w.route][w.k0 + w.len - 1])];
+      const double from = ends[first.window], to = ends[last.window + 1];
+      return std::array<double, 4>{from, from + std::min(options.window_margin, 0.1 * (ends[first.window + 1] - from)),
+                                   to - std::min(options.window_margin, 0.1 * (to - ends[last.window])), to};
+    };
+    // one DP seed per route a window is seeded from (dp_seed), holding a sample at every window end
+    std::vector<RikcRouteDpSeed> dp_seeds(n);
+    if (options.dp_seed) {
+      std::vector<std::vector<double>> at(n);
+      for (const auto& w : windows) {
+        const auto e = window_ends(w);
+        if (at[w.route].empty()) at[w.route] = deform_node_times;
+        at[w.route].push_back(e[1]);
+        at[w.route].push_back(e[2]);
+      }
+      std::vector<size_t> seeded;
+      for (size_t r = 0; r < n; ++r)
+        if (!at[r].empty()) seeded.push_back(r);
+      parallel(seeded.size(), [&](size_t i) {
+        const size_t r = seeded[i];
+        std::sort(at[r].begin(), at[r].end());
+        dp_seeds[r] = rikc_route_dp_seed(manifolds, task, roadmap, routes[r], options.deform.criterion, false, out.event_times, at[r], options.dp);
+      });
+    }
+    report("windows", std::to_string(windows.size()) + " window bounds of " + std::to_string(width) + " sub-tasks", 0,
+           static_cast<double>(windows.size()));
+    std::atomic<size_t> done{0};
+    parallel(windows.size(), [&](size_t i) {
+      Window& w = windows[i];
+      const auto [from, a, b, to] = window_ends(w);
+      // the complete deformation's nodes inside the window (none at an event), and its ends
+      std::vector<double> times{a};
+      for (const double t : deform_node_times)
+        if (t > a + 1e-9 && t < b - 1e-9) times.push_back(t);
+      times.push_back(b);
+      // the smaller of the deformations from the followed midlines and from the route's DP seed (a
+      // window optimum stands for its classes' minimum: the lower, the safer)
+      const auto& route = routes[w.route];
+      w.optimum = piece_optimum(arms::rikc_route_seed(manifolds, task, roadmap, route, false, times), times, 0.5 * (to - from));
+      if (const auto& dp = dp_seeds[w.route]; dp.found) {
+        const PieceOptimum other = piece_optimum(dp.path, times, 0.5 * (to - from));
+        if (other.converged && (!w.optimum.converged || other.cost < w.optimum.cost)) w.optimum = other;
+      }
+      const std::lock_guard lock(mutex);
+      report("windows", "window [" + std::to_string(a) + ", " + std::to_string(b) + "] of route " + routes[w.route].text + ": " +
+                            (w.optimum.converged ? std::to_string(w.optimum.cost) : "not converged (its sub-tasks' sum): " + w.optimum.message),
+             static_cast<double>(++done), static_cast<double>(windows.size()));
+    });
+    for (const auto& w : windows) out.window_failures += w.optimum.converged ? 0 : 1;
+    out.window_bounds = static_cast<int>(windows.size());
+    for (size_t r = 0; r < n; ++r)
+      for (size_t o = 0; o < width; ++o) {
+        double sum = 0.0;
+        for (const auto& [k0, len] : pieces_of(r, o)) {
+          double singles = 0.0;
+          for (size_t k = k0; k < k0 + len; ++k) singles += classes[static_cast<size_t>(route_classes[r][k])].optimum;
+          const PieceOptimum* piece = len >= 2 ? &windows[window_of.at(key_of(r, k0, len))].optimum : nullptr;
+          // (a window's optimum less its relative discretisation error: window and complete path
+          // refine their nodes apart)
+          sum += piece && piece->converged ? std::max(singles, piece->cost * (1.0 - options.window_bound_margin)) : singles;
+        }
+        bound[r] = std::max(bound[r], sum);
+      }
+    out.window_seconds = since(t_win);
+  }
   std::vector<size_t> order(n);
   for (size_t r = 0; r < n; ++r) order[r] = r;
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return bound[a] < bound[b]; });
@@ -290,7 +416,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   // Steps 4-5: in increasing bound, each route deformed unless its bound is no better than the
   // best cost so far (the best can only fall, so such a route stays culled at the end)
   deform::DeformOptions deform = options.deform;
-  deform.node_times = rikc_node_times(out.event_times, options.deform.nodes, options.min_event_gap);
+  deform.node_times = deform_node_times;
   deform.required_times.clear();
   out.routes.resize(n);
   // a seed of a route with fixed ends starts (ends) at the fixed configuration: the route's feasible
@@ -299,6 +425,28 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     if (seed.empty()) return;
     if (fixed[0]) seed.front().q = *fixed[0];
     if (fixed[1]) seed.back().q = *fixed[1];
+  };
+  // "" when the path lies on the route's feasible path at every sub-task's middle (at the dense
+  // mesh's sample nearest to it), else where it does not
+  const auto class_slip = [&](size_t route_index, const Samples& path) -> std::string {
+    if (path.empty()) return "";
+    for (const int c : route_classes[route_index]) {
+      const auto& sc = classes[static_cast<size_t>(c)];
+      if (sc.path < 0) continue;
+      const double tm = 0.5 * (ends[sc.window] + ends[sc.window + 1]);
+      const auto it = std::min_element(path.begin(), path.end(), [&](const auto& u, const auto& v) { return std::abs(u.t - tm) < std::abs(v.t - tm); });
+      TaskVector x;
+      task.evaluate(it->t, x);
+      const Vector2 p(x[0], x[1]);
+      const Eigen::Vector3d qp(it->q[0], it->q[1], it->q[2]);
+      const auto elbow = manifolds.elbow_of(p, qp, 1e-5);
+      const int manifold = elbow ? manifolds.manifold_id(p, *elbow, qp.sum()) : 0;
+      const int at = manifold > 0 ? path_at(it->t, manifold, qp.sum()) : -1;
+      if (manifold != sc.manifold || at != sc.path)
+        return "left its class: at t = " + std::to_string(it->t) + " on manifold " + std::to_string(manifold) + " feasible path " +
+               std::to_string(at) + ", the route's is manifold " + std::to_string(sc.manifold) + " path " + std::to_string(sc.path);
+    }
+    return "";
   };
   std::atomic<size_t> finished{0};
   double best_so_far = std::numeric_limits<double>::infinity();
@@ -310,6 +458,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     r.elbow = route.elbow;
     r.cyclic = route.cyclic;
     r.lower_bound = bound[order[i]];
+    r.subtask_bound = subtask_bound[order[i]];
     {
       const std::lock_guard lock(mutex);
       if (options.cull && r.lower_bound >= best_so_far) return;
@@ -318,6 +467,17 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     // the DP seed first; where its deformation does not converge in class, the midline seed too,
     // then the DP seed at twice the nodes (sharing the route's time budget); the best kept
     const TerminationCondition route_stop = control.stop.within(options.route_time_budget);
+    // the class check on the sub-tasks: at each sub-task's middle the deformed path lies on the
+    // route's feasible path there (Sec. 4.5.2: a route is its sequence of feasible paths); a path
+    // that slipped to another between its nodes (past a pinch, where no node lies on a bound and
+    // no singular configuration is met) is not a local optimum of the route's class
+    const auto checked = [&](deform::DeformOutcome x) {
+      if (x.status == deform::DeformStatus::kConverged && x.stayed_in_class) {
+        std::string slip = class_slip(order[i], x.path);
+        if (!slip.empty()) x.stayed_in_class = false, x.message = std::move(slip);
+      }
+      return x;
+    };
     const auto in_class = [](const deform::DeformOutcome& x) {
       return x.status == deform::DeformStatus::kConverged && std::isfinite(x.cost) && x.stayed_in_class;
     };
@@ -331,14 +491,14 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (dp.found) {
         r.dp_cost = dp.cost;
         hold_fixed_ends(dp.path);
-        d = deform::deform_path(chain, task, dp.path, deform, route_stop);
+        d = checked(deform::deform_path(chain, task, dp.path, deform, route_stop));
         have_dp = true;
       }
     }
     if (!have_dp || (!in_class(d) && !route_stop.should_stop())) {
       auto seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times);
       hold_fixed_ends(seed);
-      deform::DeformOutcome m = deform::deform_path(chain, task, seed, deform, route_stop);
+      deform::DeformOutcome m = checked(deform::deform_path(chain, task, seed, deform, route_stop));
       if (!have_dp || in_class(m) || (!in_class(d) && m.cost < d.cost)) {
         d = std::move(m);
         r.seed = "midline";
@@ -352,7 +512,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times, fine.node_times, options.dp);
       if (dp.found) {
         hold_fixed_ends(dp.path);
-        deform::DeformOutcome m = deform::deform_path(chain, task, dp.path, fine, route_stop);
+        deform::DeformOutcome m = checked(deform::deform_path(chain, task, dp.path, fine, route_stop));
         if (in_class(m) || (!in_class(d) && std::isfinite(m.cost) && !(m.cost >= d.cost))) {
           d = std::move(m);
           r.seed = "dp_fine";
@@ -399,6 +559,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       culled.elbow = r.elbow;
       culled.cyclic = r.cyclic;
       culled.lower_bound = r.lower_bound;
+      culled.subtask_bound = r.subtask_bound;
       r = std::move(culled);
       continue;
     }

@@ -42,6 +42,15 @@ struct RikcSolveOptions {
   double same_optimum = 1e-6;        ///< local optima this close in cost (relative) and winding are one
   int threads = 0;                   ///< deformations in parallel (0: every core); results do not depend on it
   int subtask_nodes = 7;             ///< at least this many nodes per sub-task window
+  /// sub-tasks per window of the window bounds (rikc_route_solver.cpp; config bb.route_bound_window).
+  /// 1, the default: the sub-task bounds alone, as the thesis. Experimental: on the gamma = 8 crank
+  /// windows of 3 certify 33.4144 where a solve without them deforms a cycle of 32.634 (a window
+  /// optimum, from either seed, above that cycle's cost over the window: a local optimum standing
+  /// for a minimum it is not, or a class the routes do not separate)
+  int bound_window = 1;
+  /// taken off every window optimum (relative): the window and the complete deformation refine
+  /// their nodes apart, so their costs of one path differ by the discretisation error
+  double window_bound_margin = 1e-4;
   double window_margin = 1e-4;       ///< a window stops this short of its events (at most a tenth of its sub-task)
   double route_time_budget = 300.0;  ///< seconds of one complete deformation (then: not converged)
   bool cull = true;                  ///< false: every route deformed, whatever its bound
@@ -57,7 +66,8 @@ struct RikcRouteOutcome {
   std::string route;
   arms::Elbow elbow = arms::Elbow::kUp;
   bool cyclic = false;
-  double lower_bound = 0.0;           ///< the sum of its sub-task classes' optima (Steps 2-3)
+  double lower_bound = 0.0;           ///< the larger of its sub-task bound and its window bound
+  double subtask_bound = 0.0;         ///< the sum of its sub-task classes' optima (Steps 2-3, the thesis's)
   bool deformed = false;              ///< false: culled (lower_bound >= the best cost) or terminated first
   double seed_cost = 0.0;             ///< of the spline through the seed's nodes
   double dp_cost = 0.0;               ///< the DP seed's own cost (rikc_route_dp.hpp; 0 without it)
@@ -92,6 +102,8 @@ struct RikcSolveResult {
   int unpinned_event_gaps = 0;       ///< consecutive events closer than min_event_gap (no node between)
   int subtask_classes = 0;           ///< distinct (window, feasible path) pairs of the routes
   int subtask_failures = 0;          ///< their deformations that did not converge in class (bound 0 there)
+  int window_bounds = 0;             ///< distinct windows of bound_window sub-tasks deformed for the window bounds
+  int window_failures = 0;           ///< of them, not converged in class (their sub-tasks' sum stands)
   std::vector<RikcRouteOutcome> routes;  ///< increasing lower bound
   long promising = 0;                ///< routes with lower_bound < best_cost: every one deformed
   std::vector<RikcLocalOptimum> local_optima;  ///< increasing cost
@@ -106,7 +118,7 @@ struct RikcSolveResult {
   double gap = 0.0;                  ///< best_cost - lower_bound_not_deformed (<= 0: certified)
   /// every promising route deformed and converged in its class: best_cost is the global optimum
   bool certified = false;
-  double seconds = 0.0, roadmap_seconds = 0.0, subtask_seconds = 0.0, deform_seconds = 0.0;
+  double seconds = 0.0, roadmap_seconds = 0.0, subtask_seconds = 0.0, window_seconds = 0.0, deform_seconds = 0.0;
 };
 
 /// The global optimum of a 3R-VSA compliance task (particle_planar with compliance, dexterous).

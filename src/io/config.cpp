@@ -364,6 +364,8 @@ global::SolveOptions parse_bb(const ConfigNode& n) {
     if (o.complete_nodes_per_subtask < 2) throw InvalidInput("bb.complete_nodes_per_subtask: expected at least 2");
     if (o.prime_upper_bound < 0) throw InvalidInput("bb.prime_upper_bound: expected 0 or more");
     if (o.bound_window < 1) throw InvalidInput("bb.bound_window: expected 1 (the sub-task bounds alone) or more sub-tasks");
+    if (o.route_bound_window < 1 || o.route_bound_window > 100)
+      throw InvalidInput("bb.route_bound_window: expected 1 (the sub-task bounds alone) to 100 sub-tasks, got " + std::to_string(o.route_bound_window));
     if (!(o.time_budget > 0.0)) throw InvalidInput("bb.time_budget: expected a positive number of seconds");
     if (o.max_deformed_classes < 0) throw InvalidInput("bb.max_deformed_classes: expected 0 (no limit) or more");
     if (!(o.progress_interval >= 0.0)) throw InvalidInput("bb.progress_interval: expected 0 or more seconds");

@@ -366,6 +366,7 @@ case_config "one dp time"                        dp.times                    ch3
 case_config "text for dp.times"                  dp.times                    ch3_task1.yaml dp.times=many -- dp
 case_config "zero dp.spacing"                    dp.spacing                  ch3_task1.yaml dp.spacing=0 -- dp
 case_config "negative dp.max_joint_step"         dp.max_joint_step           ch3_task1.yaml dp.max_joint_step=-0.5 -- dp
+case_config "zero bb.route_bound_window"          bb.route_bound_window       ch4_crank_gamma2.yaml "+bb: {route_bound_window: 0}" -- solve
 case_config "Ch. 4 dp, fixed ends without an end" "end: required"            ch4_crank_gamma2.yaml deform.boundary=fixed -- dp
 case_config "Ch. 4 dp, periodic open task"        "periodic ends need"        ch4_crank_gamma2.yaml "task.motion={type: linear, start: [0.4, 0], end: [0.6, 0]}" -- dp
 case_config "huge dp.search_seeds"               dp.search_seeds             ch3_task1.yaml dp.search_seeds=1e12 -- dp

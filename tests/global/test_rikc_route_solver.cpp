@@ -249,6 +249,36 @@ TEST(RikcRouteSolve, AnotherAspectRatioIsCertifiedWithEqualElbows) {
   EXPECT_LT(r.best_cost, 7.90);  // a rounder compliance turns with less compliance motion (5.927 measured)
 }
 
+// The experimental window bounds (bound_window 3) on the gamma = 2 crank: every route's bound at
+// least its sub-task bound, the certified optimum unchanged (7.90682 measured with and without),
+// one class per elbow left promising (the thesis's count after its culling, Sec. 4.6; the sub-task
+// bounds alone leave 4), and, deforming every class, no route whose deformed optimum lies below
+// its bound (measured: 7.7279 <= 7.9068 ... 54.13 <= 71.003). And every deformed route passes the
+// class check (on its feasible path at each sub-task's middle): a slipped path is not reported as
+// the route's optimum.
+TEST(RikcRouteSolve, WindowBoundsOnTheCrankLeaveOneClassPerElbowAndHoldOnEveryClass) {
+  const auto c = crank2();
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  o.bound_window = 3;
+  const auto r = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(r.certified);
+  EXPECT_NEAR(r.best_cost, 7.90682, 1e-4);
+  EXPECT_EQ(r.promising, 2);
+  EXPECT_GT(r.window_bounds, 0);
+  for (const auto& x : r.routes) EXPECT_GE(x.lower_bound, x.subtask_bound) << x.route;
+  o.cull = false;
+  const auto all = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_EQ(all.bound_violations, 0);
+  EXPECT_EQ(all.left_class, 0);
+  for (const auto& x : all.routes) {
+    ASSERT_TRUE(x.deformed) << x.route;
+    if (x.converged && x.stayed_in_class) {
+      EXPECT_GE(x.cost, x.lower_bound) << x.route;
+    }
+  }
+}
+
 // gamma = 3, which the solve could not certify while its deformations ran in the sparse form alone
 // (150 s budget, 5 of 8 routes at Ipopt's iteration limit): the sparse form's regularised steps
 // crawl on routes through the singularity branches, and the automatic form continues them dense
