@@ -426,6 +426,20 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     if (fixed[0]) seed.front().q = *fixed[0];
     if (fixed[1]) seed.back().q = *fixed[1];
   };
+  // whether feasible path `path` (an index of feasible_paths at t) of `manifold` lies within
+  // kOnLimit rad of psi
+  constexpr double kOnLimit = 1e-3;
+  const auto near_path = [&](double t, int manifold, double psi, int path) {
+    TaskVector x;
+    task.evaluate(t, x);
+    const auto m = manifolds.manifold(Vector2(x[0], x[1]), manifold);
+    const auto paths = manifolds.feasible_paths(x, 4096);
+    if (path < 0 || path >= static_cast<int>(paths.size()) || paths[static_cast<size_t>(path)].manifold != manifold) return false;
+    const double o = wrap_to_period(psi - m.psi_lower, kTwoPi);
+    const auto& fp = paths[static_cast<size_t>(path)];
+    const double lo = wrap_to_period(fp.lower.psi - m.psi_lower, kTwoPi), hi = wrap_to_period(fp.upper.psi - m.psi_lower, kTwoPi);
+    return o >= std::min(lo, hi) - kOnLimit && o <= std::max(lo, hi) + kOnLimit;
+  };
   // "" when the path lies on the route's feasible path at every sub-task's middle (at the dense
   // mesh's sample nearest to it), else where it does not
   const auto class_slip = [&](size_t route_index, const Samples& path) -> std::string {
@@ -441,7 +455,10 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       const Eigen::Vector3d qp(it->q[0], it->q[1], it->q[2]);
       const auto elbow = manifolds.elbow_of(p, qp, 1e-5);
       const int manifold = elbow ? manifolds.manifold_id(p, *elbow, qp.sum()) : 0;
-      const int at = manifold > 0 ? path_at(it->t, manifold, qp.sum()) : -1;
+      // (on no feasible path: a path riding a limit passes it by the spline's violation between
+      // the nodes; the route's path then counts where it lies within kOnLimit rad of psi)
+      int at = manifold > 0 ? path_at(it->t, manifold, qp.sum()) : -1;
+      if (at < 0 && manifold == sc.manifold && near_path(it->t, manifold, qp.sum(), sc.path)) at = sc.path;
       if (manifold != sc.manifold || at != sc.path)
         return "left its class: at t = " + std::to_string(it->t) + " on manifold " + std::to_string(manifold) + " feasible path " +
                std::to_string(at) + ", the route's is manifold " + std::to_string(sc.manifold) + " path " + std::to_string(sc.path);
