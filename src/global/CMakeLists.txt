@@ -11,6 +11,7 @@ add_library(bbplan_global
   rikc_multistart.cpp
   dynamic_programming.cpp
   rikc_dynamic_programming.cpp
+  rikc_task_ends.cpp
   rikc_route_dp.cpp
   rikc_route_solver.cpp
 )

@@ -12,6 +12,7 @@
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "global/rikc_step_cost.hpp"
+#include "global/rikc_task_ends.hpp"
 #include "rikc/actuator_map.hpp"
 
 namespace bb::global {
@@ -52,22 +53,6 @@ DpResult rikc_dynamic_programming(const rikc::PlanarChain& chain, const rikc::Ta
                                   const RunControl& control) {
   dp.validate();
   deform.validate();
-  const auto& space = task.space();
-  if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
-    throw InvalidInput("dp: the 3R-VSA baseline needs a particle_planar task with compliance, got a " + space.name() + " task");
-  const auto boundary = deform.boundary;
-  const bool periodic = boundary == deform::PathBoundary::kPeriodic;
-  const bool fixed_start = boundary == deform::PathBoundary::kFixed || boundary == deform::PathBoundary::kFixedStart;
-  const bool fixed_end = boundary == deform::PathBoundary::kFixed || boundary == deform::PathBoundary::kFixedEnd;
-  const std::string boundary_name = rikc::to_string(boundary);
-  if (fixed_start && !ends.start) throw InvalidInput("start: required by deform.boundary " + boundary_name);
-  if (fixed_end && !ends.end) throw InvalidInput("end: required by deform.boundary " + boundary_name);
-  TaskVector x0, x1;
-  task.evaluate(0.0, x0);
-  task.evaluate(1.0, x1);
-  if (periodic && (x1 - x0).norm() > 1e-9)
-    throw InvalidInput("deform.boundary: periodic ends need a task that returns to its start, but x(1) is " +
-                       std::to_string((x1 - x0).norm()) + " from x(0)");
   const auto t_start = std::chrono::steady_clock::now();
   const TerminationCondition& stop = control.stop;
   DpResult out;
@@ -77,6 +62,8 @@ DpResult rikc_dynamic_programming(const rikc::PlanarChain& chain, const rikc::Ta
     return out;
   };
   const arms::RikcSelfMotionManifolds manifolds(chain);
+  const RikcTaskEnds at = rikc_task_ends(manifolds, task, deform.boundary, ends, "dp");
+  const bool periodic = at.periodic, fixed_start = at.fixed_start, fixed_end = at.fixed_end;
   const int np = chain.kinematic_joints();
   const int K = std::max(16, static_cast<int>(std::ceil(kTwoPi / dp.spacing - 1e-9)));  // cells per turn
   const double h = kTwoPi / K;
@@ -84,17 +71,10 @@ DpResult rikc_dynamic_programming(const rikc::PlanarChain& chain, const rikc::Ta
   const int T = dp.times;
   const auto time_of = [&](int i) { return static_cast<double>(i) / (T - 1); };
   // the grid: both elbow poses' feasible samples, or the fixed configuration
-  const auto fixed_state = [&](const JointVector& q, double t, const char* name) {
-    TaskVector x;
-    task.evaluate(t, x);
-    const Vector2 p(x[0], x[1]);
-    const auto elbow = manifolds.elbow_of(p, Eigen::Vector3d(q[0], q[1], q[2]));
-    if (!elbow || !manifolds.within_limits(q))
-      throw InvalidInput(std::string(name) + ": the fixed configuration at t = " + std::to_string(t) +
-                         " is no feasible configuration of the task (off the task's self-motion manifolds or outside the limits)");
+  const auto fixed_state = [&](const JointVector& q) {  // (feasible, of the elbow pose at.elbow: rikc_task_ends)
     State s;
     s.q = q;
-    s.elbow = static_cast<int>(*elbow);
+    s.elbow = static_cast<int>(*at.elbow);
     s.psi = wrap_angle(q[0] + q[1] + q[2]);
     return s;
   };
@@ -110,9 +90,9 @@ DpResult rikc_dynamic_programming(const rikc::PlanarChain& chain, const rikc::Ta
     task.evaluate(slice.t, x);
     manifolds.require_dexterous(Vector2(x[0], x[1]), slice.t);
     if (i == 0 && fixed_start) {
-      slice.states.push_back(fixed_state(*ends.start, 0.0, "start"));
+      slice.states.push_back(fixed_state(*ends.start));
     } else if (i == T - 1 && fixed_end) {
-      slice.states.push_back(fixed_state(*ends.end, 1.0, "end"));
+      slice.states.push_back(fixed_state(*ends.end));
     } else if (i == T - 1 && periodic) {
       slice.states = slices.front().states;  // the same task point: the same states, index for index
       slice.at_cell = slices.front().at_cell;

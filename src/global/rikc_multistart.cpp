@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "instant/bidirectional_planner.hpp"
 #include "global/joint_path.hpp"
+#include "global/rikc_task_ends.hpp"
 #include "instant/instantaneous_planner.hpp"
 
 namespace bb::global {
@@ -30,41 +31,13 @@ MultistartResult rikc_multistart(const rikc::PlanarChain& chain, const rikc::Tas
                                  const rikc::EndConditions& ends) {
   ms.validate();
   deform.validate();
-  const auto& space = task.space();
-  if (space.kind != rikc::TaskKind::kParticlePlanar || !space.compliance)
-    throw InvalidInput("multistart: the 3R-VSA multi-start needs a particle_planar task with compliance, got a " + space.name() + " task");
-  const auto boundary = deform.boundary;
-  const bool periodic = boundary == deform::PathBoundary::kPeriodic;
-  const bool fixed_start = boundary == deform::PathBoundary::kFixed || boundary == deform::PathBoundary::kFixedStart;
-  const bool fixed_end = boundary == deform::PathBoundary::kFixed || boundary == deform::PathBoundary::kFixedEnd;
-  const std::string boundary_name = rikc::to_string(boundary);
-  if (fixed_start && !ends.start) throw InvalidInput("start: required by deform.boundary " + boundary_name);
-  if (fixed_end && !ends.end) throw InvalidInput("end: required by deform.boundary " + boundary_name);
-  TaskVector x0, x1;
-  task.evaluate(0.0, x0);
-  task.evaluate(1.0, x1);
-  if (periodic && (x1 - x0).norm() > 1e-9)
-    throw InvalidInput("deform.boundary: periodic ends need a task that returns to its start, but x(1) is " +
-                       std::to_string((x1 - x0).norm()) + " from x(0)");
   const auto t0 = std::chrono::steady_clock::now();
   const TerminationCondition stop = control.stop.within(ms.time_budget);
   MultistartResult out;
   const arms::RikcSelfMotionManifolds manifolds(chain);
-  // a fixed configuration: its elbow pose (the seeds' too), inside the limits
-  std::optional<arms::Elbow> fixed_elbow;
-  const auto check_fixed = [&](const JointVector& q, double t, const char* name) {
-    TaskVector x;
-    task.evaluate(t, x);
-    const auto elbow = manifolds.elbow_of(Vector2(x[0], x[1]), Eigen::Vector3d(q[0], q[1], q[2]));
-    if (!elbow || !manifolds.within_limits(q))
-      throw InvalidInput(std::string(name) + ": the fixed configuration at t = " + std::to_string(t) +
-                         " is no feasible configuration of the task (off the task's self-motion manifolds or outside the limits)");
-    if (fixed_elbow && *fixed_elbow != *elbow)
-      throw InvalidInput("end: the fixed configurations at t = 0 and 1 have different elbow poses (no path in the dexterous W-sheet joins them)");
-    fixed_elbow = elbow;
-  };
-  if (fixed_start) check_fixed(*ends.start, 0.0, "start");
-  if (fixed_end) check_fixed(*ends.end, 1.0, "end");
+  const RikcTaskEnds at = rikc_task_ends(manifolds, task, deform.boundary, ends, "multistart");
+  const bool periodic = at.periodic, fixed_start = at.fixed_start, fixed_end = at.fixed_end;
+  const std::optional<arms::Elbow>& fixed_elbow = at.elbow;  // (the seeds' too)
   // the seeds' time: the task start, or the other end of a fixed one, or the middle of two
   const double t_seed = fixed_start && fixed_end ? 0.5 : (fixed_start ? 1.0 : 0.0);
   TaskVector xs;
