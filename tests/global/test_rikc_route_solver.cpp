@@ -261,22 +261,23 @@ TEST(RikcRouteSolve, WindowBoundsOnTheCrankLeaveOneClassPerElbowAndHoldOnEveryCl
   RikcSolveOptions o;
   o.deform = c.deform;
   o.bound_window = 3;
-  const auto r = rikc_solve(*c.chain, *c.task, o);
-  EXPECT_TRUE(r.certified);
-  EXPECT_NEAR(r.best_cost, 7.90682, 1e-4);
-  EXPECT_EQ(r.promising, 2);
-  EXPECT_GT(r.window_bounds, 0);
-  for (const auto& x : r.routes) EXPECT_GE(x.lower_bound, x.subtask_bound) << x.route;
-  o.cull = false;
+  o.cull = false;  // every class deformed; the culled solve's promising routes are those below the best
   const auto all = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(all.certified);
+  EXPECT_NEAR(all.best_cost, 7.90682, 1e-4);
+  EXPECT_GT(all.window_bounds, 0);
   EXPECT_EQ(all.bound_violations, 0);
   EXPECT_EQ(all.left_class, 0);
+  long promising = 0;
   for (const auto& x : all.routes) {
+    EXPECT_GE(x.lower_bound, x.subtask_bound) << x.route;
+    if (x.lower_bound < all.best_cost) ++promising;
     ASSERT_TRUE(x.deformed) << x.route;
     if (x.converged && x.stayed_in_class) {
       EXPECT_GE(x.cost, x.lower_bound) << x.route;
     }
   }
+  EXPECT_EQ(promising, 2);
 }
 
 // gamma = 3, which the solve could not certify while its deformations ran in the sparse form alone
