@@ -453,7 +453,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       task.evaluate(it->t, x);
       const Vector2 p(x[0], x[1]);
       const Eigen::Vector3d qp(it->q[0], it->q[1], it->q[2]);
-      const auto elbow = manifolds.elbow_of(p, qp, 1e-5);
+      const auto elbow = manifolds.elbow_of(p, qp, 1e-2);  // (the dense mesh is off the task by the spline's error between nodes; the poses differ by far more)
       const int manifold = elbow ? manifolds.manifold_id(p, *elbow, qp.sum()) : 0;
       // (on no feasible path: a path riding a limit passes it by the spline's violation between
       // the nodes; the route's path then counts where it lies within kOnLimit rad of psi)
