@@ -44,9 +44,9 @@ struct RikcSolveOptions {
   int subtask_nodes = 7;             ///< at least this many nodes per sub-task window
   /// sub-tasks per window of the window bounds (rikc_route_solver.cpp; config bb.route_bound_window).
   /// 1, the default: the sub-task bounds alone, as the thesis. Experimental: on the gamma = 8 crank
-  /// windows of 3 certify 33.4144 where a solve without them deforms a cycle of 32.634 (a window
-  /// optimum, from either seed, above that cycle's cost over the window: a local optimum standing
-  /// for a minimum it is not, or a class the routes do not separate)
+  /// windows of 3 certify 33.4144 where a solve without them deforms a cycle of 32.634 in the
+  /// culled route's classes (window optima, from either seed, above that cycle's cost over the
+  /// window: local optima standing for minima they are not)
   int bound_window = 1;
   /// taken off every window optimum (relative): the window and the complete deformation refine
   /// their nodes apart, so their costs of one path differ by the discretisation error
