@@ -9,7 +9,6 @@
 #include <string>
 
 #include "arms/planar_3r_vsa/rikc_self_motion_manifolds.hpp"
-#include "core/angles.hpp"
 #include "core/error.hpp"
 #include "global/rikc_step_cost.hpp"
 #include "global/rikc_task_ends.hpp"
@@ -30,7 +29,6 @@ int modulo(int k, int m) { return ((k % m) + m) % m; }
 struct State {
   JointVector q;
   int elbow = 0;
-  double psi = 0.0;  ///< the sum of q_p, in [-pi, pi)
   int cell = -1;     ///< its grid cell, -1 for a fixed end (off the grid)
 };
 
@@ -75,7 +73,6 @@ DpResult rikc_dynamic_programming(const rikc::PlanarChain& chain, const rikc::Ta
     State s;
     s.q = q;
     s.elbow = static_cast<int>(*at.elbow);
-    s.psi = wrap_angle(q[0] + q[1] + q[2]);
     return s;
   };
   std::vector<Slice> slices(static_cast<size_t>(T));
@@ -104,8 +101,7 @@ DpResult rikc_dynamic_programming(const rikc::PlanarChain& chain, const rikc::Ta
           s.q.resize(chain.joint_coordinates());
           s.elbow = e;
           s.cell = k;
-          s.psi = psi_of_cell + k * h;
-          if (!manifolds.configuration(x, static_cast<arms::Elbow>(e), s.psi, s.q) || !manifolds.within_limits(s.q)) continue;
+          if (!manifolds.configuration(x, static_cast<arms::Elbow>(e), psi_of_cell + k * h, s.q) || !manifolds.within_limits(s.q)) continue;
           slice.at_cell[static_cast<size_t>(e * K + k)] = static_cast<int>(slice.states.size());
           slice.states.push_back(s);
         }

@@ -186,8 +186,8 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   };
 
   // The free-end optimum of a route's piece (3.2) over [times.front(), times.back()], deformed from
-  // the route's own joint path (the followed midlines) with a node at each of `times` that is
-  // feasible on the route: the bound of the route's classes there. The piece shrinks to the seed's
+  // a seed of the route (its followed midlines or its DP seed) with a node at each of `times` the
+  // seed holds: the bound of the route's classes there. The piece shrinks to the seed's
   // first and last feasible points inside it; shorter than min_length: none.
   struct PieceOptimum {
     bool converged = false;
