@@ -108,6 +108,8 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
       {"lower_bound_not_deformed", std::isfinite(r.lower_bound_not_deformed) ? nlohmann::json(r.lower_bound_not_deformed) : nlohmann::json(nullptr)},
       {"gap", finite_or_null(r.gap)},
       {"bound_violations", r.bound_violations},
+      {"bound_repairs", r.bound_repairs},
+      {"repaired_routes", r.repaired_routes},
       {"not_converged", r.not_converged},
       {"left_class", r.left_class},
       {"local_optima", optima},

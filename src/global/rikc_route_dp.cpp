@@ -22,25 +22,28 @@ void RikcRouteDpOptions::validate() const {
     if (!(o > 0.0 && o < 0.1)) throw InvalidInput("dp_seed.event_offsets: expected times in (0, 0.1), got " + std::to_string(o));
 }
 
-RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
-                                   const arms::RikcRoadmap& roadmap, const arms::RikcRoute& route, rikc::Criterion criterion,
-                                   bool close, const std::vector<double>& events, const std::vector<double>& at_times,
-                                   const RikcRouteDpOptions& options) {
-  options.validate();
+namespace {
+
+// the DP on [from, to] (the slices given); close: equal ends of a cyclic route
+RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                         const arms::RikcRoadmap& roadmap, const arms::RikcRoute& route, rikc::Criterion criterion, bool close,
+                         double from, double to, int uniform, const std::vector<double>& events, const std::vector<double>& at_times,
+                         const RikcRouteDpOptions& options) {
   const auto& chain = manifolds.chain();
   const int np = chain.kinematic_joints(), n = chain.joint_coordinates();
   // the slice times: uniform, requested, beside every event; none within 1e-7 of an event inside
-  // (0, 1), where a feasible path may pinch to a point or the route change manifolds
+  // (from, to), where a feasible path may pinch to a point or the route change manifolds
   std::vector<double> t;
-  for (int j = 0; j <= options.slices; ++j) t.push_back(static_cast<double>(j) / options.slices);
-  for (const double a : at_times) t.push_back(std::clamp(a, 0.0, 1.0));
+  for (int j = 0; j < uniform; ++j) t.push_back(from + (to - from) * j / uniform);
+  t.push_back(to);
+  for (const double a : at_times) t.push_back(a);
   for (const double e : events)
     for (const double o : options.event_offsets) t.push_back(e - o), t.push_back(e + o);
   std::sort(t.begin(), t.end());
   std::vector<double> times;
   for (const double v : t) {
-    if (v < 0.0 || v > 1.0 || (!times.empty() && v - times.back() < 1e-9)) continue;
-    const bool at_event = v > 0.0 && v < 1.0 &&
+    if (v < from || v > to || (!times.empty() && v - times.back() < 1e-9)) continue;
+    const bool at_event = v > from && v < to &&
                           std::any_of(events.begin(), events.end(), [&](double e) { return std::abs(v - e) < 1e-7; });
     if (!at_event) times.push_back(v);
   }
@@ -56,7 +59,7 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
   for (const double ti : times) {
     arms::RikcFeasibleInterval iv;
     if (!arms::rikc_route_feasible_interval(manifolds, task, roadmap, route, ti, iv)) {
-      if (ti == 0.0 || ti == 1.0)
+      if (ti == from || ti == to)
         throw InvalidInput("route " + route.text + ": no feasible self-motion path at t = " + std::to_string(ti));
       continue;
     }
@@ -178,6 +181,29 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
   }
   for (auto& s : out.path) rikc::actuator_map(chain, s.q, s.phi);
   return out;
+}
+
+}  // namespace
+
+RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                                   const arms::RikcRoadmap& roadmap, const arms::RikcRoute& route, rikc::Criterion criterion,
+                                   bool close, const std::vector<double>& events, const std::vector<double>& at_times,
+                                   const RikcRouteDpOptions& options) {
+  options.validate();
+  std::vector<double> at;
+  for (const double a : at_times) at.push_back(std::clamp(a, 0.0, 1.0));
+  return route_dp(manifolds, task, roadmap, route, criterion, close, 0.0, 1.0, options.slices, events, at, options);
+}
+
+RikcRouteDpSeed rikc_route_dp_piece(const arms::RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
+                                    const arms::RikcRoadmap& roadmap, const arms::RikcRoute& route, rikc::Criterion criterion,
+                                    double from, double to, int min_slices, const std::vector<double>& events,
+                                    const std::vector<double>& at_times, const RikcRouteDpOptions& options) {
+  options.validate();
+  if (!(from >= 0.0 && from < to && to <= 1.0))
+    throw InvalidInput("route " + route.text + ": the DP's piece [" + std::to_string(from) + ", " + std::to_string(to) + "] is not inside [0, 1]");
+  const int uniform = std::max({1, min_slices, static_cast<int>(std::ceil(options.slices * (to - from)))});
+  return route_dp(manifolds, task, roadmap, route, criterion, false, from, to, uniform, events, at_times, options);
 }
 
 }  // namespace bb::global

@@ -17,6 +17,7 @@
 #include "core/angles.hpp"
 #include "core/error.hpp"
 #include "global/joint_path.hpp"
+#include "global/rikc_step_cost.hpp"
 #include "rikc/actuator_map.hpp"
 
 namespace bb::global {
@@ -192,6 +193,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   struct PieceOptimum {
     bool converged = false;
     double cost = 0.0;
+    double from = 0.0, to = 0.0;  // the piece deformed (inside the times asked for)
     std::string message;
   };
   const auto piece_optimum = [&](const Samples& seed, const std::vector<double>& times, double min_length) {
@@ -212,6 +214,8 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       out_piece.message = "the route's seed too sparse on the piece";
       return out_piece;
     }
+    out_piece.from = a;
+    out_piece.to = b;
     Samples piece;
     for (const auto& s : seed)
       if (s.t >= a - 1e-12 && s.t <= b + 1e-12) piece.push_back(s);
@@ -244,6 +248,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     size_t route = 0;  // the first route in it: its joint path is the seed
     double optimum = 0.0;
     bool converged = false;
+    PieceOptimum piece;  // the optimum's deformation (its piece, for the bound repair)
   };
   std::vector<SubtaskClass> classes;
   std::vector<std::vector<int>> route_classes(n);
@@ -271,7 +276,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
         const auto known = path >= 0 ? class_of.find({at.manifold, path}) : class_of.end();
         const int id = known != class_of.end() ? known->second : static_cast<int>(classes.size());
         if (id == static_cast<int>(classes.size())) {
-          classes.push_back({w, at.manifold, path, r, 0.0, false});
+          classes.push_back({w, at.manifold, path, r, 0.0, false, {}});
           if (path >= 0) class_of[{at.manifold, path}] = id;
         }
         route_classes[r].push_back(id);
@@ -288,9 +293,21 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       const int nodes = std::max(options.subtask_nodes, static_cast<int>(std::lround((b - a) * (options.deform.nodes - 1))) + 1);
       std::vector<double> times;
       for (int j = 0; j < nodes; ++j) times.push_back(a + (b - a) * j / (nodes - 1));
-      const PieceOptimum r = piece_optimum(arms::rikc_route_seed(manifolds, task, roadmap, routes[sc.route], false, times), times, 0.5 * len);
+      PieceOptimum r = piece_optimum(arms::rikc_route_seed(manifolds, task, roadmap, routes[sc.route], false, times), times, 0.5 * len);
+      if (options.dp_seed) {
+        // and from the class's cheapest grid path on the sub-task: a sub-task optimum stands for
+        // its class's minimum, which a deformation from the midline can miss by far (gamma = 8:
+        // 5.28 where a cycle of the class pays 0.30); the lower, the safer
+        const auto dp = rikc_route_dp_piece(manifolds, task, roadmap, routes[sc.route], options.deform.criterion, a, b,
+                                            2 * nodes, out.event_times, times, options.dp);
+        if (dp.found) {
+          const PieceOptimum other = piece_optimum(dp.path, times, 0.5 * len);
+          if (other.converged && (!r.converged || other.cost < r.cost)) r = other;
+        }
+      }
       sc.converged = r.converged;
       sc.optimum = r.converged ? r.cost : 0.0;  // a failure bounds nothing: 0
+      sc.piece = r;
       const std::lock_guard lock(mutex);
       report("steps 2-3", "sub-task [" + std::to_string(a) + ", " + std::to_string(b) + "] manifold " + std::to_string(sc.manifold) +
                               ": " + std::to_string(sc.optimum) + (sc.converged ? "" : " (not converged: bound 0: " + r.message + ")"),
@@ -299,10 +316,6 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     for (const auto& c : classes) out.subtask_failures += c.converged ? 0 : 1;
     out.subtask_seconds = since(t_sub);
   }
-  std::vector<double> bound(n, 0.0);
-  for (size_t r = 0; r < n; ++r)
-    for (const int c : route_classes[r]) bound[r] += classes[static_cast<size_t>(c)].optimum;
-  const std::vector<double> subtask_bound = bound;
 
   // The window bounds: the free-end optimum over `bound_window` consecutive sub-tasks of a route,
   // continuous at the events inside, bounds the route there; any partition of its sub-tasks into
@@ -310,90 +323,52 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   // of the route (the cost (3.2) is an integral of a non-negative rate). A route's bound is the
   // largest over the partitions of offsets 0 .. bound_window - 1, and never below the sub-task
   // bound; a window without a converged optimum in class counts as its sub-tasks' sum. Computed
-  // for every route before Step 5, so that they do not depend on the thread count.
-  if (options.bound_window >= 2 && n > 0) {
-    const auto t_win = std::chrono::steady_clock::now();
-    const size_t width = static_cast<size_t>(options.bound_window);
-    struct Window {
-      size_t route = 0;  // the first route with these classes: its joint path is the seed
-      size_t k0 = 0, len = 0;
-      PieceOptimum optimum;
-    };
-    std::vector<Window> windows;
-    std::map<std::vector<int>, size_t> window_of;  // (k0, then the classes) -> window
-    // each route's partitions: per offset, its pieces as (k0, len)
-    const auto pieces_of = [&](size_t r, size_t offset) {
-      std::vector<std::pair<size_t, size_t>> out_pieces;
-      const size_t K = route_classes[r].size();
-      size_t k = 0;
-      if (offset > 0) out_pieces.push_back({0, std::min(offset, K)}), k = std::min(offset, K);
-      for (; k < K; k += width) out_pieces.push_back({k, std::min(width, K - k)});
-      return out_pieces;
-    };
-    const auto key_of = [&](size_t r, size_t k0, size_t len) {
-      std::vector<int> key{static_cast<int>(k0)};
-      for (size_t k = k0; k < k0 + len; ++k) key.push_back(route_classes[r][k]);
-      return key;
-    };
-    for (size_t r = 0; r < n; ++r)
-      for (size_t o = 0; o < width; ++o)
-        for (const auto& [k0, len] : pieces_of(r, o)) {
-          if (len < 2) continue;
-          if (window_of.emplace(key_of(r, k0, len), windows.size()).second) windows.push_back({r, k0, len, {}});
-        }
-    // the windows' times: their ends, a margin inside the events, and the complete deformation's nodes
-    const auto window_ends = [&](const Window& w) {
-      const auto& first = classes[static_cast<size_t>(route_classes[w.route][w.k0])];
-      const auto& last = classes[static_cast<size_t>(route_classes[w.route][w.k0 + w.len - 1])];
-      const double from = ends[first.window], to = ends[last.window + 1];
-      return std::array<double, 4>{from, from + std::min(options.window_margin, 0.1 * (ends[first.window + 1] - from)),
-                                   to - std::min(options.window_margin, 0.1 * (to - ends[last.window])), to};
-    };
-    // one DP seed per route a window is seeded from (dp_seed), holding a sample at every window end
-    std::vector<RikcRouteDpSeed> dp_seeds(n);
-    if (options.dp_seed) {
-      std::vector<std::vector<double>> at(n);
-      for (const auto& w : windows) {
-        const auto e = window_ends(w);
-        if (at[w.route].empty()) at[w.route] = deform_node_times;
-        at[w.route].push_back(e[1]);
-        at[w.route].push_back(e[2]);
+  // for every route before Step 5, so that they do not depend on the thread count. Its pieces (the windows of `width` sub-tasks) and their optima, then the routes' bounds from
+  // the sub-task and window optima (compute_bounds, again whenever a witness repairs an optimum)
+  const size_t width = static_cast<size_t>(options.bound_window);
+  struct Window {
+    size_t route = 0;  // the first route with these classes: its joint path is the seed
+    size_t k0 = 0, len = 0;
+    PieceOptimum optimum;
+  };
+  std::vector<Window> windows;
+  std::map<std::vector<int>, size_t> window_of;  // (k0, then the classes) -> window
+  // each route's partitions: per offset, its pieces as (k0, len)
+  const auto pieces_of = [&](size_t r, size_t offset) {
+    std::vector<std::pair<size_t, size_t>> out_pieces;
+    const size_t K = route_classes[r].size();
+    size_t k = 0;
+    if (offset > 0) out_pieces.push_back({0, std::min(offset, K)}), k = std::min(offset, K);
+    for (; k < K; k += width) out_pieces.push_back({k, std::min(width, K - k)});
+    return out_pieces;
+  };
+  const auto key_of = [&](size_t r, size_t k0, size_t len) {
+    std::vector<int> key{static_cast<int>(k0)};
+    for (size_t k = k0; k < k0 + len; ++k) key.push_back(route_classes[r][k]);
+    return key;
+  };
+  for (size_t r = 0; r < n; ++r)
+    for (size_t o = 0; o < width; ++o)
+      for (const auto& [k0, len] : pieces_of(r, o)) {
+        if (len < 2) continue;
+        if (window_of.emplace(key_of(r, k0, len), windows.size()).second) windows.push_back({r, k0, len, {}});
       }
-      std::vector<size_t> seeded;
-      for (size_t r = 0; r < n; ++r)
-        if (!at[r].empty()) seeded.push_back(r);
-      parallel(seeded.size(), [&](size_t i) {
-        const size_t r = seeded[i];
-        std::sort(at[r].begin(), at[r].end());
-        dp_seeds[r] = rikc_route_dp_seed(manifolds, task, roadmap, routes[r], options.deform.criterion, false, out.event_times, at[r], options.dp);
-      });
+  // the windows' times: their ends, a margin inside the events, and the complete deformation's nodes
+  const auto window_ends = [&](const Window& w) {
+    const auto& first = classes[static_cast<size_t>(route_classes[w.route][w.k0])];
+    const auto& last = classes[static_cast<size_t>(route_classes[w.route][w.k0 + w.len - 1])];
+    const double from = ends[first.window], to = ends[last.window + 1];
+    return std::array<double, 4>{from, from + std::min(options.window_margin, 0.1 * (ends[first.window + 1] - from)),
+                                 to - std::min(options.window_margin, 0.1 * (to - ends[last.window])), to};
+  };
+  std::vector<double> bound(n, 0.0), subtask_bound(n, 0.0);
+  const auto compute_bounds = [&] {
+    for (size_t r = 0; r < n; ++r) {
+      subtask_bound[r] = 0.0;
+      for (const int c : route_classes[r]) subtask_bound[r] += classes[static_cast<size_t>(c)].optimum;
+      bound[r] = subtask_bound[r];
     }
-    report("windows", std::to_string(windows.size()) + " window bounds of " + std::to_string(width) + " sub-tasks", 0,
-           static_cast<double>(windows.size()));
-    std::atomic<size_t> done{0};
-    parallel(windows.size(), [&](size_t i) {
-      Window& w = windows[i];
-      const auto [from, a, b, to] = window_ends(w);
-      // the complete deformation's nodes inside the window (none at an event), and its ends
-      std::vector<double> times{a};
-      for (const double t : deform_node_times)
-        if (t > a + 1e-9 && t < b - 1e-9) times.push_back(t);
-      times.push_back(b);
-      // the smaller of the deformations from the followed midlines and from the route's DP seed (a
-      // window optimum stands for its classes' minimum: the lower, the safer)
-      const auto& route = routes[w.route];
-      w.optimum = piece_optimum(arms::rikc_route_seed(manifolds, task, roadmap, route, false, times), times, 0.5 * (to - from));
-      if (const auto& dp = dp_seeds[w.route]; dp.found) {
-        const PieceOptimum other = piece_optimum(dp.path, times, 0.5 * (to - from));
-        if (other.converged && (!w.optimum.converged || other.cost < w.optimum.cost)) w.optimum = other;
-      }
-      const std::lock_guard lock(mutex);
-      report("windows", "window [" + std::to_string(a) + ", " + std::to_string(b) + "] of route " + routes[w.route].text + ": " +
-                            (w.optimum.converged ? std::to_string(w.optimum.cost) : "not converged (its sub-tasks' sum): " + w.optimum.message),
-             static_cast<double>(++done), static_cast<double>(windows.size()));
-    });
-    for (const auto& w : windows) out.window_failures += w.optimum.converged ? 0 : 1;
-    out.window_bounds = static_cast<int>(windows.size());
+    if (windows.empty()) return;
     for (size_t r = 0; r < n; ++r)
       for (size_t o = 0; o < width; ++o) {
         double sum = 0.0;
@@ -407,8 +382,44 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
         }
         bound[r] = std::max(bound[r], sum);
       }
+  };
+
+  if (options.bound_window >= 2 && n > 0) {
+    const auto t_win = std::chrono::steady_clock::now();
+    report("windows", std::to_string(windows.size()) + " window bounds of " + std::to_string(width) + " sub-tasks", 0,
+           static_cast<double>(windows.size()));
+    std::atomic<size_t> done{0};
+    parallel(windows.size(), [&](size_t i) {
+      Window& w = windows[i];
+      const auto [from, a, b, to] = window_ends(w);
+      // the complete deformation's nodes inside the window (none at an event), and its ends
+      std::vector<double> times{a};
+      for (const double t : deform_node_times)
+        if (t > a + 1e-9 && t < b - 1e-9) times.push_back(t);
+      times.push_back(b);
+      // the smaller of the deformations from the followed midlines and from the cheapest grid path
+      // of the window's classes (dp_seed; a window optimum stands for its classes' minimum: the
+      // lower, the safer)
+      const auto& route = routes[w.route];
+      w.optimum = piece_optimum(arms::rikc_route_seed(manifolds, task, roadmap, route, false, times), times, 0.5 * (to - from));
+      if (options.dp_seed) {
+        const auto dp = rikc_route_dp_piece(manifolds, task, roadmap, route, options.deform.criterion, a, b,
+                                            2 * static_cast<int>(times.size()), out.event_times, times, options.dp);
+        if (dp.found) {
+          const PieceOptimum other = piece_optimum(dp.path, times, 0.5 * (to - from));
+          if (other.converged && (!w.optimum.converged || other.cost < w.optimum.cost)) w.optimum = other;
+        }
+      }
+      const std::lock_guard lock(mutex);
+      report("windows", "window [" + std::to_string(a) + ", " + std::to_string(b) + "] of route " + routes[w.route].text + ": " +
+                            (w.optimum.converged ? std::to_string(w.optimum.cost) : "not converged (its sub-tasks' sum): " + w.optimum.message),
+             static_cast<double>(++done), static_cast<double>(windows.size()));
+    });
+    for (const auto& w : windows) out.window_failures += w.optimum.converged ? 0 : 1;
+    out.window_bounds = static_cast<int>(windows.size());
     out.window_seconds = since(t_win);
   }
+  compute_bounds();
   std::vector<size_t> order(n);
   for (size_t r = 0; r < n; ++r) order[r] = r;
   std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return bound[a] < bound[b]; });
@@ -468,7 +479,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   std::atomic<size_t> finished{0};
   double best_so_far = std::numeric_limits<double>::infinity();
   const auto t_deform = std::chrono::steady_clock::now();
-  parallel(n, [&](size_t i) {
+  const auto deform_route = [&](size_t i) {
     const auto& route = routes[order[i]];
     RikcRouteOutcome& r = out.routes[i];
     r.route = route.text;
@@ -555,7 +566,59 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     report("step 5", "route " + r.route + " (bound " + std::to_string(r.lower_bound) + "): " + (std::isfinite(r.cost) ? std::to_string(r.cost) : std::string("no finite cost")) +
                          (r.converged ? "" : " (not converged)") + ", " + std::to_string(r.nodes) + " nodes",
            static_cast<double>(++finished), static_cast<double>(n));
-  });
+  };
+  parallel(n, deform_route);
+
+  // Bound repair: every path deformed, converged and in its class is a witness. Its cost over a
+  // sub-task (window) piece bounds its class's minimum there from above, so a piece optimum above
+  // it was a local optimum, not the minimum the bound assumes (gamma = 8: the cycle of 32.634
+  // pays 1.95 on a window whose optimum was 5.54): that optimum falls to the witness's cost, the
+  // bounds are recomputed, and the routes culled by the old bounds whose new bound lies below the
+  // best are deformed, round after round until no optimum falls. The witness's cost over a piece
+  // is (3.2) on its dense mesh (rikc_path_cost); it lowers an optimum only by more than kRepairTolerance (relative) of it, the difference
+  // between the mesh sum and the spline's quadrature of one path (RikcRouteSolve.BoundRepair*).
+  constexpr double kRepairTolerance = 1e-3;
+  std::vector<bool> witnessed(n, false);
+  for (int round = 1; !control.stop.should_stop(); ++round) {
+    bool lowered = false;
+    const auto repair = [&](PieceOptimum& piece, const RikcRouteOutcome& witness) {
+      if (!piece.converged || !(piece.to > piece.from)) return;
+      const double w = rikc_path_cost(chain, options.deform.criterion, witness.path, piece.from, piece.to);
+      if (!(w < piece.cost * (1.0 - kRepairTolerance))) return;
+      report("step 5", "bound repair: the optimum on [" + std::to_string(piece.from) + ", " + std::to_string(piece.to) + "], " +
+                           std::to_string(piece.cost) + ", falls to route " + witness.route + "'s " + std::to_string(w), 0, 1);
+      piece.cost = w, lowered = true, ++out.bound_repairs;
+    };
+    for (size_t i = 0; i < n; ++i) {
+      const auto& r = out.routes[i];
+      if (witnessed[i] || !(r.deformed && r.converged && r.stayed_in_class)) continue;
+      witnessed[i] = true;
+      if (r.cost < r.lower_bound - 1e-6 * std::max(1.0, r.cost)) ++out.bound_violations;
+      for (const int c : route_classes[order[i]]) repair(classes[static_cast<size_t>(c)].piece, r);
+      if (!windows.empty())
+        for (size_t o = 0; o < width; ++o)
+          for (const auto& [k0, len] : pieces_of(order[i], o))
+            if (len >= 2) repair(windows[window_of.at(key_of(order[i], k0, len))].optimum, r);
+    }
+    if (!lowered) break;
+    for (auto& c : classes) c.optimum = c.piece.converged ? c.piece.cost : 0.0;
+    compute_bounds();
+    std::vector<size_t> again;
+    for (size_t i = 0; i < n; ++i) {
+      auto& r = out.routes[i];
+      r.lower_bound = bound[order[i]];
+      r.subtask_bound = subtask_bound[order[i]];
+      if (!r.deformed && (!options.cull || r.lower_bound < best_so_far)) again.push_back(i);
+    }
+    if (again.empty()) break;
+    std::stable_sort(again.begin(), again.end(), [&](size_t a, size_t b) { return out.routes[a].lower_bound < out.routes[b].lower_bound; });
+    report("step 5", "bound repair, round " + std::to_string(round) + ": " + std::to_string(again.size()) + " routes below the best", 0,
+           static_cast<double>(again.size()));
+    out.repaired_routes += static_cast<long>(again.size());
+    parallel(again.size(), [&](size_t k) { deform_route(again[k]); });
+  }
+  // (the routes in increasing repaired bound)
+  std::stable_sort(out.routes.begin(), out.routes.end(), [](const auto& a, const auto& b) { return a.lower_bound < b.lower_bound; });
   out.deform_seconds = since(t_deform);
   out.terminated = control.stop.should_stop();
   // the outcome, independent of the order the threads finished in: the best of the converged,
@@ -567,7 +630,6 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   const double best = good.empty() ? std::numeric_limits<double>::infinity() : out.routes[static_cast<size_t>(good.front())].cost;
   for (size_t i = 0; i < n; ++i) {
     auto& r = out.routes[i];
-    if (r.deformed && r.converged && r.stayed_in_class && r.cost < r.lower_bound - 1e-6 * std::max(1.0, r.cost)) ++out.bound_violations;
     if (options.cull && r.lower_bound >= best && !(good.size() && static_cast<int>(i) == good.front())) {
       // culled by the final best: whether a thread deformed it before the best was known is
       // timing, so its deformation is not reported

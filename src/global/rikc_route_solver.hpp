@@ -111,7 +111,11 @@ struct RikcSolveResult {
   double best_cost = 0.0;
   std::array<int, 2> best_by_elbow{-1, -1};    ///< route per elbow pose
   long not_converged = 0, left_class = 0;        ///< of the promising routes
-  long bound_violations = 0;         ///< routes whose optimum lies below their bound (a window optimum that was not its class's)
+  /// routes whose optimum lies below the bound they were deformed with (a sub-task or window
+  /// optimum that was not its class's minimum: the bound repair lowers it)
+  long bound_violations = 0;
+  int bound_repairs = 0;             ///< sub-task and window optima lowered to a witness's cost over their piece (the bound repair)
+  long repaired_routes = 0;          ///< routes deformed because the bound repair took their bound below the best
   bool terminated = false;                     ///< the termination condition stopped it: routes not deformed
   /// the smallest lower bound of the promising routes without a converged deformation in class
   double lower_bound_not_deformed = std::numeric_limits<double>::infinity();

@@ -3,10 +3,13 @@
 // edge weight of both Ch. 4 dynamic programs (the route seed and the roadmap-free baseline): the
 // kinematic angles linear in t by their nearest turn, the joint compliances log-linear (so that the
 // step stays inside q_c > 0), W at the middle configuration.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "rikc/actuator_map.hpp"
+#include "instant/instantaneous_planner.hpp"
 #include "rikc/planar_chain.hpp"
 
 namespace bb::global {
@@ -35,6 +38,20 @@ struct RikcStepScratch {
   }
   rikc::weighting_matrix(chain, criterion, s.middle, s.W);
   return 0.5 * s.velocity.dot(s.W * s.velocity) * dt;
+}
+
+/// (3.2) of a sampled path over [a, b] (the sum of its steps' costs, linear between samples; a
+/// step partly inside counts its share): the cost of a deformed path's piece (Step 5's bound repair).
+[[nodiscard]] inline double rikc_path_cost(const rikc::PlanarChain& chain, rikc::Criterion criterion,
+                                           const std::vector<instant::PathSample>& path, double a, double b) {
+  RikcStepScratch scratch;
+  double cost = 0.0;
+  for (size_t k = 0; k + 1 < path.size(); ++k) {
+    const double ta = path[k].t, tb = path[k + 1].t, overlap = std::min(tb, b) - std::max(ta, a);
+    if (!(tb > ta) || !(overlap > 0.0)) continue;
+    cost += rikc_step_cost(chain, criterion, path[k].q, path[k + 1].q, tb - ta, scratch) * overlap / (tb - ta);
+  }
+  return cost;
 }
 
 }  // namespace bb::global

@@ -21,6 +21,7 @@
 #include "arms/planar_3r_vsa/rikc_routes.hpp"
 #include "core/error.hpp"
 #include "global/rikc_route_solver.hpp"
+#include "global/rikc_step_cost.hpp"
 #include "common/random_crank.hpp"
 #include "io/config.hpp"
 #include "rikc/forward_map.hpp"
@@ -58,6 +59,31 @@ double dp_step(const io::Config& c, const JointVector& qa, const JointVector& qb
   return 0.5 * qd.dot(W * qd) * dt;
 }
 
+// no interior sample of a DP path can be swapped for another grid point of its slice (within
+// max_psi_step of both neighbours) at a lower cost
+void expect_cheapest_on_grid(const io::Config& c, const arms::RikcSelfMotionManifolds& m, const arms::RikcRoadmap& roadmap,
+                             const arms::RikcRoute& route, const std::vector<instant::PathSample>& path, const RikcRouteDpOptions& o) {
+  for (size_t j = 1; j + 1 < path.size(); ++j) {
+    arms::RikcFeasibleInterval iv;
+    ASSERT_TRUE(arms::rikc_route_feasible_interval(m, *c.task, roadmap, route, path[j].t, iv));
+    TaskVector x;
+    c.task->evaluate(path[j].t, x);
+    const double dt0 = path[j].t - path[j - 1].t, dt1 = path[j + 1].t - path[j].t;
+    const double here = dp_step(c, path[j - 1].q, path[j].q, dt0) + dp_step(c, path[j].q, path[j + 1].q, dt1);
+    const double turn = 2 * kPi * std::floor((iv.psi_lower + kPi) / (2 * kPi));
+    for (double k = std::floor((iv.psi_lower - turn) / o.psi_step) + 1.0; turn + k * o.psi_step < iv.psi_upper; k += 1.0) {
+      JointVector q(6);
+      ASSERT_TRUE(m.configuration(x, iv.elbow, turn + k * o.psi_step, q));
+      const auto psi_of = [](const JointVector& v) { return v[0] + v[1] + v[2]; };
+      if (std::abs(std::remainder(psi_of(q) - psi_of(path[j - 1].q), 2 * kPi)) > o.max_psi_step ||
+          std::abs(std::remainder(psi_of(path[j + 1].q) - psi_of(q), 2 * kPi)) > o.max_psi_step)
+        continue;
+      const double there = dp_step(c, path[j - 1].q, q, dt0) + dp_step(c, q, path[j + 1].q, dt1);
+      EXPECT_GE(there, here * (1.0 - 1e-12)) << "t = " << path[j].t << ", psi " << turn + k * o.psi_step;
+    }
+  }
+}
+
 void expect_dp_seed(const io::Config& c, const arms::RikcSelfMotionManifolds& m, const arms::RikcRoadmap& roadmap,
                     const arms::RikcRoute& route, const std::vector<double>& events, const std::vector<double>& nodes) {
   RikcRouteDpOptions o;
@@ -88,27 +114,38 @@ void expect_dp_seed(const io::Config& c, const arms::RikcSelfMotionManifolds& m,
   const JointVector d = path.back().q - path.front().q;
   for (int i = 0; i < 6; ++i) EXPECT_NEAR(d[i], i < 3 ? 2 * kPi * std::round(d[i] / (2 * kPi)) : 0.0, 1e-12);
   EXPECT_NEAR(dp.cost, total, 1e-9 * total);  // the reported cost is the path's
-  // no interior sample can be swapped for another grid point of its slice (within max_psi_step of
-  // both neighbours) at a lower cost
-  for (size_t j = 1; j + 1 < path.size(); ++j) {
-    arms::RikcFeasibleInterval iv;
-    ASSERT_TRUE(arms::rikc_route_feasible_interval(m, *c.task, roadmap, route, path[j].t, iv));
-    TaskVector x;
-    c.task->evaluate(path[j].t, x);
-    const double dt0 = path[j].t - path[j - 1].t, dt1 = path[j + 1].t - path[j].t;
-    const double here = dp_step(c, path[j - 1].q, path[j].q, dt0) + dp_step(c, path[j].q, path[j + 1].q, dt1);
-    const double turn = 2 * kPi * std::floor((iv.psi_lower + kPi) / (2 * kPi));
-    for (double k = std::floor((iv.psi_lower - turn) / o.psi_step) + 1.0; turn + k * o.psi_step < iv.psi_upper; k += 1.0) {
-      JointVector q(6);
-      ASSERT_TRUE(m.configuration(x, iv.elbow, turn + k * o.psi_step, q));
-      const auto psi_of = [](const JointVector& v) { return v[0] + v[1] + v[2]; };
-      if (std::abs(std::remainder(psi_of(q) - psi_of(path[j - 1].q), 2 * kPi)) > o.max_psi_step ||
-          std::abs(std::remainder(psi_of(path[j + 1].q) - psi_of(q), 2 * kPi)) > o.max_psi_step)
-        continue;
-      const double there = dp_step(c, path[j - 1].q, q, dt0) + dp_step(c, q, path[j + 1].q, dt1);
-      EXPECT_GE(there, here * (1.0 - 1e-12)) << "t = " << path[j].t << ", psi " << turn + k * o.psi_step;
-    }
+  // rikc_path_cost (the bound repair's cost of a piece) is the same sum, and additive at any time
+  // (a step cut in two pays its shares: the rate is constant on a step)
+  const auto cost_of = [&](double from, double to) { return rikc_path_cost(*c.chain, rikc::Criterion::kActuatorVelocity, path, from, to); };
+  EXPECT_NEAR(cost_of(0.0, 1.0), total, 1e-12 * total);
+  const double cut = 0.5 * (path[10].t + path[11].t);
+  EXPECT_NEAR(cost_of(0.0, cut) + cost_of(cut, 1.0), total, 1e-12 * total);
+  EXPECT_EQ(cost_of(0.3, 0.3), 0.0);
+  expect_cheapest_on_grid(c, m, roadmap, route, path, o);
+  // the DP on a piece (a sub-task or window bound's seed): free ends at its ends, on the task,
+  // inside the limits, a sample at every node inside, the reported cost its own, cheapest on its grid
+  std::vector<double> inside;
+  for (const double t : nodes)
+    if (t > 0.2 && t < 0.45) inside.push_back(t);
+  const auto piece = rikc_route_dp_piece(m, *c.task, roadmap, route, rikc::Criterion::kActuatorVelocity, 0.2, 0.45, 10, events, inside, o);
+  ASSERT_TRUE(piece.found);
+  EXPECT_EQ(piece.path.front().t, 0.2);
+  EXPECT_EQ(piece.path.back().t, 0.45);
+  EXPECT_GE(piece.path.size(), 16u);  // ceil(60 x 0.25) slices at least
+  double piece_total = 0.0;
+  for (size_t k = 0; k < piece.path.size(); ++k) {
+    TaskVector x, f, e;
+    c.task->evaluate(piece.path[k].t, x);
+    rikc::forward_map(*c.chain, c.task->space(), piece.path[k].q, f);
+    rikc::task_difference(c.task->space(), f, x, e);
+    EXPECT_LT(e.norm(), 1e-9);
+    EXPECT_TRUE(m.within_limits(piece.path[k].q));
+    if (k + 1 < piece.path.size()) piece_total += dp_step(c, piece.path[k].q, piece.path[k + 1].q, piece.path[k + 1].t - piece.path[k].t);
   }
+  for (const double t : inside)
+    EXPECT_TRUE(std::any_of(piece.path.begin(), piece.path.end(), [&](const auto& x) { return std::abs(x.t - t) < 1e-9; })) << "node " << t;
+  EXPECT_NEAR(piece.cost, piece_total, 1e-9 * std::max(1.0, piece_total));
+  expect_cheapest_on_grid(c, m, roadmap, route, piece.path, o);
 }
 
 // Every route once (the roadmap's own count), each seed a joint path on the task (closed-form
@@ -222,6 +259,17 @@ TEST(RikcRouteSolve, TheGamma2CrankIsCertifiedAtTheThesisOptimumOnBothElbows) {
   EXPECT_EQ(r.bound_violations, 0);
   EXPECT_EQ(r.subtask_failures, 0);
   EXPECT_LT(r.promising, 10);  // the bounds cull
+  // the bound repair fires here (measured 4: the sub-task optimum on [0.628, 0.646], 0.2207, is a
+  // local optimum above its class's minimum: the route S2 B10 B14 T2's optimum pays 0.1407 there)
+  // and the certificate stands; the routes come in increasing repaired bound
+  EXPECT_GT(r.bound_repairs, 0);
+  EXPECT_EQ(r.repaired_routes, 0);
+  for (size_t i = 1; i < r.routes.size(); ++i) EXPECT_LE(r.routes[i - 1].lower_bound, r.routes[i].lower_bound);
+  // a witness's cost on its dense mesh (rikc_path_cost) is its optimum's to well within the
+  // repair's tolerance of 1e-3 (the mesh's sum against the spline's quadrature)
+  const auto& best = r.routes[static_cast<size_t>(r.best)];
+  const double mesh = rikc_path_cost(*c.chain, o.deform.criterion, best.path, 0.0, 1.0);
+  EXPECT_NEAR(mesh, best.cost, 1e-4 * best.cost) << "mesh " << mesh;
   for (const auto& x : r.routes) {
     if (!x.deformed) {
       EXPECT_GE(x.lower_bound, r.best_cost) << x.route;
