@@ -24,11 +24,15 @@ void RikcRouteDpOptions::validate() const {
 
 namespace {
 
-// the DP on [from, to] (the slices given); close: equal ends of a cyclic route
+// the DP on [from, to] (`uniform` slices, and beside the events); close: equal ends of a cyclic
+// route. slice_at_times: at_times are slices too; else the path is interpolated at them (psi
+// linear between its slices: the slices keep the spacing that lets the grid's velocities, multiples
+// of psi_step / dt, approach a path that tracks the task: slices crowded around node times give a
+// staircase whose cheapest grid path can lie in another basin of the class than the minimum)
 RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
                          const arms::RikcRoadmap& roadmap, const arms::RikcRoute& route, rikc::Criterion criterion, bool close,
                          double from, double to, int uniform, const std::vector<double>& events, const std::vector<double>& at_times,
-                         const RikcRouteDpOptions& options) {
+                         bool slice_at_times, const RikcRouteDpOptions& options) {
   const auto& chain = manifolds.chain();
   const int np = chain.kinematic_joints(), n = chain.joint_coordinates();
   // the slice times: uniform, requested, beside every event; none within 1e-7 of an event inside
@@ -36,7 +40,8 @@ RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const r
   std::vector<double> t;
   for (int j = 0; j < uniform; ++j) t.push_back(from + (to - from) * j / uniform);
   t.push_back(to);
-  for (const double a : at_times) t.push_back(a);
+  if (slice_at_times)
+    for (const double a : at_times) t.push_back(a);
   for (const double e : events)
     for (const double o : options.event_offsets) t.push_back(e - o), t.push_back(e + o);
   std::sort(t.begin(), t.end());
@@ -72,6 +77,13 @@ RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const r
     for (double k = std::floor((iv.psi_lower - turn) / h) + 1.0; turn + k * h < iv.psi_upper; k += 1.0)
       s.psi.push_back(turn + k * h);
     if (s.psi.empty()) s.psi.push_back(0.5 * (iv.psi_lower + iv.psi_upper));
+    if (!slice_at_times)
+      // a piece's DP: also points at fixed fractions of the feasible path near both bounds, where a
+      // cheap path can run in a valley along the bound narrower than the grid (near a twist
+      // alignment q_c is steep in psi: gamma = 8, [0.675, 0.696], a class's path pays 0.80 there at
+      // 0.97-0.9996 of its feasible path, the grid's cheapest 4.5)
+      for (const double f : {1e-3, 3e-3, 1e-2, 3e-2, 1e-1})
+        for (const double g : {f, 1.0 - f}) s.psi.push_back(iv.psi_lower + g * (iv.psi_upper - iv.psi_lower));
     for (const double psi : s.psi) {
       JointVector q(n);
       if (!manifolds.configuration(x, iv.elbow, psi, q)) q.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -179,6 +191,39 @@ RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const r
       q[i] += 2.0 * std::numbers::pi * std::round((out.path.back().q[i] - q[i]) / (2.0 * std::numbers::pi));
     out.path.back().q = q;
   }
+  if (!slice_at_times) {
+    // the requested times between the slices: psi linear between the two around it (the continued
+    // angles' sum), clamped into the route's feasible path there
+    std::vector<instant::PathSample> dense;
+    size_t j = 0;  // the next slice to copy
+    std::vector<double> wanted;
+    for (const double a : at_times)
+      if (a > from && a < to) wanted.push_back(a);
+    std::sort(wanted.begin(), wanted.end());
+    for (const double a : wanted) {
+      while (j < out.path.size() && out.path[j].t <= a) dense.push_back(out.path[j++]);
+      if (j == 0 || j >= out.path.size() || a - dense.back().t < 1e-12) continue;
+      const auto& A = out.path[j - 1];
+      const auto& B = out.path[j];
+      const double psi_a = A.q.head(np).sum(), psi_b = B.q.head(np).sum();
+      double psi = psi_a + (psi_b - psi_a) * (a - A.t) / (B.t - A.t);
+      arms::RikcFeasibleInterval iv;
+      if (!arms::rikc_route_feasible_interval(manifolds, task, roadmap, route, a, iv)) continue;
+      psi += 2.0 * std::numbers::pi * std::round((0.5 * (iv.psi_lower + iv.psi_upper) - psi) / (2.0 * std::numbers::pi));
+      const double inset = std::min(1e-6, 0.25 * (iv.psi_upper - iv.psi_lower));
+      psi = std::clamp(psi, iv.psi_lower + inset, iv.psi_upper - inset);
+      TaskVector x;
+      task.evaluate(a, x);
+      instant::PathSample sample;
+      sample.t = a;
+      sample.q.resize(n);
+      if (!manifolds.configuration(x, iv.elbow, psi, sample.q)) continue;
+      for (int i = 0; i < np; ++i) sample.q[i] = A.q[i] + std::remainder(sample.q[i] - A.q[i], 2.0 * std::numbers::pi);
+      dense.push_back(sample);
+    }
+    while (j < out.path.size()) dense.push_back(out.path[j++]);
+    out.path = std::move(dense);
+  }
   for (auto& s : out.path) rikc::actuator_map(chain, s.q, s.phi);
   return out;
 }
@@ -192,7 +237,7 @@ RikcRouteDpSeed rikc_route_dp_seed(const arms::RikcSelfMotionManifolds& manifold
   options.validate();
   std::vector<double> at;
   for (const double a : at_times) at.push_back(std::clamp(a, 0.0, 1.0));
-  return route_dp(manifolds, task, roadmap, route, criterion, close, 0.0, 1.0, options.slices, events, at, options);
+  return route_dp(manifolds, task, roadmap, route, criterion, close, 0.0, 1.0, options.slices, events, at, true, options);
 }
 
 RikcRouteDpSeed rikc_route_dp_piece(const arms::RikcSelfMotionManifolds& manifolds, const rikc::TaskManipulationPath& task,
@@ -203,7 +248,7 @@ RikcRouteDpSeed rikc_route_dp_piece(const arms::RikcSelfMotionManifolds& manifol
   if (!(from >= 0.0 && from < to && to <= 1.0))
     throw InvalidInput("route " + route.text + ": the DP's piece [" + std::to_string(from) + ", " + std::to_string(to) + "] is not inside [0, 1]");
   const int uniform = std::max({1, min_slices, static_cast<int>(std::ceil(options.slices * (to - from)))});
-  return route_dp(manifolds, task, roadmap, route, criterion, false, from, to, uniform, events, at_times, options);
+  return route_dp(manifolds, task, roadmap, route, criterion, false, from, to, uniform, events, at_times, false, options);
 }
 
 }  // namespace bb::global

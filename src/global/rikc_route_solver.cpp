@@ -298,8 +298,8 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
         // and from the class's cheapest grid path on the sub-task: a sub-task optimum stands for
         // its class's minimum, which a deformation from the midline can miss by far (gamma = 8:
         // 5.28 where a cycle of the class pays 0.30); the lower, the safer
-        const auto dp = rikc_route_dp_piece(manifolds, task, roadmap, routes[sc.route], options.deform.criterion, a, b,
-                                            2 * nodes, out.event_times, times, options.dp);
+        const auto dp = rikc_route_dp_piece(manifolds, task, roadmap, routes[sc.route], options.deform.criterion, a, b, 2,
+                                            out.event_times, times, options.dp);
         if (dp.found) {
           const PieceOptimum other = piece_optimum(dp.path, times, 0.5 * len);
           if (other.converged && (!r.converged || other.cost < r.cost)) r = other;
@@ -403,8 +403,8 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       const auto& route = routes[w.route];
       w.optimum = piece_optimum(arms::rikc_route_seed(manifolds, task, roadmap, route, false, times), times, 0.5 * (to - from));
       if (options.dp_seed) {
-        const auto dp = rikc_route_dp_piece(manifolds, task, roadmap, route, options.deform.criterion, a, b,
-                                            2 * static_cast<int>(times.size()), out.event_times, times, options.dp);
+        const auto dp = rikc_route_dp_piece(manifolds, task, roadmap, route, options.deform.criterion, a, b, 2,
+                                            out.event_times, times, options.dp);
         if (dp.found) {
           const PieceOptimum other = piece_optimum(dp.path, times, 0.5 * (to - from));
           if (other.converged && (!w.optimum.converged || other.cost < w.optimum.cost)) w.optimum = other;
@@ -492,6 +492,13 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (options.cull && r.lower_bound >= best_so_far) return;
     }
     const auto t_route = std::chrono::steady_clock::now();
+    {
+      // (a slow deformation is told from a stuck one by the line it started with)
+      const std::lock_guard lock(mutex);
+      report("step 5", "deforming route " + route.text + " (bound " + std::to_string(r.lower_bound) + ", " +
+                           std::to_string(deform_node_times.size()) + " nodes before refinement)",
+             static_cast<double>(finished.load()), static_cast<double>(n));
+    }
     // the DP seed first; where its deformation does not converge in class, the midline seed too,
     // then the DP seed at twice the nodes (sharing the route's time budget); the best kept
     const TerminationCondition route_stop = control.stop.within(options.route_time_budget);
@@ -523,7 +530,15 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
         have_dp = true;
       }
     }
+    const auto retry = [&](const std::string& next) {
+      const std::lock_guard lock(mutex);
+      report("step 5", "route " + route.text + ": " + (std::isfinite(d.cost) ? std::to_string(d.cost) : std::string("no finite cost")) + " " +
+                           std::string(deform::to_string(d.status)) + (in_class(d) || d.stayed_in_class ? "" : " (left its class)") + " after " +
+                           std::to_string(d.nodes) + " nodes, " + std::to_string(static_cast<int>(since(t_route))) + " s; again from " + next,
+             static_cast<double>(finished.load()), static_cast<double>(n));
+    };
     if (!have_dp || (!in_class(d) && !route_stop.should_stop())) {
+      if (have_dp) retry("the midlines");
       auto seed = arms::rikc_route_seed(manifolds, task, roadmap, route, periodic, deform.node_times);
       hold_fixed_ends(seed);
       deform::DeformOutcome m = checked(deform::deform_path(chain, task, seed, deform, route_stop));
@@ -535,6 +550,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     if (options.dp_seed && !in_class(d) && !route_stop.should_stop()) {
       // neither converged in class (a refined node the spline had taken off the task, or Ipopt's
       // limit): the DP seed again at twice the node density, which the refinement may not reach
+      retry("the DP seed at twice the nodes");
       deform::DeformOptions fine = deform;
       fine.node_times = rikc_node_times(out.event_times, 2 * options.deform.nodes - 1, options.min_event_gap);
       auto dp = rikc_route_dp_seed(manifolds, task, roadmap, route, deform.criterion, periodic, out.event_times, fine.node_times, options.dp);
@@ -592,6 +608,9 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     for (size_t i = 0; i < n; ++i) {
       const auto& r = out.routes[i];
       if (witnessed[i] || !(r.deformed && r.converged && r.stayed_in_class)) continue;
+      // (a route deformed only because a thread took it before the best was known is no witness:
+      // the bounds must not depend on the thread count; it is one once its bound falls below the best)
+      if (options.cull && !(r.lower_bound < best_so_far)) continue;
       witnessed[i] = true;
       if (r.cost < r.lower_bound - 1e-6 * std::max(1.0, r.cost)) ++out.bound_violations;
       for (const int c : route_classes[order[i]]) repair(classes[static_cast<size_t>(c)].piece, r);

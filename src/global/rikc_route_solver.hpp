@@ -5,14 +5,20 @@
 // feasible self-motion path changes, so a route is a sequence of sub-task classes: the feasible
 // path it follows in each sub-task. Steps 2-3: every sub-task class met by a route is deformed with
 // free ends on its window (the sub-task less a margin at both events), from the route's own joint
-// path (the followed midlines); a route's lower bound is the sum of its classes' optima (the
-// thesis's sub-task bound: dropping the continuity between windows relaxes the problem, and the
-// cost over the margins is >= 0). Steps 4-5: the routes in increasing lower bound, each deformed
-// (Sec. 3.6) from its joint path with at least one node in every sub-task, which pins the path to
-// the route's feasible paths, until the next bound is no better than the best cost. Every route
-// with a bound below the best is deformed, so the best is the global optimum whenever each of
-// those converged in its class: that is the certificate, as the thesis's, modulo each deformation
-// reaching its class's minimum. Results do not depend on the thread count.
+// path (the followed midlines) and from the class's cheapest grid path there (rikc_route_dp_piece,
+// with points near the feasible path's bounds); the smaller optimum counts. A route's sub-task
+// bound is the sum of its classes' optima (the thesis's: dropping the continuity between windows
+// relaxes the problem, and the cost over the margins is >= 0); its window bound the same over
+// windows of bound_window consecutive sub-tasks, continuous at the events inside (where a route
+// pays for a singularity branch passed at speed). Steps 4-5: the routes in increasing bound, each
+// deformed (Sec. 3.6) from its joint path with at least one node in every sub-task, which pins the
+// path to the route's feasible paths, until the next bound is no better than the best cost. Then
+// the bound repair: every path deformed in its class is a witness, a piece optimum above its cost
+// over the piece is lowered to it, and the routes whose repaired bound falls below the best are
+// deformed too. Every route with a bound below the best is deformed, so the best is the global
+// optimum whenever each of those converged in its class: that is the certificate, as the thesis's,
+// modulo each deformation reaching its class's minimum (which the repair checks against every
+// path the solve has seen). Results do not depend on the thread count.
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -42,12 +48,11 @@ struct RikcSolveOptions {
   double same_optimum = 1e-6;        ///< local optima this close in cost (relative) and winding are one
   int threads = 0;                   ///< deformations in parallel (0: every core); results do not depend on it
   int subtask_nodes = 7;             ///< at least this many nodes per sub-task window
-  /// sub-tasks per window of the window bounds (rikc_route_solver.cpp; config bb.route_bound_window).
-  /// 1, the default: the sub-task bounds alone, as the thesis. Experimental: on the gamma = 8 crank
-  /// windows of 3 certify 33.4144 where a solve without them deforms a cycle of 32.634 in the
-  /// culled route's classes (window optima, from either seed, above that cycle's cost over the
-  /// window: local optima standing for minima they are not)
-  int bound_window = 1;
+  /// sub-tasks per window of the window bounds (rikc_route_solver.cpp; config bb.route_bound_window):
+  /// 3, the default; 1: the sub-task bounds alone, as the thesis, which leave the routes whose cost
+  /// lies at their events (a singularity branch passed at speed: costs of 600-4300 against bounds
+  /// of 30 on gamma = 10) promising, so that gamma = 8 and 10 are not certified in 400 s
+  int bound_window = 3;
   /// taken off every window optimum (relative): the window and the complete deformation refine
   /// their nodes apart, so their costs of one path differ by the discretisation error
   double window_bound_margin = 1e-4;

@@ -42,10 +42,10 @@ struct SolveOptions {
   /// The 3R-VSA route solve (rikc_route_solver.hpp): Step 5 seeds a route with the DP over its
   /// feasible self-motion paths, the midlines where that does not converge (false: the midlines only)
   bool route_dp_seed = true;
-  /// The 3R-VSA route solve's window bounds (rikc_route_solver.hpp): sub-tasks per window; 1 (the
-  /// default): the sub-task bounds alone, as the thesis. Experimental: on the gamma = 8 crank they
-  /// certify a cycle that a solve without them beats (docs/reproduction.md)
-  int route_bound_window = 1;
+  /// The 3R-VSA route solve's window bounds (rikc_route_solver.hpp): sub-tasks per window (3, the
+  /// default; 1: the sub-task bounds alone, as the thesis). They certify the gamma = 8 and 10 cranks
+  /// that the sub-task bounds alone cannot (docs/reproduction.md, Ch. 4)
+  int route_bound_window = 3;
   /// Sub-tasks per window of the window bounds (global/window_bounds.hpp, our addition) that cull the
   /// routes taken from the queue; 1: the sub-task bounds alone (the thesis)
   int bound_window = 3;

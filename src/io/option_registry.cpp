@@ -198,7 +198,7 @@ std::vector<Option> bb_options() {
       flag("bb", "cull", "false deforms every class (all local optima of a small task)", [](auto& c) -> auto& { return c.bb.cull; }),
       flag("bb", "route_dp_seed", "3R-VSA routes: Step 5 seeds each route with the DP over its feasible self-motion paths (false: the midlines)",
            [](auto& c) -> auto& { return c.bb.route_dp_seed; }),
-      b("route_bound_window", "3R-VSA routes: sub-tasks per window of the window bounds (1: the sub-task bounds alone, as the thesis; more: experimental)",
+      b("route_bound_window", "3R-VSA routes: sub-tasks per window of the window bounds (1: the sub-task bounds alone, as the thesis)",
         [](auto& c) -> auto& { return c.bb.route_bound_window; }),
       budget("bb", "time_budget", "seconds for the whole solve (none: no limit)", [](auto& c) -> auto& { return c.bb.time_budget; }),
       b("max_deformed_classes", "classes deformed at most (0: no limit)", [](auto& c) -> auto& { return c.bb.max_deformed_classes; }),

@@ -124,6 +124,14 @@ EOF
 [ "$(grep -c ',ok,' "$work/crank/results.csv")" -eq 3 ] && ok || bad "the crank variants: $(cut -d, -f1-6 "$work/crank/results.csv")"
 [ "$(cat "$work"/crank/runs/*/config.yaml | grep 'aspect_ratio: ' | sort -u | wc -l)" -eq 3 ] && ok ||
   bad "the crank variants do not differ in their aspect ratios"
+# every crank drawn lies inside the dexterous W-sheet, which the Ch. 4 roadmap needs (seed 11 drew
+# task 2 at |p| = 0.85 before the family kept 0.02 inside its rims: refused by dp and solve)
+cat >"$work/crank11.yaml" <<EOF
+tasks: {family: ch4_crank, count: 4, seed: 11, aspect_ratio: [1, 20]}
+methods: [dp]
+EOF
+"$bbplan" sweep "$work/crank11.yaml" --out "$work/crank11" --quiet 2>"$work/crank11.err"
+[ "$(grep -c ',ok,' "$work/crank11/results.csv")" -eq 4 ] && ok || bad "the seed-11 cranks on the roadmap-free DP: $(cut -d, -f1-6 "$work/crank11/results.csv")"
 
 # 6. bad sweep files: one line naming the key, exit 2
 expect_error() {  # description, regex, sweep text

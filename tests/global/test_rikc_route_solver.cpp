@@ -208,6 +208,34 @@ TEST(RikcRoutes, EveryRouteOnceAndItsSeedRealisesTheTaskOnRandomCranks) {
   }
 }
 
+// A piece's DP (the seed of a sub-task or window bound) finds the cheap path that runs in a
+// valley along its feasible path's bound: on the gamma = 8 crank, window [0.675, 0.696] of route
+// S3 C8 B5 C10 C11 L8 B14 C27 L21 T3, the class's cheapest path found by a complete deformation
+// pays 0.80 there at 0.97-0.9996 of its feasible path, where q_c is steep in psi (a twist
+// alignment is near); the psi grid alone gives 4.51 (4.53 deformed: the window bound that culled
+// the gamma = 8 optimum, session 15). With the points near both bounds the grid path costs 2.38,
+// in the valley (deformed: 0.635, and the window bound no longer culls the optimum).
+TEST(RikcRouteDp, APieceFindsTheValleyAlongItsFeasiblePathsBound) {
+  const auto c = crank_with_aspect_ratio(8.0);
+  const arms::RikcSelfMotionManifolds m(*c.chain);
+  const auto values = arms::rikc_coregular_values(m, *c.task);
+  const auto limits = arms::rikc_joint_limit_bifurcations(m, *c.task, values);
+  const auto roadmap = arms::rikc_roadmap(m, *c.task, values, limits);
+  const auto routes = arms::rikc_routes(roadmap, true, 100000);
+  const auto it = std::find_if(routes.routes.begin(), routes.routes.end(), [](const auto& r) { return r.text == "S3 C8 B5 C10 C11 L8 B14 C27 L21 T3"; });
+  ASSERT_NE(it, routes.routes.end());
+  const auto events = arms::rikc_event_times(roadmap);
+  const auto piece = rikc_route_dp_piece(m, *c.task, roadmap, *it, rikc::Criterion::kActuatorVelocity, 0.675019, 0.695685, 2, events, {});
+  ASSERT_TRUE(piece.found);
+  EXPECT_LT(piece.cost, 3.0);
+  // in the valley: its last sample in the top 3% of its feasible path
+  arms::RikcFeasibleInterval iv;
+  ASSERT_TRUE(arms::rikc_route_feasible_interval(m, *c.task, roadmap, *it, piece.path.back().t, iv));
+  const double psi = piece.path.back().q.head(3).sum();
+  const double f = (psi + 2 * kPi * std::round((0.5 * (iv.psi_lower + iv.psi_upper) - psi) / (2 * kPi)) - iv.psi_lower) / (iv.psi_upper - iv.psi_lower);
+  EXPECT_GT(f, 0.97) << "psi " << psi << " in [" << iv.psi_lower << ", " << iv.psi_upper << "]";
+}
+
 TEST(RikcRouteSolve, NodeTimesPutANodeInEveryGapWiderThanTheMinimum) {
   const std::vector<double> events{0.0, 0.1, 0.1005, 0.37, 0.9, 1.0};
   const auto t = rikc_node_times(events, 11, 1e-3);
@@ -246,6 +274,7 @@ TEST(RikcRouteSolve, TheGamma2CrankIsCertifiedAtTheThesisOptimumOnBothElbows) {
   const auto c = crank2();
   RikcSolveOptions o;
   o.deform = c.deform;
+  o.bound_window = 1;  // the thesis's sub-task bounds (the window bounds: WindowBoundsOnTheCrank...)
   const auto r = rikc_solve(*c.chain, *c.task, o);
   EXPECT_TRUE(r.certified);
   EXPECT_TRUE(r.roadmap_inconsistencies.empty());
@@ -371,6 +400,29 @@ TEST(RikcRouteSolve, TheGamma10CrankIsCertifiedAtTheThesisOptimum) {
   EXPECT_EQ(r.routes[static_cast<size_t>(r.best)].turns, (std::array<int, 3>{0, 0, 1}));
 }
 
+// gamma = 8, which no solve certified before session 16: with the sub-task bounds alone 19 routes
+// stay promising and one of them does not converge (gap 0.93); the window bounds from the midline
+// and the route's DP seeds culled the route whose class holds the optimum (a window bound of 37.28
+// against its cycle's 32.634: a local optimum in a valley's stead) and certified 33.4144, which
+// the DP baseline also gives (33.4133). With each piece also seeded by its cheapest grid path,
+// points near the feasible path's bounds included, the optimum's route is promising and the solve
+// certifies 32.634 on both elbows (measured 32.634014; 2e-3 as for gamma = 2).
+TEST(RikcRouteSolve, TheGamma8CrankIsCertifiedBelowTheDpBaselinesOptimum) {
+  const auto c = crank_with_aspect_ratio(8.0);
+  RikcSolveOptions o;
+  o.deform = c.deform;
+  const auto r = rikc_solve(*c.chain, *c.task, o);
+  EXPECT_TRUE(r.certified) << "gap " << r.gap;
+  EXPECT_EQ(r.bound_violations, 0);
+  EXPECT_NEAR(r.best_cost, 32.634, 2e-3);
+  EXPECT_LT(r.best_cost, 33.41);
+  ASSERT_GE(r.best_by_elbow[0], 0);
+  ASSERT_GE(r.best_by_elbow[1], 0);
+  const auto& up = r.routes[static_cast<size_t>(r.best_by_elbow[0])];
+  const auto& down = r.routes[static_cast<size_t>(r.best_by_elbow[1])];
+  EXPECT_NEAR(up.cost, down.cost, 1e-6 * up.cost);
+}
+
 // A crank of my own whose compliance axis is 8e-4 rad off tangential (the mirror symmetry broken a
 // little): route S4 B2 B6 T4 stopped at Ipopt's iteration limit from both seeds in the sparse form
 // (gap 0.354, uncertified), its near-mirror S2 B10 B14 T2 converged to 7.2428. Every deformed route
@@ -387,6 +439,7 @@ deform: {boundary: periodic, nodes: 25, arc_half_width: 0.5}
 )"), "asymmetric crank");
   RikcSolveOptions o;
   o.deform = c.deform;
+  o.bound_window = 1;  // (the window bounds cull one of the two near-mirror routes)
   const auto r = rikc_solve(*c.chain, *c.task, o);
   EXPECT_TRUE(r.certified) << "gap " << r.gap;
   EXPECT_NEAR(r.best_cost, 3.5827, 2e-3);
