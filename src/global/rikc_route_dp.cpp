@@ -223,6 +223,10 @@ RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const r
     }
     while (j < out.path.size()) dense.push_back(out.path[j++]);
     out.path = std::move(dense);
+    // (the reported cost is the returned path's: its steps' sum with the interpolated samples)
+    out.cost = 0.0;
+    for (size_t k = 0; k + 1 < out.path.size(); ++k)
+      out.cost += rikc_step_cost(chain, criterion, out.path[k].q, out.path[k + 1].q, out.path[k + 1].t - out.path[k].t, scratch);
   }
   for (auto& s : out.path) rikc::actuator_map(chain, s.q, s.phi);
   return out;
