@@ -102,17 +102,19 @@ GeneratedTask draw_crossings(Random& rng, const TaskFamilySpec& spec, int K, int
 // compliance limits (the compliance synthesis fixes q_c by q_p, and some q_p give compliances
 // outside [0.001, 10]): the generator then draws again.
 std::optional<GeneratedTask> draw_crank(Random& rng, const TaskFamilySpec& spec, int n) {
-  // the whole circle inside the dexterous W-sheet, 0.02 from its rims: |l1 - l2| + l3 < |p| < l1 + l2
-  // - l3 (0.14 and 0.78 for the links below; outside it link 3 cannot turn fully and the solve
-  // refuses the task, Sec. 4.2.2)
-  constexpr double kInner = 0.14 + 0.02, kOuter = 0.78 - 0.02;
   double c = 0.0, r = 0.0;
-  do {
+  do {  // the whole circle within (0.1, 0.9) of the base
     c = rng.uniform(0.3, 0.65);
     r = rng.uniform(0.08, 0.25);
-  } while (c + r > kOuter || c - r < kInner);
+  } while (c + r > 0.9 || c - r < 0.1);
   const double direction = rng.uniform(-kPi / 4.0, kPi / 4.0);
   const double gamma = spec.aspect_ratio_min * std::pow(spec.aspect_ratio_max / spec.aspect_ratio_min, rng.uniform(0.0, 1.0));
+  // and inside the dexterous W-sheet, 0.02 from its rims: |l1 - l2| + l3 < |p| < l1 + l2 - l3 (0.14
+  // and 0.78 for the links below; outside it link 3 cannot turn fully and the Ch. 4 roadmap refuses
+  // the task, Sec. 4.2.2). Refused after the draws, as a start that does not project is, so that
+  // every crank the family drew inside the sheet before this check is drawn again (seed 3's four)
+  constexpr double kInner = 0.14 + 0.02, kOuter = 0.78 - 0.02;
+  if (c + r > kOuter || c - r < kInner) return std::nullopt;
   GeneratedTask t;
   t.index = n;
   t.name = "ch4_crank_s" + std::to_string(spec.seed) + "_" + std::to_string(n);
