@@ -64,7 +64,7 @@ RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const r
   for (const double ti : times) {
     arms::RikcFeasibleInterval iv;
     if (!arms::rikc_route_feasible_interval(manifolds, task, roadmap, route, ti, iv)) {
-      if (ti == from || ti == to)
+      if (slice_at_times && (ti == from || ti == to))
         throw InvalidInput("route " + route.text + ": no feasible self-motion path at t = " + std::to_string(ti));
       continue;
     }
@@ -92,6 +92,7 @@ RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const r
     slices.push_back(std::move(s));
   }
   const int S = static_cast<int>(slices.size());
+  if (S < 2) return {};  // (a piece with fewer than two slices on its feasible path: none)
   const auto size_of = [&](int j) { return static_cast<int>(slices[static_cast<size_t>(j)].q.size()); };
   // the steps' costs (3.2): positions linear in t, compliances log-linear, W at the middle;
   // infinite beyond max_psi_step
@@ -202,7 +203,8 @@ RikcRouteDpSeed route_dp(const arms::RikcSelfMotionManifolds& manifolds, const r
     std::sort(wanted.begin(), wanted.end());
     for (const double a : wanted) {
       while (j < out.path.size() && out.path[j].t <= a) dense.push_back(out.path[j++]);
-      if (j == 0 || j >= out.path.size() || a - dense.back().t < 1e-12) continue;
+      // (a time within 1e-9 of a slice is that slice: the tolerance the slices were merged with)
+      if (j == 0 || j >= out.path.size() || a - dense.back().t < 1e-9 || out.path[j].t - a < 1e-9) continue;
       const auto& A = out.path[j - 1];
       const auto& B = out.path[j];
       const double psi_a = A.q.head(np).sum(), psi_b = B.q.head(np).sum();

@@ -47,8 +47,9 @@ struct RikcRouteDpSeed {
 /// grid path of the route's classes there (a sub-task class's seed of its bound, Steps 2-3: from
 /// the cheapest grid path of the class, its deformation reaches the class's minimum where a
 /// deformation from the midline stops at a local optimum above it). Slices: options.slices per
-/// unit time on the piece, at least `min_slices`, plus at_times inside it. Throws bb::InvalidInput
-/// when the route's feasible path cannot be found at from or to (naming the route).
+/// unit time on the piece, at least `min_slices`; the path interpolated at at_times inside it (psi
+/// linear between its slices). Not found where fewer than two slices hold the route's feasible path.
+/// Throws bb::InvalidInput unless 0 <= from < to <= 1.
 [[nodiscard]] RikcRouteDpSeed rikc_route_dp_piece(const arms::RikcSelfMotionManifolds& manifolds,
                                                   const rikc::TaskManipulationPath& task, const arms::RikcRoadmap& roadmap,
                                                   const arms::RikcRoute& route, rikc::Criterion criterion, double from, double to,

@@ -583,7 +583,34 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
                          (r.converged ? "" : " (not converged)") + ", " + std::to_string(r.nodes) + " nodes",
            static_cast<double>(++finished), static_cast<double>(n));
   };
+  // every route named and bounded, also those a stop leaves undeformed
+  for (size_t i = 0; i < n; ++i) {
+    auto& r = out.routes[i];
+    r.route = routes[order[i]].text;
+    r.elbow = routes[order[i]].elbow;
+    r.cyclic = routes[order[i]].cyclic;
+    r.lower_bound = bound[order[i]];
+    r.subtask_bound = subtask_bound[order[i]];
+  }
   parallel(n, deform_route);
+  // The best as one thread would have it: the routes in increasing bound, each counted unless its
+  // bound is no better than the best of those before it. A route a thread deformed before the best
+  // was known and that one thread would have culled is speculative: no witness, not the best.
+  std::vector<bool> speculative(n, false);
+  const auto settle = [&] {
+    std::vector<size_t> by_bound(n);
+    for (size_t i = 0; i < n; ++i) by_bound[i] = i;
+    std::stable_sort(by_bound.begin(), by_bound.end(), [&](size_t a, size_t b) { return out.routes[a].lower_bound < out.routes[b].lower_bound; });
+    double b = std::numeric_limits<double>::infinity();
+    for (const size_t i : by_bound) {
+      const auto& r = out.routes[i];
+      if (!r.deformed) continue;
+      speculative[i] = options.cull && r.lower_bound >= b;
+      if (!speculative[i] && r.converged && r.stayed_in_class) b = std::min(b, r.cost);
+    }
+    best_so_far = b;
+  };
+  settle();
 
   // Bound repair: every path deformed, converged and in its class is a witness. Its cost over a
   // sub-task (window) piece bounds its class's minimum there from above, so a piece optimum above
@@ -607,10 +634,9 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     };
     for (size_t i = 0; i < n; ++i) {
       const auto& r = out.routes[i];
-      if (witnessed[i] || !(r.deformed && r.converged && r.stayed_in_class)) continue;
-      // (a route deformed only because a thread took it before the best was known is no witness:
-      // the bounds must not depend on the thread count; it is one once its bound falls below the best)
-      if (options.cull && !(r.lower_bound < best_so_far)) continue;
+      // (a speculative route is no witness, so that the bounds do not depend on the thread count;
+      // it is one once its bound falls below the best)
+      if (witnessed[i] || speculative[i] || !(r.deformed && r.converged && r.stayed_in_class)) continue;
       witnessed[i] = true;
       if (r.cost < r.lower_bound - 1e-6 * std::max(1.0, r.cost)) ++out.bound_violations;
       for (const int c : route_classes[order[i]]) repair(classes[static_cast<size_t>(c)].piece, r);
@@ -622,20 +648,32 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     if (!lowered) break;
     for (auto& c : classes) c.optimum = c.piece.converged ? c.piece.cost : 0.0;
     compute_bounds();
-    std::vector<size_t> again;
     for (size_t i = 0; i < n; ++i) {
-      auto& r = out.routes[i];
-      r.lower_bound = bound[order[i]];
-      r.subtask_bound = subtask_bound[order[i]];
-      if (!r.deformed && (!options.cull || r.lower_bound < best_so_far)) again.push_back(i);
+      out.routes[i].lower_bound = bound[order[i]];
+      out.routes[i].subtask_bound = subtask_bound[order[i]];
     }
-    if (again.empty()) break;
+    settle();  // (the repaired bounds can make a speculative route count: a witness next round)
+    std::vector<size_t> again;
+    for (size_t i = 0; i < n; ++i)
+      if (!out.routes[i].deformed && (!options.cull || out.routes[i].lower_bound < best_so_far)) again.push_back(i);
     std::stable_sort(again.begin(), again.end(), [&](size_t a, size_t b) { return out.routes[a].lower_bound < out.routes[b].lower_bound; });
     report("step 5", "bound repair, round " + std::to_string(round) + ": " + std::to_string(again.size()) + " routes below the best", 0,
            static_cast<double>(again.size()));
     out.repaired_routes += static_cast<long>(again.size());
     parallel(again.size(), [&](size_t k) { deform_route(again[k]); });
+    settle();
   }
+  // (a speculative route's deformation is timing: not reported)
+  for (size_t i = 0; i < n; ++i)
+    if (speculative[i]) {
+      RikcRouteOutcome culled;
+      culled.route = out.routes[i].route;
+      culled.elbow = out.routes[i].elbow;
+      culled.cyclic = out.routes[i].cyclic;
+      culled.lower_bound = out.routes[i].lower_bound;
+      culled.subtask_bound = out.routes[i].subtask_bound;
+      out.routes[i] = std::move(culled);
+    }
   // (the routes in increasing repaired bound)
   std::stable_sort(out.routes.begin(), out.routes.end(), [](const auto& a, const auto& b) { return a.lower_bound < b.lower_bound; });
   out.deform_seconds = since(t_deform);
