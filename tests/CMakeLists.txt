@@ -17,8 +17,10 @@ bbplan_test(test_allocation instant/test_allocation.cpp)
 bbplan_test(test_io io/test_config.cpp io/test_docs.cpp io/test_fuzz_regressions.cpp)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
-# about 70 s in Release (a Ch. 4 crank solve among its runs), several times that under the sanitizers
-set_tests_properties(cli PROPERTIES TIMEOUT 1500)
+# about 90 s in Release (a Ch. 4 crank solve among its runs: 10 s, 450 s of CPU under ASan since its
+# pieces are also seeded by their DP and its window bounds are on, session 16), many times that under
+# the sanitizers
+set_tests_properties(cli PROPERTIES TIMEOUT 2400)
 add_test(NAME bad_input_catalogue COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/bad_input_catalogue.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME reliability COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/reliability_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
 add_test(NAME sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})
