@@ -663,16 +663,20 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     parallel(again.size(), [&](size_t k) { deform_route(again[k]); });
     settle();
   }
+  // a route's outcome as culled: its name and bounds only
+  const auto forget_deformation = [](RikcRouteOutcome& r) {
+    RikcRouteOutcome culled;
+    culled.route = r.route;
+    culled.elbow = r.elbow;
+    culled.cyclic = r.cyclic;
+    culled.lower_bound = r.lower_bound;
+    culled.subtask_bound = r.subtask_bound;
+    r = std::move(culled);
+  };
   // (a speculative route's deformation is timing: not reported)
   for (size_t i = 0; i < n; ++i)
     if (speculative[i]) {
-      RikcRouteOutcome culled;
-      culled.route = out.routes[i].route;
-      culled.elbow = out.routes[i].elbow;
-      culled.cyclic = out.routes[i].cyclic;
-      culled.lower_bound = out.routes[i].lower_bound;
-      culled.subtask_bound = out.routes[i].subtask_bound;
-      out.routes[i] = std::move(culled);
+      forget_deformation(out.routes[i]);
     }
   // (the routes in increasing repaired bound)
   std::stable_sort(out.routes.begin(), out.routes.end(), [](const auto& a, const auto& b) { return a.lower_bound < b.lower_bound; });
@@ -690,13 +694,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     if (options.cull && r.lower_bound >= best && !(good.size() && static_cast<int>(i) == good.front())) {
       // culled by the final best: whether a thread deformed it before the best was known is
       // timing, so its deformation is not reported
-      RikcRouteOutcome culled;
-      culled.route = r.route;
-      culled.elbow = r.elbow;
-      culled.cyclic = r.cyclic;
-      culled.lower_bound = r.lower_bound;
-      culled.subtask_bound = r.subtask_bound;
-      r = std::move(culled);
+      forget_deformation(r);
       continue;
     }
     ++out.promising;
