@@ -109,6 +109,7 @@ int run_rikc_solve(const io::Config& config, const std::string& config_path, con
       {"gap", finite_or_null(r.gap)},
       {"bound_violations", r.bound_violations},
       {"bound_repairs", r.bound_repairs},
+      {"deepened_repairs", r.deepened_repairs},
       {"repaired_routes", r.repaired_routes},
       {"not_converged", r.not_converged},
       {"left_class", r.left_class},

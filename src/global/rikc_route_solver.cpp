@@ -194,10 +194,14 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
     bool converged = false;
     double cost = 0.0;
     double from = 0.0, to = 0.0;  // the piece deformed (inside the times asked for)
+    std::vector<double> times;    // the times asked for (the nodes; a repair deforms again on them)
+    double min_length = 0.0;
     std::string message;
   };
   const auto piece_optimum = [&](const Samples& seed, const std::vector<double>& times, double min_length) {
     PieceOptimum out_piece;
+    out_piece.times = times;
+    out_piece.min_length = min_length;
     double a = times.front(), b = times.back();
     const auto exact = [&](double t) {
       return std::any_of(seed.begin(), seed.end(), [&](const auto& s) { return std::abs(s.t - t) < 1e-12; });
@@ -615,22 +619,33 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   // Bound repair: every path deformed, converged and in its class is a witness. Its cost over a
   // sub-task (window) piece bounds its class's minimum there from above, so a piece optimum above
   // it was a local optimum, not the minimum the bound assumes (gamma = 8: the cycle of 32.634
-  // pays 1.95 on a window whose optimum was 5.54): that optimum falls to the witness's cost, the
-  // bounds are recomputed, and the routes culled by the old bounds whose new bound lies below the
-  // best are deformed, round after round until no optimum falls. The witness's cost over a piece
-  // is (3.2) on its dense mesh (rikc_path_cost); it lowers an optimum only by more than kRepairTolerance (relative) of it, the difference
-  // between the mesh sum and the spline's quadrature of one path (RikcRouteSolve.BoundRepair*).
+  // pays 1.95 on a window whose optimum was 5.54). The piece is then deformed again from the
+  // witness's path (free ends, the same nodes): the optimum falls to the smaller of the witness's
+  // cost and that deformation's (a local minimum next to the witness: the class's minimum can lie
+  // below the witness too). The bounds are recomputed, and the routes culled by the old bounds
+  // whose new bound lies below the best are deformed, round after round until no optimum falls.
+  // The witness's cost over a piece is (3.2) on its dense mesh (rikc_path_cost); it lowers an
+  // optimum only by more than kRepairTolerance (relative) of it, the difference between the mesh
+  // sum and the spline's quadrature of one path (RikcRouteSolve.BoundRepair*).
   constexpr double kRepairTolerance = 1e-3;
   std::vector<bool> witnessed(n, false);
   for (int round = 1; !control.stop.should_stop(); ++round) {
     bool lowered = false;
-    const auto repair = [&](PieceOptimum& piece, const RikcRouteOutcome& witness) {
+    struct Repair {
+      PieceOptimum* piece = nullptr;
+      size_t witness = 0;  // in out.routes: the cheapest witness over the piece this round
+      double cost = 0.0;
+      PieceOptimum again;  // deformed from the witness's path
+    };
+    std::vector<Repair> repairs;  // (in the witnesses' order: deterministic)
+    std::map<const PieceOptimum*, size_t> repair_of;
+    const auto repair = [&](PieceOptimum& piece, size_t witness) {
       if (!piece.converged || !(piece.to > piece.from)) return;
-      const double w = rikc_path_cost(chain, options.deform.criterion, witness.path, piece.from, piece.to);
+      const double w = rikc_path_cost(chain, options.deform.criterion, out.routes[witness].path, piece.from, piece.to);
       if (!(w < piece.cost * (1.0 - kRepairTolerance))) return;
-      report("step 5", "bound repair: the optimum on [" + std::to_string(piece.from) + ", " + std::to_string(piece.to) + "], " +
-                           std::to_string(piece.cost) + ", falls to route " + witness.route + "'s " + std::to_string(w), 0, 1);
-      piece.cost = w, lowered = true, ++out.bound_repairs;
+      const auto [it, fresh] = repair_of.emplace(&piece, repairs.size());
+      if (fresh) repairs.push_back({&piece, witness, w, {}});
+      else if (w < repairs[it->second].cost) repairs[it->second].witness = witness, repairs[it->second].cost = w;
     };
     for (size_t i = 0; i < n; ++i) {
       const auto& r = out.routes[i];
@@ -639,11 +654,30 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
       if (witnessed[i] || speculative[i] || !(r.deformed && r.converged && r.stayed_in_class)) continue;
       witnessed[i] = true;
       if (r.cost < r.lower_bound - 1e-6 * std::max(1.0, r.cost)) ++out.bound_violations;
-      for (const int c : route_classes[order[i]]) repair(classes[static_cast<size_t>(c)].piece, r);
+      for (const int c : route_classes[order[i]]) repair(classes[static_cast<size_t>(c)].piece, i);
       if (!windows.empty())
         for (size_t o = 0; o < width; ++o)
           for (const auto& [k0, len] : pieces_of(order[i], o))
-            if (len >= 2) repair(windows[window_of.at(key_of(order[i], k0, len))].optimum, r);
+            if (len >= 2) repair(windows[window_of.at(key_of(order[i], k0, len))].optimum, i);
+    }
+    parallel(repairs.size(), [&](size_t k) {
+      Repair& rp = repairs[k];
+      rp.again = piece_optimum(out.routes[rp.witness].path, rp.piece->times, rp.piece->min_length);
+    });
+    for (const Repair& rp : repairs) {
+      PieceOptimum& piece = *rp.piece;
+      const bool deeper = rp.again.converged && rp.again.cost < rp.cost;
+      report("step 5", "bound repair: the optimum on [" + std::to_string(piece.from) + ", " + std::to_string(piece.to) + "], " +
+                           std::to_string(piece.cost) + ", falls to route " + out.routes[rp.witness].route + "'s " +
+                           std::to_string(rp.cost) + (deeper ? ", deformed from it to " + std::to_string(rp.again.cost) : ""),
+             0, 1);
+      if (deeper) {
+        piece = rp.again;
+      } else {
+        piece.cost = rp.cost;
+      }
+      lowered = true, ++out.bound_repairs;
+      out.deepened_repairs += deeper ? 1 : 0;
     }
     if (!lowered) break;
     for (auto& c : classes) c.optimum = c.piece.converged ? c.piece.cost : 0.0;

@@ -120,6 +120,7 @@ struct RikcSolveResult {
   /// optimum that was not its class's minimum: the bound repair lowers it)
   long bound_violations = 0;
   int bound_repairs = 0;             ///< sub-task and window optima lowered to a witness's cost over their piece (the bound repair)
+  int deepened_repairs = 0;          ///< of those, lowered further by a deformation from the witness's path
   long repaired_routes = 0;          ///< routes deformed because the bound repair took their bound below the best
   bool terminated = false;                     ///< the termination condition stopped it: routes not deformed
   /// the smallest lower bound of the promising routes without a converged deformation in class
