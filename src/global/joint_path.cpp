@@ -47,6 +47,23 @@ Samples from_window(const Samples& path, double t0, double t1) {
   return out;
 }
 
+Samples piece_of(const Samples& path, double t0, double t1) {
+  Samples out;
+  const auto at = [&](double t) {
+    instant::PathSample s = path.front();
+    s.t = t;
+    s.q = interpolate(path, t);
+    return s;
+  };
+  if (path.empty()) return out;
+  constexpr double kSame = 1e-12;
+  if (!std::any_of(path.begin(), path.end(), [&](const auto& s) { return std::abs(s.t - t0) <= kSame; })) out.push_back(at(t0));
+  for (const auto& s : path)
+    if (s.t >= t0 - kSame && s.t <= t1 + kSame) out.push_back(s);
+  if (!std::any_of(path.begin(), path.end(), [&](const auto& s) { return std::abs(s.t - t1) <= kSame; })) out.push_back(at(t1));
+  return out;
+}
+
 double path_distance(const Samples& a, const Samples& b, double t0, double t1, int angles, int checks) {
   double d = 0.0;
   for (int i = 0; i < checks; ++i) {

@@ -21,6 +21,10 @@ void append(Samples& dst, const Samples& src);
 /// The samples mapped from t in [t0, t1] to tau = (t - t0) / (t1 - t0), and back.
 [[nodiscard]] Samples to_window(const Samples& path, double t0, double t1);
 [[nodiscard]] Samples from_window(const Samples& path, double t0, double t1);
+/// The path's piece over [t0, t1]: its samples inside, and its interpolated configurations at t0
+/// and t1 where it has no sample there (t and q; a piece of a deformed path, as a seed: Step 5's
+/// bound repair).
+[[nodiscard]] Samples piece_of(const Samples& path, double t0, double t1);
 /// q(t) by linear interpolation of the samples (clamped to their time span).
 using instant::interpolate;
 /// The largest joint-space distance between two paths at `checks` uniform times of [t0, t1], angles

@@ -10,6 +10,7 @@
 #include <optional>
 #include <atomic>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -17,6 +18,7 @@
 #include "arms/arm_factory.hpp"
 #include "global/dynamic_programming.hpp"
 #include "global/route_joiner.hpp"
+#include "global/rikc_step_cost.hpp"
 #include "global/route_search.hpp"
 #include "global/window_bounds.hpp"
 
@@ -41,13 +43,19 @@ class Solve {
     if (step1_roadmap() && steps2_3_subtask_bounds()) {
       step5_prepare();
       step5_prime_upper_bound();
-      step5_search();
+      step5_search_and_repair();
     }
     certify();
     return std::move(out_);
   }
 
  private:
+  struct ClassOutcome {  // of a class searched in Step 5
+    bool searched = false;                     // a deformation converged in the class
+    bool left = false, not_converged = false;  // why not, if not
+    double closure = kInf;                     // the cheapest local minimum on the class's boundary
+  };
+
   const rikc::TaskManipulationPath& task() const { return bt_.task; }
   int subtasks() const { return problem_->subtasks(); }
   void report(const char* stage, const std::string& detail, double done = 0.0,
@@ -163,6 +171,11 @@ class Solve {
   }
 
   double weight(const RoadmapEdge& e) const {
+    const double w = step3_weight(e);
+    const auto it = repaired_.find(e);
+    return it == repaired_.end() ? w : std::min(w, it->second);
+  }
+  double step3_weight(const RoadmapEdge& e) const {
     const int k = roadmap_.graph->graph()[e].subtask;
     for (const auto& c : classes_[static_cast<size_t>(k)])
       if (c.edge == e) {
@@ -340,6 +353,115 @@ class Solve {
     }
   }
 
+  // Step 5 and the bound repair. Every local optimum is a path of its class, a witness: over each
+  // sub-task and each window computed on its route its cost (3.2) bounds the classes' minimum there
+  // from above, so a sub-task or window bound above it came from a local optimum that was not the
+  // minimum the certificate assumes (ch3_general: a window of sub-tasks 2-4 bounded by 23.72, where
+  // a path of the class pays 5.17). The piece is then deformed again from the witness's path, and
+  // its optimum falls to the smaller of the witness's cost and that deformation's (a sub-task
+  // optimum found so joins the class's optima); the queue is built again on the repaired bounds and
+  // searched again, the classes already searched keeping their outcomes, until nothing falls.
+  void step5_search_and_repair() {
+    for (int round = 1;; ++round) {
+      step5_search();
+      if (out_.stop == SolveStop::kTerminated || out_.stop == SolveStop::kMaxDeformedClasses) return;
+      if (step5_repair_bounds() == 0) return;
+      ++out_.repair_rounds;
+      popped_bounds_.clear();
+      out_.culled_by_window_bounds = 0, out_.deformed_classes = 0, out_.unsearched_classes = 0;
+      out_.unsearched.clear();
+      lowest_unsearched_ = lowest_unsearched_not_left_ = kInf;
+      out_.stop = SolveStop::kCulled;
+      queue_.emplace(*roadmap_.graph, weight_function());
+      step5_report("step 5: bound repair", "round " + std::to_string(round) + ": the queue again on the repaired bounds");
+    }
+  }
+
+  // The witnesses' costs against the bounds: sub-tasks first (their repair lowers the windows'
+  // singles), then the windows computed. The number of pieces repaired.
+  int step5_repair_bounds() {
+    constexpr double kTolerance = 1e-3;  // the dense mesh's cost against the spline's (SolveTest.BoundRepair*)
+    struct Witnessed {
+      std::vector<RoadmapEdge> route;
+      const Samples* path = nullptr;
+    };
+    std::vector<Witnessed> witnesses;
+    for (const auto& o : out_.local_optima)
+      if (auto route = problem_->route_of(o.path)) witnesses.push_back({std::move(*route), &o.path});
+    const auto piece_cost = [&](const Samples& path, int k0, int k1) {
+      return rikc_path_cost(chain_, problem_->criterion, path, problem_->subtask(k0).t0, problem_->subtask(k1).t1);
+    };
+    struct Violation {
+      const Witnessed* witness = nullptr;
+      int k0 = 0, len = 0;
+      double bound = 0.0, cost = 0.0;
+    };
+    // the cheapest witness of each violated piece, in the order found (deterministic)
+    const auto violations = [&](int len) {
+      std::vector<Violation> found;
+      std::map<std::pair<int, std::vector<RoadmapEdge>>, size_t> index;
+      for (const auto& w : witnesses) {
+        const int K = static_cast<int>(w.route.size());
+        for (int k0 = 0; k0 + len <= K; ++k0) {
+          const auto b = len == 1 ? std::optional<double>(weight(w.route[static_cast<size_t>(k0)]))
+                                  : windows_->computed_bound(w.route, k0, len);
+          if (!b || !(*b > 0.0)) continue;
+          const double c = piece_cost(*w.path, k0, k0 + len - 1);
+          if (!(c < *b * (1.0 - kTolerance))) continue;
+          const auto key = std::make_pair(k0, std::vector<RoadmapEdge>(w.route.begin() + k0, w.route.begin() + k0 + len));
+          const auto [it, fresh] = index.emplace(key, found.size());
+          if (fresh) found.push_back({&w, k0, len, *b, c});
+          else if (c < found[it->second].cost) found[it->second].witness = &w, found[it->second].cost = c;
+        }
+      }
+      return found;
+    };
+    int repaired = 0;
+    const auto note = [&](const Violation& v, bool deepened, double to) {
+      ++repaired, ++out_.bound_repairs;
+      out_.deepened_repairs += deepened ? 1 : 0;
+      out_.worst_bound_violation = std::max(out_.worst_bound_violation, 1.0 - v.cost / v.bound);
+      char line[320], deeper[64] = "";
+      if (deepened) std::snprintf(deeper, sizeof deeper, ", deformed from it to %.6g", to);
+      std::snprintf(line, sizeof line, "sub-tasks %d-%d: bound %.6g falls to the %.6g of %s%s", v.k0 + 1, v.k0 + v.len, v.bound,
+                    v.cost, problem_->route_text(v.witness->route).c_str(), deeper);
+      step5_report("step 5: bound repair", line);
+    };
+    for (const auto& v : violations(1)) {
+      const RoadmapEdge e = v.witness->route[static_cast<size_t>(v.k0)];
+      const auto& s = problem_->subtask(v.k0);
+      auto& classes = classes_[static_cast<size_t>(v.k0)];
+      const auto c = std::find_if(classes.begin(), classes.end(), [&](const auto& x) { return x.edge == e; });
+      // deformed again from the witness's piece, as in Step 3
+      deform::DeformOptions d = options_.deform;
+      d.boundary = problem_->boundary_of(v.k0, v.k0);
+      d.nodes = options_.subtask.nodes;
+      d.required_times.clear();
+      const auto r = deform::deform_path(chain_, problem_->task.window(s.t0, s.t1),
+                                         to_window(piece_of(*v.witness->path, s.t0, s.t1), s.t0, s.t1), d, stop_);
+      Samples path = from_window(r.path, s.t0, s.t1);
+      const double cost = r.cost / (s.t1 - s.t0);
+      const bool deepened = c != classes.end() && r.converged && r.stayed_in_class && problem_->classify(v.k0, path) == c->key &&
+                            cost < v.cost;
+      if (deepened) {  // a local optimum of the class Step 3 missed
+        c->optima.push_back({std::move(path), cost});
+        std::sort(c->optima.begin(), c->optima.end(), [](const auto& a, const auto& b) { return a.cost < b.cost; });
+      }
+      auto& to = repaired_.try_emplace(e, kInf).first->second;
+      to = std::min(to, deepened ? cost : v.cost);
+      cheapest_[static_cast<size_t>(v.k0)] = std::min(cheapest_[static_cast<size_t>(v.k0)], to);
+      note(v, deepened, cost);
+    }
+    if (windows_)
+      for (int len = 2; len <= windows_->window(); ++len)
+        for (const auto& v : violations(len)) {
+          bool deepened = false;
+          if (!windows_->repair(v.witness->route, v.k0, v.len, v.cost, v.witness->path, &deepened)) continue;
+          note(v, deepened, windows_->computed_optimum(v.witness->route, v.k0, v.len).value_or(0.0));
+        }
+    return repaired;
+  }
+
   // Step 4's initial path v of a route: 0, every sub-task optimum rejoined around the coregular
   // times (else a chain of sweeps, else Step 4's joins, else the Step 2 seeds chained); then Step 4's
   // joins of every other optimum (parities alternating, then second-best optima). nullopt with *exists = false when there is no variant v.
@@ -371,9 +493,13 @@ class Solve {
 
   // One class taken from the queue: its initial paths deformed until one converges in the class
   // (and initial_paths_per_class of them), its local optima kept, or it counts as unsearched
+  // (a class taken again in a later round of the bound repair keeps its outcome, counted with its new bound)
   void search_class(const std::vector<RoadmapEdge>& route, double lb) {
+    if (const auto it = outcomes_.find(route); it != outcomes_.end()) {
+      account_class(route, lb, it->second);
+      return;
+    }
     const std::string text = problem_->route_text(route);
-    const bool was_primed = primed_.count(route) > 0;
     std::vector<LocalOptimum> in_class;
     bool searched = false;                     // a deformation converged in the class
     bool left = false, not_converged = false;  // why not, if not
@@ -435,11 +561,20 @@ class Solve {
       take_if_best(o);
       in_class.push_back(std::move(o));
     }
-    if (was_primed) {  // the priming found this class before its bound was known
-      for (auto& o : out_.local_optima)
-        if (o.route == text) o.lower_bound = std::max(o.lower_bound, lb);
-    }
     for (auto& o : in_class) out_.local_optima.push_back(std::move(o));
+    const ClassOutcome outcome{searched, left, not_converged, closure};
+    outcomes_.emplace(route, outcome);
+    account_class(route, lb, outcome);
+  }
+
+  // A class taken from the queue with the bound lb: its local optima carry lb, and a class not
+  // searched stays in the certificate
+  void account_class(const std::vector<RoadmapEdge>& route, double lb, const ClassOutcome& outcome) {
+    const std::string text = problem_->route_text(route);
+    const bool was_primed = primed_.count(route) > 0;  // the priming found it before its bound was known
+    for (auto& o : out_.local_optima)
+      if (o.route == text) o.lower_bound = was_primed ? std::max(o.lower_bound, lb) : lb;
+    const auto& [searched, left, not_converged, closure] = outcome;
     if (!searched && !was_primed) {  // not searched: it stays in the certificate
       // with a local minimum of its closure (its infimum, when it has no interior minimum, lies on
       // its boundary) it stays with that bound, less the discretisation margin
@@ -525,6 +660,8 @@ class Solve {
   deform::DeformOptions complete_, dense_;  // the complete deformations' nodes, and twice as many for slips
   std::optional<WindowBounds> windows_;
   std::set<std::vector<RoadmapEdge>> primed_;                 // classes whose optimum the priming found
+  std::map<std::vector<RoadmapEdge>, ClassOutcome> outcomes_;  // of every class searched (kept across the repair's rounds)
+  std::map<RoadmapEdge, double> repaired_;                     // sub-task bounds lowered by the bound repair
   std::vector<std::pair<double, double>> popped_bounds_;      // (sub-task bound, with the window bound) of every route taken
   double lowest_unsearched_ = kInf;
   Clock::time_point last_step5_report_ = Clock::now();

@@ -76,6 +76,12 @@ struct SolveResult {
   long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
   long left_class = 0;                           ///< complete deformations that ended in another class or on its boundary
   long slips_redeformed = 0;                     ///< complete deformations that slipped into another class, deformed again on twice the nodes
+  /// The bound repair (Step 5): every local optimum is a witness of its class; a sub-task or window
+  /// bound more than 1e-3 above a witness's cost over its piece falls to that cost, or to the
+  /// deformation from the witness's piece where that is lower (deepened), and Step 5 runs again on
+  /// the repaired bounds (repair_rounds). worst_bound_violation: the largest 1 - cost / bound.
+  int bound_repairs = 0, deepened_repairs = 0, repair_rounds = 0;
+  double worst_bound_violation = 0.0;
   long left_at_boundary = 0;                     ///< ... of them on its boundary: a local minimum of its closure, the class's bound
   long unsearched_classes = 0;                   ///< taken from the queue but no deformation converged in them (kept in lower_bound)
   struct UnsearchedClass {

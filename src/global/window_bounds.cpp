@@ -26,6 +26,47 @@ double WindowBounds::singles(const std::vector<RoadmapEdge>& edges) const {
   return sum;
 }
 
+std::optional<double> WindowBounds::computed_optimum(const std::vector<RoadmapEdge>& route, int k0, int len) const {
+  if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return std::nullopt;
+  const auto it = memo_.find({k0, std::vector<RoadmapEdge>(route.begin() + k0, route.begin() + k0 + len)});
+  return it == memo_.end() ? std::nullopt : it->second;
+}
+
+std::optional<double> WindowBounds::computed_bound(const std::vector<RoadmapEdge>& route, int k0, int len) {
+  if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return std::nullopt;
+  const std::vector<RoadmapEdge> edges(route.begin() + k0, route.begin() + k0 + len);
+  const auto it = memo_.find({k0, edges});
+  if (it == memo_.end()) return std::nullopt;
+  return bound_of(k0, edges, it->second);
+}
+
+bool WindowBounds::repair(const std::vector<RoadmapEdge>& route, int k0, int len, double cost, const Samples* seed, bool* deepened) {
+  if (deepened) *deepened = false;
+  if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return false;
+  const std::vector<RoadmapEdge> edges(route.begin() + k0, route.begin() + k0 + len);
+  const auto it = memo_.find({k0, edges});
+  if (it == memo_.end() || !it->second) return false;
+  double lowered = std::min(*it->second, cost);
+  if (seed)
+    if (const auto c = deform_window(k0, edges, piece_of(*seed, p_.subtask(k0).t0, p_.subtask(k0 + len - 1).t1)); c && *c < lowered) {
+      lowered = *c;
+      if (deepened) *deepened = true;
+    }
+  it->second = lowered;
+  return true;
+}
+
+double WindowBounds::bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum) {
+  double value = singles(edges);
+  if (optimum) return std::max(value, (1.0 - margin_) * *optimum);
+  // no window optimum: the best split of the window into two shorter windows stands
+  for (size_t split = 1; split < edges.size(); ++split) {
+    const std::vector<RoadmapEdge> a(edges.begin(), edges.begin() + split), b(edges.begin() + split, edges.end());
+    value = std::max(value, piece(k0, a) + piece(k0 + static_cast<int>(split), b));
+  }
+  return value;
+}
+
 double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double cutoff) {
   const int K = static_cast<int>(route.size());
   const double thesis = singles(route);
@@ -49,7 +90,7 @@ double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double c
 double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   if (edges.size() == 1) return single_(edges.front());
   auto key = std::make_pair(k0, edges);
-  if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
+  if (const auto it = memo_.find(key); it != memo_.end()) return bound_of(k0, edges, it->second);
   const auto t_start = std::chrono::steady_clock::now();
   ++depth_;  // the fallback below recurses; only the outermost call counts time
   std::optional<double> bound;
@@ -62,17 +103,9 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
     if (!seed) continue;
     if (const auto c = deform_window(k0, edges, *seed)) bound = std::min(bound.value_or(*c), *c);
   }
-  double value = singles(edges);
-  if (bound) {
-    value = std::max(value, (1.0 - margin_) * *bound);
-  } else {  // no window optimum: the best split of the window into two shorter windows stands
-    ++failed_;
-    for (size_t split = 1; split < edges.size(); ++split) {
-      const std::vector<RoadmapEdge> a(edges.begin(), edges.begin() + split), b(edges.begin() + split, edges.end());
-      value = std::max(value, piece(k0, a) + piece(k0 + static_cast<int>(split), b));
-    }
-  }
-  memo_.emplace(std::move(key), value);
+  if (!bound) ++failed_;
+  const double value = bound_of(k0, edges, bound);
+  memo_.emplace(std::move(key), bound);
   if (--depth_ == 0) seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return value;
 }

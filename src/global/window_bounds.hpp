@@ -44,6 +44,17 @@ class WindowBounds {
   double route_bound(const std::vector<RoadmapEdge>& route, double cutoff);
 
   [[nodiscard]] long computed() const { return static_cast<long>(memo_.size()); }
+  [[nodiscard]] int window() const { return window_; }
+
+  /// Step 5's bound repair. The optimum of the window of `len` sub-tasks of the route from sub-task
+  /// k0 when it was computed and converged (else nullopt: its bound is its singles' or its splits').
+  [[nodiscard]] std::optional<double> computed_optimum(const std::vector<RoadmapEdge>& route, int k0, int len) const;
+  /// Its bound as route_bound counts it (nullopt: not computed).
+  [[nodiscard]] std::optional<double> computed_bound(const std::vector<RoadmapEdge>& route, int k0, int len);
+  /// The window's optimum deformed again from `seed` (a path of the route: a witness), nullopt when
+  /// that deformation does not converge in the window's classes; then lowered to `cost` (and to the
+  /// deformation's) when that is lower. False when the window has no converged optimum.
+  bool repair(const std::vector<RoadmapEdge>& route, int k0, int len, double cost, const Samples* seed, bool* deepened);
   [[nodiscard]] long failed() const { return failed_; }  ///< windows left at the sum of their single bounds
   [[nodiscard]] double seconds() const { return seconds_; }
   /// Called as a window deformation starts: its first and last sub-task and its node count (progress).
@@ -61,7 +72,10 @@ class WindowBounds {
   std::function<double(const RoadmapEdge&)> single_;
   double fraction_;
   double margin_;
-  std::map<std::pair<int, std::vector<RoadmapEdge>>, double> memo_;
+  /// the window optima, nullopt where none converged (the best split stands); the bound is taken
+  /// from them and the singles at each use, so that a repaired single counts at once
+  std::map<std::pair<int, std::vector<RoadmapEdge>>, std::optional<double>> memo_;
+  double bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum);
   long failed_ = 0;
   double seconds_ = 0.0;
   int depth_ = 0;
