@@ -16,6 +16,7 @@
 
 #include "global/solver.hpp"
 #include "global/dynamic_programming.hpp"
+#include "global/joint_path.hpp"
 #include "global/multistart.hpp"
 #include "global/route_joiner.hpp"
 #include "global/route_search.hpp"
@@ -62,6 +63,26 @@ TEST(RouteQueue, PopsEveryRouteOnceInIncreasingLowerBound) {
   }
   EXPECT_EQ(seen.size(), g.count_classes_by_traversal());  // 2 * 3 * 5 = 30
   EXPECT_EQ(seen.size(), 30u);
+}
+
+// The piece of a sampled path over [t0, t1], the bound repair's seed: the samples inside, and the
+// path's linear interpolation at ends it has no sample at (exact at a sample)
+TEST(PieceOf, KeepsTheSamplesInsideAndInterpolatesTheEnds) {
+  Samples path;
+  for (int i = 0; i <= 10; ++i) {
+    instant::PathSample s;
+    s.t = 0.1 * i;
+    s.q = JointVector::Constant(3, 2.0 * s.t);
+    path.push_back(s);
+  }
+  const Samples piece = piece_of(path, 0.25, 0.6);
+  ASSERT_EQ(piece.size(), 5u);  // 0.25 (interpolated), 0.3, 0.4, 0.5, 0.6
+  EXPECT_DOUBLE_EQ(piece.front().t, 0.25);
+  EXPECT_NEAR(piece.front().q[1], 0.5, 1e-15);
+  EXPECT_NEAR(piece.back().t, 0.6, 1e-12);
+  for (size_t i = 1; i < piece.size(); ++i) EXPECT_GT(piece[i].t, piece[i - 1].t);
+  EXPECT_EQ(piece_of(path, 0.0, 1.0).size(), path.size());
+  EXPECT_TRUE(piece_of({}, 0.0, 1.0).empty());
 }
 
 TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
@@ -218,6 +239,13 @@ TEST_F(FourCrossings, WindowBoundsCullWhatSubtaskBoundsLeaveAndLoseNoOptimum) {
   EXPECT_LT(b.promising_after_window_bounds, b.promising_classes);
   EXPECT_LT(b.deformed_classes, a.deformed_classes);
   EXPECT_GT(b.window_bounds_computed, 0);
+  // every local optimum costs, over each sub-task and window of its route, at least the bound
+  // there (to the repair's 1e-3): the bound repair finds nothing to lower on this task (on
+  // ch3_general it lowers one window, 23.72 to 5.17: scripts/reproduce)
+  for (const auto* r : {&a, &b}) {
+    EXPECT_EQ(r->bound_repairs, 0);
+    EXPECT_EQ(r->repair_rounds, 0);
+  }
 }
 
 TEST_F(FourCrossings, WindowBoundsHoldAndAreTighter) {
