@@ -1,5 +1,7 @@
 #include "global/global_problem.hpp"
 
+#include "instant/start_projection.hpp"
+
 namespace bb::global {
 namespace {
 selfmotion::TraceOptions trace_options(rikc::Criterion criterion) {
@@ -59,6 +61,21 @@ std::string GlobalProblem::route_text(const std::vector<RoadmapEdge>& route) con
     if (h[0] != 0 || h[1] != 0) s += "[" + std::to_string(h[0]) + "," + std::to_string(h[1]) + "]";
   }
   return s;
+}
+
+std::optional<Samples> GlobalProblem::piece_on_task(const Samples& path, double t0, double t1) const {
+  Samples piece = piece_of(path, t0, t1);
+  if (piece.size() < 2) return std::nullopt;
+  instant::ProjectionOptions po;
+  po.subject = "an end of a witness's piece";
+  for (instant::PathSample* s : {&piece.front(), &piece.back()}) {
+    TaskVector x;
+    task.evaluate(s->t, x);
+    const auto p = instant::project_onto_task_point(chain, task.space(), x, s->q, po, "t = " + std::to_string(s->t));
+    if (!p.ok()) return std::nullopt;
+    s->q = p.q;
+  }
+  return piece;
 }
 
 }  // namespace bb::global

@@ -41,6 +41,10 @@ class GlobalProblem {
   [[nodiscard]] std::optional<RoadmapEdge> edge_of(int k, const roadmap::SubtaskClass& c) const;
   /// The route of a complete path: one edge per sub-task, or nullopt if a segment is no edge.
   [[nodiscard]] std::optional<std::vector<RoadmapEdge>> route_of(const Samples& path);
+  /// A path's piece over [t0, t1] as an initial path (joint_path.hpp's piece_of) with its ends on
+  /// the task: an end interpolated between samples is projected onto x(t0), x(t1); nullopt when a
+  /// projection fails (Step 5's bound repair deforms a witness's pieces).
+  [[nodiscard]] std::optional<Samples> piece_on_task(const Samples& path, double t0, double t1) const;
   /// "S 1a 2a[+1,0] 3b ... T": the nodes of a route with the crossings of each edge.
   [[nodiscard]] std::string route_text(const std::vector<RoadmapEdge>& route) const;
 

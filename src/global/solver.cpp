@@ -437,9 +437,10 @@ class Solve {
       d.boundary = problem_->boundary_of(v.k0, v.k0);
       d.nodes = options_.subtask.nodes;
       d.required_times.clear();
-      const auto r = deform::deform_path(chain_, problem_->task.window(s.t0, s.t1),
-                                         to_window(piece_of(*v.witness->path, s.t0, s.t1), s.t0, s.t1), d, stop_);
-      Samples path = from_window(r.path, s.t0, s.t1);
+      const auto piece = problem_->piece_on_task(*v.witness->path, s.t0, s.t1);
+      deform::DeformOutcome r;
+      if (piece) r = deform::deform_path(chain_, problem_->task.window(s.t0, s.t1), to_window(*piece, s.t0, s.t1), d, stop_);
+      Samples path = r.converged ? from_window(r.path, s.t0, s.t1) : Samples{};
       const double cost = r.cost / (s.t1 - s.t0);
       const bool deepened = c != classes.end() && r.converged && r.stayed_in_class && problem_->classify(v.k0, path) == c->key &&
                             cost < v.cost;

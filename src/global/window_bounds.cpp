@@ -48,10 +48,11 @@ bool WindowBounds::repair(const std::vector<RoadmapEdge>& route, int k0, int len
   if (it == memo_.end() || !it->second) return false;
   double lowered = std::min(*it->second, cost);
   if (seed)
-    if (const auto c = deform_window(k0, edges, piece_of(*seed, p_.subtask(k0).t0, p_.subtask(k0 + len - 1).t1)); c && *c < lowered) {
-      lowered = *c;
-      if (deepened) *deepened = true;
-    }
+    if (const auto piece = p_.piece_on_task(*seed, p_.subtask(k0).t0, p_.subtask(k0 + len - 1).t1))
+      if (const auto c = deform_window(k0, edges, *piece); c && *c < lowered) {
+        lowered = *c;
+        if (deepened) *deepened = true;
+      }
   it->second = lowered;
   return true;
 }
@@ -94,14 +95,24 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   const auto t_start = std::chrono::steady_clock::now();
   ++depth_;  // the fallback below recurses; only the outermost call counts time
   std::optional<double> bound;
-  // the joined and the swept initial path; when neither converges in the classes, a sweep to the
-  // ends of the Step 2 seeds, then the seeds chained
-  for (int variant = 0; variant < 4 && !(variant >= 2 && bound); ++variant) {
+  // the smallest optimum from four initial paths: the joined one, the swept one, a sweep to the
+  // ends of the Step 2 seeds, the seeds chained (a seed equal to an earlier one is not deformed
+  // again). All four, since the classes of a window admit paths that differ by a whole turn of a
+  // joint, whose deformations do not undo it: on the four-crossing task the swept seed of sub-tasks
+  // 2-4 in 2a[0,1] 3a 4a turns q3 by -6.27 and deforms to 7.99, the sweep to the seeds' ends turns
+  // it by -4.06 and deforms to 2.09 (q3 -1.41), the classes' minimum (session 17; before, the last
+  // two were tried only when the first two failed)
+  std::vector<Samples> tried;
+  for (int variant = 0; variant < 4; ++variant) {
     const auto seed = variant == 0   ? joiner_.join_range(edges, k0, fraction_)
                       : variant == 3 ? joiner_.seed_chain(edges, k0, false)
                                      : joiner_.sweep_range(edges, k0, variant == 2);
     if (!seed) continue;
+    const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + static_cast<int>(edges.size()) - 1).t1;
+    if (std::any_of(tried.begin(), tried.end(), [&](const Samples& x) { return path_distance(x, *seed, t0, t1, p_.angles()) < 1e-9; }))
+      continue;
     if (const auto c = deform_window(k0, edges, *seed)) bound = std::min(bound.value_or(*c), *c);
+    tried.push_back(*seed);
   }
   if (!bound) ++failed_;
   const double value = bound_of(k0, edges, bound);

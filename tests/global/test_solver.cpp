@@ -20,6 +20,9 @@
 #include "global/multistart.hpp"
 #include "global/route_joiner.hpp"
 #include "global/route_search.hpp"
+#include "global/subtask_classes.hpp"
+#include "global/rikc_step_cost.hpp"
+#include "global/window_bounds.hpp"
 #include "io/config.hpp"
 #include "sweep/task_family.hpp"
 #include <yaml-cpp/yaml.h>
@@ -261,6 +264,57 @@ TEST_F(FourCrossings, WindowBoundsHoldAndAreTighter) {
   const double sub = bound_of(*thesis_, thesis_->best_route), win = bound_of(*windows_, windows_->best_route);
   EXPECT_GT(win, sub);
   EXPECT_LE(win, windows_->best_cost);
+}
+
+// A window bound lies below every path of its classes. The window of sub-tasks 2-4 in 2a[0,1] 3a
+// 4a: its swept initial path turns q3 by a whole turn more than the class's optimum does and
+// deforms to 7.99 in the same classes; its sweep to the seeds' ends deforms to 2.087. The bound
+// is the smallest over all four initial paths (before session 17 the last two were tried only when
+// the first two failed, and the bound was 7.99), so it lies below the class's complete optimum's
+// cost over the window (2.094)
+TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
+  const Experiment e("ch3_four_crossings");
+  const auto& c = e.config;
+  const auto roadmap = roadmap::build_roadmap(*c.chain, *c.task, e.model);
+  GlobalProblem problem(*c.chain, *c.task, e.model, roadmap, c.bb.deform.criterion);
+  std::vector<std::vector<SubtaskClassData>> classes;
+  SubtaskSearchStats stats;
+  for (int k = 0; k < problem.subtasks(); ++k) {
+    classes.push_back(seed_subtask(problem, k, c.bb.subtask, stats));
+    deform_subtask(problem, k, classes.back(), c.bb.subtask, c.bb.deform, stats);
+  }
+  const auto weight = [&](const RoadmapEdge& edge) {
+    for (const auto& x : classes[static_cast<size_t>(roadmap.graph->graph()[edge].subtask)])
+      if (x.edge == edge) return x.lower_bound();
+    return 0.0;
+  };
+  RouteQueue queue(*roadmap.graph, weight);
+  std::vector<RoadmapEdge> route;
+  double lb = 0.0;
+  bool found = false;
+  while (!found && queue.next(route, lb)) found = problem.route_text(route) == "S 1a 2a[0,1] 3a 4a T";
+  ASSERT_TRUE(found);
+  RouteJoiner joiner(problem, classes);
+  auto initial = joiner.join_all(route, c.bb.join_fraction);
+  if (!initial) initial = joiner.sweep_chain(route);
+  if (!initial) initial = joiner.seed_chain(route, 0, false);
+  ASSERT_TRUE(initial);
+  const auto complete = complete_deform_options(c.bb.deform, roadmap, c.bb.complete_nodes_per_subtask);
+  const auto optimum = deform::deform_path(*c.chain, *c.task, *initial, complete);
+  ASSERT_TRUE(optimum.converged && optimum.stayed_in_class);
+  ASSERT_TRUE(problem.route_of(optimum.path) == route);
+  const double over_window = rikc_path_cost(*c.chain, c.bb.deform.criterion, optimum.path, problem.subtask(1).t0, problem.subtask(3).t1);
+  WindowBounds windows(problem, joiner, 3, complete, weight, c.bb.join_fraction, c.bb.optimum_tolerance);
+  (void)windows.route_bound(route, std::numeric_limits<double>::infinity());
+  const auto bound = windows.computed_bound(route, 1, 3);
+  ASSERT_TRUE(bound);
+  // (the repair's tolerance: the mesh's cost against the spline's)
+  EXPECT_LE(*bound, over_window * (1 + 1e-3)) << "window " << *bound << ", the optimum over it " << over_window;
+  EXPECT_GE(*bound, weight(route[1]) + weight(route[2]) + weight(route[3]));
+  // the repair of a window deforms it again from a witness's piece: here to the same 2.087
+  bool deepened = false;
+  ASSERT_TRUE(windows.repair(route, 1, 3, over_window, &optimum.path, &deepened));
+  EXPECT_LE(*windows.computed_optimum(route, 1, 3), over_window);
 }
 
 TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
