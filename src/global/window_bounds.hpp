@@ -9,9 +9,11 @@
 // the window optima of any partition of the sub-tasks into windows sum to a lower bound of the
 // route's class. A route's bound is the largest over the w partitions (offsets 0, ..., w - 1; the
 // pieces at the ends may be shorter), and never below the thesis bound. Like the sub-task bounds,
-// a window bound is a local optimum standing for the class minimum (the smaller of two
-// deformations, from the joined and from the swept initial paths; the Step 2 seeds chained or swept
-// to when neither converges in the classes; a deformation that slips out of its classes is
+// a window bound is a local optimum standing for the class minimum (the smallest of the
+// deformations from four initial paths: joined, swept, swept to the Step 2 seeds' ends, the seeds
+// chained, since the window's classes admit paths a whole joint turn apart that a deformation does
+// not undo; Step 5's bound repair lowers it to any path of its classes found below it; a
+// deformation that slips out of its classes is
 // deformed again on denser nodes; one that ends on the boundary of its classes, a node on a
 // singular configuration, is a local minimum of their closure and bounds them too). A window without a converged
 // optimum in its classes falls back to its best split into two shorter windows. Window optima are
