@@ -660,6 +660,9 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
           for (const auto& [k0, len] : pieces_of(order[i], o))
             if (len >= 2) repair(windows[window_of.at(key_of(order[i], k0, len))].optimum, i);
     }
+    // (the deformation's piece runs between the witness's samples just inside the piece's times,
+    // so it can be a little shorter than [from, to]: its optimum bounds the classes there all the
+    // same, the rate of (3.2) being non-negative, and the piece takes its ends)
     parallel(repairs.size(), [&](size_t k) {
       Repair& rp = repairs[k];
       rp.again = piece_optimum(out.routes[rp.witness].path, rp.piece->times, rp.piece->min_length);

@@ -365,7 +365,14 @@ class Solve {
     for (int round = 1;; ++round) {
       step5_search();
       if (out_.stop == SolveStop::kTerminated || out_.stop == SolveStop::kMaxDeformedClasses) return;
-      if (step5_repair_bounds() == 0) return;
+      const auto tr = Clock::now();
+      const int repaired = step5_repair_bounds();
+      out_.seconds.bound_repair += seconds_since(tr);
+      if (repaired == 0) return;
+      if (stopped("step 5")) {  // stopped inside the repair: this round's counts stand, the queue's
+        queue_.emplace(*roadmap_.graph, weight_function());  // bound is the repaired one (weaker, valid)
+        return;
+      }
       ++out_.repair_rounds;
       popped_bounds_.clear();
       out_.culled_by_window_bounds = 0, out_.deformed_classes = 0, out_.unsearched_classes = 0;
@@ -456,7 +463,7 @@ class Solve {
     if (windows_)
       for (int len = 2; len <= windows_->window(); ++len)
         for (const auto& v : violations(len)) {
-          bool deepened = false;
+          bool deepened = false;  // (false from repair: nothing lowered, so the rounds end)
           if (!windows_->repair(v.witness->route, v.k0, v.len, v.cost, v.witness->path, &deepened)) continue;
           note(v, deepened, windows_->computed_optimum(v.witness->route, v.k0, v.len).value_or(0.0));
         }
@@ -574,7 +581,7 @@ class Solve {
     const std::string text = problem_->route_text(route);
     const bool was_primed = primed_.count(route) > 0;  // the priming found it before its bound was known
     for (auto& o : out_.local_optima)
-      if (o.route == text) o.lower_bound = was_primed ? std::max(o.lower_bound, lb) : lb;
+      if (o.route == text) o.lower_bound = lb;  // (a primed one's: its bound once known, or repaired)
     const auto& [searched, left, not_converged, closure] = outcome;
     if (!searched && !was_primed) {  // not searched: it stays in the certificate
       // with a local minimum of its closure (its infimum, when it has no interior minimum, lies on

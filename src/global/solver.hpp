@@ -43,7 +43,8 @@ struct SubtaskReport {
 };
 
 struct StepSeconds {
-  double roadmap = 0, seeds = 0, subtask_deformation = 0, window_bounds = 0, join = 0, deformation = 0, priming_dp = 0, total = 0;
+  double roadmap = 0, seeds = 0, subtask_deformation = 0, window_bounds = 0, join = 0, deformation = 0, priming_dp = 0, bound_repair = 0,
+         total = 0;
 };
 
 /// Why a solve ended.

@@ -46,7 +46,8 @@ bool WindowBounds::repair(const std::vector<RoadmapEdge>& route, int k0, int len
   const std::vector<RoadmapEdge> edges(route.begin() + k0, route.begin() + k0 + len);
   const auto it = memo_.find({k0, edges});
   if (it == memo_.end() || !it->second) return false;
-  double lowered = std::min(*it->second, cost);
+  const double before = *it->second;
+  double lowered = std::min(before, cost);
   if (seed)
     if (const auto piece = p_.piece_on_task(*seed, p_.subtask(k0).t0, p_.subtask(k0 + len - 1).t1))
       if (const auto c = deform_window(k0, edges, *piece); c && *c < lowered) {
@@ -54,7 +55,7 @@ bool WindowBounds::repair(const std::vector<RoadmapEdge>& route, int k0, int len
         if (deepened) *deepened = true;
       }
   it->second = lowered;
-  return true;
+  return lowered < before;
 }
 
 double WindowBounds::bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum) {

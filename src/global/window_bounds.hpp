@@ -55,7 +55,8 @@ class WindowBounds {
   [[nodiscard]] std::optional<double> computed_bound(const std::vector<RoadmapEdge>& route, int k0, int len);
   /// The window's optimum deformed again from `seed` (a path of the route: a witness), nullopt when
   /// that deformation does not converge in the window's classes; then lowered to `cost` (and to the
-  /// deformation's) when that is lower. False when the window has no converged optimum.
+  /// deformation's) when that is lower. False when nothing was lowered (or the window has no
+  /// converged optimum).
   bool repair(const std::vector<RoadmapEdge>& route, int k0, int len, double cost, const Samples* seed, bool* deepened);
   [[nodiscard]] long failed() const { return failed_; }  ///< windows left at the sum of their single bounds
   [[nodiscard]] double seconds() const { return seconds_; }

@@ -122,7 +122,7 @@ nlohmann::json solve_summary(const global::SolveResult& r, const global::SolveOp
                           {"deformations", st.deformations}, {"left_class", st.left_class}, {"at_boundary", st.at_boundary}, {"not_converged", st.not_converged}}},
       {"seconds", {{"roadmap", r.seconds.roadmap}, {"seeds", r.seconds.seeds}, {"subtask_deformation", r.seconds.subtask_deformation},
                    {"window_bounds", r.seconds.window_bounds},
-                   {"priming_dp", r.seconds.priming_dp},
+                   {"priming_dp", r.seconds.priming_dp}, {"bound_repair", r.seconds.bound_repair},
                    {"join", r.seconds.join}, {"deformation", r.seconds.deformation}, {"total", r.seconds.total}}}};
   return summary;
 }
