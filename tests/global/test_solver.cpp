@@ -310,11 +310,19 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
   ASSERT_TRUE(bound);
   // (the repair's tolerance: the mesh's cost against the spline's)
   EXPECT_LE(*bound, over_window * (1 + 1e-3)) << "window " << *bound << ", the optimum over it " << over_window;
-  EXPECT_GE(*bound, weight(route[1]) + weight(route[2]) + weight(route[3]));
-  // the repair of a window deforms it again from a witness's piece: here to the same 2.087
-  bool deepened = false;
-  ASSERT_TRUE(windows.repair(route, 1, 3, over_window, &optimum.path, &deepened));
-  EXPECT_LE(*windows.computed_optimum(route, 1, 3), over_window);
+  EXPECT_GE(*bound, weight(route[1]) + weight(route[2]) + weight(route[3]));  // the singles
+  // a repair lowers a window's optimum only below what it is: the optimum's cost over the window
+  // lies above it (nothing to lower, the deformation from its piece reaches the same 2.087); a
+  // (hypothetical) witness at half of it lowers it to half
+  bool deepened = true;
+  const double before = *windows.computed_optimum(route, 1, 3);
+  EXPECT_FALSE(windows.repair(route, 1, 3, over_window, &optimum.path, &deepened));
+  EXPECT_FALSE(deepened);
+  EXPECT_EQ(*windows.computed_optimum(route, 1, 3), before);
+  EXPECT_TRUE(windows.repair(route, 1, 3, 0.5 * before, nullptr, &deepened));
+  EXPECT_EQ(*windows.computed_optimum(route, 1, 3), 0.5 * before);
+  const double singles = weight(route[1]) + weight(route[2]) + weight(route[3]);  // (the bound never falls below them)
+  EXPECT_NEAR(*windows.computed_bound(route, 1, 3), std::max(singles, (1 - c.bb.optimum_tolerance) * 0.5 * before), 1e-12);
 }
 
 TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
