@@ -626,7 +626,7 @@ RikcSolveResult rikc_solve(const rikc::PlanarChain& chain, const rikc::TaskManip
   // whose new bound lies below the best are deformed, round after round until no optimum falls.
   // The witness's cost over a piece is (3.2) on its dense mesh (rikc_path_cost); it lowers an
   // optimum only by more than kRepairTolerance (relative) of it, the difference between the mesh
-  // sum and the spline's quadrature of one path (RikcRouteSolve.BoundRepair*).
+  // sum and the spline's quadrature of one path (RikcRouteSolve.TheGamma2CrankIsCertified...: within 1e-4 on the whole cycle).
   constexpr double kRepairTolerance = 1e-3;
   std::vector<bool> witnessed(n, false);
   for (int round = 1; !control.stop.should_stop(); ++round) {

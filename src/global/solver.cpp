@@ -387,7 +387,7 @@ class Solve {
   // The witnesses' costs against the bounds: sub-tasks first (their repair lowers the windows'
   // singles), then the windows computed. The number of pieces repaired.
   int step5_repair_bounds() {
-    constexpr double kTolerance = 1e-3;  // the dense mesh's cost against the spline's (SolveTest.BoundRepair*)
+    constexpr double kTolerance = 1e-3;  // the dense mesh's cost against the spline's: 1e-4 on a whole path (RikcRouteSolve.TheGamma2*)
     struct Witnessed {
       std::vector<RoadmapEdge> route;
       const Samples* path = nullptr;
