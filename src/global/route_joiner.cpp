@@ -1,6 +1,8 @@
 #include "global/route_joiner.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 #include "instant/start_projection.hpp"
 
@@ -198,24 +200,139 @@ std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& e
   return std::nullopt;
 }
 
-std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends) {
+std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends, int anchor) {
   const int K = k0 + static_cast<int>(edges.size());
-  Samples path;
-  for (int k = k0; k < K; ++k) {
+  if (anchor < 0 || anchor >= static_cast<int>(edges.size())) return std::nullopt;
+  auto target_of = [&](int k) -> const Samples* {
     const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
-    if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return std::nullopt;
-    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
-    if (path.empty()) {
-      path = target;
-      continue;
-    }
+    if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return nullptr;
+    return to_seed_ends ? &d.seeds.front() : &d.optima.front().path;
+  };
+  const Samples* first = target_of(k0 + anchor);
+  if (!first) return std::nullopt;
+  Samples path = *first;
+  // before the anchor, backwards: each sub-task swept in its class from the start of its target
+  // to where the path starts, a sub-task from a regular (free) start by a free path back in time
+  for (int k = k0 + anchor - 1; k >= k0; --k) {
+    const Samples* target = target_of(k);
+    if (!target) return std::nullopt;
+    const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
+    const auto& s = p_.subtask(k);
+    std::optional<Samples> seg;
+    if (s.counts_crossings())
+      seg = sweep_subtask(p_, k, target->front().q, path.front().q, d.key.crossings);
+    else if (s.start_condition < 0)
+      seg = free_path(p_, s.t1, path.front().q, s.t0);
+    if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;
+    lift_path_near(path, seg->back().q, p_.angles());  // the sweep ends on the path's start up to whole turns
+    append(*seg, path);
+    path = std::move(*seg);
+  }
+  // after it, forwards: from where the path ends to the end of each target
+  for (int k = k0 + anchor + 1; k < K; ++k) {
+    const Samples* target = target_of(k);
+    if (!target) return std::nullopt;
+    const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
     const auto& s = p_.subtask(k);
     std::optional<Samples> seg;
     if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
-      seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
+      seg = sweep_subtask(p_, k, path.back().q, target->back().q, d.key.crossings);
     else if (s.end_condition < 0)
       seg = free_path(p_, s.t0, path.back().q, s.t1);
     if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;
+    append(path, *seg);
+  }
+  return path;
+}
+
+const RouteJoiner::TravelTable& RouteJoiner::travel_table(int k, const RoadmapEdge& e, int samples) {
+  const auto key = std::make_tuple(k, e, samples);
+  if (const auto it = travel_.find(key); it != travel_.end()) return it->second;
+  const auto& d = data(k, e);
+  const auto& s = p_.subtask(k);
+  constexpr double kOffset = 0.05;  // off the pinch of an open node path, as Step 2's samples
+  TravelTable t;
+  auto candidates = [&](int layer, int branch, int end) {
+    if (const JointVector* q = p_.fixed_end(k, end)) return std::vector<JointVector>{*q};
+    if (end == 0 ? s.start_condition < 0 : s.end_condition < 0) return std::vector<JointVector>{};  // a free task end
+    return node_samples(p_.roadmap.node_paths[static_cast<size_t>(layer)][static_cast<size_t>(branch)], samples, kOffset);
+  };
+  t.from = candidates(k, d.key.from, 0);
+  t.to = candidates(k + 1, d.key.to, 1);
+  t.arcs = s.counts_crossings() && !t.from.empty() && !t.to.empty() ? sweep_arcs(p_, k, t.from, t.to, d.key.crossings)
+                                                                      : std::vector<std::vector<double>>(t.from.size(), std::vector<double>(t.to.size(), std::numeric_limits<double>::infinity()));
+  auto in_class = [&](std::optional<Samples> path) { return path && p_.classify(k, *path) == d.key ? path : std::nullopt; };
+  if (!p_.fixed_end(k, 0))
+    for (const auto& q : t.to) t.free_from_end.push_back(in_class(free_path(p_, s.t1, q, s.t0)));
+  if (!p_.fixed_end(k, 1))
+    for (const auto& q : t.from) t.free_from_start.push_back(in_class(free_path(p_, s.t0, q, s.t1)));
+  return travel_.emplace(key, std::move(t)).first->second;
+}
+
+std::optional<Samples> RouteJoiner::least_travel_range(const std::vector<RoadmapEdge>& edges, int k0, int samples) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const int n = static_cast<int>(edges.size());
+  if (n < 1 || samples < 1) return std::nullopt;
+  std::vector<const TravelTable*> tables;
+  for (int i = 0; i < n; ++i) tables.push_back(&travel_table(k0 + i, edges[static_cast<size_t>(i)], samples));
+  // junction i (0..n) has the candidates tables[i]->from (= tables[i - 1]->to inside the range);
+  // index size(): a free end (at i = 0 or n only), the piece's free path
+  auto count = [&](int i) { return static_cast<int>(i < n ? tables[static_cast<size_t>(i)]->from.size() : tables.back()->to.size()); };
+  std::vector<std::vector<double>> value(static_cast<size_t>(n + 1));
+  std::vector<std::vector<int>> parent(static_cast<size_t>(n + 1));
+  value[0].assign(static_cast<size_t>(count(0) + 1), 0.0);  // any start, or the free path of piece 0
+  parent[0].assign(value[0].size(), -1);
+  for (int i = 0; i < n; ++i) {
+    const auto& t = *tables[static_cast<size_t>(i)];
+    const auto& s = p_.subtask(k0 + i);
+    const double dt = s.t1 - s.t0;
+    const int na = count(i), nb = count(i + 1);
+    const bool last = i == n - 1;
+    auto& v = value[static_cast<size_t>(i + 1)];
+    auto& par = parent[static_cast<size_t>(i + 1)];
+    v.assign(static_cast<size_t>(nb + (last ? 1 : 0)), kInf);
+    par.assign(v.size(), -1);
+    for (int b = 0; b < nb + (last ? 1 : 0); ++b)
+      for (int a = 0; a < na + (i == 0 ? 1 : 0); ++a) {
+        const double va = value[static_cast<size_t>(i)][static_cast<size_t>(a)];
+        if (!std::isfinite(va)) continue;
+        double c = kInf;
+        const bool free_a = a == na, free_b = b == nb;
+        if (free_a && free_b) continue;  // a piece with both ends free is no range of two or more
+        if (free_a) c = b < static_cast<int>(t.free_from_end.size()) && t.free_from_end[static_cast<size_t>(b)] ? 0.0 : kInf;
+        else if (free_b) c = a < static_cast<int>(t.free_from_start.size()) && t.free_from_start[static_cast<size_t>(a)] ? 0.0 : kInf;
+        else {
+          const double arc = t.arcs[static_cast<size_t>(a)][static_cast<size_t>(b)];
+          c = arc * arc / dt;
+        }
+        if (va + c < v[static_cast<size_t>(b)]) v[static_cast<size_t>(b)] = va + c, par[static_cast<size_t>(b)] = a;
+      }
+  }
+  const auto& final = value.back();
+  const auto best = std::min_element(final.begin(), final.end());
+  if (best == final.end() || !std::isfinite(*best)) return std::nullopt;
+  std::vector<int> choice(static_cast<size_t>(n + 1));
+  choice.back() = static_cast<int>(best - final.begin());
+  for (int i = n; i > 0; --i)
+    choice[static_cast<size_t>(i - 1)] = parent[static_cast<size_t>(i)][static_cast<size_t>(choice[static_cast<size_t>(i)])];
+  // the pieces between the chosen ends, each lifted onto the end of the path before it
+  Samples path;
+  for (int i = 0; i < n; ++i) {
+    const auto& t = *tables[static_cast<size_t>(i)];
+    const auto& d = data(k0 + i, edges[static_cast<size_t>(i)]);
+    const int a = choice[static_cast<size_t>(i)], b = choice[static_cast<size_t>(i + 1)];
+    std::optional<Samples> seg;
+    if (a == count(i)) seg = t.free_from_end[static_cast<size_t>(b)];
+    else if (b == count(i + 1)) seg = t.free_from_start[static_cast<size_t>(a)];
+    else {
+      seg = sweep_subtask(p_, k0 + i, t.from[static_cast<size_t>(a)], t.to[static_cast<size_t>(b)], d.key.crossings);
+      if (seg && !(p_.classify(k0 + i, *seg) == d.key)) seg.reset();
+    }
+    if (!seg) return std::nullopt;
+    if (!path.empty()) {
+      lift_path_near(*seg, path.back().q, p_.angles());
+      if ((seg->front().q - path.back().q).norm() > 1e-6) return std::nullopt;
+    }
     append(path, *seg);
   }
   return path;

@@ -2,7 +2,9 @@
 // Step 4 of the bb-algorithm (Sec. 3.3, Sec. 3.5.3): initial joint paths in one route's classes,
 // built from the sub-task optima of Step 3, over the whole task or over a window of consecutive
 // sub-tasks (whose ends are then free).
+#include <map>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "global/subtask_classes.hpp"
@@ -40,9 +42,27 @@ class RouteJoiner {
   /// sub-task swept in its class from where the path is to the end of that sub-task's optimum, a
   /// sub-task that ends at the task end by a free instantaneous path. to_seed_ends: the same with
   /// the first Step 2 seed of each class in place of its optimum (other ends on the node paths).
-  /// nullopt when a piece misses or leaves its class.
-  [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends = false);
+  /// anchor > 0: the chain starts from the optimum (seed) of sub-task k0 + anchor instead, and the
+  /// sub-tasks before it are swept backwards, each from the start of its own optimum (seed) to where
+  /// the path starts (a sub-task with a regular start by a free path back in time): the junctions
+  /// then lie where the anchor's optimum puts them, and a window's classes admit local optima a
+  /// whole joint turn apart whose seeds differ only in them (session 18).
+  /// nullopt when a piece misses or leaves its class (or anchor is outside the edges).
+  [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends = false,
+                                                   int anchor = 0);
   [[nodiscard]] std::optional<Samples> sweep_chain(const std::vector<RoadmapEdge>& route) { return sweep_range(route, 0); }
+
+  /// The least-travel chain over the same sub-tasks (session 18): a junction configuration at each
+  /// coregular time inside the range, and at each end a configuration or a free path, chosen among
+  /// `samples` configurations of each node path by dynamic programming to make the sum over the
+  /// sub-tasks of (swept self-motion arc)^2 / duration least (sweep_arcs: what the sweep between
+  /// them would travel, so no connection is planned for the choice); then each sub-task swept in its
+  /// class between its chosen ends (a free end by a free instantaneous path). Where the sub-task
+  /// optima's ends lie far apart on a branch, every chain through them carries a whole joint turn
+  /// that the deformation keeps; this one puts the junctions where little self-motion is needed.
+  /// The arcs of a class are computed once (its node samples are the same for every range).
+  /// nullopt when no choice has a finite travel or a piece misses or leaves its class.
+  [[nodiscard]] std::optional<Samples> least_travel_range(const std::vector<RoadmapEdge>& edges, int k0, int samples = 12);
 
   /// Step 4 as the thesis states it: the optima of sub-tasks k = parity, parity + 2, ... joined
   /// within the route's classes; `variant` > 0 takes the second-best optimum of the variant-th
@@ -69,8 +89,19 @@ class RouteJoiner {
   [[nodiscard]] std::optional<Samples> close_by_sweep(const Samples& path, const std::vector<RoadmapEdge>& route);
   /// q(t) projected onto x(t), or nullopt when the projection fails
   [[nodiscard]] std::optional<JointVector> on_task(const Samples& path, double t) const;
+  /// least_travel_range's per-class table: the candidate configurations at each end (the node's
+  /// samples; a fixed end's configuration) and the sweep arcs between them; for a sub-task with a
+  /// regular end, the free paths from each candidate at its other end that stay in the class
+  struct TravelTable {
+    std::vector<JointVector> from, to;
+    std::vector<std::vector<double>> arcs;                 ///< [from][to], infinity: no sweep
+    std::vector<std::optional<Samples>> free_from_end;     ///< [to]: a free path back from `to` in the class
+    std::vector<std::optional<Samples>> free_from_start;   ///< [from]: a free path on from `from` in the class
+  };
+  const TravelTable& travel_table(int k, const RoadmapEdge& e, int samples);
   GlobalProblem& p_;
   const std::vector<std::vector<SubtaskClassData>>& classes_;
+  std::map<std::tuple<int, RoadmapEdge, int>, TravelTable> travel_;
 };
 
 }  // namespace bb::global

@@ -471,7 +471,8 @@ class Solve {
   }
 
   // Step 4's initial path v of a route: 0, every sub-task optimum rejoined around the coregular
-  // times (else a chain of sweeps, else Step 4's joins, else the Step 2 seeds chained); then Step 4's
+  // times (else a chain of sweeps, else Step 4's joins, else the Step 2 seeds chained, else the
+  // least-travel chain); then Step 4's
   // joins of every other optimum (parities alternating, then second-best optima). nullopt with *exists = false when there is no variant v.
   std::optional<Samples> initial_path(const std::vector<RoadmapEdge>& route, int v, bool* exists) {
     constexpr int kPreferredParity = 0;  // sub-tasks 1, 3, ...: as many optima as the other parity, or one more when K is odd
@@ -495,6 +496,12 @@ class Solve {
         initial = joiner_->seed_chain(route, 0, false);
         if (initial) initial = joiner_->close(*initial, route, options_.join_fraction);
       }
+    }
+    // then the least-travel chain (session 18): junctions where the sweeps travel least, for a
+    // class whose optima's ends lie too far apart on their branches for any join or seed chain
+    if (v == 0 && !initial) {
+      initial = joiner_->least_travel_range(route, 0);
+      if (initial && periodic_) initial = joiner_->close(*initial, route, options_.join_fraction);
     }
     return initial;
   }
@@ -601,6 +608,7 @@ class Solve {
     if (windows_) {
       out_.window_bounds_computed = windows_->computed();
       out_.window_bounds_failed = windows_->failed();
+      out_.window_bounds_lowered_by_least_travel = windows_->lowered_by_least_travel();
       out_.seconds.window_bounds = windows_->seconds();
     }
     // without a queue (stopped in Step 1) every class is unsearched with the bound 0

@@ -93,6 +93,7 @@ struct SolveResult {
   std::vector<UnsearchedClass> unsearched;       ///< the first 100 of them
   long culled_by_window_bounds = 0;              ///< classes taken from the queue and culled by their window bound
   long window_bounds_computed = 0, window_bounds_failed = 0;  ///< window optima (failed: the sum of the singles stands)
+  long window_bounds_lowered_by_least_travel = 0;  ///< ... whose optimum only the least-travel chain found (lower)
   /// The smallest lower bound of the classes not searched: left in the queue or taken without a
   /// converged deformation (their initial path failed or every deformation left the class).
   double lower_bound_not_deformed = std::numeric_limits<double>::infinity();

@@ -10,10 +10,9 @@
 
 namespace bb::global {
 namespace {
-
 using Clock = std::chrono::steady_clock;
+}  // namespace
 
-// Sample configurations of a node's self-motion path.
 std::vector<JointVector> node_samples(const selfmotion::SelfMotionPath& path, int n, double offset) {
   std::vector<JointVector> out;
   for (int i = 0; i < n; ++i) {
@@ -24,8 +23,6 @@ std::vector<JointVector> node_samples(const selfmotion::SelfMotionPath& path, in
   }
   return out;
 }
-
-}  // namespace
 
 void SubtaskSearchOptions::validate() const {
   if (samples_per_node < 1) throw InvalidInput("bb.samples_per_node: expected at least 1");
@@ -97,7 +94,81 @@ int passes(double th0, double th1, double a) {
   return below(th1) - below(th0);
 }
 
+// The circle coordinate a sweep from th1 ends on: th2_base plus the whole turns that make the
+// class's crossings (landmark 0 at the connection path the circles are traced from, pi at the other)
+std::optional<double> swept_theta(double th1, double th2_base, const std::array<int, 2>& crossings, int landmark,
+                                  bool two_landmarks) {
+  for (int m = -3; m <= 3; ++m) {
+    const double th = th2_base + 2 * kPi * m;
+    std::array<int, 2> h{};
+    h[static_cast<size_t>(landmark)] = passes(th1, th, 0.0);
+    if (two_landmarks) h[static_cast<size_t>(1 - landmark)] = passes(th1, th, kPi);
+    if (h == crossings) return th;
+  }
+  return std::nullopt;
+}
+
+// The arc length (the self-motion path's parameter) from circle coordinate th0 to th1, whole turns included.
+double circle_arc(const Circle& c, double th0, double th1) {
+  const double L = c.path.length();
+  auto unwrapped = [&](double th) {
+    const double turns = std::floor(th / (2 * kPi));
+    const double r = th - 2 * kPi * turns;
+    double psi = 0.0;
+    if (c.psi_other < 0) psi = r / (2 * kPi) * L;
+    else psi = r < kPi ? r / kPi * c.psi_other : c.psi_other + (r - kPi) / kPi * (L - c.psi_other);
+    return turns * L + psi;
+  };
+  return std::abs(unwrapped(th1) - unwrapped(th0));
+}
+
+// The circles of coregular sub-task k at t (one per connection path on the cylinders of C2, one for both in C1).
+std::vector<std::optional<Circle>> circles_at(GlobalProblem& problem, int k, double t) {
+  const auto& s = problem.subtask(k);
+  const int paths = problem.model.connection_paths(s.sheet);
+  std::vector<std::optional<Circle>> out;
+  for (int j = 0; j < (paths >= 2 && problem.model.manifold_count(s.sheet) == 2 ? 2 : 1); ++j)
+    out.push_back(circle_at(problem, s.sheet, j, t));
+  return out;
+}
+
 }  // namespace
+
+std::vector<std::vector<double>> sweep_arcs(GlobalProblem& problem, int k, const std::vector<JointVector>& qa,
+                                            const std::vector<JointVector>& qb, const std::array<int, 2>& crossings,
+                                            double end_fraction) {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  std::vector<std::vector<double>> arcs(qa.size(), std::vector<double>(qb.size(), kNone));
+  const auto& s = problem.subtask(k);
+  if (problem.model.connection_paths(s.sheet) == 0) return arcs;
+  const double dt = s.t1 - s.t0;
+  const double t_a = s.t0 + end_fraction * dt, t_b = s.t1 - end_fraction * dt;
+  const auto ca = circles_at(problem, k, t_a), cb = circles_at(problem, k, t_b);
+  // where each free end path meets the circles: (circle, theta), circle -1 when on none
+  auto place = [&](const std::vector<std::optional<Circle>>& circles, double t_end, const JointVector& q, double t_to) {
+    std::pair<int, double> out{-1, 0.0};
+    const auto path = free_path(problem, t_end, q, t_to);
+    if (!path) return out;
+    const JointVector& at = t_to > t_end ? path->back().q : path->front().q;
+    for (size_t j = 0; j < circles.size(); ++j)
+      if (circles[j] && circles[j]->path.project(at).distance < 1e-5) return std::pair<int, double>{static_cast<int>(j), circles[j]->theta(at)};
+    return out;
+  };
+  std::vector<std::pair<int, double>> a_on, b_on;
+  for (const auto& q : qa) a_on.push_back(place(ca, s.t0, q, t_a));
+  for (const auto& q : qb) b_on.push_back(place(cb, s.t1, q, t_b));
+  for (size_t i = 0; i < qa.size(); ++i)
+    for (size_t j = 0; j < qb.size(); ++j) {
+      const int landmark = a_on[i].first;
+      if (landmark < 0 || b_on[j].first != landmark) continue;
+      const auto& c1 = *ca[static_cast<size_t>(landmark)];
+      const auto& c2 = *cb[static_cast<size_t>(landmark)];
+      const bool two_landmarks = c1.psi_other >= 0 && c2.psi_other >= 0;
+      if (const auto th = swept_theta(a_on[i].second, b_on[j].second, crossings, landmark, two_landmarks))
+        arcs[i][j] = circle_arc(c1, a_on[i].second, *th);
+    }
+  return arcs;
+}
 
 std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
                                      const std::array<int, 2>& crossings, double end_fraction) {
@@ -129,14 +200,7 @@ std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointV
   const double th1 = c1->theta(q1);
   const double th2_base = c2->theta(q2);
   // whole turns m so that the sweep from th1 to th2 + 2 pi m makes the class's crossings
-  std::optional<double> th2;
-  for (int m = -3; m <= 3 && !th2; ++m) {
-    const double th = th2_base + 2 * kPi * m;
-    std::array<int, 2> h{};
-    h[static_cast<size_t>(landmark)] = passes(th1, th, 0.0);
-    if (two_landmarks) h[static_cast<size_t>(1 - landmark)] = passes(th1, th, kPi);
-    if (h == crossings) th2 = th;
-  }
+  const std::optional<double> th2 = swept_theta(th1, th2_base, crossings, landmark, two_landmarks);
   if (!th2) return std::nullopt;
   const int n = std::max(2, static_cast<int>(std::ceil(std::abs(*th2 - th1) / (kPi / 6))));
   instant::BidirectionalOptions bo;

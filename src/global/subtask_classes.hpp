@@ -74,6 +74,17 @@ struct SubtaskSearchStats {
 [[nodiscard]] std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa,
                                                    const JointVector& qb, const std::array<int, 2>& crossings,
                                                    double end_fraction = 0.1);
+/// The self-motion arc length (W-metric, the node paths' parameter) that sweep_subtask from each
+/// qa[i] to each qb[j] in the class with `crossings` would sweep between its free end paths, whole
+/// turns included, measured on the circle at the first end path's time; infinity where that sweep
+/// would fail (an end path missing, the ends on different cylinders, no turns make the crossings).
+/// Cheap: two free end paths per configuration and the circles, no bi-directional connections.
+[[nodiscard]] std::vector<std::vector<double>> sweep_arcs(GlobalProblem& problem, int k, const std::vector<JointVector>& qa,
+                                                          const std::vector<JointVector>& qb,
+                                                          const std::array<int, 2>& crossings, double end_fraction = 0.1);
+/// n sample configurations of a node's self-motion path: equally spaced on a closed one, from
+/// `offset` of its length off either bound on an open one (the middle for n = 1).
+[[nodiscard]] std::vector<JointVector> node_samples(const selfmotion::SelfMotionPath& path, int n, double offset);
 /// An instantaneous path from (t_from, q) to t_to (either direction), samples in increasing time.
 [[nodiscard]] std::optional<Samples> free_path(GlobalProblem& problem, double t_from, const JointVector& q, double t_to);
 

@@ -103,16 +103,23 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   // 2-4 in 2a[0,1] 3a 4a turns q3 by -6.27 and deforms to 7.99, the sweep to the seeds' ends turns
   // it by -4.06 and deforms to 2.09 (q3 -1.41), the classes' minimum (session 17; before, the last
   // two were tried only when the first two failed)
+  // (session 18) and a fifth, the least-travel chain, whose junctions lie where the sweeps travel
+  // least: on ch3_general's window of sub-tasks 2-4 in 2a[0,1] 3b 4a all four above carry the turn
+  // (23.75) and it deforms to 5.137 (the witness's repair deepened to the same)
   std::vector<Samples> tried;
-  for (int variant = 0; variant < 4; ++variant) {
+  for (int variant = 0; variant < 5; ++variant) {
     const auto seed = variant == 0   ? joiner_.join_range(edges, k0, fraction_)
                       : variant == 3 ? joiner_.seed_chain(edges, k0, false)
+                      : variant == 4 ? joiner_.least_travel_range(edges, k0)
                                      : joiner_.sweep_range(edges, k0, variant == 2);
     if (!seed) continue;
     const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + static_cast<int>(edges.size()) - 1).t1;
     if (std::any_of(tried.begin(), tried.end(), [&](const Samples& x) { return path_distance(x, *seed, t0, t1, p_.angles()) < 1e-9; }))
       continue;
-    if (const auto c = deform_window(k0, edges, *seed)) bound = std::min(bound.value_or(*c), *c);
+    if (const auto c = deform_window(k0, edges, *seed)) {
+      if (variant == 4 && (!bound || *c < (1.0 - 1e-6) * *bound)) ++lowered_by_least_travel_;
+      bound = std::min(bound.value_or(*c), *c);
+    }
     tried.push_back(*seed);
   }
   if (!bound) ++failed_;

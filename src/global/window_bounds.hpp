@@ -10,9 +10,9 @@
 // route's class. A route's bound is the largest over the w partitions (offsets 0, ..., w - 1; the
 // pieces at the ends may be shorter), and never below the thesis bound. Like the sub-task bounds,
 // a window bound is a local optimum standing for the class minimum (the smallest of the
-// deformations from four initial paths: joined, swept, swept to the Step 2 seeds' ends, the seeds
-// chained, since the window's classes admit paths a whole joint turn apart that a deformation does
-// not undo; Step 5's bound repair lowers it to any path of its classes found below it; a
+// deformations from five initial paths: joined, swept, swept to the Step 2 seeds' ends, the seeds
+// chained, the least-travel chain, since the window's classes admit paths a whole joint turn apart
+// that a deformation does not undo; Step 5's bound repair lowers it to any path of its classes found below it; a
 // deformation that slips out of its classes is
 // deformed again on denser nodes; one that ends on the boundary of its classes, a node on a
 // singular configuration, is a local minimum of their closure and bounds them too). A window without a converged
@@ -59,6 +59,8 @@ class WindowBounds {
   /// converged optimum).
   bool repair(const std::vector<RoadmapEdge>& route, int k0, int len, double cost, const Samples* seed, bool* deepened);
   [[nodiscard]] long failed() const { return failed_; }  ///< windows left at the sum of their single bounds
+  /// windows whose optimum only the least-travel chain found (or found lower, by more than 1e-6 relative)
+  [[nodiscard]] long lowered_by_least_travel() const { return lowered_by_least_travel_; }
   [[nodiscard]] double seconds() const { return seconds_; }
   /// Called as a window deformation starts: its first and last sub-task and its node count (progress).
   std::function<void(int k0, int k1, int nodes)> on_window;
@@ -80,6 +82,7 @@ class WindowBounds {
   std::map<std::pair<int, std::vector<RoadmapEdge>>, std::optional<double>> memo_;
   double bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum);
   long failed_ = 0;
+  long lowered_by_least_travel_ = 0;
   double seconds_ = 0.0;
   int depth_ = 0;
 };

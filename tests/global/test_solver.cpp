@@ -118,6 +118,52 @@ TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
   EXPECT_EQ(found, 10);  // Table 3.2
 }
 
+// sweep_arcs (session 18) measures what sweep_subtask would travel without planning it: on Task 3's
+// C1 roadmap (one circle for both connection paths) it is finite exactly where the sweep exists,
+// between 4 x 4 samples of the node paths for all 10 classes; the classes of one pair of nodes
+// that differ by a whole turn ((0,0), (1,1), (-1,-1)) travel x, |x + L| and |x - L| (x the signed
+// arc of the class without a turn, L the circle's length): the last two sum to 2L for every pair
+// of samples (to rounding: the turn is added to the circle coordinate exactly), and the class
+// without a turn travels least
+TEST(SweepArcs, AWholeTurnMoreTravelsTheCircleOnceMore) {
+  const auto config = load("ch3_task3");
+  const arms::PlanarThreeRBifurcations model(*config.chain, config.task->space());
+  const auto rm = roadmap::build_roadmap(*config.chain, *config.task, model);
+  GlobalProblem p(*config.chain, *config.task, model, rm, config.planner.criterion);
+  const auto& g = rm.graph->graph();
+  int classes = 0, finite = 0;
+  for (int a = 0; a < 2; ++a) {
+    const auto qa = node_samples(rm.node_paths[0][static_cast<size_t>(a)], 4, 0.05);
+    std::map<std::array<int, 2>, std::vector<std::vector<double>>> loops;  // the classes from a back to a
+    for (const auto e : boost::make_iterator_range(boost::out_edges(rm.graph->vertex(0, a), g))) {
+      const int b = g[boost::target(e, g)].branch;
+      const auto qb = node_samples(rm.node_paths[1][static_cast<size_t>(b)], 4, 0.05);
+      const auto arcs = sweep_arcs(p, 0, qa, qb, g[e].crossings);
+      ++classes;
+      for (size_t i = 0; i < qa.size(); ++i)
+        for (size_t j = 0; j < qb.size(); ++j) {
+          const bool swept = sweep_subtask(p, 0, qa[i], qb[j], g[e].crossings).has_value();
+          EXPECT_EQ(std::isfinite(arcs[i][j]), swept) << "class " << g[e].number << ", samples " << i << ", " << j;
+          finite += std::isfinite(arcs[i][j]) ? 1 : 0;
+        }
+      if (b == a) loops[g[e].crossings] = arcs;
+    }
+    ASSERT_EQ(loops.size(), 3u);
+    const auto &x = loops.at({0, 0}), &up = loops.at({1, 1}), &down = loops.at({-1, -1});
+    double two_l = -1.0;
+    for (size_t i = 0; i < qa.size(); ++i)
+      for (size_t j = 0; j < qa.size(); ++j) {
+        if (!std::isfinite(x[i][j]) || !std::isfinite(up[i][j]) || !std::isfinite(down[i][j])) continue;
+        if (two_l < 0) two_l = up[i][j] + down[i][j];
+        EXPECT_NEAR(up[i][j] + down[i][j], two_l, 1e-9 * two_l) << "samples " << i << ", " << j;
+        EXPECT_LT(x[i][j], std::min(up[i][j], down[i][j]));
+      }
+    EXPECT_GT(two_l, 0.0) << "no pair of samples swept in all three classes";
+  }
+  EXPECT_EQ(classes, 10);  // Table 3.2
+  EXPECT_GT(finite, 50);   // most pairs sweep (measured: 110 of 160)
+}
+
 // A config of experiments/ with the bifurcation model of its arm (the model refers to the config's chain).
 struct Experiment {
   explicit Experiment(const std::string& name)
@@ -311,6 +357,32 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
   // (the repair's tolerance: the mesh's cost against the spline's)
   EXPECT_LE(*bound, over_window * (1 + 1e-3)) << "window " << *bound << ", the optimum over it " << over_window;
   EXPECT_GE(*bound, weight(route[1]) + weight(route[2]) + weight(route[3]));  // the singles
+  // the least-travel chain alone (session 18) lies in the window's classes, continuous, and deforms
+  // to the classes' minimum, where the swept chain keeps its turn (7.99)
+  const auto least = joiner.least_travel_range({route[1], route[2], route[3]}, 1);
+  ASSERT_TRUE(least);
+  for (int k = 1; k <= 3; ++k) EXPECT_EQ(problem.edge_of(k, problem.classify(k, *least)), route[static_cast<size_t>(k)]);
+  for (size_t i = 1; i < least->size(); ++i) EXPECT_LT(((*least)[i].q - (*least)[i - 1].q).norm(), 0.5) << "a jump at t = " << (*least)[i].t;
+  {
+    const double t0 = problem.subtask(1).t0, t1 = problem.subtask(3).t1;
+    deform::DeformOptions d = complete;
+    d.boundary = deform::PathBoundary::kFree;
+    d.required_times.clear();
+    d.node_times.clear();
+    for (const double t : complete.node_times)
+      if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+    d.node_times.front() = 0.0;
+    d.node_times.back() = 1.0;
+    d.nodes = static_cast<int>(d.node_times.size());
+    const auto r = deform::deform_path(*c.chain, c.task->window(t0, t1), to_window(*least, t0, t1), d);
+    ASSERT_TRUE(r.converged && r.stayed_in_class);
+    EXPECT_LE(r.cost / (t1 - t0), over_window * (1 + 1e-3));
+    const auto swept = joiner.sweep_range({route[1], route[2], route[3]}, 1);
+    ASSERT_TRUE(swept);
+    const auto rs = deform::deform_path(*c.chain, c.task->window(t0, t1), to_window(*swept, t0, t1), d);
+    ASSERT_TRUE(rs.converged);
+    EXPECT_GT(rs.cost / (t1 - t0), 2 * over_window) << "the swept chain no longer carries the turn: the comparison is moot";
+  }
   // a repair lowers a window's optimum only below what it is: the optimum's cost over the window
   // lies above it (nothing to lower, the deformation from its piece reaches the same 2.087); a
   // (hypothetical) witness at half of it lowers it to half
