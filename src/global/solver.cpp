@@ -86,6 +86,11 @@ class Solve {
     return true;
   }
 
+  // bb.threads (0: every core)
+  [[nodiscard]] int thread_count() const {
+    return options_.threads > 0 ? options_.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  }
+
   // Steps 2 and 3: seeds of every sub-task class and their free-end optima, the sub-task bounds.
   // The sub-tasks are independent: threads take them in turn, each with its own GlobalProblem (its
   // tracer is not thread-safe), and the results are collected by sub-task, so that they are the
@@ -121,8 +126,7 @@ class Solve {
         if (!failure) failure = std::current_exception();
       }
     };
-    const int threads = std::min(K, options_.threads > 0 ? options_.threads
-                                                         : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+    const int threads = std::min(K, thread_count());
     {
       std::vector<std::jthread> pool;
       for (int i = 1; i < threads; ++i) pool.emplace_back(work);
@@ -199,7 +203,7 @@ class Solve {
     dense_ = complete_deform_options(options_.deform, roadmap_, 2 * options_.complete_nodes_per_subtask);
     if (options_.bound_window >= 2 && subtasks() >= 2) {
       windows_.emplace(*problem_, *joiner_, options_.bound_window, complete_, weight_function(), options_.join_fraction,
-                       options_.optimum_tolerance, options_.redeform_slips ? &dense_ : nullptr);
+                       options_.optimum_tolerance, options_.redeform_slips ? &dense_ : nullptr, thread_count());
       // a window's start, when no Step 5 line came for progress_interval (windows take ~0.1 s each)
       windows_->on_window = [this](int k0, int k1, int nodes) {
         if (seconds_since(last_step5_report_) < options_.progress_interval) return;

@@ -1,6 +1,10 @@
 #include "global/window_bounds.hpp"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
 #include <chrono>
 #include <optional>
 
@@ -8,9 +12,9 @@ namespace bb::global {
 
 WindowBounds::WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
                            std::function<double(const RoadmapEdge&)> single, double fraction, double margin,
-                           const deform::DeformOptions* dense)
+                           const deform::DeformOptions* dense, int threads)
     : p_(problem), joiner_(joiner), window_(window), base_(complete), dense_(dense ? *dense : deform::DeformOptions{}),
-      single_(std::move(single)), fraction_(fraction), margin_(margin) {
+      single_(std::move(single)), fraction_(fraction), margin_(margin), threads_(std::max(1, threads)) {
   if (window_ < 2) throw InvalidInput("bb.bound_window: window bounds need at least 2 sub-tasks");
   if (base_.node_times.size() < 2) throw InvalidInput("bb: internal: window bounds need the complete deformation's node times");
   if (!(margin_ >= 0.0 && margin_ < 1.0)) throw InvalidInput("bb.optimum_tolerance: expected a number in [0, 1)");
@@ -95,33 +99,40 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   if (const auto it = memo_.find(key); it != memo_.end()) return bound_of(k0, edges, it->second);
   const auto t_start = std::chrono::steady_clock::now();
   ++depth_;  // the fallback below recurses; only the outermost call counts time
-  std::optional<double> bound;
-  // the smallest optimum from four initial paths: the joined one, the swept one, a sweep to the
-  // ends of the Step 2 seeds, the seeds chained (a seed equal to an earlier one is not deformed
-  // again). All four, since the classes of a window admit paths that differ by a whole turn of a
-  // joint, whose deformations do not undo it: on the four-crossing task the swept seed of sub-tasks
-  // 2-4 in 2a[0,1] 3a 4a turns q3 by -6.27 and deforms to 7.99, the sweep to the seeds' ends turns
-  // it by -4.06 and deforms to 2.09 (q3 -1.41), the classes' minimum (session 17; before, the last
-  // two were tried only when the first two failed)
-  // (session 18) and a fifth, the least-travel chain, whose junctions lie where the sweeps travel
-  // least: on ch3_general's window of sub-tasks 2-4 in 2a[0,1] 3b 4a all four above carry the turn
-  // (23.75) and it deforms to 5.137 (the witness's repair deepened to the same)
-  std::vector<Samples> tried;
+  // the smallest optimum from five initial paths: the joined one, the swept one, a sweep to the
+  // ends of the Step 2 seeds, the seeds chained, the least-travel chain (a seed equal to an earlier
+  // one is not deformed again). All of them, since the classes of a window admit paths that differ
+  // by a whole turn of a joint, whose deformations do not undo it: on the four-crossing task the
+  // swept seed of sub-tasks 2-4 in 2a[0,1] 3a 4a turns q3 by -6.27 and deforms to 7.99, the sweep to
+  // the seeds' ends turns it by -4.06 and deforms to 2.09 (q3 -1.41), the classes' minimum (session
+  // 17; before, the last two were tried only when the first two failed); on ch3_general's window of
+  // sub-tasks 2-4 in 2a[0,1] 3b 4a the first four all deform to 23.75 and the least-travel chain
+  // (session 18) to 5.137, the minimum a witness's repair found there
+  const int n = static_cast<int>(edges.size());
+  const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
+  std::vector<Samples> seeds;
+  std::vector<int> variants;
   for (int variant = 0; variant < 5; ++variant) {
     const auto seed = variant == 0   ? joiner_.join_range(edges, k0, fraction_)
                       : variant == 3 ? joiner_.seed_chain(edges, k0, false)
                       : variant == 4 ? joiner_.least_travel_range(edges, k0)
                                      : joiner_.sweep_range(edges, k0, variant == 2);
     if (!seed) continue;
-    const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + static_cast<int>(edges.size()) - 1).t1;
-    if (std::any_of(tried.begin(), tried.end(), [&](const Samples& x) { return path_distance(x, *seed, t0, t1, p_.angles()) < 1e-9; }))
+    if (std::any_of(seeds.begin(), seeds.end(), [&](const Samples& x) { return path_distance(x, *seed, t0, t1, p_.angles()) < 1e-9; }))
       continue;
-    if (const auto c = deform_window(k0, edges, *seed)) {
-      if (variant == 4 && (!bound || *c < (1.0 - 1e-6) * *bound)) ++lowered_by_least_travel_;
+    seeds.push_back(*seed);
+    variants.push_back(variant);
+  }
+  // their deformations are independent (no tracer of the problem's): on the threads, then judged in
+  // order, so the bound is the same at any thread count
+  if (on_window && !seeds.empty()) on_window(k0, k0 + n - 1, static_cast<int>(window_options(k0, n, base_).node_times.size()));
+  const auto outcomes = deform_all(k0, n, seeds);
+  std::optional<double> bound;
+  for (size_t i = 0; i < seeds.size(); ++i)
+    if (const auto c = judge(k0, edges, seeds[i], outcomes[i])) {
+      if (variants[i] == 4 && (!bound || *c < (1.0 - 1e-6) * *bound)) ++lowered_by_least_travel_;
       bound = std::min(bound.value_or(*c), *c);
     }
-    tried.push_back(*seed);
-  }
   if (!bound) ++failed_;
   const double value = bound_of(k0, edges, bound);
   memo_.emplace(std::move(key), bound);
@@ -129,27 +140,63 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   return value;
 }
 
-// The window optimum with free ends (a fixed task end stays) on task.window(t0, t1), at the complete deformation's node
-// times inside the window (so the window of a complete path on those nodes is a feasible point:
-// the window optimum is below it up to the refinements either makes); its cost in task time, or
-// nullopt when the deformation does not converge in the window's classes.
-std::optional<double> WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed) {
-  const int n = static_cast<int>(edges.size());
+// The options of a window deformation with free ends (a fixed task end stays) on
+// task.window(t0, t1), at the complete deformation's node times inside the window (so the window of
+// a complete path on those nodes is a feasible point: the window optimum is below it up to the
+// refinements either makes).
+deform::DeformOptions WindowBounds::window_options(int k0, int n, const deform::DeformOptions& base) const {
+  const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
+  deform::DeformOptions d = base;
+  d.boundary = p_.boundary_of(k0, k0 + n - 1);  // free, but a fixed task end stays
+  d.node_times.clear();
+  for (const double t : base.node_times)
+    if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+  d.node_times.front() = 0.0;
+  d.node_times.back() = 1.0;
+  d.nodes = static_cast<int>(d.node_times.size());
+  return d;
+}
+
+std::vector<deform::DeformOutcome> WindowBounds::deform_all(int k0, int n, const std::vector<Samples>& seeds) const {
   const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
   const auto window = p_.task.window(t0, t1);
-  const Samples initial = to_window(seed, t0, t1);
+  const deform::DeformOptions d = window_options(k0, n, base_);
+  std::vector<deform::DeformOutcome> out(seeds.size());
+  std::atomic<size_t> next{0};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;
+  auto work = [&] {
+    try {  // exception boundary: a thread's exception is rethrown by the calling thread
+      for (size_t i = next++; i < seeds.size(); i = next++) out[i] = deform::deform_path(p_.chain, window, to_window(seeds[i], t0, t1), d, p_.stop);
+    } catch (...) {  // exception boundary
+      const std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+    }
+  };
+  {
+    std::vector<std::jthread> pool;
+    for (int i = 1; i < std::min(threads_, static_cast<int>(seeds.size())); ++i) pool.emplace_back(work);
+    work();
+  }
+  if (failure) std::rethrow_exception(failure);
+  return out;
+}
+
+// A deformation's verdict: its cost in task time when it converged in the window's classes, else
+// nullopt; a slip out of them (not at the boundary) is deformed again from `seed` on denser nodes.
+std::optional<double> WindowBounds::judge(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed,
+                                          const deform::DeformOutcome& first) {
+  const int n = static_cast<int>(edges.size());
+  const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
+  std::optional<deform::DeformOutcome> redeformed;
   for (const deform::DeformOptions* base : {&base_, &dense_}) {
     if (base->node_times.empty()) break;  // no denser nodes to slip back with
-    deform::DeformOptions d = *base;
-    d.boundary = p_.boundary_of(k0, k0 + n - 1);  // free, but a fixed task end stays
-    d.node_times.clear();
-    for (const double t : base->node_times)
-      if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
-    d.node_times.front() = 0.0;
-    d.node_times.back() = 1.0;
-    d.nodes = static_cast<int>(d.node_times.size());
-    if (on_window) on_window(k0, k0 + n - 1, d.nodes);
-    const auto r = deform::deform_path(p_.chain, window, initial, d, p_.stop);
+    if (base == &dense_) {
+      const auto d = window_options(k0, n, dense_);
+      if (on_window) on_window(k0, k0 + n - 1, d.nodes);
+      redeformed = deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d, p_.stop);
+    }
+    const deform::DeformOutcome& r = redeformed ? *redeformed : first;
     if (!r.converged) return std::nullopt;
     const Samples path = from_window(r.path, t0, t1);
     bool in_classes = true;
@@ -164,5 +211,14 @@ std::optional<double> WindowBounds::deform_window(int k0, const std::vector<Road
     if (!r.stayed_in_class) return std::nullopt;
   }
   return std::nullopt;
+}
+
+// The window optimum from one initial path (the repair's deepening), as piece() judges each of its own.
+std::optional<double> WindowBounds::deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed) {
+  const int n = static_cast<int>(edges.size());
+  const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
+  const auto d = window_options(k0, n, base_);
+  if (on_window) on_window(k0, k0 + n - 1, d.nodes);
+  return judge(k0, edges, seed, deform::deform_path(p_.chain, p_.task.window(t0, t1), to_window(seed, t0, t1), d, p_.stop));
 }
 }  // namespace bb::global

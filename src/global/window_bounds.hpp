@@ -37,10 +37,11 @@ class WindowBounds {
   /// deformed cost, taken off every window optimum (window and complete path refine their nodes
   /// apart; on Task 2, where one window is the whole task, their optima differ by 2e-5 relative).
   /// dense: the same on more nodes, for a window deformation that slipped out of its classes
-  /// (nullptr: none).
+  /// (nullptr: none). threads: the deformations of a window's initial paths run on up to this many
+  /// threads (the bounds are the same at any count).
   WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
                std::function<double(const RoadmapEdge&)> single, double fraction, double margin,
-               const deform::DeformOptions* dense = nullptr);
+               const deform::DeformOptions* dense = nullptr, int threads = 1);
 
   /// The route's bound; stops early (with a value >= cutoff) once a partition reaches cutoff.
   double route_bound(const std::vector<RoadmapEdge>& route, double cutoff);
@@ -69,6 +70,10 @@ class WindowBounds {
   [[nodiscard]] double singles(const std::vector<RoadmapEdge>& edges) const;  ///< the thesis bound of the edges
   double piece(int k0, const std::vector<RoadmapEdge>& edges);  ///< the bound of one window (one edge: its single)
   std::optional<double> deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
+  [[nodiscard]] deform::DeformOptions window_options(int k0, int n, const deform::DeformOptions& base) const;
+  /// the deformations of the initial paths over sub-tasks k0..k0 + n - 1, on the threads
+  [[nodiscard]] std::vector<deform::DeformOutcome> deform_all(int k0, int n, const std::vector<Samples>& seeds) const;
+  std::optional<double> judge(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed, const deform::DeformOutcome& first);
 
   GlobalProblem& p_;
   RouteJoiner& joiner_;
@@ -85,6 +90,7 @@ class WindowBounds {
   long lowered_by_least_travel_ = 0;
   double seconds_ = 0.0;
   int depth_ = 0;
+  int threads_ = 1;
 };
 
 }  // namespace bb::global

@@ -71,8 +71,9 @@ TEST(Budget, ATimeBudgetEndsTheMultistartWithTheSeedsDone) {
 namespace bb::global {
 namespace {
 
-// Steps 2-3 run one sub-task per thread and collect by sub-task: the same solve at 1 and 2 threads,
-// to the last bit (costs compared with ==, not a tolerance), on the four-crossing task (5 sub-tasks).
+// Steps 2-3 run one sub-task per thread and collect by sub-task, a window bound deforms its initial
+// paths on the threads and judges them in order (session 18): the same solve at 1 and 2 threads, to
+// the last bit (costs compared with ==, not a tolerance), on the four-crossing task (5 sub-tasks).
 TEST(Threads, TheSolveIsTheSameAtOneAndTwoThreads) {
   const auto c = load("ch3_four_crossings");
   SolveOptions one = c.bb, two = c.bb;
@@ -87,6 +88,11 @@ TEST(Threads, TheSolveIsTheSameAtOneAndTwoThreads) {
   EXPECT_EQ(a.promising_after_window_bounds, b.promising_after_window_bounds);
   EXPECT_EQ(a.deformed_classes, b.deformed_classes);
   EXPECT_EQ(a.lower_bound_not_deformed, b.lower_bound_not_deformed);
+  EXPECT_GT(a.window_bounds_computed, 0);
+  EXPECT_EQ(a.window_bounds_computed, b.window_bounds_computed);
+  EXPECT_EQ(a.window_bounds_failed, b.window_bounds_failed);
+  EXPECT_EQ(a.window_bounds_lowered_by_least_travel, b.window_bounds_lowered_by_least_travel);
+  EXPECT_EQ(a.culled_by_window_bounds, b.culled_by_window_bounds);
   ASSERT_EQ(a.subtasks.size(), b.subtasks.size());
   for (size_t k = 0; k < a.subtasks.size(); ++k) {
     EXPECT_EQ(a.subtasks[k].best, b.subtasks[k].best) << "sub-task " << k;
