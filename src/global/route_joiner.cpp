@@ -200,43 +200,21 @@ std::optional<Samples> RouteJoiner::seed_chain(const std::vector<RoadmapEdge>& e
   return std::nullopt;
 }
 
-std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends, int anchor) {
+std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends) {
   const int K = k0 + static_cast<int>(edges.size());
-  if (anchor < 0 || anchor >= static_cast<int>(edges.size())) return std::nullopt;
-  auto target_of = [&](int k) -> const Samples* {
+  Samples path;
+  for (int k = k0; k < K; ++k) {
     const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
-    if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return nullptr;
-    return to_seed_ends ? &d.seeds.front() : &d.optima.front().path;
-  };
-  const Samples* first = target_of(k0 + anchor);
-  if (!first) return std::nullopt;
-  Samples path = *first;
-  // before the anchor, backwards: each sub-task swept in its class from the start of its target
-  // to where the path starts, a sub-task from a regular (free) start by a free path back in time
-  for (int k = k0 + anchor - 1; k >= k0; --k) {
-    const Samples* target = target_of(k);
-    if (!target) return std::nullopt;
-    const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
-    const auto& s = p_.subtask(k);
-    std::optional<Samples> seg;
-    if (s.counts_crossings())
-      seg = sweep_subtask(p_, k, target->front().q, path.front().q, d.key.crossings);
-    else if (s.start_condition < 0)
-      seg = free_path(p_, s.t1, path.front().q, s.t0);
-    if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;
-    lift_path_near(path, seg->back().q, p_.angles());  // the sweep ends on the path's start up to whole turns
-    append(*seg, path);
-    path = std::move(*seg);
-  }
-  // after it, forwards: from where the path ends to the end of each target
-  for (int k = k0 + anchor + 1; k < K; ++k) {
-    const Samples* target = target_of(k);
-    if (!target) return std::nullopt;
-    const auto& d = data(k, edges[static_cast<size_t>(k - k0)]);
+    if (to_seed_ends ? d.seeds.empty() : d.optima.empty()) return std::nullopt;
+    const Samples& target = to_seed_ends ? d.seeds.front() : d.optima.front().path;
+    if (path.empty()) {
+      path = target;
+      continue;
+    }
     const auto& s = p_.subtask(k);
     std::optional<Samples> seg;
     if (s.counts_crossings())  // coregular at both ends, or at its start with a fixed end
-      seg = sweep_subtask(p_, k, path.back().q, target->back().q, d.key.crossings);
+      seg = sweep_subtask(p_, k, path.back().q, target.back().q, d.key.crossings);
     else if (s.end_condition < 0)
       seg = free_path(p_, s.t0, path.back().q, s.t1);
     if (!seg || !(p_.classify(k, *seg) == d.key)) return std::nullopt;

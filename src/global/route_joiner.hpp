@@ -42,14 +42,8 @@ class RouteJoiner {
   /// sub-task swept in its class from where the path is to the end of that sub-task's optimum, a
   /// sub-task that ends at the task end by a free instantaneous path. to_seed_ends: the same with
   /// the first Step 2 seed of each class in place of its optimum (other ends on the node paths).
-  /// anchor > 0: the chain starts from the optimum (seed) of sub-task k0 + anchor instead, and the
-  /// sub-tasks before it are swept backwards, each from the start of its own optimum (seed) to where
-  /// the path starts (a sub-task with a regular start by a free path back in time): the junctions
-  /// then lie where the anchor's optimum puts them, and a window's classes admit local optima a
-  /// whole joint turn apart whose seeds differ only in them (session 18).
-  /// nullopt when a piece misses or leaves its class (or anchor is outside the edges).
-  [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends = false,
-                                                   int anchor = 0);
+  /// nullopt when a piece misses or leaves its class.
+  [[nodiscard]] std::optional<Samples> sweep_range(const std::vector<RoadmapEdge>& edges, int k0, bool to_seed_ends = false);
   [[nodiscard]] std::optional<Samples> sweep_chain(const std::vector<RoadmapEdge>& route) { return sweep_range(route, 0); }
 
   /// The least-travel chain over the same sub-tasks (session 18): a junction configuration at each
