@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <set>
 
+#include <boost/graph/adjacency_list.hpp>
+
+#include "global/rikc_step_cost.hpp"
 #include "instant/start_projection.hpp"
 
 namespace bb::global {
@@ -223,10 +227,12 @@ std::optional<Samples> RouteJoiner::sweep_range(const std::vector<RoadmapEdge>& 
   return path;
 }
 
-const RouteJoiner::TravelTable& RouteJoiner::travel_table(int k, const RoadmapEdge& e, int samples) {
+RouteJoiner::TravelTable& RouteJoiner::travel_table(int k, const RoadmapEdge& e, int samples) {
   const auto key = std::make_tuple(k, e, samples);
   if (const auto it = travel_.find(key); it != travel_.end()) return it->second;
-  const auto& d = data(k, e);
+  // the class from the roadmap (a class Step 2 never seeded has no data of its own)
+  const auto& g = p_.roadmap.graph->graph();
+  const int from = g[boost::source(e, g)].branch, to = g[boost::target(e, g)].branch;
   const auto& s = p_.subtask(k);
   constexpr double kOffset = 0.05;  // off the pinch of an open node path, as Step 2's samples
   TravelTable t;
@@ -235,85 +241,116 @@ const RouteJoiner::TravelTable& RouteJoiner::travel_table(int k, const RoadmapEd
     if (end == 0 ? s.start_condition < 0 : s.end_condition < 0) return std::vector<JointVector>{};  // a free task end
     return node_samples(p_.roadmap.node_paths[static_cast<size_t>(layer)][static_cast<size_t>(branch)], samples, kOffset);
   };
-  t.from = candidates(k, d.key.from, 0);
-  t.to = candidates(k + 1, d.key.to, 1);
-  t.arcs = s.counts_crossings() && !t.from.empty() && !t.to.empty() ? sweep_arcs(p_, k, t.from, t.to, d.key.crossings)
-                                                                      : std::vector<std::vector<double>>(t.from.size(), std::vector<double>(t.to.size(), std::numeric_limits<double>::infinity()));
-  auto in_class = [&](std::optional<Samples> path) { return path && p_.classify(k, *path) == d.key ? path : std::nullopt; };
-  if (!p_.fixed_end(k, 0))
-    for (const auto& q : t.to) t.free_from_end.push_back(in_class(free_path(p_, s.t1, q, s.t0)));
-  if (!p_.fixed_end(k, 1))
-    for (const auto& q : t.from) t.free_from_start.push_back(in_class(free_path(p_, s.t0, q, s.t1)));
+  t.from = candidates(k, from, 0);
+  t.to = candidates(k + 1, to, 1);
+  t.arcs = s.counts_crossings() && !t.from.empty() && !t.to.empty()
+               ? sweep_arcs(p_, k, t.from, t.to, g[e].crossings)
+               : std::vector<std::vector<double>>(t.from.size(), std::vector<double>(t.to.size(), std::numeric_limits<double>::infinity()));
   return travel_.emplace(key, std::move(t)).first->second;
+}
+
+// The free paths of a class from each candidate at one end over the whole sub-task (end 1: back
+// from the `to` candidates, 0: on from the `from` ones), kept where they stay in the class, with
+// their cost (3.2); computed when a range first ends in the class (a free end of the range).
+const std::vector<std::optional<RouteJoiner::FreePiece>>& RouteJoiner::free_pieces(int k, const RoadmapEdge& e, TravelTable& t, int end) {
+  auto& slot = end == 1 ? t.free_from_end : t.free_from_start;
+  if (slot) return *slot;
+  slot.emplace();
+  const auto& s = p_.subtask(k);
+  if (p_.fixed_end(k, 1 - end)) return *slot;  // the other end is fixed: no free piece
+  for (const auto& q : end == 1 ? t.to : t.from) {
+    auto path = end == 1 ? free_path(p_, s.t1, q, s.t0) : free_path(p_, s.t0, q, s.t1);
+    if (path && p_.edge_of(k, p_.classify(k, *path)) == e) {
+      const double cost = rikc_path_cost(p_.chain, p_.criterion, *path, s.t0, s.t1);
+      slot->push_back(FreePiece{std::move(*path), cost});
+    } else {
+      slot->push_back(std::nullopt);
+    }
+  }
+  return *slot;
 }
 
 std::optional<Samples> RouteJoiner::least_travel_range(const std::vector<RoadmapEdge>& edges, int k0, int samples) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
+  constexpr int kAttempts = 4;  // a piece whose sweep fails is barred and the choice made again
   const int n = static_cast<int>(edges.size());
-  if (n < 1 || samples < 1) return std::nullopt;
-  std::vector<const TravelTable*> tables;
+  if (n < 1 || samples < 1 || k0 < 0 || k0 + n > p_.subtasks()) return std::nullopt;
+  const auto& g = p_.roadmap.graph->graph();
+  std::vector<TravelTable*> tables;
   for (int i = 0; i < n; ++i) tables.push_back(&travel_table(k0 + i, edges[static_cast<size_t>(i)], samples));
   // junction i (0..n) has the candidates tables[i]->from (= tables[i - 1]->to inside the range);
-  // index size(): a free end (at i = 0 or n only), the piece's free path
+  // index count(i): a free end (at i = 0 or n only), the piece's free path
   auto count = [&](int i) { return static_cast<int>(i < n ? tables[static_cast<size_t>(i)]->from.size() : tables.back()->to.size()); };
-  std::vector<std::vector<double>> value(static_cast<size_t>(n + 1));
-  std::vector<std::vector<int>> parent(static_cast<size_t>(n + 1));
-  value[0].assign(static_cast<size_t>(count(0) + 1), 0.0);  // any start, or the free path of piece 0
-  parent[0].assign(value[0].size(), -1);
-  for (int i = 0; i < n; ++i) {
-    const auto& t = *tables[static_cast<size_t>(i)];
-    const auto& s = p_.subtask(k0 + i);
-    const double dt = s.t1 - s.t0;
-    const int na = count(i), nb = count(i + 1);
-    const bool last = i == n - 1;
-    auto& v = value[static_cast<size_t>(i + 1)];
-    auto& par = parent[static_cast<size_t>(i + 1)];
-    v.assign(static_cast<size_t>(nb + (last ? 1 : 0)), kInf);
-    par.assign(v.size(), -1);
-    for (int b = 0; b < nb + (last ? 1 : 0); ++b)
-      for (int a = 0; a < na + (i == 0 ? 1 : 0); ++a) {
-        const double va = value[static_cast<size_t>(i)][static_cast<size_t>(a)];
-        if (!std::isfinite(va)) continue;
-        double c = kInf;
-        const bool free_a = a == na, free_b = b == nb;
-        if (free_a && free_b) continue;  // a piece with both ends free is no range of two or more
-        if (free_a) c = b < static_cast<int>(t.free_from_end.size()) && t.free_from_end[static_cast<size_t>(b)] ? 0.0 : kInf;
-        else if (free_b) c = a < static_cast<int>(t.free_from_start.size()) && t.free_from_start[static_cast<size_t>(a)] ? 0.0 : kInf;
-        else {
-          const double arc = t.arcs[static_cast<size_t>(a)][static_cast<size_t>(b)];
-          c = arc * arc / dt;
+  // the free pieces at the range's ends: piece 0 back from each of its `to` candidates, piece n - 1 on from its `from` ones
+  const auto& free_first = free_pieces(k0, edges.front(), *tables.front(), 1);
+  const auto& free_last = free_pieces(k0 + n - 1, edges.back(), *tables.back(), 0);
+  std::set<std::tuple<int, int, int>> barred;  // (piece, a, b) whose sweep failed
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    // the cost of piece i between candidate a and b: (3.2) of a free piece; of a sweep, the
+    // self-motion part, (arc)^2 / (2 dt) for the arc travelled at a uniform speed
+    auto piece_cost = [&](int i, int a, int b) {
+      const auto& t = *tables[static_cast<size_t>(i)];
+      const bool free_a = a == count(i), free_b = b == count(i + 1);
+      if (free_a && free_b) return kInf;  // both ends free: no range of one sub-task is asked for
+      if (barred.count({i, a, b})) return kInf;
+      if (free_a) return i == 0 && free_first[static_cast<size_t>(b)] ? free_first[static_cast<size_t>(b)]->cost : kInf;
+      if (free_b) return i == n - 1 && free_last[static_cast<size_t>(a)] ? free_last[static_cast<size_t>(a)]->cost : kInf;
+      const double arc = t.arcs[static_cast<size_t>(a)][static_cast<size_t>(b)];
+      const auto& s = p_.subtask(k0 + i);
+      return arc * arc / (2.0 * (s.t1 - s.t0));
+    };
+    std::vector<std::vector<double>> value(static_cast<size_t>(n + 1));
+    std::vector<std::vector<int>> parent(static_cast<size_t>(n + 1));
+    value[0].assign(static_cast<size_t>(count(0) + 1), 0.0);  // any start, or the free path of piece 0
+    parent[0].assign(value[0].size(), -1);
+    for (int i = 0; i < n; ++i) {
+      const int na = count(i) + (i == 0 ? 1 : 0), nb = count(i + 1) + (i == n - 1 ? 1 : 0);
+      auto& v = value[static_cast<size_t>(i + 1)];
+      auto& par = parent[static_cast<size_t>(i + 1)];
+      v.assign(static_cast<size_t>(nb), kInf);
+      par.assign(v.size(), -1);
+      for (int b = 0; b < nb; ++b)
+        for (int a = 0; a < na; ++a) {
+          const double va = value[static_cast<size_t>(i)][static_cast<size_t>(a)];
+          const double c = va + piece_cost(i, a, b);
+          if (c < v[static_cast<size_t>(b)]) v[static_cast<size_t>(b)] = c, par[static_cast<size_t>(b)] = a;
         }
-        if (va + c < v[static_cast<size_t>(b)]) v[static_cast<size_t>(b)] = va + c, par[static_cast<size_t>(b)] = a;
+    }
+    const auto& final = value.back();
+    const auto best = std::min_element(final.begin(), final.end());
+    if (best == final.end() || !std::isfinite(*best)) return std::nullopt;
+    std::vector<int> choice(static_cast<size_t>(n + 1));
+    choice.back() = static_cast<int>(best - final.begin());
+    for (int i = n; i > 0; --i)
+      choice[static_cast<size_t>(i - 1)] = parent[static_cast<size_t>(i)][static_cast<size_t>(choice[static_cast<size_t>(i)])];
+    // the pieces between the chosen ends, each lifted onto the end of the path before it
+    Samples path;
+    bool failed = false;
+    for (int i = 0; i < n && !failed; ++i) {
+      const auto& t = *tables[static_cast<size_t>(i)];
+      const auto& e = edges[static_cast<size_t>(i)];
+      const int a = choice[static_cast<size_t>(i)], b = choice[static_cast<size_t>(i + 1)];
+      std::optional<Samples> seg;
+      if (a == count(i)) seg = free_first[static_cast<size_t>(b)]->path;
+      else if (b == count(i + 1)) seg = free_last[static_cast<size_t>(a)]->path;
+      else {
+        seg = sweep_subtask(p_, k0 + i, t.from[static_cast<size_t>(a)], t.to[static_cast<size_t>(b)], g[e].crossings);
+        if (seg && p_.edge_of(k0 + i, p_.classify(k0 + i, *seg)) != e) seg.reset();
       }
-  }
-  const auto& final = value.back();
-  const auto best = std::min_element(final.begin(), final.end());
-  if (best == final.end() || !std::isfinite(*best)) return std::nullopt;
-  std::vector<int> choice(static_cast<size_t>(n + 1));
-  choice.back() = static_cast<int>(best - final.begin());
-  for (int i = n; i > 0; --i)
-    choice[static_cast<size_t>(i - 1)] = parent[static_cast<size_t>(i)][static_cast<size_t>(choice[static_cast<size_t>(i)])];
-  // the pieces between the chosen ends, each lifted onto the end of the path before it
-  Samples path;
-  for (int i = 0; i < n; ++i) {
-    const auto& t = *tables[static_cast<size_t>(i)];
-    const auto& d = data(k0 + i, edges[static_cast<size_t>(i)]);
-    const int a = choice[static_cast<size_t>(i)], b = choice[static_cast<size_t>(i + 1)];
-    std::optional<Samples> seg;
-    if (a == count(i)) seg = t.free_from_end[static_cast<size_t>(b)];
-    else if (b == count(i + 1)) seg = t.free_from_start[static_cast<size_t>(a)];
-    else {
-      seg = sweep_subtask(p_, k0 + i, t.from[static_cast<size_t>(a)], t.to[static_cast<size_t>(b)], d.key.crossings);
-      if (seg && !(p_.classify(k0 + i, *seg) == d.key)) seg.reset();
+      if (seg && !path.empty()) {
+        lift_path_near(*seg, path.back().q, p_.angles());
+        if ((seg->front().q - path.back().q).norm() > 1e-6) seg.reset();
+      }
+      if (!seg) {
+        barred.insert({i, a, b});
+        failed = true;
+        continue;
+      }
+      append(path, *seg);
     }
-    if (!seg) return std::nullopt;
-    if (!path.empty()) {
-      lift_path_near(*seg, path.back().q, p_.angles());
-      if ((seg->front().q - path.back().q).norm() > 1e-6) return std::nullopt;
-    }
-    append(path, *seg);
+    if (!failed) return path;
   }
-  return path;
+  return std::nullopt;
 }
 
 BuiltPath RouteJoiner::build(const std::vector<RoadmapEdge>& route, int parity, int variant) {

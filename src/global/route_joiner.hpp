@@ -49,13 +49,15 @@ class RouteJoiner {
   /// The least-travel chain over the same sub-tasks (session 18): a junction configuration at each
   /// coregular time inside the range, and at each end a configuration or a free path, chosen among
   /// `samples` configurations of each node path by dynamic programming to make the sum over the
-  /// sub-tasks of (swept self-motion arc)^2 / duration least (sweep_arcs: what the sweep between
-  /// them would travel, so no connection is planned for the choice); then each sub-task swept in its
-  /// class between its chosen ends (a free end by a free instantaneous path). Where the sub-task
-  /// optima's ends lie far apart on a branch, every chain through them carries a whole joint turn
-  /// that the deformation keeps; this one puts the junctions where little self-motion is needed.
-  /// The arcs of a class are computed once (its node samples are the same for every range).
-  /// nullopt when no choice has a finite travel or a piece misses or leaves its class.
+  /// sub-tasks of their estimated costs least: a sweep's self-motion part, (arc)^2 / (2 duration),
+  /// with the arc sweep_arcs measures (no connection is planned for the choice); a free end
+  /// piece's (3.2). Then each sub-task is swept in its class between its chosen ends (a free end by
+  /// a free instantaneous path); a sweep that fails is barred and the choice made again (up to 4
+  /// times). Where the sub-task optima's ends lie far apart on a branch, every chain through them
+  /// carries a whole joint turn that the deformation keeps; this one puts the junctions where little
+  /// self-motion is needed. The classes are the roadmap's (a class Step 2 never seeded too); the
+  /// arcs of a class are computed once (its node samples are the same for every range).
+  /// nullopt when no choice has a finite cost or every chain tried misses or leaves its classes.
   [[nodiscard]] std::optional<Samples> least_travel_range(const std::vector<RoadmapEdge>& edges, int k0, int samples = 12);
 
   /// Step 4 as the thesis states it: the optima of sub-tasks k = parity, parity + 2, ... joined
@@ -84,15 +86,20 @@ class RouteJoiner {
   /// q(t) projected onto x(t), or nullopt when the projection fails
   [[nodiscard]] std::optional<JointVector> on_task(const Samples& path, double t) const;
   /// least_travel_range's per-class table: the candidate configurations at each end (the node's
-  /// samples; a fixed end's configuration) and the sweep arcs between them; for a sub-task with a
-  /// regular end, the free paths from each candidate at its other end that stay in the class
+  /// samples; a fixed end's configuration) and the sweep arcs between them; the free paths from
+  /// each candidate at one end that stay in the class, once a range ends in the class
+  struct FreePiece {
+    Samples path;
+    double cost = 0.0;  ///< (3.2) over the sub-task
+  };
   struct TravelTable {
     std::vector<JointVector> from, to;
-    std::vector<std::vector<double>> arcs;                 ///< [from][to], infinity: no sweep
-    std::vector<std::optional<Samples>> free_from_end;     ///< [to]: a free path back from `to` in the class
-    std::vector<std::optional<Samples>> free_from_start;   ///< [from]: a free path on from `from` in the class
+    std::vector<std::vector<double>> arcs;  ///< [from][to], infinity: no sweep
+    std::optional<std::vector<std::optional<FreePiece>>> free_from_end;    ///< [to]: back from `to` over the sub-task
+    std::optional<std::vector<std::optional<FreePiece>>> free_from_start;  ///< [from]: on from `from`
   };
-  const TravelTable& travel_table(int k, const RoadmapEdge& e, int samples);
+  TravelTable& travel_table(int k, const RoadmapEdge& e, int samples);
+  const std::vector<std::optional<FreePiece>>& free_pieces(int k, const RoadmapEdge& e, TravelTable& t, int end);
   GlobalProblem& p_;
   const std::vector<std::vector<SubtaskClassData>>& classes_;
   std::map<std::tuple<int, RoadmapEdge, int>, TravelTable> travel_;

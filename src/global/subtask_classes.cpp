@@ -144,14 +144,17 @@ std::vector<std::vector<double>> sweep_arcs(GlobalProblem& problem, int k, const
   const double dt = s.t1 - s.t0;
   const double t_a = s.t0 + end_fraction * dt, t_b = s.t1 - end_fraction * dt;
   const auto ca = circles_at(problem, k, t_a), cb = circles_at(problem, k, t_b);
+  // sweep_subtask tries the circles in order and fails at the first one missing at either time
+  size_t usable = 0;
+  while (usable < ca.size() && ca[usable] && cb[usable]) ++usable;
   // where each free end path meets the circles: (circle, theta), circle -1 when on none
   auto place = [&](const std::vector<std::optional<Circle>>& circles, double t_end, const JointVector& q, double t_to) {
     std::pair<int, double> out{-1, 0.0};
     const auto path = free_path(problem, t_end, q, t_to);
     if (!path) return out;
     const JointVector& at = t_to > t_end ? path->back().q : path->front().q;
-    for (size_t j = 0; j < circles.size(); ++j)
-      if (circles[j] && circles[j]->path.project(at).distance < 1e-5) return std::pair<int, double>{static_cast<int>(j), circles[j]->theta(at)};
+    for (size_t j = 0; j < usable; ++j)
+      if (circles[j]->path.project(at).distance < 1e-5) return std::pair<int, double>{static_cast<int>(j), circles[j]->theta(at)};
     return out;
   };
   std::vector<std::pair<int, double>> a_on, b_on;

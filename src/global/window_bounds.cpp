@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <exception>
-#include <mutex>
 #include <thread>
 #include <chrono>
 #include <optional>
@@ -162,15 +161,15 @@ std::vector<deform::DeformOutcome> WindowBounds::deform_all(int k0, int n, const
   const auto window = p_.task.window(t0, t1);
   const deform::DeformOptions d = window_options(k0, n, base_);
   std::vector<deform::DeformOutcome> out(seeds.size());
+  std::vector<std::exception_ptr> failures(seeds.size());  // the first by index is rethrown, as one thread would
   std::atomic<size_t> next{0};
-  std::mutex failure_mutex;
-  std::exception_ptr failure;
   auto work = [&] {
-    try {  // exception boundary: a thread's exception is rethrown by the calling thread
-      for (size_t i = next++; i < seeds.size(); i = next++) out[i] = deform::deform_path(p_.chain, window, to_window(seeds[i], t0, t1), d, p_.stop);
-    } catch (...) {  // exception boundary
-      const std::lock_guard lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
+    for (size_t i = next++; i < seeds.size(); i = next++) {
+      try {  // exception boundary: a thread's exception is rethrown by the calling thread
+        out[i] = deform::deform_path(p_.chain, window, to_window(seeds[i], t0, t1), d, p_.stop);
+      } catch (...) {  // exception boundary
+        failures[i] = std::current_exception();
+      }
     }
   };
   {
@@ -178,7 +177,8 @@ std::vector<deform::DeformOutcome> WindowBounds::deform_all(int k0, int n, const
     for (int i = 1; i < std::min(threads_, static_cast<int>(seeds.size())); ++i) pool.emplace_back(work);
     work();
   }
-  if (failure) std::rethrow_exception(failure);
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
   return out;
 }
 

@@ -38,7 +38,10 @@ class WindowBounds {
   /// apart; on Task 2, where one window is the whole task, their optima differ by 2e-5 relative).
   /// dense: the same on more nodes, for a window deformation that slipped out of its classes
   /// (nullptr: none). threads: the deformations of a window's initial paths run on up to this many
-  /// threads (the bounds are the same at any count).
+  /// threads (the bounds are the same at any count; but a termination condition counting polls,
+  /// TerminationCondition::after_polls, is polled in the threads' interleaved order). Ipopt runs one
+  /// solve at a time in the process (MUMPS is not thread-safe), so the threads overlap its solves
+  /// with the rest of the deformations only.
   WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
                std::function<double(const RoadmapEdge&)> single, double fraction, double margin,
                const deform::DeformOptions* dense = nullptr, int threads = 1);

@@ -151,8 +151,8 @@ TEST(SweepArcs, AWholeTurnMoreTravelsTheCircleOnceMore) {
     ASSERT_EQ(loops.size(), 3u);
     const auto &x = loops.at({0, 0}), &up = loops.at({1, 1}), &down = loops.at({-1, -1});
     double two_l = -1.0;
-    for (size_t i = 0; i < qa.size(); ++i)
-      for (size_t j = 0; j < qa.size(); ++j) {
+    for (size_t i = 0; i < x.size(); ++i)
+      for (size_t j = 0; j < x[i].size(); ++j) {
         if (!std::isfinite(x[i][j]) || !std::isfinite(up[i][j]) || !std::isfinite(down[i][j])) continue;
         if (two_l < 0) two_l = up[i][j] + down[i][j];
         EXPECT_NEAR(up[i][j] + down[i][j], two_l, 1e-9 * two_l) << "samples " << i << ", " << j;
@@ -357,6 +357,15 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
   // (the repair's tolerance: the mesh's cost against the spline's)
   EXPECT_LE(*bound, over_window * (1 + 1e-3)) << "window " << *bound << ", the optimum over it " << over_window;
   EXPECT_GE(*bound, weight(route[1]) + weight(route[2]) + weight(route[3]));  // the singles
+  {  // the initial paths deformed on two threads give the same bounds, to the bit
+    RouteJoiner joiner2(problem, classes);
+    WindowBounds two(problem, joiner2, 3, complete, weight, c.bb.join_fraction, c.bb.optimum_tolerance, nullptr, 2);
+    EXPECT_EQ(two.route_bound(route, std::numeric_limits<double>::infinity()),
+              windows.route_bound(route, std::numeric_limits<double>::infinity()));
+    EXPECT_EQ(two.computed_bound(route, 1, 3), bound);
+    EXPECT_EQ(two.computed(), windows.computed());
+    EXPECT_EQ(two.lowered_by_least_travel(), windows.lowered_by_least_travel());
+  }
   // the least-travel chain alone (session 18) lies in the window's classes, continuous, and deforms
   // to the classes' minimum, where the swept chain keeps its turn (7.99)
   const auto least = joiner.least_travel_range({route[1], route[2], route[3]}, 1);
@@ -376,6 +385,8 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
     d.nodes = static_cast<int>(d.node_times.size());
     const auto r = deform::deform_path(*c.chain, c.task->window(t0, t1), to_window(*least, t0, t1), d);
     ASSERT_TRUE(r.converged && r.stayed_in_class);
+    const Samples deformed = from_window(r.path, t0, t1);
+    for (int k = 1; k <= 3; ++k) EXPECT_EQ(problem.edge_of(k, problem.classify(k, deformed)), route[static_cast<size_t>(k)]);
     EXPECT_LE(r.cost / (t1 - t0), over_window * (1 + 1e-3));
     const auto swept = joiner.sweep_range({route[1], route[2], route[3]}, 1);
     ASSERT_TRUE(swept);
