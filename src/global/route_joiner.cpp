@@ -293,8 +293,9 @@ std::optional<Samples> RouteJoiner::least_travel_range(const std::vector<Roadmap
       const bool free_a = a == count(i), free_b = b == count(i + 1);
       if (free_a && free_b) return kInf;  // both ends free: no range of one sub-task is asked for
       if (barred.count({i, a, b})) return kInf;
-      if (free_a) return i == 0 && free_first[static_cast<size_t>(b)] ? free_first[static_cast<size_t>(b)]->cost : kInf;
-      if (free_b) return i == n - 1 && free_last[static_cast<size_t>(a)] ? free_last[static_cast<size_t>(a)]->cost : kInf;
+      // (a fixed other end has no free pieces: the lists are empty)
+      if (free_a) return i == 0 && static_cast<size_t>(b) < free_first.size() && free_first[static_cast<size_t>(b)] ? free_first[static_cast<size_t>(b)]->cost : kInf;
+      if (free_b) return i == n - 1 && static_cast<size_t>(a) < free_last.size() && free_last[static_cast<size_t>(a)] ? free_last[static_cast<size_t>(a)]->cost : kInf;
       const double arc = t.arcs[static_cast<size_t>(a)][static_cast<size_t>(b)];
       const auto& s = p_.subtask(k0 + i);
       return arc * arc / (2.0 * (s.t1 - s.t0));

@@ -24,6 +24,7 @@
 #include "global/rikc_step_cost.hpp"
 #include "global/window_bounds.hpp"
 #include "io/config.hpp"
+#include "rikc/forward_map.hpp"
 #include "sweep/task_family.hpp"
 #include <yaml-cpp/yaml.h>
 #include "arms/planar_3r/planar_three_r_bifurcations.hpp"
@@ -611,6 +612,69 @@ TEST(SeedChain, EveryChainRunsInItsRoute) {
   EXPECT_EQ(routes, 90);
   RecordProperty("chained", std::to_string(chained));
   EXPECT_GE(chained, 70) << chained << " of " << routes << " routes chained";
+}
+
+// The least-travel chain (session 18) over every route of the four-crossing task, with free and
+// with fixed ends (the roadmap of ch3_four_crossings_fixed: a fixed end is the one candidate of its
+// junction, and has no free piece): wherever it returns a path, the path spans the range in
+// increasing time, realises the task, runs in the route's classes, keeps a fixed end exactly, and
+// is continuous at every junction; and it returns one for most routes and for most windows of two
+// sub-tasks at either end (Step 2's classes are not needed: it takes them from the roadmap). The
+// first 30 routes of each (about 10 s)
+TEST(LeastTravelChain, EveryChainRunsInItsRoute) {
+  for (const char* name : {"ch3_four_crossings", "ch3_four_crossings_fixed"}) {
+    SCOPED_TRACE(name);
+    const Experiment e(name);
+    const BoundaryTask bt = boundary_task(e.problem, e.model, for_problem(e.config.bb, e.problem));
+    const auto roadmap = roadmap::build_roadmap(*e.config.chain, bt.task, e.model, bt.roadmap);
+    GlobalProblem problem(*e.config.chain, bt.task, e.model, roadmap, e.config.bb.deform.criterion);
+    const std::vector<std::vector<SubtaskClassData>> classes(static_cast<size_t>(problem.subtasks()));
+    RouteJoiner joiner(problem, classes);
+    const int K = problem.subtasks();
+    const bool fixed = bt.roadmap.fixed_start.has_value();
+    int chained = 0, windows = 0, windows_chained = 0, routes = 0;
+    constexpr int kRoutes = 30;  // the first of the roadmap's routes (90 and 567; all of them take 160 s)
+    (void)for_every_route(roadmap, [&](const std::vector<RoadmapEdge>& route) {
+      if (routes >= kRoutes) return;
+      ++routes;
+      for (const auto& [k0, len] : std::vector<std::pair<int, int>>{{0, K}, {0, 2}, {K - 2, 2}}) {
+        const std::vector<RoadmapEdge> edges(route.begin() + k0, route.begin() + k0 + len);
+        const auto path = joiner.least_travel_range(edges, k0);
+        if (len < K) ++windows;
+        if (!path) continue;
+        ++(len == K ? chained : windows_chained);
+        const std::string where = problem.route_text(route) + " [" + std::to_string(k0) + ", " + std::to_string(k0 + len) + ")";
+        ASSERT_GE(path->size(), 2u);
+        EXPECT_NEAR(path->front().t, problem.subtask(k0).t0, 1e-12) << where;
+        EXPECT_NEAR(path->back().t, problem.subtask(k0 + len - 1).t1, 1e-12) << where;
+        for (size_t i = 1; i < path->size(); ++i) {
+          ASSERT_GT((*path)[i].t, (*path)[i - 1].t) << where << " at sample " << i;
+          ASSERT_LT(((*path)[i].q - (*path)[i - 1].q).norm(), 0.5) << where << ": a jump at t = " << (*path)[i].t;
+        }
+        double task_error = 0.0;
+        for (const auto& smp : *path) {
+          TaskVector x, f;
+          bt.task.evaluate(smp.t, x);
+          rikc::forward_map(*e.config.chain, bt.task.space(), smp.q, f);
+          task_error = std::max(task_error, (f - x).norm());
+        }
+        EXPECT_LT(task_error, 1e-6) << where;  // the planners' task tolerance is 1e-8, their projections' 1e-7
+        for (int k = k0; k < k0 + len; ++k)
+          EXPECT_EQ(problem.edge_of(k, problem.classify(k, piece_of(*path, problem.subtask(k).t0, problem.subtask(k).t1))),
+                    route[static_cast<size_t>(k)]) << where << ", sub-task " << k;
+        if (fixed && k0 == 0) {
+          EXPECT_LT((path->front().q - *bt.roadmap.fixed_start).norm(), 1e-9) << where;
+        }
+        if (fixed && k0 + len == K) {
+          EXPECT_LT((lift_near(path->back().q, *bt.roadmap.fixed_end, problem.angles()) - *bt.roadmap.fixed_end).norm(), 1e-9) << where;
+        }
+      }
+    });
+    EXPECT_EQ(routes, kRoutes);
+    RecordProperty(std::string(name) + "_chained", std::to_string(chained) + " of " + std::to_string(routes));
+    EXPECT_GE(2 * chained, routes) << chained << " of " << routes << " routes chained";
+    EXPECT_GE(2 * windows_chained, windows) << windows_chained << " of " << windows << " windows chained";
+  }
 }
 
 // The cyclic chain on the periodic circle (the task shifted onto its first coregular value, the
