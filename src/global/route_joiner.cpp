@@ -272,7 +272,7 @@ const std::vector<std::optional<RouteJoiner::FreePiece>>& RouteJoiner::free_piec
 
 std::optional<Samples> RouteJoiner::least_travel_range(const std::vector<RoadmapEdge>& edges, int k0, int samples) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  constexpr int kAttempts = 4;  // a piece whose sweep fails is barred and the choice made again
+  constexpr int kAttempts = 16;  // a piece whose sweep fails is barred and the choice made again (random12_s20261215_0: 4 fail, the 5th joins)
   const int n = static_cast<int>(edges.size());
   if (n < 1 || samples < 1 || k0 < 0 || k0 + n > p_.subtasks()) return std::nullopt;
   const auto& g = p_.roadmap.graph->graph();

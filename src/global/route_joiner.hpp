@@ -52,7 +52,7 @@ class RouteJoiner {
   /// sub-tasks of their estimated costs least: a sweep's self-motion part, (arc)^2 / (2 duration),
   /// with the arc sweep_arcs measures (no connection is planned for the choice); a free end
   /// piece's (3.2). Then each sub-task is swept in its class between its chosen ends (a free end by
-  /// a free instantaneous path); a sweep that fails is barred and the choice made again (up to 4
+  /// a free instantaneous path); a sweep that fails is barred and the choice made again (up to 16
   /// times). Where the sub-task optima's ends lie far apart on a branch, every chain through them
   /// carries a whole joint turn that the deformation keeps; this one puts the junctions where little
   /// self-motion is needed. The classes are the roadmap's (a class Step 2 never seeded too); the
