@@ -62,6 +62,8 @@ class WindowBounds {
   /// deformation's) when that is lower. False when nothing was lowered (or the window has no
   /// converged optimum).
   bool repair(const std::vector<RoadmapEdge>& route, int k0, int len, double cost, const Samples* seed, bool* deepened);
+  /// The options a window deformation of `len` sub-tasks from k0 runs with (times in the window's [0, 1]).
+  [[nodiscard]] deform::DeformOptions window_deform_options(int k0, int len) const { return window_options(k0, len, base_); }
   [[nodiscard]] long failed() const { return failed_; }  ///< windows left at the sum of their single bounds
   /// windows whose optimum only the least-travel chain found (or found lower, by more than 1e-6 relative)
   [[nodiscard]] long lowered_by_least_travel() const { return lowered_by_least_travel_; }

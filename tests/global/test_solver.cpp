@@ -375,15 +375,9 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
   for (size_t i = 1; i < least->size(); ++i) EXPECT_LT(((*least)[i].q - (*least)[i - 1].q).norm(), 0.5) << "a jump at t = " << (*least)[i].t;
   {
     const double t0 = problem.subtask(1).t0, t1 = problem.subtask(3).t1;
-    deform::DeformOptions d = complete;
-    d.boundary = deform::PathBoundary::kFree;
-    d.required_times.clear();
-    d.node_times.clear();
-    for (const double t : complete.node_times)
-      if (t >= t0 - 1e-12 && t <= t1 + 1e-12) d.node_times.push_back(std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
-    d.node_times.front() = 0.0;
-    d.node_times.back() = 1.0;
-    d.nodes = static_cast<int>(d.node_times.size());
+    const deform::DeformOptions d = windows.window_deform_options(1, 3);
+    ASSERT_EQ(d.boundary, deform::PathBoundary::kFree);
+    ASSERT_TRUE(d.required_times.empty());
     const auto r = deform::deform_path(*c.chain, c.task->window(t0, t1), to_window(*least, t0, t1), d);
     ASSERT_TRUE(r.converged && r.stayed_in_class);
     const Samples deformed = from_window(r.path, t0, t1);
