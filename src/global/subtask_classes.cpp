@@ -61,14 +61,16 @@ struct Circle {
     if (psi_other < 0) return 2 * kPi * psi / L;
     return psi < psi_other ? kPi * psi / psi_other : kPi + kPi * (psi - psi_other) / (L - psi_other);
   }
-  [[nodiscard]] JointVector at(double theta) const {
+  /// the arc length from the landmark at circle coordinate theta in [0, 2 pi)
+  [[nodiscard]] double psi_of(double th) const {
     const double L = path.length();
+    if (psi_other < 0) return th / (2 * kPi) * L;
+    return th < kPi ? th / kPi * psi_other : psi_other + (th - kPi) / kPi * (L - psi_other);
+  }
+  [[nodiscard]] JointVector at(double theta) const {
     double th = std::fmod(theta, 2 * kPi);
     if (th < 0) th += 2 * kPi;
-    double psi = 0.0;
-    if (psi_other < 0) psi = th / (2 * kPi) * L;
-    else psi = th < kPi ? th / kPi * psi_other : psi_other + (th - kPi) / kPi * (L - psi_other);
-    return path.configuration(path.lower_bound() + psi);
+    return path.configuration(path.lower_bound() + psi_of(th));
   }
 };
 
@@ -110,14 +112,9 @@ std::optional<double> swept_theta(double th1, double th2_base, const std::array<
 
 // The arc length (the self-motion path's parameter) from circle coordinate th0 to th1, whole turns included.
 double circle_arc(const Circle& c, double th0, double th1) {
-  const double L = c.path.length();
   auto unwrapped = [&](double th) {
     const double turns = std::floor(th / (2 * kPi));
-    const double r = th - 2 * kPi * turns;
-    double psi = 0.0;
-    if (c.psi_other < 0) psi = r / (2 * kPi) * L;
-    else psi = r < kPi ? r / kPi * c.psi_other : c.psi_other + (r - kPi) / kPi * (L - c.psi_other);
-    return turns * L + psi;
+    return turns * c.path.length() + c.psi_of(th - 2 * kPi * turns);
   };
   return std::abs(unwrapped(th1) - unwrapped(th0));
 }
