@@ -23,6 +23,11 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(NLopt REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+# SuiteSparse's LDL and AMD (libsuitesparse-dev): the reentrant linear solver given to Ipopt
+# (src/deform/ldl_linear_solver.hpp); no CMake package of theirs in Debian, so the libraries by name
+find_library(BBPLAN_LDL_LIBRARY ldl REQUIRED)
+find_library(BBPLAN_AMD_LIBRARY amd REQUIRED)
+set(BBPLAN_LDL_LIBRARIES ${BBPLAN_LDL_LIBRARY} ${BBPLAN_AMD_LIBRARY})
 
 if(BBPLAN_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

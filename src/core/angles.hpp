@@ -9,6 +9,9 @@ inline constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 /// The angle a wrapped into (-pi, pi].
 [[nodiscard]] inline double wrap_angle(double a) {
+  // already wrapped: remainder(a, 2 pi) is a itself there (|a| <= pi, the quotient rounds to 0);
+  // the test spares the libm call, 7% of a four-crossing solve's samples (DP's inner loop)
+  if (a > -std::numbers::pi && a <= std::numbers::pi) return a;
   a = std::remainder(a, kTwoPi);  // [-pi, pi]
   return a <= -std::numbers::pi ? a + kTwoPi : a;
 }

@@ -5,10 +5,11 @@ add_library(bbplan_deform
   sparse_deformation.cpp
   reduced_deformation.cpp
   ipopt_deformation.cpp
+  ldl_linear_solver.cpp
   nlopt_deformation.cpp
   path_deformer.cpp
   full_space_deformation.cpp
 )
 add_library(bbplan::deform ALIAS bbplan_deform)
-target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt bbplan_warnings)
+target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt ${BBPLAN_LDL_LIBRARIES} bbplan_warnings)
 set_target_properties(bbplan_deform PROPERTIES EXPORT_NAME deform)

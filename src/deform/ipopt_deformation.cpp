@@ -1,6 +1,7 @@
 #include "deform/ipopt_deformation.hpp"
 
 #include "deform/ipopt_run.hpp"
+#include "deform/ldl_linear_solver.hpp"
 #include "deform/sparse_deformation.hpp"
 
 #include <IpIpoptApplication.hpp>
@@ -8,6 +9,7 @@
 #include <IpTNLP.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <mutex>
 #include <cmath>
 
@@ -216,7 +218,12 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
     SparseDeformation sparse_problem(problem);
     auto* raw = new SparseDeformationNlp(sparse_problem, result, stop, automatic ? o.crawl_iterations : 0);
     const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
-    run = run_ipopt(nlp, o, "deformation");
+    // the sparse form's KKT matrices are saddle points [H J^T; J 0]: the LDL^T without pivoting
+    // meets zero pivots there and, past them, growth of 1e10 and a wrong inertia
+    // (ldl_linear_solver.hpp), so they stay with MUMPS
+    IpoptOptions with_mumps = o;
+    with_mumps.linear_solver = LinearSolver::kMumps;
+    run = run_ipopt(nlp, with_mumps, "deformation");
     crawled = raw->crawled();
     // the sparse form's iterate satisfies the spline equations to Ipopt's tolerance: the cost is
     // that of the exact spline through its nodes
@@ -267,6 +274,8 @@ DeformationForm deformation_form_from_string(const std::string& text, const std:
   throw InvalidInput(key + ": expected auto, sparse or dense, got '" + text + "'");
 }
 
+const char* to_string(LinearSolver solver) { return solver == LinearSolver::kLdl ? "ldl" : "mumps"; }
+
 namespace {
 const char* status_text(Ipopt::ApplicationReturnStatus s) {
   switch (s) {
@@ -287,8 +296,14 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   // MUMPS, Ipopt's linear solver here, is not thread-safe (coin-or/Ipopt#733): one Ipopt solve at
   // a time in the process; the threads of the bb-algorithm overlap their tracing with it
   static std::mutex ipopt_mutex;
-  const std::lock_guard lock(ipopt_mutex);
+  const bool ldl = options.linear_solver == LinearSolver::kLdl;
+  std::unique_lock lock(ipopt_mutex, std::defer_lock);
+  if (ldl) install_ldl_linear_solver();
+  else lock.lock();
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  if (ldl) {
+    app->Options()->SetStringValue("linear_solver", "ma27");
+  }
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetIntegerValue("print_level", options.print_level);

@@ -23,6 +23,13 @@ enum class DeformationForm { kAuto, kSparse, kDense };
 [[nodiscard]] const char* to_string(DeformationForm form);
 [[nodiscard]] DeformationForm deformation_form_from_string(const std::string& text, const std::string& key);
 
+/// Ipopt's linear solver for the dense form's KKT systems: MUMPS (Debian's Ipopt default; not
+/// thread-safe, so one Ipopt solve at a time in the process) or the toolkit's LDL^T
+/// (ldl_linear_solver.hpp: reentrant, so dense solves on several threads run at once). The sparse
+/// form, a saddle-point system that needs pivoting, always runs with MUMPS.
+enum class LinearSolver { kMumps, kLdl };
+[[nodiscard]] const char* to_string(LinearSolver solver);
+
 struct IpoptOptions {
   double tolerance = 1e-9;   ///< Ipopt's tol (scaled KKT error)
   int max_iterations = 2000;
@@ -33,6 +40,7 @@ struct IpoptOptions {
   bool exact_hessian = true;   ///< the exact Hessian where W is separable (25x faster on the quarter turn); limited-memory otherwise
   DeformationForm form = DeformationForm::kAuto;
   int crawl_iterations = 25;   ///< kAuto: this many consecutive regularised sparse steps, then dense
+  LinearSolver linear_solver = LinearSolver::kMumps;
 };
 
 struct DeformationResult {

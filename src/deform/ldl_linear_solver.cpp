@@ -1,0 +1,187 @@
+#include "deform/ldl_linear_solver.hpp"
+
+#include <HSLLoader.h>
+#include <suitesparse/amd.h>
+extern "C" {
+#include <suitesparse/ldl.h>  // no C++ guards of its own
+}
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <vector>
+
+namespace bb::deform {
+namespace {
+
+// IW after a factorisation: a header, then Lp (n + 1), Li (nnz(L)) and P (n). A: the matrix's nz
+// values (Ipopt's, left in place), then Lx (nnz(L)) and D (n).
+constexpr int kMagic = 0x4c444c31;  // "LDL1"
+constexpr int kHeader = 4;          // magic, offset of Lx in A, nnz(L), n
+
+int iw_needed(int n, int nnz_l) { return kHeader + (n + 1) + nnz_l + n; }
+int a_needed(int n, int nz, int nnz_l) { return nz + nnz_l + n; }
+
+// The full symmetric pattern (both triangles; duplicates kept, LDL sums them) in compressed
+// columns, 0-based, and where each triplet's value goes (the second position -1 on the diagonal).
+struct Columns {
+  std::vector<int> p, i, slot_a, slot_b;
+};
+
+// False where an index is out of range.
+bool columns(int n, int nz, const int* irn, const int* icn, Columns& c) {
+  c.p.assign(static_cast<size_t>(n) + 1, 0);
+  for (int t = 0; t < nz; ++t) {
+    const int r = irn[t] - 1, s = icn[t] - 1;
+    if (r < 0 || r >= n || s < 0 || s >= n) return false;
+    ++c.p[static_cast<size_t>(s) + 1];
+    if (r != s) ++c.p[static_cast<size_t>(r) + 1];
+  }
+  for (int k = 0; k < n; ++k) c.p[static_cast<size_t>(k) + 1] += c.p[static_cast<size_t>(k)];
+  c.i.resize(static_cast<size_t>(c.p[static_cast<size_t>(n)]));
+  c.slot_a.resize(static_cast<size_t>(nz));
+  c.slot_b.assign(static_cast<size_t>(nz), -1);
+  std::vector<int> next(c.p.begin(), c.p.end() - 1);
+  for (int t = 0; t < nz; ++t) {
+    const int r = irn[t] - 1, s = icn[t] - 1;
+    const int a = next[static_cast<size_t>(s)]++;
+    c.i[static_cast<size_t>(a)] = r;
+    c.slot_a[static_cast<size_t>(t)] = a;
+    if (r == s) continue;
+    const int b = next[static_cast<size_t>(r)]++;
+    c.i[static_cast<size_t>(b)] = s;
+    c.slot_b[static_cast<size_t>(t)] = b;
+  }
+  return true;
+}
+
+extern "C" {
+void bb_ldl_ma27a(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw, int* ikeep, int* iw1, int* nsteps,
+                  int* iflag, int* icntl, double* cntl, int* info, double* ops) {
+  ldl_ma27::analyse(n, nz, irn, icn, iw, liw, ikeep, iw1, nsteps, iflag, icntl, cntl, info, ops);
+}
+void bb_ldl_ma27b(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw, int* liw, int* ikeep,
+                  int* nsteps, int* maxfrt, int* iw1, int* icntl, double* cntl, int* info) {
+  ldl_ma27::factorise(n, nz, irn, icn, a, la, iw, liw, ikeep, nsteps, maxfrt, iw1, icntl, cntl, info);
+}
+void bb_ldl_ma27c(int* n, double* a, int* la, int* iw, int* liw, double* w, int* maxfrt, double* rhs, int* iw1,
+                  int* nsteps, int* icntl, double* cntl) {
+  ldl_ma27::solve(n, a, la, iw, liw, w, maxfrt, rhs, iw1, nsteps, icntl, cntl);
+}
+void bb_ldl_ma27i(int* icntl, double* cntl) { ldl_ma27::initialise(icntl, cntl); }
+}
+
+}  // namespace
+
+void install_ldl_linear_solver() {
+  static std::once_flag once;
+  std::call_once(once, [] { LSL_setMA27(bb_ldl_ma27a, bb_ldl_ma27b, bb_ldl_ma27c, bb_ldl_ma27i); });
+}
+
+namespace ldl_ma27 {
+
+void initialise(int* icntl, double* cntl) {
+  std::fill(icntl, icntl + 30, 0);
+  std::fill(cntl, cntl + 5, 0.0);
+  cntl[0] = 0.1;  // MA27's pivot tolerance (unused: no pivoting)
+}
+
+// MA27A: the ordering (AMD on the pattern) and the symbolic factorisation; IKEEP keeps P, the
+// elimination tree and the column counts of L for the factorisations (Ipopt frees IW after this).
+void analyse(int* n, int* nz, const int* irn, const int* icn, int*, int*, int* ikeep, int*, int* nsteps, int*, int*,
+             double*, int* info, double* ops) {
+  std::fill(info, info + 20, 0);
+  const int N = *n, NZ = *nz;
+  Columns c;
+  if (N < 1 || NZ < 0 || !columns(N, NZ, irn, icn, c)) {
+    info[0] = N < 1 ? -1 : 1;  // Ipopt treats any nonzero flag of the analysis as fatal
+    return;
+  }
+  int* P = ikeep;
+  int* parent = ikeep + N;
+  int* lnz = ikeep + 2 * N;
+  const int status = amd_order(N, c.p.data(), c.i.data(), P, nullptr, nullptr);
+  if (status != AMD_OK && status != AMD_OK_BUT_JUMBLED) {
+    info[0] = -1;
+    return;
+  }
+  std::vector<int> lp(static_cast<size_t>(N) + 1), flag(static_cast<size_t>(N)), pinv(static_cast<size_t>(N));
+  ldl_symbolic(N, c.p.data(), c.i.data(), lp.data(), parent, lnz, flag.data(), P, pinv.data());
+  const int nnz_l = lp[static_cast<size_t>(N)];
+  double flops = 0.0;
+  for (int k = 0; k < N; ++k) flops += static_cast<double>(lnz[k]) * (lnz[k] + 3);
+  *ops = flops;
+  *nsteps = 1;
+  info[4] = a_needed(N, NZ, nnz_l);
+  info[5] = iw_needed(N, nnz_l);
+}
+
+// MA27B: the numeric factorisation of the nz values in A[0, nz) (triplets irn, icn).
+void factorise(int* n, int* nz, const int* irn, const int* icn, double* a, int* la, int* iw, int* liw, int* ikeep, int*,
+               int* maxfrt, int*, int*, double*, int* info) {
+  std::fill(info, info + 20, 0);
+  const int N = *n, NZ = *nz;
+  const int* P = ikeep;
+  int* parent = ikeep + N;
+  std::vector<int> lnz(ikeep + 2 * N, ikeep + 3 * N);  // LDL rewrites its copy (partly, when it stops)
+  int nnz_l = 0;
+  for (int k = 0; k < N; ++k) nnz_l += lnz[static_cast<size_t>(k)];
+  if (*liw < iw_needed(N, nnz_l)) {
+    info[0] = -3, info[1] = iw_needed(N, nnz_l);
+    return;
+  }
+  if (*la < a_needed(N, NZ, nnz_l)) {
+    info[0] = -4, info[1] = a_needed(N, NZ, nnz_l);
+    return;
+  }
+  Columns c;
+  if (!columns(N, NZ, irn, icn, c)) {
+    info[0] = -1;
+    return;
+  }
+  std::vector<double> ax(c.i.size());
+  for (int t = 0; t < NZ; ++t) {
+    ax[static_cast<size_t>(c.slot_a[static_cast<size_t>(t)])] = a[t];
+    if (c.slot_b[static_cast<size_t>(t)] >= 0) ax[static_cast<size_t>(c.slot_b[static_cast<size_t>(t)])] = a[t];
+  }
+  iw[0] = kMagic, iw[1] = NZ, iw[2] = nnz_l, iw[3] = N;
+  int* lp = iw + kHeader;
+  int* li = lp + N + 1;
+  int* p_copy = li + nnz_l;
+  lp[0] = 0;
+  for (int k = 0; k < N; ++k) lp[k + 1] = lp[k] + lnz[static_cast<size_t>(k)];
+  std::copy(P, P + N, p_copy);
+  double* lx = a + NZ;
+  double* d = lx + nnz_l;
+  std::vector<double> y(static_cast<size_t>(N));
+  std::vector<int> pattern(static_cast<size_t>(N)), flag(static_cast<size_t>(N)), pinv(static_cast<size_t>(N));
+  for (int k = 0; k < N; ++k) pinv[static_cast<size_t>(P[k])] = k;
+  const int rank = ldl_numeric(N, c.p.data(), c.i.data(), ax.data(), lp, parent, lnz.data(), li, lx, d, y.data(),
+                               pattern.data(), flag.data(), const_cast<int*>(P), pinv.data());
+  int negative = 0;
+  for (int k = 0; k < rank; ++k) negative += d[k] < 0.0 ? 1 : 0;
+  const bool finite = std::all_of(d, d + rank, [](double x) { return std::isfinite(x); });
+  *maxfrt = N;  // the solve's workspace W (size maxfrt) holds the permuted right-hand side
+  info[14] = negative;
+  if (!finite) info[0] = -5;
+  else if (rank < N) info[0] = 3, info[1] = rank;  // singular: Ipopt perturbs the matrix
+}
+
+// MA27C: rhs := A^-1 rhs with the factors in A and IW.
+void solve(int*, double* a, int*, int* iw, int*, double* w, int*, double* rhs, int*, int*, int*, double*) {
+  if (iw[0] != kMagic) return;  // never factorised: nothing to solve with
+  const int N = iw[3], nnz_l = iw[2];
+  int* lp = iw + kHeader;
+  int* li = lp + N + 1;
+  int* P = li + nnz_l;
+  double* lx = a + iw[1];
+  double* d = lx + nnz_l;
+  ldl_perm(N, w, rhs, P);
+  ldl_lsolve(N, w, lp, li, lx);
+  ldl_dsolve(N, w, d);
+  ldl_ltsolve(N, w, lp, li, lx);
+  ldl_permt(N, rhs, w, P);
+}
+
+}  // namespace ldl_ma27
+}  // namespace bb::deform

@@ -1,0 +1,240 @@
+// The toolkit's LDL^T behind Ipopt's MA27 convention (ldl_linear_solver.hpp): solves and inertia
+// against dense references on random positive definite and indefinite matrices with a band and
+// sparse rows, MA27's flags for a singular matrix, short workspaces and bad indices; then Ipopt
+// with it on the deformation problems of test_sparse_deformation's kind (the dense form: the
+// optima reached with MUMPS; the sparse form: MUMPS whatever the option), and two threads
+// deforming at once with the same results, to the bit, as one after the other.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <memory>
+#include <numbers>
+#include <random>
+#include <thread>
+
+#include "common/first_order_point.hpp"
+#include "common/robots.hpp"
+#include "deform/ipopt_deformation.hpp"
+#include "deform/ldl_linear_solver.hpp"
+
+namespace bb::deform {
+namespace {
+
+// A symmetric matrix of KKT shape [H J^T; J -delta I] (H banded, positive definite when `definite`,
+// else indefinite; J random sparse; nj = 0: H alone, the dense form's shape), as triplets of either
+// triangle, 1-based, with some entries split into two duplicates (MA27 sums them).
+struct Triplets {
+  int n = 0;
+  std::vector<int> irn, icn;
+  std::vector<double> a;
+  Eigen::MatrixXd dense;
+};
+
+Triplets kkt(int nh, int nj, double delta, bool definite, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::bernoulli_distribution sparse(0.3), split(0.2);
+  Triplets t;
+  t.n = nh + nj;
+  t.dense = Eigen::MatrixXd::Zero(t.n, t.n);
+  for (int i = 0; i < nh; ++i)
+    for (int j = std::max(0, i - 2); j <= i; ++j) t.dense(i, j) = i == j ? (definite ? 5.0 + u(rng) : 3.0 * u(rng)) : u(rng);
+  for (int r = 0; r < nj; ++r) {
+    t.dense(nh + r, (r * nh) / nj) = 1.0 + 0.5 * u(rng);  // full row rank
+    for (int j = 0; j < nh; ++j)
+      if (sparse(rng)) t.dense(nh + r, j) += u(rng);
+    t.dense(nh + r, nh + r) = -delta;
+  }
+  for (int i = 0; i < t.n; ++i)
+    for (int j = 0; j <= i; ++j) {
+      if (t.dense(i, j) == 0.0 && i != j) continue;
+      if (split(rng)) {
+        t.irn.insert(t.irn.end(), {i + 1, i + 1}), t.icn.insert(t.icn.end(), {j + 1, j + 1});
+        t.a.insert(t.a.end(), {0.25 * t.dense(i, j), 0.75 * t.dense(i, j)});
+      } else {
+        // the upper triangle is as good as the lower (the pattern is made symmetric)
+        const bool upper = (i + j) % 3 == 0;
+        t.irn.push_back(upper ? j + 1 : i + 1), t.icn.push_back(upper ? i + 1 : j + 1), t.a.push_back(t.dense(i, j));
+      }
+    }
+  t.dense = t.dense.selfadjointView<Eigen::Lower>();
+  return t;
+}
+
+// MA27 as Ipopt calls it: analyse, factorise into workspaces of the recommended size, solve.
+struct Factorised {
+  std::vector<int> iw, ikeep;
+  std::vector<double> a;
+  int info[20] = {}, maxfrt = 0, nsteps = 0;
+};
+
+Factorised factorise(const Triplets& t, double shrink_la = 1.0, double shrink_liw = 1.0) {
+  Factorised f;
+  int icntl[30];
+  double cntl[5], ops = 0.0;
+  ldl_ma27::initialise(icntl, cntl);
+  int n = t.n, nz = static_cast<int>(t.a.size()), iflag = 0;
+  int liw = 2 * (2 * nz + 3 * n + 1);
+  std::vector<int> iw(static_cast<size_t>(liw)), iw1(2 * static_cast<size_t>(n));
+  f.ikeep.resize(3 * static_cast<size_t>(n));
+  ldl_ma27::analyse(&n, &nz, t.irn.data(), t.icn.data(), iw.data(), &liw, f.ikeep.data(), iw1.data(), &f.nsteps, &iflag,
+                    icntl, cntl, f.info, &ops);
+  if (f.info[0] != 0) return f;
+  int la = static_cast<int>(shrink_la * f.info[4]);
+  liw = static_cast<int>(shrink_liw * f.info[5]);
+  f.a.assign(static_cast<size_t>(la), 0.0);
+  f.iw.assign(static_cast<size_t>(liw), 0);
+  std::copy(t.a.begin(), t.a.end(), f.a.begin());
+  ldl_ma27::factorise(&n, &nz, t.irn.data(), t.icn.data(), f.a.data(), &la, f.iw.data(), &liw, f.ikeep.data(), &f.nsteps,
+                      &f.maxfrt, iw1.data(), icntl, cntl, f.info);
+  return f;
+}
+
+Eigen::VectorXd solve(Factorised& f, int n, const Eigen::VectorXd& b) {
+  Eigen::VectorXd x = b;
+  std::vector<double> w(static_cast<size_t>(f.maxfrt));
+  std::vector<int> iw1(static_cast<size_t>(std::max(1, f.nsteps)));
+  int icntl[30] = {};
+  double cntl[5] = {};
+  int la = static_cast<int>(f.a.size()), liw = static_cast<int>(f.iw.size());
+  ldl_ma27::solve(&n, f.a.data(), &la, f.iw.data(), &liw, w.data(), &f.maxfrt, x.data(), iw1.data(), &f.nsteps, icntl, cntl);
+  return x;
+}
+
+TEST(LdlLinearSolver, SolvesAndCountsNegativeEigenvaluesOfKktMatrices) {
+  std::mt19937 rng(20261218);
+  for (int trial = 0; trial < 40; ++trial) {
+    const int nh = 5 + trial % 17, nj = trial % 7;
+    const Triplets t = kkt(nh, nj, trial % 2 ? 1e-6 : 1e-2, trial % 3 == 0, rng);
+    Factorised f = factorise(t);
+    ASSERT_EQ(f.info[0], 0) << "trial " << trial;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(t.dense);
+    const int negative = static_cast<int>((eig.eigenvalues().array() < 0.0).count());
+    EXPECT_EQ(f.info[14], negative) << "trial " << trial;
+    const Eigen::VectorXd b = Eigen::VectorXd::NullaryExpr(t.n, [&] { return std::uniform_real_distribution<double>(-1, 1)(rng); });
+    const Eigen::VectorXd x = solve(f, t.n, b);
+    // a backward-stable solve leaves a residual of a few eps ||A|| ||x||; without pivoting the
+    // growth of L can cost some digits, and 1e-9 relative still leaves Ipopt's refinement nothing to do
+    const double scale = t.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + b.cwiseAbs().maxCoeff();
+    EXPECT_LT((t.dense * x - b).cwiseAbs().maxCoeff(), 1e-9 * scale) << "trial " << trial;
+    // a second solve with the same factors (Ipopt solves several right-hand sides per factorisation)
+    const Eigen::VectorXd x2 = solve(f, t.n, 2.0 * b);
+    EXPECT_LT((x2 - 2.0 * x).cwiseAbs().maxCoeff(), 1e-12 * x.cwiseAbs().maxCoeff() + 1e-300) << "trial " << trial;
+  }
+}
+
+TEST(LdlLinearSolver, FlagsASingularMatrixShortWorkspacesAndBadIndicesAsMa27Does) {
+  std::mt19937 rng(7);
+  Triplets t = kkt(6, 2, 1e-2, false, rng);
+  // a zero last row and column (present on the diagonal, value 0): structurally fine, numerically singular
+  t.n += 1;
+  t.irn.push_back(t.n), t.icn.push_back(t.n), t.a.push_back(0.0);
+  Factorised f = factorise(t);
+  EXPECT_EQ(f.info[0], 3) << "IFLAG 3: singular";
+  EXPECT_LT(f.info[1], t.n) << "INFO(2): the rank found";
+  t.n -= 1, t.irn.pop_back(), t.icn.pop_back(), t.a.pop_back();
+  Factorised shortA = factorise(t, 0.9, 1.0), shortIW = factorise(t, 1.0, 0.9);
+  EXPECT_EQ(shortA.info[0], -4);
+  EXPECT_EQ(shortIW.info[0], -3);
+  const Factorised ok = factorise(t);
+  EXPECT_EQ(shortA.info[1], static_cast<int>(ok.a.size())) << "INFO(2): the size needed";
+  EXPECT_EQ(shortIW.info[1], static_cast<int>(ok.iw.size()));
+  t.irn[0] = t.n + 1;
+  EXPECT_NE(factorise(t).info[0], 0) << "an index out of range";
+}
+
+// Deformation problems as test_sparse_deformation's: smooth synthetic self-motion paths.
+selfmotion::SelfMotionPath synthetic_path(const rikc::PlanarChain& chain, std::mt19937& rng) {
+  const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
+  std::uniform_real_distribution<double> angle(-2.0, 2.0), slope(-0.6, 0.6), comp(0.6, 0.8), small(-0.1, 0.1);
+  JointVector q0(n), a(n), b(n);
+  for (int c = 0; c < n; ++c) {
+    q0[c] = c < np ? angle(rng) : comp(rng);
+    a[c] = c < np ? slope(rng) : small(rng);
+    b[c] = c < np ? 0.5 * slope(rng) : small(rng);
+  }
+  std::vector<double> psi;
+  std::vector<JointVector> q, dq;
+  for (int j = 0; j <= 40; ++j) {
+    const double s = -1.0 + 0.05 * j;
+    psi.push_back(s);
+    q.push_back(q0 + s * a + s * s * b);
+    dq.push_back(a + 2 * s * b);
+  }
+  return selfmotion::SelfMotionPath(psi, q, dq, {}, {}, np);
+}
+
+// Held by pointer: a problem refers to its chain and its own spline (not movable), so the chains
+// outlive it too.
+std::vector<std::unique_ptr<ReducedDeformation>> problems() {
+  static const auto robots = testing::robot_cases();
+  std::vector<std::unique_ptr<ReducedDeformation>> out;
+  unsigned seed = 3;
+  for (const auto& rc : robots) {
+    if (rc.chain.has_gravity() || rc.chain.kinematic_joints() != 3 || rc.space.kind != rikc::TaskKind::kParticlePlanar) continue;
+    for (auto boundary : {PathBoundary::kFree, PathBoundary::kFixed, PathBoundary::kPeriodic})
+      for (int k : {9, 24}) {
+        std::mt19937 rng(seed++);
+        std::vector<double> t(static_cast<size_t>(k));
+        for (int i = 0; i < k; ++i) t[static_cast<size_t>(i)] = static_cast<double>(i) / (k - 1);
+        const bool periodic = boundary == PathBoundary::kPeriodic;
+        std::vector<selfmotion::SelfMotionPath> paths;
+        for (int i = 0; i < (periodic ? k - 1 : k); ++i) paths.push_back(synthetic_path(rc.chain, rng));
+        Eigen::VectorXd shift = Eigen::VectorXd::Zero(rc.chain.joint_coordinates());
+        if (periodic) shift[0] = 2 * std::numbers::pi;
+        out.push_back(std::make_unique<ReducedDeformation>(rc.chain, rikc::Criterion::kActuatorVelocity, t, std::move(paths),
+                                                           boundary, shift));
+      }
+  }
+  return out;
+}
+
+TEST(LdlLinearSolver, IpoptReachesTheOptimaItReachesWithMumps) {
+  const auto all = problems();
+  ASSERT_GE(all.size(), 6u);
+  for (size_t p = 0; p < all.size(); ++p)
+    for (auto form : {DeformationForm::kSparse, DeformationForm::kDense}) {
+      IpoptOptions mumps, ldl;
+      mumps.form = ldl.form = form;
+      ldl.linear_solver = LinearSolver::kLdl;
+      const DeformationResult a = deform_with_ipopt(*all[p], mumps), b = deform_with_ipopt(*all[p], ldl);
+      ASSERT_TRUE(a.converged) << p << ": " << a.status;
+      ASSERT_TRUE(b.converged) << p << ": " << b.status;
+      if (form == DeformationForm::kSparse) {
+        // a saddle-point system: MUMPS whatever the option (ldl_linear_solver.hpp), so the same solve
+        EXPECT_EQ(a.cost, b.cost) << p;
+        EXPECT_EQ(a.iterations, b.iterations) << p;
+        continue;
+      }
+      std::string why;
+      EXPECT_TRUE(first_order_point(*all[p], b.u, &why)) << p << " " << to_string(form) << ": " << why;
+      // the dense form's KKT matrix is H + Sigma + delta_w I: the two factorisations differ by
+      // rounding, so do the iterates, and the optima agree to Ipopt's tolerance (1e-9 on the
+      // scaled KKT error; measured: the same iteration counts and costs to 12 digits)
+      EXPECT_NEAR(a.cost, b.cost, 1e-8 * std::max(1.0, a.cost)) << p;
+      EXPECT_LT((a.u - b.u).cwiseAbs().maxCoeff(), 1e-4) << p;
+    }
+}
+
+TEST(LdlLinearSolver, TwoThreadsDeformAtOnceWithTheResultsOfOneAfterTheOther) {
+  const auto all = problems();
+  IpoptOptions ldl;
+  ldl.linear_solver = LinearSolver::kLdl;
+  ldl.form = DeformationForm::kDense;
+  std::vector<DeformationResult> one(all.size()), two(all.size());
+  for (size_t p = 0; p < all.size(); ++p) one[p] = deform_with_ipopt(*all[p], ldl);
+  for (int round = 0; round < 3; ++round) {
+    std::jthread other([&] {
+      for (size_t p = 1; p < all.size(); p += 2) two[p] = deform_with_ipopt(*all[p], ldl);
+    });
+    for (size_t p = 0; p < all.size(); p += 2) two[p] = deform_with_ipopt(*all[p], ldl);
+    other.join();
+    for (size_t p = 0; p < all.size(); ++p) {
+      EXPECT_EQ(one[p].cost, two[p].cost) << p;
+      EXPECT_EQ(one[p].iterations, two[p].iterations) << p;
+      EXPECT_TRUE(one[p].u == two[p].u) << p;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace bb::deform
