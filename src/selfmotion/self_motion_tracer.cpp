@@ -47,24 +47,47 @@ SelfMotionTracer::SelfMotionTracer(const rikc::PlanarChain& chain, rikc::TaskSpa
                        std::to_string(chain_.joint_coordinates() - space_.dim()));
 }
 
+namespace {
+// The null vector of the m x (m + 1) matrix A = J W^-1/2 by its cofactors: c_i = (-1)^(m+i) det A_-i
+// (A without column i) is orthogonal to every row of A (the expansion of det [A; a_r^T] = 0), and
+// det [A; c^T] = |c|^2 > 0, so c / |c| is the unit null vector whose det [A; n^T] = |c| is positive
+// (the orientation of the self-motion without a reference, (3.5)). One minor per column: a cross
+// product for the planar 3R arm (m = 2), a small LU each for the VSA arms; false where c = 0
+// (A rank-deficient: a singular configuration, no unique tangent).
+bool null_cofactors(const BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates>& at, int n, JointVector& c) {
+  const int m = n - 1;
+  c.resize(n);
+  if (m == 2) {
+    c[0] = at(1, 0) * at(2, 1) - at(2, 0) * at(1, 1);
+    c[1] = at(2, 0) * at(0, 1) - at(0, 0) * at(2, 1);
+    c[2] = at(0, 0) * at(1, 1) - at(1, 0) * at(0, 1);
+  } else {
+    BoundedMatrix<kMaxTaskCoordinates, kMaxTaskCoordinates> minor(m, m);
+    for (int i = 0; i < n; ++i) {
+      for (int k = 0, col = 0; k < n; ++k)
+        if (k != i) minor.col(col++) = at.row(k).transpose();
+      const double d = minor.partialPivLu().determinant();
+      c[i] = (m + i) % 2 == 0 ? d : -d;
+    }
+  }
+  const double norm = c.norm();
+  return norm > 0.0 && std::isfinite(norm);
+}
+}  // namespace
+
 bool SelfMotionTracer::tangent(const JointVector& q, const JointVector* ref, JointVector& dq, double* test) {
-  const int n = chain_.joint_coordinates(), m = space_.dim();
+  const int n = chain_.joint_coordinates();
   rikc::forward_map(chain_, space_, q, fx_, &J_);
   rikc::weighting_matrix(chain_, options_.criterion, q, W_);
   const Eigen::LLT<JointMatrix> llt(W_);
   if (llt.info() != Eigen::Success) return false;
   BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> at = J_.transpose();
   llt.matrixL().solveInPlace(at);  // (J W^-1/2)^T with W^1/2 = L^T
-  const Eigen::HouseholderQR<BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates>> qr(at);
-  JointVector nhat = qr.householderQ() * JointVector::Unit(n, n - 1);  // unit null vector of J W^-1/2
-  JointMatrix M(n, n);
-  M.topRows(m) = at.transpose();
-  M.row(m) = nhat.transpose();
-  const double det = M.partialPivLu().determinant();
-  if (!std::isfinite(det)) return false;
-  dq = nhat;
+  if (!null_cofactors(at, n, dq)) return false;
+  const double det = dq.norm();  // det [J W^-1/2; n^T] for the unit null vector n = c / |c|
+  dq /= det;
   llt.matrixU().solveInPlace(dq);  // W^-1/2 n  (3.5)
-  const double s = ref ? sign_of(dq.dot(*ref)) : sign_of(det);
+  const double s = ref ? sign_of(dq.dot(*ref)) : 1.0;
   dq *= s;
   if (test) *test = s * det;
   return true;
