@@ -58,12 +58,13 @@ budget_case solve_fixed '"stop_reason": "time budget"' "$bbplan" solve "$src/exp
 budget_case multistart '"stop_reason": "time budget"' "$bbplan" multistart "$general" --seeds 1000 --quiet
 budget_case dp '"terminated": true|"status": "terminated"' "$bbplan" dp "$general" --quiet
 "$bbplan" instantaneous "$general" --out "$work/general_path" 2>/dev/null
-# a deformation of 161 nodes takes about 0.6 s: a budget of 0.2 s stops it inside Ipopt
+# a deformation of 161 nodes takes about 0.17 s (0.6 s before sessions 8-19): a budget of 0.05 s
+# stops it inside (Ipopt's intermediate callback, or the tracing between its rounds)
 t0=$(now)
-"$bbplan" deform "$general" --initial "$work/general_path/path.csv" --time-budget 0.2 --out "$work/budget_deform" 2>/dev/null
+"$bbplan" deform "$general" --initial "$work/general_path/path.csv" --time-budget 0.05 --out "$work/budget_deform" 2>/dev/null
 rc=$?
 t1=$(now)
-elapsed_below "$t0" "$t1" 1.2 && ok || bad "deform with --time-budget 0.2 took $(python3 -c "print(round($t1 - $t0, 2))") s"
+elapsed_below "$t0" "$t1" 1.2 && ok || bad "deform with --time-budget 0.05 took $(python3 -c "print(round($t1 - $t0, 2))") s"
 if [ $rc -eq 3 ] || { [ $rc -eq 0 ] && [ "$(json_get "$work/budget_deform/summary.json" "d['status']")" = terminated ]; }; then ok; else
   bad "deform stopped by its budget: exit $rc, status not 'terminated'"
 fi
