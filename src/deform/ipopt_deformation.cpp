@@ -218,12 +218,7 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
     SparseDeformation sparse_problem(problem);
     auto* raw = new SparseDeformationNlp(sparse_problem, result, stop, automatic ? o.crawl_iterations : 0);
     const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
-    // the sparse form's KKT matrices are saddle points [H J^T; J 0]: the LDL^T without pivoting
-    // meets zero pivots there and, past them, growth of 1e10 and a wrong inertia
-    // (ldl_linear_solver.hpp), so they stay with MUMPS
-    IpoptOptions with_mumps = o;
-    with_mumps.linear_solver = LinearSolver::kMumps;
-    run = run_ipopt(nlp, with_mumps, "deformation");
+    run = run_ipopt(nlp, o, "deformation");  // constraints: MUMPS whatever the option (run_ipopt)
     crawled = raw->crawled();
     // the sparse form's iterate satisfies the spline equations to Ipopt's tolerance: the cost is
     // that of the exact spline through its nodes
@@ -296,7 +291,12 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   // MUMPS, Ipopt's linear solver here, is not thread-safe (coin-or/Ipopt#733): one Ipopt solve at
   // a time in the process; the threads of the bb-algorithm overlap their tracing with it
   static std::mutex ipopt_mutex;
-  const bool ldl = options.linear_solver == LinearSolver::kLdl;
+  // a problem with constraints has saddle-point KKT matrices [H J^T; J 0], which the LDL^T without
+  // pivoting factorises unstably (ldl_linear_solver.hpp): MUMPS for them, whatever the option
+  Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;
+  Ipopt::TNLP::IndexStyleEnum style;
+  const bool unconstrained = nlp->get_nlp_info(n, m, nnz_jac, nnz_h, style) && m == 0;
+  const bool ldl = options.linear_solver == LinearSolver::kLdl && unconstrained;
   std::unique_lock lock(ipopt_mutex, std::defer_lock);
   if (ldl) install_ldl_linear_solver();
   else lock.lock();

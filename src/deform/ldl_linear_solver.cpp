@@ -7,6 +7,8 @@ extern "C" {
 }
 
 #include <algorithm>
+#include <atomic>
+#include <limits>
 #include <cmath>
 #include <mutex>
 #include <vector>
@@ -80,6 +82,10 @@ void install_ldl_linear_solver() {
 
 namespace ldl_ma27 {
 
+std::atomic<long> factorisation_count{0};
+
+long factorisations() { return factorisation_count.load(std::memory_order_relaxed); }
+
 void initialise(int* icntl, double* cntl) {
   std::fill(icntl, icntl + 30, 0);
   std::fill(cntl, cntl + 5, 0.0);
@@ -94,7 +100,7 @@ void analyse(int* n, int* nz, const int* irn, const int* icn, int*, int*, int* i
   const int N = *n, NZ = *nz;
   Columns c;
   if (N < 1 || NZ < 0 || !columns(N, NZ, irn, icn, c)) {
-    info[0] = N < 1 ? -1 : 1;  // Ipopt treats any nonzero flag of the analysis as fatal
+    info[0] = -1;  // Ipopt treats any nonzero flag of the analysis as fatal
     return;
   }
   int* P = ikeep;
@@ -144,7 +150,7 @@ void factorise(int* n, int* nz, const int* irn, const int* icn, double* a, int* 
     ax[static_cast<size_t>(c.slot_a[static_cast<size_t>(t)])] = a[t];
     if (c.slot_b[static_cast<size_t>(t)] >= 0) ax[static_cast<size_t>(c.slot_b[static_cast<size_t>(t)])] = a[t];
   }
-  iw[0] = kMagic, iw[1] = NZ, iw[2] = nnz_l, iw[3] = N;
+  iw[1] = NZ, iw[2] = nnz_l, iw[3] = N;
   int* lp = iw + kHeader;
   int* li = lp + N + 1;
   int* p_copy = li + nnz_l;
@@ -156,20 +162,29 @@ void factorise(int* n, int* nz, const int* irn, const int* icn, double* a, int* 
   std::vector<double> y(static_cast<size_t>(N));
   std::vector<int> pattern(static_cast<size_t>(N)), flag(static_cast<size_t>(N)), pinv(static_cast<size_t>(N));
   for (int k = 0; k < N; ++k) pinv[static_cast<size_t>(P[k])] = k;
+  iw[0] = 0;  // no factors until they are complete (a solve after a failure gives NaN, never reads half of them)
   const int rank = ldl_numeric(N, c.p.data(), c.i.data(), ax.data(), lp, parent, lnz.data(), li, lx, d, y.data(),
                                pattern.data(), flag.data(), const_cast<int*>(P), pinv.data());
+  factorisation_count.fetch_add(1, std::memory_order_relaxed);
   int negative = 0;
   for (int k = 0; k < rank; ++k) negative += d[k] < 0.0 ? 1 : 0;
   const bool finite = std::all_of(d, d + rank, [](double x) { return std::isfinite(x); });
   *maxfrt = N;  // the solve's workspace W (size maxfrt) holds the permuted right-hand side
   info[14] = negative;
+  // a zero pivot, in AMD's order without pivoting: a leading principal minor vanished, reported as
+  // MA27's "singular" (INFO(2) the pivot's index, where MA27 gives the rank), and Ipopt perturbs
+  // the matrix. Exact only for a positive semidefinite matrix; rare in floating point otherwise.
   if (!finite) info[0] = -5;
-  else if (rank < N) info[0] = 3, info[1] = rank;  // singular: Ipopt perturbs the matrix
+  else if (rank < N) info[0] = 3, info[1] = rank;
+  else iw[0] = kMagic;
 }
 
 // MA27C: rhs := A^-1 rhs with the factors in A and IW.
-void solve(int*, double* a, int*, int* iw, int*, double* w, int*, double* rhs, int*, int*, int*, double*) {
-  if (iw[0] != kMagic) return;  // never factorised: nothing to solve with
+void solve(int* n, double* a, int*, int* iw, int*, double* w, int*, double* rhs, int*, int*, int*, double*) {
+  if (iw[0] != kMagic) {  // no complete factors (a failed factorisation): no answer, and not a silent one
+    std::fill(rhs, rhs + *n, std::numeric_limits<double>::quiet_NaN());
+    return;
+  }
   const int N = iw[3], nnz_l = iw[2];
   int* lp = iw + kHeader;
   int* li = lp + N + 1;

@@ -14,8 +14,9 @@
 // or zero pivot means not positive definite, and Ipopt raises delta_w. It is not sound for saddle
 // points [H J^T; J 0] (the sparse form): AMD may eliminate a constraint row first (a zero pivot),
 // and past Ipopt's delta_c perturbation the sparse form's factors grew to |L| ~ 1e10 with a wrong
-// inertia (tests/deform/test_ldl_linear_solver.cpp, session 19). deform_with_ipopt therefore runs
-// the sparse form with MUMPS whatever the option says.
+// inertia (measured in session 19 on test_ldl_linear_solver's problems, docs/performance.md).
+// run_ipopt (ipopt_run.hpp) therefore runs every problem with constraints with MUMPS, whatever
+// the option says.
 
 namespace bb::deform {
 
@@ -26,6 +27,8 @@ void install_ldl_linear_solver();
 /// The MA27 entry points, exposed for the tests (Fortran conventions: 1-based indices, every
 /// argument by pointer; only the arguments Ipopt's Ma27TSolverInterface uses are meaningful).
 namespace ldl_ma27 {
+/// Numeric factorisations so far in the process (all threads): how a test sees Ipopt call this solver.
+[[nodiscard]] long factorisations();
 void initialise(int* icntl, double* cntl);
 void analyse(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw, int* ikeep, int* iw1, int* nsteps,
              int* iflag, int* icntl, double* cntl, int* info, double* ops);

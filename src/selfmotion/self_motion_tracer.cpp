@@ -83,9 +83,10 @@ bool SelfMotionTracer::tangent(const JointVector& q, const JointVector* ref, Joi
   if (llt.info() != Eigen::Success) return false;
   BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> at = J_.transpose();
   llt.matrixL().solveInPlace(at);  // (J W^-1/2)^T with W^1/2 = L^T
-  if (!null_cofactors(at, n, dq)) return false;
-  const double det = dq.norm();  // det [J W^-1/2; n^T] for the unit null vector n = c / |c|
-  dq /= det;
+  JointVector c;
+  if (!null_cofactors(at, n, c)) return false;  // dq untouched
+  const double det = c.norm();  // det [J W^-1/2; n^T] for the unit null vector n = c / |c|
+  dq = c / det;
   llt.matrixU().solveInPlace(dq);  // W^-1/2 n  (3.5)
   const double s = ref ? sign_of(dq.dot(*ref)) : 1.0;
   dq *= s;

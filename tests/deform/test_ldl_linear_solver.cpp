@@ -103,7 +103,7 @@ Eigen::VectorXd solve(Factorised& f, int n, const Eigen::VectorXd& b) {
 TEST(LdlLinearSolver, SolvesAndCountsNegativeEigenvaluesOfKktMatrices) {
   std::mt19937 rng(20261218);
   for (int trial = 0; trial < 40; ++trial) {
-    const int nh = 5 + trial % 17, nj = trial % 7;
+    const int nh = 5 + trial % 17, nj = trial % 2 == 0 ? 0 : trial % 7;  // half of them H alone: the dense form's shape
     const Triplets t = kkt(nh, nj, trial % 2 ? 1e-6 : 1e-2, trial % 3 == 0, rng);
     Factorised f = factorise(t);
     ASSERT_EQ(f.info[0], 0) << "trial " << trial;
@@ -118,7 +118,7 @@ TEST(LdlLinearSolver, SolvesAndCountsNegativeEigenvaluesOfKktMatrices) {
     EXPECT_LT((t.dense * x - b).cwiseAbs().maxCoeff(), 1e-9 * scale) << "trial " << trial;
     // a second solve with the same factors (Ipopt solves several right-hand sides per factorisation)
     const Eigen::VectorXd x2 = solve(f, t.n, 2.0 * b);
-    EXPECT_LT((x2 - 2.0 * x).cwiseAbs().maxCoeff(), 1e-12 * x.cwiseAbs().maxCoeff() + 1e-300) << "trial " << trial;
+    EXPECT_TRUE(x2 == 2.0 * x) << "trial " << trial;  // exact: scaling by 2 commutes with every rounding
   }
 }
 
@@ -130,7 +130,9 @@ TEST(LdlLinearSolver, FlagsASingularMatrixShortWorkspacesAndBadIndicesAsMa27Does
   t.irn.push_back(t.n), t.icn.push_back(t.n), t.a.push_back(0.0);
   Factorised f = factorise(t);
   EXPECT_EQ(f.info[0], 3) << "IFLAG 3: singular";
-  EXPECT_LT(f.info[1], t.n) << "INFO(2): the rank found";
+  // INFO(2): the zero pivot's index in AMD's order; the zero row has no neighbour, and AMD orders
+  // such a node first or last
+  EXPECT_TRUE(f.info[1] == 0 || f.info[1] == t.n - 1) << f.info[1];
   t.n -= 1, t.irn.pop_back(), t.icn.pop_back(), t.a.pop_back();
   Factorised shortA = factorise(t, 0.9, 1.0), shortIW = factorise(t, 1.0, 0.9);
   EXPECT_EQ(shortA.info[0], -4);
@@ -140,6 +142,39 @@ TEST(LdlLinearSolver, FlagsASingularMatrixShortWorkspacesAndBadIndicesAsMa27Does
   EXPECT_EQ(shortIW.info[1], static_cast<int>(ok.iw.size()));
   t.irn[0] = t.n + 1;
   EXPECT_NE(factorise(t).info[0], 0) << "an index out of range";
+}
+
+// Ipopt's path after a singular matrix: the same analysis and workspaces, new values (perturbed),
+// factorised again. A solve with the failed factors gives NaN, not half of them; the second
+// factorisation solves and counts as if it were the first (LDL rewrites its column counts as it
+// goes, so they must come from the analysis each time).
+TEST(LdlLinearSolver, RefactorisesAfterAZeroPivotWithTheSameWorkspaces) {
+  std::mt19937 rng(11);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Triplets good = kkt(8 + trial, 0, 0.0, trial % 2 == 0, rng);
+    Triplets bad = good;
+    // the first row and column zero (values; the pattern stays): a zero pivot wherever AMD puts it
+    for (size_t e = 0; e < bad.a.size(); ++e)
+      if (bad.irn[e] == 1 || bad.icn[e] == 1) bad.a[e] = 0.0;
+    Factorised f = factorise(bad);
+    ASSERT_EQ(f.info[0], 3) << trial;
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(good.n, -1.0, 2.0);
+    EXPECT_TRUE(solve(f, good.n, b).array().isNaN().all()) << trial;
+    // factorise the good values in the same arrays (as Ipopt does after perturbing)
+    int icntl[30] = {}, n = good.n, nz = static_cast<int>(good.a.size());
+    double cntl[5] = {};
+    int la = static_cast<int>(f.a.size()), liw = static_cast<int>(f.iw.size());
+    std::vector<int> iw1(2 * static_cast<size_t>(n));
+    std::copy(good.a.begin(), good.a.end(), f.a.begin());
+    ldl_ma27::factorise(&n, &nz, good.irn.data(), good.icn.data(), f.a.data(), &la, f.iw.data(), &liw, f.ikeep.data(),
+                        &f.nsteps, &f.maxfrt, iw1.data(), icntl, cntl, f.info);
+    ASSERT_EQ(f.info[0], 0) << trial;
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(good.dense);
+    EXPECT_EQ(f.info[14], static_cast<int>((eig.eigenvalues().array() < 0.0).count())) << trial;
+    const Eigen::VectorXd x = solve(f, good.n, b);
+    EXPECT_LT((good.dense * x - b).cwiseAbs().maxCoeff(), 1e-9 * (good.dense.cwiseAbs().maxCoeff() * x.cwiseAbs().maxCoeff() + 1.0))
+        << trial;
+  }
 }
 
 // Deformation problems as test_sparse_deformation's: smooth synthetic self-motion paths.
@@ -196,7 +231,13 @@ TEST(LdlLinearSolver, IpoptReachesTheOptimaItReachesWithMumps) {
       IpoptOptions mumps, ldl;
       mumps.form = ldl.form = form;
       ldl.linear_solver = LinearSolver::kLdl;
-      const DeformationResult a = deform_with_ipopt(*all[p], mumps), b = deform_with_ipopt(*all[p], ldl);
+      const long before = ldl_ma27::factorisations();
+      const DeformationResult a = deform_with_ipopt(*all[p], mumps);
+      EXPECT_EQ(ldl_ma27::factorisations(), before) << "MUMPS asked for";
+      const DeformationResult b = deform_with_ipopt(*all[p], ldl);
+      // the dense form runs with it; the sparse form has constraints and stays with MUMPS
+      if (form == DeformationForm::kDense) EXPECT_GT(ldl_ma27::factorisations(), before) << p;
+      else EXPECT_EQ(ldl_ma27::factorisations(), before) << p;
       ASSERT_TRUE(a.converged) << p << ": " << a.status;
       ASSERT_TRUE(b.converged) << p << ": " << b.status;
       if (form == DeformationForm::kSparse) {
