@@ -5,8 +5,12 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
+#include <Eigen/Cholesky>
 #include <numbers>
+#include <random>
 
+#include "common/robots.hpp"
+#include "rikc/actuator_map.hpp"
 #include "rikc/forward_map.hpp"
 #include "rikc/thesis_models.hpp"
 #include "selfmotion/manifold_search.hpp"
@@ -220,6 +224,63 @@ TEST(SingularBranches, RikcBifurcationHasFourBranchesOneWithoutKinematicMotion) 
     if (moved < 1e-8) ++without_kinematic_motion;
   }
   EXPECT_EQ(without_kinematic_motion, 2);  // the two halves of the compliance-only coregular path
+}
+
+// The tangent (3.5) by cofactors: on every arm with one degree of redundancy (the rigid 3R arm:
+// a cross product; the VSA arms, n = 6, m = 5: LU minors) at random configurations, against its
+// definition computed densely: J dq = 0, unit W-speed, test = det [J W^-1/2; n^T] with
+// n = W^1/2 dq, positive without a reference, and dq and test flipped by a reference against it.
+// Tolerances: the cofactors and the dense determinant are both backward stable, 1e-10 relative
+// leaves five digits of the 2 cond(J) eps rounding unused at these conditions (cond < 1e4).
+// At the stretched-out 3R arm (rank 1) there is no tangent, and dq is left as it was.
+TEST(SelfMotionTracer, TheTangentIsTheUnitNullVectorWithAPositiveDeterminant) {
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<double> angle(-kPi, kPi), compliance(0.4, 1.0);
+  int checked = 0;
+  for (const auto& rc : testing::robot_cases()) {
+    const int n = rc.chain.joint_coordinates(), m = rc.space.dim();
+    if (n - m != 1) continue;
+    SelfMotionTracer tracer(rc.chain, rc.space);
+    for (int trial = 0; trial < 50; ++trial) {
+      JointVector q(n);
+      for (int c = 0; c < n; ++c) q[c] = c < rc.chain.kinematic_joints() ? angle(rng) : compliance(rng);
+      TaskVector x;
+      TaskJacobian J;
+      rikc::forward_map(rc.chain, rc.space, q, x, &J);
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+      if (svd.singularValues()[m - 1] < 1e-3 * svd.singularValues()[0]) continue;  // near a singularity
+      JointVector dq, back;
+      double test = 0.0, test_back = 0.0;
+      ASSERT_TRUE(tracer.tangent(q, nullptr, dq, &test)) << rc.name << " trial " << trial;
+      JointMatrix W;
+      rikc::weighting_matrix(rc.chain, rikc::Criterion::kActuatorVelocity, q, W);
+      const Eigen::LLT<Eigen::MatrixXd> llt(W);  // W = L L^T, W^1/2 = L^T
+      const Eigen::MatrixXd A = llt.matrixL().solve(Eigen::MatrixXd(J.transpose())).transpose();  // J L^-T
+      const Eigen::VectorXd nvec = llt.matrixU() * Eigen::VectorXd(dq);
+      Eigen::MatrixXd M(n, n);
+      M.topRows(m) = A;
+      M.row(m) = nvec.transpose();
+      const double det = M.fullPivLu().determinant();
+      EXPECT_LT((J * dq).cwiseAbs().maxCoeff(), 1e-10 * J.cwiseAbs().maxCoeff() * dq.cwiseAbs().maxCoeff()) << rc.name;
+      EXPECT_NEAR(dq.dot(W * dq), 1.0, 1e-10) << rc.name;
+      EXPECT_GT(test, 0.0) << rc.name;
+      EXPECT_NEAR(test, det, 1e-10 * std::abs(det)) << rc.name;
+      const JointVector ref = -dq;
+      ASSERT_TRUE(tracer.tangent(q, &ref, back, &test_back));
+      EXPECT_TRUE(back == -dq) << rc.name;
+      EXPECT_EQ(test_back, -test) << rc.name;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 100) << "too few configurations checked";
+  // the rigid 3R arm stretched out: J has rank 1 on the particle task
+  for (const auto& rc : testing::robot_cases()) {
+    if (rc.chain.joint_coordinates() != 3 || rc.space.dim() != 2) continue;
+    SelfMotionTracer tracer(rc.chain, rc.space);
+    JointVector dq = JointVector::Constant(3, 7.0);
+    EXPECT_FALSE(tracer.tangent(JointVector::Zero(3), nullptr, dq)) << rc.name;
+    EXPECT_TRUE(dq == JointVector::Constant(3, 7.0)) << rc.name;
+  }
 }
 
 }  // namespace
