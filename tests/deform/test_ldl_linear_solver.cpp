@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common/first_order_point.hpp"
+#include "common/synthetic_self_motion.hpp"
 #include "common/robots.hpp"
 #include "deform/ipopt_deformation.hpp"
 #include "deform/ldl_linear_solver.hpp"
@@ -177,27 +178,8 @@ TEST(LdlLinearSolver, RefactorisesAfterAZeroPivotWithTheSameWorkspaces) {
   }
 }
 
-// Deformation problems as test_sparse_deformation's: smooth synthetic self-motion paths.
-selfmotion::SelfMotionPath synthetic_path(const rikc::PlanarChain& chain, std::mt19937& rng) {
-  const int n = chain.joint_coordinates(), np = chain.kinematic_joints();
-  std::uniform_real_distribution<double> angle(-2.0, 2.0), slope(-0.6, 0.6), comp(0.6, 0.8), small(-0.1, 0.1);
-  JointVector q0(n), a(n), b(n);
-  for (int c = 0; c < n; ++c) {
-    q0[c] = c < np ? angle(rng) : comp(rng);
-    a[c] = c < np ? slope(rng) : small(rng);
-    b[c] = c < np ? 0.5 * slope(rng) : small(rng);
-  }
-  std::vector<double> psi;
-  std::vector<JointVector> q, dq;
-  for (int j = 0; j <= 40; ++j) {
-    const double s = -1.0 + 0.05 * j;
-    psi.push_back(s);
-    q.push_back(q0 + s * a + s * s * b);
-    dq.push_back(a + 2 * s * b);
-  }
-  return selfmotion::SelfMotionPath(psi, q, dq, {}, {}, np);
-}
-
+// Deformation problems as test_sparse_deformation's: smooth synthetic self-motion paths
+// (common/synthetic_self_motion.hpp).
 // Held by pointer: a problem refers to its chain and its own spline (not movable), so the chains
 // outlive it too.
 std::vector<std::unique_ptr<ReducedDeformation>> problems() {
