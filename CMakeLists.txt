@@ -7,6 +7,7 @@ option(BBPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # with them); empty, the default, adds nothing. BBPLAN_FUZZ builds the libFuzzer targets of fuzz/
 # (scripts/fuzz): clang only, and every target then carries address,undefined and fuzzer coverage.
 set(BBPLAN_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target, e.g. address,undefined (empty: none)")
+option(BBPLAN_IPOPT_CLOCK "Give Ipopt a clock without system calls (src/deform/ipopt_clock.hpp)" ON)
 option(BBPLAN_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

@@ -5,6 +5,7 @@ add_library(bbplan_deform
   sparse_deformation.cpp
   reduced_deformation.cpp
   ipopt_deformation.cpp
+  ipopt_clock.cpp
   ldl_linear_solver.cpp
   nlopt_deformation.cpp
   path_deformer.cpp
@@ -12,4 +13,7 @@ add_library(bbplan_deform
 )
 add_library(bbplan::deform ALIAS bbplan_deform)
 target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt ${BBPLAN_LDL_LIBRARIES} bbplan_warnings)
+if(BBPLAN_IPOPT_CLOCK)
+  set_source_files_properties(ipopt_clock.cpp PROPERTIES COMPILE_DEFINITIONS BBPLAN_IPOPT_CLOCK)
+endif()
 set_target_properties(bbplan_deform PROPERTIES EXPORT_NAME deform)

@@ -1,5 +1,6 @@
 #include "deform/ipopt_deformation.hpp"
 
+#include "deform/ipopt_clock.hpp"
 #include "deform/ipopt_run.hpp"
 #include "deform/ldl_linear_solver.hpp"
 #include "deform/sparse_deformation.hpp"
@@ -8,7 +9,6 @@
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
 #include <algorithm>
-#include <chrono>
 #include <cstdlib>
 #include <mutex>
 #include <cmath>
@@ -204,7 +204,7 @@ class SparseDeformationNlp : public Ipopt::TNLP {
 
 DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const IpoptOptions& options,
                                     const TerminationCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const double t0 = ipopt_clock::now();
   DeformationResult result;
   result.cost_initial = problem.cost(problem.initial());
   IpoptOptions o = options;
@@ -240,7 +240,7 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
   }
   result.status = run.status;
   result.iterations = run.iterations;
-  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  result.seconds = ipopt_clock::now() - t0;  // the clock Ipopt reads
   if (result.u.size() == problem.variables()) {
     Eigen::VectorXd lo, hi;
     problem.bounds(lo, hi);
