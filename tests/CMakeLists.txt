@@ -10,7 +10,8 @@ function(bbplan_test name)
 endfunction()
 
 bbplan_test(test_core core/test_termination.cpp)
-bbplan_test(test_rikc rikc/test_forward_map.cpp rikc/test_actuator_map.cpp rikc/test_task_paths.cpp)
+bbplan_test(test_rikc rikc/test_forward_map.cpp rikc/test_actuator_map.cpp rikc/test_task_paths.cpp
+            rikc/test_jacobian_singular_values.cpp)
 bbplan_test(test_instant instant/test_weighted_pseudoinverse.cpp instant/test_sns.cpp
             instant/test_instantaneous_planner.cpp)
 bbplan_test(test_allocation instant/test_allocation.cpp)

@@ -1,17 +1,18 @@
 #include "deform/path_deformer.hpp"
 
 #include <Eigen/QR>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <numbers>
 
 #include "deform/nlopt_deformation.hpp"
 #include "instant/sample_interpolation.hpp"
 #include "instant/start_projection.hpp"
 #include "rikc/forward_map.hpp"
+#include "rikc/jacobian_singular_values.hpp"
 #include "selfmotion/self_motion_tracer.hpp"
 
 namespace bb::deform {
@@ -325,9 +326,8 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       if (j > 0) out.task_error += 0.5 * (e2 + prev_e2) / mesh;  // (3.14)
       prev_e2 = e2;
       out.max_task_error = std::max(out.max_task_error, std::sqrt(e2));
-      const Eigen::JacobiSVD<TaskJacobian> svd(J);
-      out.min_relative_singular = std::min(out.min_relative_singular,
-                                           svd.singularValues()[svd.singularValues().size() - 1] / svd.singularValues()[0]);
+      const double relative_singular = rikc::relative_smallest_singular_value(J);
+      out.min_relative_singular = std::min(out.min_relative_singular, relative_singular);
       instant::PathSample s;
       s.t = t;
       s.q = q;
@@ -336,7 +336,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       JointMatrix W;
       rikc::weighting_matrix(chain, options.criterion, q, W);
       s.cost_rate = 0.5 * qd.dot(W * qd);
-      s.condition = svd.singularValues()[0] / svd.singularValues()[svd.singularValues().size() - 1];
+      s.condition = relative_singular > 0.0 ? 1.0 / relative_singular : std::numeric_limits<double>::infinity();
       out.path.push_back(s);
     }
     out.stayed_in_class = !at_bifurcation && out.min_relative_singular > 1e-5;

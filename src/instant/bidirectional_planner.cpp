@@ -2,12 +2,12 @@
 
 #include "rikc/actuator_map.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "rikc/forward_map.hpp"
+#include "rikc/jacobian_singular_values.hpp"
 
 namespace bb::instant {
 namespace {
@@ -85,9 +85,8 @@ PathSample BidirectionalPlanner::sample(double t, const JointVector& q, double r
   s.q = q;
   rikc::actuator_map(chain_, q, s.phi);
   rikc::forward_map(chain_, task_.space(), q, x_, &J_);
-  const Eigen::JacobiSVD<TaskJacobian> svd(J_);
-  const auto& sv = svd.singularValues();
-  s.condition = sv[sv.size() - 1] > 0.0 ? sv[0] / sv[sv.size() - 1] : 1e300;
+  const double relative_singular = rikc::relative_smallest_singular_value(J_);
+  s.condition = relative_singular > 0.0 ? 1.0 / relative_singular : 1e300;
   s.cost_rate = rate;
   return s;
 }

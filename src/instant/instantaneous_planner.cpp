@@ -1,12 +1,12 @@
 #include "instant/instantaneous_planner.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 
 #include "rikc/forward_map.hpp"
+#include "rikc/jacobian_singular_values.hpp"
 
 namespace bb::instant {
 namespace {
@@ -161,9 +161,8 @@ double InstantaneousPlanner::task_error(double t, const JointVector& q) {
 
 double InstantaneousPlanner::condition(const JointVector& q) {
   rikc::forward_map(chain_, task_.space(), q, x_, &J_);
-  const Eigen::JacobiSVD<TaskJacobian> svd(J_);
-  const auto& s = svd.singularValues();
-  return s[s.size() - 1] > 0.0 ? s[0] / s[s.size() - 1] : kInf;
+  const double relative_singular = rikc::relative_smallest_singular_value(J_);
+  return relative_singular > 0.0 ? 1.0 / relative_singular : kInf;
 }
 
 InstantaneousResult InstantaneousPlanner::plan(const JointVector& q0, const TerminationCondition& stop) {

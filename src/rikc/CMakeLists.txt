@@ -3,6 +3,7 @@ add_library(bbplan_rikc
   planar_chain.cpp
   task_space.cpp
   forward_map.cpp
+  jacobian_singular_values.cpp
   actuator_map.cpp
   cubic_spline.cpp
   scalar_profile.cpp

@@ -92,6 +92,10 @@ void actuator_jacobian(const PlanarChain& chain, const Eigen::Ref<const Eigen::V
   }
 }
 
+bool constant_weight(const PlanarChain& chain, Criterion criterion) {
+  return criterion == Criterion::kJointVelocity || !chain.has_vsa();  // actuator_jacobian: diag(rho) without VSAs
+}
+
 void weighting_matrix(const PlanarChain& chain, Criterion criterion, const Eigen::Ref<const Eigen::VectorXd>& q,
                       JointMatrix& W) {
   const int n = chain.joint_coordinates();

@@ -35,6 +35,10 @@ enum class Criterion {
 void weighting_matrix(const PlanarChain& chain, Criterion criterion, const Eigen::Ref<const Eigen::VectorXd>& q,
                       JointMatrix& W);
 
+/// Whether W(q) does not depend on q: W = I, or a rigid arm's diag(rho)^2 (2.33). Callers may then
+/// factor it once.
+[[nodiscard]] bool constant_weight(const PlanarChain& chain, Criterion criterion);
+
 /// Where W(q) is diagonal with each entry a function of its own coordinate only (W = I, rigid arms,
 /// VSAs without gravity: (4.20)), W_cc = w(q_c) and its first two derivatives; false otherwise.
 bool separable_weight(const PlanarChain& chain, Criterion criterion, int c, double q_c, double& w, double& dw, double& ddw);

@@ -11,6 +11,7 @@
 #include <numbers>
 
 #include "rikc/forward_map.hpp"
+#include "rikc/jacobian_singular_values.hpp"
 
 namespace bb::selfmotion {
 namespace {
@@ -45,6 +46,11 @@ SelfMotionTracer::SelfMotionTracer(const rikc::PlanarChain& chain, rikc::TaskSpa
   if (chain_.joint_coordinates() - space_.dim() != 1)
     throw InvalidInput("selfmotion: self-motion paths need one degree of redundancy, the chain has " +
                        std::to_string(chain_.joint_coordinates() - space_.dim()));
+  if (rikc::constant_weight(chain_, options_.criterion)) {
+    rikc::weighting_matrix(chain_, options_.criterion, JointVector::Zero(chain_.joint_coordinates()), W_);
+    weight_llt_.compute(W_);
+    constant_weight_ = weight_llt_.info() == Eigen::Success;
+  }
 }
 
 namespace {
@@ -78,9 +84,13 @@ bool null_cofactors(const BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinate
 bool SelfMotionTracer::tangent(const JointVector& q, const JointVector* ref, JointVector& dq, double* test) {
   const int n = chain_.joint_coordinates();
   rikc::forward_map(chain_, space_, q, fx_, &J_);
-  rikc::weighting_matrix(chain_, options_.criterion, q, W_);
-  const Eigen::LLT<JointMatrix> llt(W_);
-  if (llt.info() != Eigen::Success) return false;
+  Eigen::LLT<JointMatrix> at_q;
+  if (!constant_weight_) {
+    rikc::weighting_matrix(chain_, options_.criterion, q, W_);
+    at_q.compute(W_);
+    if (at_q.info() != Eigen::Success) return false;
+  }
+  const Eigen::LLT<JointMatrix>& llt = constant_weight_ ? weight_llt_ : at_q;
   BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> at = J_.transpose();
   llt.matrixL().solveInPlace(at);  // (J W^-1/2)^T with W^1/2 = L^T
   JointVector c;
@@ -114,9 +124,7 @@ bool SelfMotionTracer::correct(const TaskVector& x, JointVector& q) {
 
 double SelfMotionTracer::relative_smallest_singular(const JointVector& q) {
   rikc::forward_map(chain_, space_, q, fx_, &J_);
-  const Eigen::JacobiSVD<TaskJacobian> svd(J_);
-  const auto& s = svd.singularValues();
-  return s[0] > 0.0 ? s[s.size() - 1] / s[0] : 0.0;
+  return rikc::relative_smallest_singular_value(J_);
 }
 
 bool SelfMotionTracer::locate_singularity(const TaskVector& x, const JointVector& q_guess, JointVector& q_s) {

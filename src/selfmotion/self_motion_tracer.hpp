@@ -11,6 +11,7 @@
 // a singularity is therefore detected as a local minimum of sigma_min(J) / sigma_max(J) below
 // `singular_tolerance` (or a sign change of the determinant), and the singular configuration is
 // then refined by Gauss-Newton on f(q) = x, J(q)^T u = 0, |u| = 1 to 1e-10.
+#include <Eigen/Cholesky>
 #include <optional>
 #include <string>
 #include <vector>
@@ -118,6 +119,9 @@ class SelfMotionTracer {
   TaskJacobian J_;
   JointMatrix W_;
   TaskVector fx_, e_;
+  /// W's Cholesky factor, computed once where W does not depend on q (rikc::constant_weight)
+  bool constant_weight_ = false;
+  Eigen::LLT<JointMatrix> weight_llt_;
 };
 
 }  // namespace bb::selfmotion
