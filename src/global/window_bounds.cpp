@@ -153,10 +153,6 @@ deform::DeformOptions WindowBounds::window_options(int k0, int n, const deform::
   d.node_times.front() = 0.0;
   d.node_times.back() = 1.0;
   d.nodes = static_cast<int>(d.node_times.size());
-  // on those nodes, not refined: the complete deformation's nodes restricted to the window make it
-  // a relaxation of the complete one; refined to the task error threshold it would have nodes the
-  // complete path does not (on ch3_general 64% of the window deformations refined, 37 -> 73 nodes)
-  d.max_refinements = 0;
   return d;
 }
 
