@@ -403,6 +403,22 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
   EXPECT_NEAR(*windows.computed_bound(route, 1, 3), std::max(singles, (1 - c.bb.optimum_tolerance) * 0.5 * before), 1e-12);
 }
 
+// The same task with fixed ends (experiments/ch3_four_crossings_fixed.yaml, 567 classes), as
+// scripts/measure_performance solves it: certified at its optimum (docs/performance.md: 2.54159,
+// gap -1.04). Its window bounds decide it: window deformations kept on the complete deformation's
+// nodes without refinement (tried in session 20) bound less, leave 10 of 16 promising classes, 26
+// complete deformations leave their classes, and the gap is 1.11 (59 s).
+TEST_F(FourCrossings, WithFixedEndsTheSolveIsCertifiedAtItsOptimum) {
+  const Experiment fixed("ch3_four_crossings_fixed");
+  SolveOptions o = fixed.config.bb;
+  o.threads = 2;
+  const SolveResult r = fixed.solve(o);
+  EXPECT_TRUE(r.certified) << "gap " << r.gap << ", " << r.left_class << " complete deformations left their classes";
+  EXPECT_NEAR(r.best_cost, 2.541592618, 1e-6 * 2.54);  // 1e-6 relative: the deformations' tolerance
+  EXPECT_LT(r.gap, -0.5);  // the lower bound of the classes left is far above the optimum (-1.04)
+  EXPECT_EQ(r.left_class, 0);
+}
+
 TEST_F(FourCrossings, NoMultistartOptimumBeatsTheCertifiedOne) {
   // a class culled by a window bound that held a cheaper optimum would show here
   MultistartOptions ms;
