@@ -1,8 +1,10 @@
 #include "global/window_bounds.hpp"
 
 #include <algorithm>
-#include <atomic>
+#include <array>
+#include <condition_variable>
 #include <exception>
+#include <mutex>
 #include <thread>
 #include <chrono>
 #include <optional>
@@ -109,25 +111,83 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   // (session 18) to 5.137, the minimum a witness's repair found there
   const int n = static_cast<int>(edges.size());
   const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
-  std::vector<Samples> seeds;
-  std::vector<int> variants;
-  for (int variant = 0; variant < 5; ++variant) {
-    const auto seed = variant == 0   ? joiner_.join_range(edges, k0, fraction_)
-                      : variant == 3 ? joiner_.seed_chain(edges, k0, false)
-                      : variant == 4 ? joiner_.least_travel_range(edges, k0)
-                                     : joiner_.sweep_range(edges, k0, variant == 2);
-    if (!seed) continue;
-    if (std::any_of(seeds.begin(), seeds.end(), [&](const Samples& x) { return path_distance(x, *seed, t0, t1, p_.angles()) < 1e-9; }))
-      continue;
-    seeds.push_back(*seed);
-    variants.push_back(variant);
+  // Built on this thread (the joiner and the problem's tracer are not thread-safe), each initial
+  // path is deformed as soon as it is built, on the other threads (deform_path uses the problem's
+  // chain and task only), and on this one once all are built: building overlaps deforming. The
+  // outcomes are kept by index and judged in order, so the bound is the same at any thread count.
+  constexpr int kVariants = 5;
+  std::array<Samples, kVariants> seeds;
+  std::array<int, kVariants> variants{};
+  std::array<deform::DeformOutcome, kVariants> outcomes;
+  std::array<std::exception_ptr, kVariants> failures;  // the first by index is rethrown, as one thread would
+  int built = 0, taken = 0;
+  bool building = true;
+  std::mutex mutex;
+  std::condition_variable ready;
+  const auto window = p_.task.window(t0, t1);
+  const deform::DeformOptions d = window_options(k0, n, base_);
+  auto work = [&] {
+    for (;;) {
+      int i = 0;
+      {
+        std::unique_lock lock(mutex);
+        ready.wait(lock, [&] { return taken < built || !building; });
+        if (taken >= built) return;  // every initial path built and taken
+        i = taken++;
+      }
+      try {  // exception boundary: rethrown by the calling thread
+        outcomes[static_cast<size_t>(i)] = deform::deform_path(p_.chain, window, to_window(seeds[static_cast<size_t>(i)], t0, t1), d, p_.stop);
+      } catch (...) {  // exception boundary
+        failures[static_cast<size_t>(i)] = std::current_exception();
+      }
+    }
+  };
+  auto finish_building = [&] {
+    {
+      const std::lock_guard lock(mutex);
+      building = false;
+    }
+    ready.notify_all();
+  };
+  std::exception_ptr build_failure;
+  {
+    std::vector<std::jthread> pool;
+    struct Finish {  // destroyed before the pool joins: no worker waits for a path that never comes
+      decltype(finish_building)& f;
+      ~Finish() { f(); }
+    } finish{finish_building};
+    for (int i = 1; i < std::min(threads_, kVariants); ++i) pool.emplace_back(work);
+    try {  // exception boundary: the workers are joined first
+      for (int variant = 0; variant < kVariants; ++variant) {
+        auto seed = variant == 0   ? joiner_.join_range(edges, k0, fraction_)
+                    : variant == 3 ? joiner_.seed_chain(edges, k0, false)
+                    : variant == 4 ? joiner_.least_travel_range(edges, k0)
+                                   : joiner_.sweep_range(edges, k0, variant == 2);
+        if (!seed) continue;
+        // a seed equal to an earlier one is not deformed again (the earlier ones are only read)
+        if (std::any_of(seeds.begin(), seeds.begin() + built,
+                        [&](const Samples& x) { return path_distance(x, *seed, t0, t1, p_.angles()) < 1e-9; }))
+          continue;
+        if (built == 0 && on_window) on_window(k0, k0 + n - 1, d.nodes);
+        {
+          const std::lock_guard lock(mutex);
+          seeds[static_cast<size_t>(built)] = std::move(*seed);
+          variants[static_cast<size_t>(built)] = variant;
+          ++built;
+        }
+        ready.notify_one();
+      }
+    } catch (...) {  // exception boundary
+      build_failure = std::current_exception();
+    }
+    finish_building();
+    if (!build_failure) work();
   }
-  // their deformations are independent (no tracer of the problem's): on the threads, then judged in
-  // order, so the bound is the same at any thread count
-  if (on_window && !seeds.empty()) on_window(k0, k0 + n - 1, static_cast<int>(window_options(k0, n, base_).node_times.size()));
-  const auto outcomes = deform_all(k0, n, seeds);
+  if (build_failure) std::rethrow_exception(build_failure);
+  for (const auto& f : failures)
+    if (f) std::rethrow_exception(f);
   std::optional<double> bound;
-  for (size_t i = 0; i < seeds.size(); ++i)
+  for (size_t i = 0; i < static_cast<size_t>(built); ++i)
     if (const auto c = judge(k0, edges, seeds[i], outcomes[i])) {
       if (variants[i] == 4 && (!bound || *c < (1.0 - 1e-6) * *bound)) ++lowered_by_least_travel_;
       bound = std::min(bound.value_or(*c), *c);
@@ -154,32 +214,6 @@ deform::DeformOptions WindowBounds::window_options(int k0, int n, const deform::
   d.node_times.back() = 1.0;
   d.nodes = static_cast<int>(d.node_times.size());
   return d;
-}
-
-std::vector<deform::DeformOutcome> WindowBounds::deform_all(int k0, int n, const std::vector<Samples>& seeds) const {
-  const double t0 = p_.subtask(k0).t0, t1 = p_.subtask(k0 + n - 1).t1;
-  const auto window = p_.task.window(t0, t1);
-  const deform::DeformOptions d = window_options(k0, n, base_);
-  std::vector<deform::DeformOutcome> out(seeds.size());
-  std::vector<std::exception_ptr> failures(seeds.size());  // the first by index is rethrown, as one thread would
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t i = next++; i < seeds.size(); i = next++) {
-      try {  // exception boundary: a thread's exception is rethrown by the calling thread
-        out[i] = deform::deform_path(p_.chain, window, to_window(seeds[i], t0, t1), d, p_.stop);
-      } catch (...) {  // exception boundary
-        failures[i] = std::current_exception();
-      }
-    }
-  };
-  {
-    std::vector<std::jthread> pool;
-    for (int i = 1; i < std::min(threads_, static_cast<int>(seeds.size())); ++i) pool.emplace_back(work);
-    work();
-  }
-  for (const auto& f : failures)
-    if (f) std::rethrow_exception(f);
-  return out;
 }
 
 // A deformation's verdict: its cost in task time when it converged in the window's classes, else

@@ -38,10 +38,11 @@ class WindowBounds {
   /// apart; on Task 2, where one window is the whole task, their optima differ by 2e-5 relative).
   /// dense: the same on more nodes, for a window deformation that slipped out of its classes
   /// (nullptr: none). threads: the deformations of a window's initial paths run on up to this many
-  /// threads (the bounds are the same at any count; but a termination condition counting polls,
-  /// TerminationCondition::after_polls, is polled in the threads' interleaved order). Ipopt runs one
-  /// solve at a time in the process (MUMPS is not thread-safe), so the threads overlap its solves
-  /// with the rest of the deformations only.
+  /// threads, each as soon as it is built (the building on the calling thread), so that building the
+  /// later ones overlaps deforming the first (the bounds are the same at any count; but a
+  /// termination condition counting polls, TerminationCondition::after_polls, is polled in the
+  /// threads' interleaved order). Ipopt runs one solve at a time in the process (MUMPS is not
+  /// thread-safe), so the threads overlap its solves with the rest of the deformations only.
   WindowBounds(GlobalProblem& problem, RouteJoiner& joiner, int window, const deform::DeformOptions& complete,
                std::function<double(const RoadmapEdge&)> single, double fraction, double margin,
                const deform::DeformOptions* dense = nullptr, int threads = 1);
@@ -76,8 +77,6 @@ class WindowBounds {
   double piece(int k0, const std::vector<RoadmapEdge>& edges);  ///< the bound of one window (one edge: its single)
   std::optional<double> deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
   [[nodiscard]] deform::DeformOptions window_options(int k0, int n, const deform::DeformOptions& base) const;
-  /// the deformations of the initial paths over sub-tasks k0..k0 + n - 1, on the threads
-  [[nodiscard]] std::vector<deform::DeformOutcome> deform_all(int k0, int n, const std::vector<Samples>& seeds) const;
   std::optional<double> judge(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed, const deform::DeformOutcome& first);
 
   GlobalProblem& p_;
