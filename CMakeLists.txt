@@ -22,6 +22,11 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+if(BBPLAN_IPOPT_CLOCK AND IPOPT_LINK_LIBRARIES MATCHES "libipopt[^/;]*\\.a(;|$)")
+  # a static libipopt binds its own clock (IpUtils.o defines it with other functions): no override
+  message(WARNING "bbplan: Ipopt is linked statically; BBPLAN_IPOPT_CLOCK is turned off (src/deform/ipopt_clock.hpp)")
+  set(BBPLAN_IPOPT_CLOCK OFF)
+endif()
 find_package(NLopt REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 # SuiteSparse's LDL and AMD (libsuitesparse-dev): the reentrant linear solver given to Ipopt

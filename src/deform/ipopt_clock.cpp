@@ -1,12 +1,11 @@
 #include "deform/ipopt_clock.hpp"
 
 #include <IpUtils.hpp>
-#include <atomic>
 #include <ctime>
 
 namespace bb::deform::ipopt_clock {
 namespace {
-std::atomic<long> g_reads{0};
+thread_local long g_reads = 0;  // per thread: no shared cache line among threads solving at once
 }  // namespace
 
 double now() {
@@ -15,7 +14,7 @@ double now() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-long reads() { return g_reads.load(std::memory_order_relaxed); }
+long reads() { return g_reads; }
 
 #ifdef BBPLAN_IPOPT_CLOCK
 bool enabled() { return true; }
@@ -29,11 +28,11 @@ bool enabled() { return false; }
 // The definitions libipopt's calls bind to (ipopt_clock.hpp); the declarations are Ipopt's (IpUtils.hpp).
 namespace Ipopt {
 Number CpuTime() {
-  bb::deform::ipopt_clock::g_reads.fetch_add(1, std::memory_order_relaxed);
+  ++bb::deform::ipopt_clock::g_reads;
   return bb::deform::ipopt_clock::now();
 }
 Number SysTime() {
-  bb::deform::ipopt_clock::g_reads.fetch_add(1, std::memory_order_relaxed);
+  ++bb::deform::ipopt_clock::g_reads;
   return 0.0;
 }
 }  // namespace Ipopt

@@ -10,15 +10,17 @@
 // the monotonic clock (no system call), SysTime is 0. So Ipopt's timing statistics and its
 // max_cpu_time count wall seconds rather than CPU seconds; the toolkit's time budgets do not use
 // them (TerminationCondition, polled in the intermediate callback). Configure with
-// -DBBPLAN_IPOPT_CLOCK=OFF to keep Ipopt's own clock.
+// -DBBPLAN_IPOPT_CLOCK=OFF to keep Ipopt's own clock (CMake turns it off for a static libipopt,
+// whose clock cannot be replaced).
 namespace bb::deform::ipopt_clock {
 
 /// Seconds on the clock Ipopt reads (the monotonic clock; arbitrary origin).
 [[nodiscard]] double now();
 
-/// Reads of Ipopt's clock that went through the toolkit's definitions since the process started
-/// (0 when BBPLAN_IPOPT_CLOCK is off, or when the dynamic linker bound libipopt's calls elsewhere):
-/// a test of the binding.
+/// Reads of Ipopt's clock on the calling thread that went through the toolkit's definitions (0
+/// when BBPLAN_IPOPT_CLOCK is off, or when the dynamic linker bound libipopt's calls elsewhere): a
+/// test of the binding. The definitions are in the object file deform_with_ipopt's clock reads pull
+/// into a program (ipopt_deformation.cpp, with run_ipopt and so every Ipopt solve of the toolkit).
 [[nodiscard]] long reads();
 
 /// Whether the toolkit was built with its definitions of Ipopt's clock (BBPLAN_IPOPT_CLOCK).

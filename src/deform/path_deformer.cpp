@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <initializer_list>
-#include <limits>
 #include <numbers>
 
 #include "deform/nlopt_deformation.hpp"
@@ -336,7 +335,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       JointMatrix W;
       rikc::weighting_matrix(chain, options.criterion, q, W);
       s.cost_rate = 0.5 * qd.dot(W * qd);
-      s.condition = relative_singular > 0.0 ? 1.0 / relative_singular : std::numeric_limits<double>::infinity();
+      s.condition = relative_singular > 0.0 ? 1.0 / relative_singular : 1e300;  // finite, as the planners' (outputs refuse inf)
       out.path.push_back(s);
     }
     out.stayed_in_class = !at_bifurcation && out.min_relative_singular > 1e-5;

@@ -9,7 +9,8 @@
 
 namespace bb::rikc {
 
-/// sigma_min / sigma_max of J (0 for J = 0); closed form for 2 rows, a Jacobi SVD otherwise.
+/// sigma_min / sigma_max of J (0 for J = 0 and for a J with a non-finite entry); closed form for
+/// 2 rows (at any scale of J), a Jacobi SVD otherwise.
 [[nodiscard]] double relative_smallest_singular_value(const TaskJacobian& J);
 
 }  // namespace bb::rikc

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <limits>
 #include <random>
 
 #include "common/robots.hpp"
@@ -67,6 +68,16 @@ TEST(JacobianSingularValues, IsAccurateNearAndAtASingularity) {
     }
   TaskJacobian zero = TaskJacobian::Zero(2, 3);
   EXPECT_EQ(relative_smallest_singular_value(zero), 0.0);
+  TaskJacobian nan = TaskJacobian::Ones(2, 3);
+  nan(1, 2) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(relative_smallest_singular_value(nan), 0.0);
+  // any scale: the fourth powers of entries of 1e-100 or 1e100 would underflow or overflow unscaled
+  TaskJacobian unit(2, 3);
+  unit << 0.3, -1.2, 0.7, 0.9, 0.4, -0.5;
+  for (double scale : {1e-150, 1e-100, 1e100, 1e150}) {
+    const TaskJacobian scaled = scale * unit;
+    EXPECT_NEAR(relative_smallest_singular_value(scaled), by_svd(unit), 1e-14) << scale;
+  }
   TaskJacobian three(3, 4);
   three << 1, 2, 3, 4, 0, 1, 0, 1, 2, 0, 1, 0;
   EXPECT_NEAR(relative_smallest_singular_value(three), by_svd(three), 1e-15);
