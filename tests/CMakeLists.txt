@@ -13,7 +13,7 @@ bbplan_test(test_core core/test_termination.cpp)
 bbplan_test(test_rikc rikc/test_forward_map.cpp rikc/test_actuator_map.cpp rikc/test_task_paths.cpp
             rikc/test_jacobian_singular_values.cpp)
 bbplan_test(test_instant instant/test_weighted_pseudoinverse.cpp instant/test_sns.cpp
-            instant/test_instantaneous_planner.cpp)
+            instant/test_instantaneous_planner.cpp instant/test_dormand_prince.cpp)
 bbplan_test(test_allocation instant/test_allocation.cpp)
 bbplan_test(test_io io/test_config.cpp io/test_docs.cpp io/test_fuzz_regressions.cpp)
 

@@ -28,11 +28,18 @@ class DormandPrince {
   /// The step from (s, y) of length h. f(s, y, dy, rate) evaluates the derivative dy and a scalar
   /// rate whose integral is accumulated into `integral` (the cost of a joint path); it returns false
   /// where the derivative does not exist, and then the step fails. On success y_new is the 5th-order
-  /// solution and err the difference to the embedded 4th-order one.
+  /// solution and err the difference to the embedded 4th-order one. first: the derivative at (s, y)
+  /// when the caller has it (with its rate first_rate): the first stage is then not evaluated.
   template <typename F>
-  bool step(double s, const Vector& y, double h, F&& f, Vector& y_new, Vector& err, double& integral) {
+  bool step(double s, const Vector& y, double h, F&& f, Vector& y_new, Vector& err, double& integral,
+            const Vector* first = nullptr, double first_rate = 0.0) {
     double g[7];
     for (int i = 0; i < 7; ++i) {
+      if (i == 0 && first) {
+        k_[0] = *first;
+        g[0] = first_rate;
+        continue;
+      }
       stage_ = y;
       for (int j = 0; j < i; ++j) stage_ += (h * kA[i][j]) * k_[j];
       if (!f(s + kC[i] * h, stage_, k_[i], g[i])) return false;

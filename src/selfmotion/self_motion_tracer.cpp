@@ -50,7 +50,17 @@ SelfMotionTracer::SelfMotionTracer(const rikc::PlanarChain& chain, rikc::TaskSpa
     rikc::weighting_matrix(chain_, options_.criterion, JointVector::Zero(chain_.joint_coordinates()), W_);
     weight_llt_.compute(W_);
     constant_weight_ = weight_llt_.info() == Eigen::Success;
+    const JointMatrix L = weight_llt_.matrixL();
+    diagonal_weight_ = constant_weight_ && L.isDiagonal(0.0);
+    weight_root_ = L.diagonal();
   }
+}
+
+void SelfMotionTracer::map_at(const JointVector& q) {
+  if (mapped_ && q.size() == mapped_q_.size() && q == mapped_q_) return;
+  rikc::forward_map(chain_, space_, q, fx_, &J_);
+  mapped_q_ = q;
+  mapped_ = true;
 }
 
 namespace {
@@ -83,21 +93,33 @@ bool null_cofactors(const BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinate
 
 bool SelfMotionTracer::tangent(const JointVector& q, const JointVector* ref, JointVector& dq, double* test) {
   const int n = chain_.joint_coordinates();
-  rikc::forward_map(chain_, space_, q, fx_, &J_);
-  Eigen::LLT<JointMatrix> at_q;
-  if (!constant_weight_) {
-    rikc::weighting_matrix(chain_, options_.criterion, q, W_);
-    at_q.compute(W_);
-    if (at_q.info() != Eigen::Success) return false;
-  }
-  const Eigen::LLT<JointMatrix>& llt = constant_weight_ ? weight_llt_ : at_q;
+  map_at(q);
   BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> at = J_.transpose();
-  llt.matrixL().solveInPlace(at);  // (J W^-1/2)^T with W^1/2 = L^T
   JointVector c;
-  if (!null_cofactors(at, n, c)) return false;  // dq untouched
-  const double det = c.norm();  // det [J W^-1/2; n^T] for the unit null vector n = c / |c|
-  dq = c / det;
-  llt.matrixU().solveInPlace(dq);  // W^-1/2 n  (3.5)
+  if (diagonal_weight_) {
+    // L = diag(sqrt(W_ii)): the triangular solves below reduce to these scalings, done as Eigen
+    // does them (the matrix solve multiplies by the reciprocal, the vector solve divides), so the
+    // tangent is the same to the bit
+    for (int i = 0; i < n; ++i) at.row(i) *= 1.0 / weight_root_[i];  // (J W^-1/2)^T
+    if (!null_cofactors(at, n, c)) return false;
+    const double det = c.norm();
+    dq = c / det;
+    dq.array() /= weight_root_.array();  // W^-1/2 n  (3.5)
+  } else {
+    Eigen::LLT<JointMatrix> at_q;
+    if (!constant_weight_) {
+      rikc::weighting_matrix(chain_, options_.criterion, q, W_);
+      at_q.compute(W_);
+      if (at_q.info() != Eigen::Success) return false;
+    }
+    const Eigen::LLT<JointMatrix>& llt = constant_weight_ ? weight_llt_ : at_q;
+    llt.matrixL().solveInPlace(at);  // (J W^-1/2)^T with W^1/2 = L^T
+    if (!null_cofactors(at, n, c)) return false;  // dq untouched
+    const double det = c.norm();  // det [J W^-1/2; n^T] for the unit null vector n = c / |c|
+    dq = c / det;
+    llt.matrixU().solveInPlace(dq);  // W^-1/2 n  (3.5)
+  }
+  const double det = c.norm();
   const double s = ref ? sign_of(dq.dot(*ref)) : 1.0;
   dq *= s;
   if (test) *test = s * det;
@@ -107,7 +129,7 @@ bool SelfMotionTracer::tangent(const JointVector& q, const JointVector* ref, Joi
 bool SelfMotionTracer::correct(const TaskVector& x, JointVector& q) {
   JointVector delta;
   for (int it = 0;; ++it) {
-    rikc::forward_map(chain_, space_, q, fx_, &J_);
+    map_at(q);
     rikc::task_difference(space_, fx_, x, e_);
     const double err = e_.lpNorm<Eigen::Infinity>();
     if (err <= options_.newton_tolerance) return true;
@@ -123,14 +145,14 @@ bool SelfMotionTracer::correct(const TaskVector& x, JointVector& q) {
 }
 
 double SelfMotionTracer::relative_smallest_singular(const JointVector& q) {
-  rikc::forward_map(chain_, space_, q, fx_, &J_);
+  map_at(q);
   return rikc::relative_smallest_singular_value(J_);
 }
 
 bool SelfMotionTracer::locate_singularity(const TaskVector& x, const JointVector& q_guess, JointVector& q_s) {
   const int n = chain_.joint_coordinates(), m = space_.dim();
   q_s = q_guess;
-  rikc::forward_map(chain_, space_, q_s, fx_, &J_);
+  map_at(q_s);
   const Eigen::JacobiSVD<TaskJacobian> svd0(J_, Eigen::ComputeFullU);
   TaskVector u = svd0.matrixU().col(m - 1);
   Eigen::MatrixXd G(n + m + 1, n + m);
@@ -138,7 +160,7 @@ bool SelfMotionTracer::locate_singularity(const TaskVector& x, const JointVector
   TaskJacobian Jp, Jm;
   TaskVector xp;
   for (int it = 0; it < 30; ++it) {
-    rikc::forward_map(chain_, space_, q_s, fx_, &J_);
+    map_at(q_s);
     rikc::task_difference(space_, fx_, x, e_);
     F.head(m) = e_;
     F.segment(m, n) = J_.transpose() * u;
@@ -184,7 +206,7 @@ SelfMotionTracer::Step SelfMotionTracer::advance(const TaskVector& x, const Join
         rate = 0.0;
         return tangent(y, &ref, dy);
       },
-      s.q, err, unused);
+      s.q, err, unused, &ref);
   if (err_norm) *err_norm = ok ? instant::DormandPrince<JointVector>::error_norm(q, s.q, err, options_.relative_tolerance,
                                                                                  options_.absolute_tolerance)
                                : kInf;
@@ -207,7 +229,13 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
   out.shift.setZero(q0.size());
   JointVector q = q0, dq = t0;
   double test = 0.0;
-  tangent(q, &t0, dq, &test);
+  if (!tangent(q, &t0, dq, &test)) {  // (try_trace checked the start's tangent)
+    out.psi.push_back(0.0);
+    out.q.push_back(q);
+    out.dq.push_back(dq);
+    out.stop.reason = StopReason::kFailed;
+    return out;
+  }
   double psi = 0.0, h = options_.initial_step, farthest = 0.0;
   // the previous accepted state, for locating a minimum of sigma_min that lies in the last step
   JointVector q_prev = q, dq_prev = dq;

@@ -108,7 +108,12 @@ class SelfMotionTracer {
     bool ok = false;
   };
   Half trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0, const TerminationCondition& stop);
-  Step advance(const TaskVector& x, const JointVector& q, const JointVector& ref, double h, double* err_norm);
+  /// The step of length h from q, whose tangent is dq (oriented: tangent(q, &dq) == dq, the first
+  /// stage's derivative, not evaluated again).
+  Step advance(const TaskVector& x, const JointVector& q, const JointVector& dq, double h, double* err_norm);
+  /// f(q) into fx_ and J(q) into J_, unless they already hold q's (the correction's last point is
+  /// the tangent's, the tangent's the singular-value test's).
+  void map_at(const JointVector& q);
   double limit_violation(const JointVector& q, int* coordinate, bool* upper) const;
 
   const rikc::PlanarChain& chain_;
@@ -119,9 +124,14 @@ class SelfMotionTracer {
   TaskJacobian J_;
   JointMatrix W_;
   TaskVector fx_, e_;
-  /// W's Cholesky factor, computed once where W does not depend on q (rikc::constant_weight)
+  JointVector mapped_q_;  // the q of fx_ and J_ (map_at)
+  bool mapped_ = false;
+  /// W's Cholesky factor, computed once where W does not depend on q (rikc::constant_weight);
+  /// when W is diagonal (the rigid arm's diag(rho)^2, or I), its diagonal sqrt(W_ii)
   bool constant_weight_ = false;
+  bool diagonal_weight_ = false;
   Eigen::LLT<JointMatrix> weight_llt_;
+  JointVector weight_root_;
 };
 
 }  // namespace bb::selfmotion
