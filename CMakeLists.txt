@@ -8,6 +8,7 @@ option(BBPLAN_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 # (scripts/fuzz): clang only, and every target then carries address,undefined and fuzzer coverage.
 set(BBPLAN_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list for every target, e.g. address,undefined (empty: none)")
 option(BBPLAN_IPOPT_CLOCK "Give Ipopt a clock without system calls (src/deform/ipopt_clock.hpp)" ON)
+option(BBPLAN_SKIP_MUMPS_SAVE_ESTIMATE "Skip MUMPS's estimate of a saved instance's size (src/deform/mumps_save_estimate.hpp)" ON)
 option(BBPLAN_FUZZ "Build the libFuzzer targets of fuzz/ (clang only)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -26,6 +27,16 @@ if(BBPLAN_IPOPT_CLOCK AND IPOPT_LINK_LIBRARIES MATCHES "libipopt[^/;]*\\.a(;|$)"
   # a static libipopt binds its own clock (IpUtils.o defines it with other functions): no override
   message(WARNING "bbplan: Ipopt is linked statically; BBPLAN_IPOPT_CLOCK is turned off (src/deform/ipopt_clock.hpp)")
   set(BBPLAN_IPOPT_CLOCK OFF)
+endif()
+# MUMPS 5's save estimate, by the name gfortran gives it in 5.x, replaced through MUMPS's PLT: not
+# for a static libdmumps (its calls are bound at link time) nor for a MUMPS that is not 5.x
+find_path(BBPLAN_DMUMPS_INCLUDE dmumps_c.h PATH_SUFFIXES mumps MUMPS)
+if(BBPLAN_DMUMPS_INCLUDE)
+  file(STRINGS "${BBPLAN_DMUMPS_INCLUDE}/dmumps_c.h" BBPLAN_MUMPS_VERSION REGEX "^#define MUMPS_VERSION \"")
+endif()
+if(BBPLAN_SKIP_MUMPS_SAVE_ESTIMATE AND (NOT BBPLAN_MUMPS_VERSION MATCHES "\"5\\." OR IPOPT_LINK_LIBRARIES MATCHES "libdmumps[^/;]*\\.a(;|$)"))
+  message(WARNING "bbplan: MUMPS is not a shared MUMPS 5 (${BBPLAN_MUMPS_VERSION}); BBPLAN_SKIP_MUMPS_SAVE_ESTIMATE is turned off (src/deform/mumps_save_estimate.hpp)")
+  set(BBPLAN_SKIP_MUMPS_SAVE_ESTIMATE OFF)
 endif()
 find_package(NLopt REQUIRED)
 find_package(Boost 1.74 REQUIRED)

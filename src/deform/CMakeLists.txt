@@ -6,6 +6,7 @@ add_library(bbplan_deform
   reduced_deformation.cpp
   ipopt_deformation.cpp
   ipopt_clock.cpp
+  mumps_save_estimate.cpp
   ldl_linear_solver.cpp
   nlopt_deformation.cpp
   path_deformer.cpp
@@ -15,5 +16,8 @@ add_library(bbplan::deform ALIAS bbplan_deform)
 target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt ${BBPLAN_LDL_LIBRARIES} bbplan_warnings)
 if(BBPLAN_IPOPT_CLOCK)
   set_source_files_properties(ipopt_clock.cpp PROPERTIES COMPILE_DEFINITIONS BBPLAN_IPOPT_CLOCK)
+endif()
+if(BBPLAN_SKIP_MUMPS_SAVE_ESTIMATE)
+  set_source_files_properties(mumps_save_estimate.cpp PROPERTIES COMPILE_DEFINITIONS BBPLAN_SKIP_MUMPS_SAVE_ESTIMATE)
 endif()
 set_target_properties(bbplan_deform PROPERTIES EXPORT_NAME deform)

@@ -3,6 +3,7 @@
 #include "deform/ipopt_clock.hpp"
 #include "deform/ipopt_run.hpp"
 #include "deform/ldl_linear_solver.hpp"
+#include "deform/mumps_save_estimate.hpp"
 #include "deform/sparse_deformation.hpp"
 
 #include <IpIpoptApplication.hpp>
@@ -291,6 +292,7 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   // MUMPS, Ipopt's linear solver here, is not thread-safe (coin-or/Ipopt#733): one Ipopt solve at
   // a time in the process; the threads of the bb-algorithm overlap their tracing with it
   static std::mutex ipopt_mutex;
+  mumps_save_estimate::link();  // MUMPS without its save estimate (mumps_save_estimate.hpp)
   // a problem with constraints has saddle-point KKT matrices [H J^T; J 0], which the LDL^T without
   // pivoting factorises unstably (ldl_linear_solver.hpp): MUMPS for them, whatever the option
   Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;
