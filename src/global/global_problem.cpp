@@ -15,6 +15,14 @@ GlobalProblem::GlobalProblem(const rikc::PlanarChain& c, const rikc::TaskManipul
                              const roadmap::BifurcationModel& m, const roadmap::Roadmap& r, rikc::Criterion cr)
     : chain(c), task(t), model(m), roadmap(r), criterion(cr), tracer(c, t.space(), trace_options(cr)) {}
 
+const selfmotion::SelfMotionPath& GlobalProblem::connection_self_motion(int sheet, int landmark, double t) {
+  const auto key = std::make_tuple(sheet, landmark, t);
+  if (const auto it = connection_paths_.find(key); it != connection_paths_.end()) return it->second;
+  TaskVector x;
+  task.evaluate(t, x);
+  return connection_paths_.emplace(key, tracer.trace(x, model.connection_configuration(sheet, landmark, x))).first->second;
+}
+
 deform::PathBoundary GlobalProblem::boundary_of(int k0, int k1) const {
   const bool a = fixed_end(k0, 0) != nullptr, b = fixed_end(k1, 1) != nullptr;
   return a && b ? deform::PathBoundary::kFixed

@@ -2,7 +2,9 @@
 // The pieces every step of the bb-algorithm and its baselines share: the arm, the task, the arm's
 // bifurcation model, the bb-roadmap (Step 1) and the classification of sub-task joint paths into
 // roadmap edges.
+#include <map>
 #include <optional>
+#include <tuple>
 #include <vector>
 
 #include "global/joint_path.hpp"
@@ -48,10 +50,21 @@ class GlobalProblem {
   /// "S 1a 2a[+1,0] 3b ... T": the nodes of a route with the crossings of each edge.
   [[nodiscard]] std::string route_text(const std::vector<RoadmapEdge>& route) const;
 
+  /// The self-motion path at task time t through connection path `landmark` of `sheet`
+  /// (model.connection_configuration), traced by `tracer` the first time it is asked for and kept:
+  /// the sweeps of Step 2 and of Step 5's window seeds and least-travel chains trace the same
+  /// circles at the same times again and again. Throws as tracer.trace does (and keeps nothing then).
+  /// Not thread-safe (the tracer is not).
+  const selfmotion::SelfMotionPath& connection_self_motion(int sheet, int landmark, double t);
+  [[nodiscard]] long connection_self_motions_traced() const { return static_cast<long>(connection_paths_.size()); }
+
   selfmotion::SelfMotionTracer tracer;  ///< for orientations and self-motion paths (not thread-safe)
   /// The solve's termination condition: every deformation and connection of its steps polls it, so
   /// a budget ends the solve inside the step it is in (their results then count as not converged).
   TerminationCondition stop;
+
+ private:
+  std::map<std::tuple<int, int, double>, selfmotion::SelfMotionPath> connection_paths_;
 };
 
 }  // namespace bb::global

@@ -75,12 +75,12 @@ struct Circle {
 };
 
 std::optional<Circle> circle_at(GlobalProblem& problem, int sheet, int landmark, double t) {
-  TaskVector x;
-  problem.task.evaluate(t, x);
-  auto path = problem.tracer.trace(x, problem.model.connection_configuration(sheet, landmark, x));
+  const auto& path = problem.connection_self_motion(sheet, landmark, t);  // traced once per (sheet, landmark, t)
   if (!path.closed()) return std::nullopt;
-  Circle c{std::move(path), -1.0};
+  Circle c{path, -1.0};
   if (problem.model.connection_paths(sheet) >= 2) {
+    TaskVector x;
+    problem.task.evaluate(t, x);
     const JointVector other = problem.model.connection_configuration(sheet, 1 - landmark, x);
     const auto pr = c.path.project(other);
     if (pr.distance < 1e-6) {

@@ -119,6 +119,51 @@ TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
   EXPECT_EQ(found, 10);  // Table 3.2
 }
 
+// The connection self-motions are traced once per (sheet, landmark, time) and kept (session 21):
+// the kept path is the one the tracer traces, sample for sample, and a sweep asked for again gives
+// the same path to the bit without tracing a circle again
+TEST(SweepSeeds, TheConnectionSelfMotionsAreTracedOnceAndTheSweepsRepeatToTheBit) {
+  const auto config = load("ch3_task3");
+  const arms::PlanarThreeRBifurcations model(*config.chain, config.task->space());
+  const auto rm = roadmap::build_roadmap(*config.chain, *config.task, model);
+  GlobalProblem p(*config.chain, *config.task, model, rm, config.planner.criterion);
+  const int sheet = p.subtask(0).sheet;
+  const double t = 0.5 * (p.subtask(0).t0 + p.subtask(0).t1);
+  TaskVector x;
+  config.task->evaluate(t, x);
+  const auto fresh = p.tracer.trace(x, model.connection_configuration(sheet, 0, x));
+  const auto& kept = p.connection_self_motion(sheet, 0, t);
+  EXPECT_EQ(p.connection_self_motions_traced(), 1);
+  ASSERT_EQ(kept.arc_lengths().size(), fresh.arc_lengths().size());
+  for (size_t i = 0; i < kept.arc_lengths().size(); ++i) {
+    EXPECT_EQ(kept.arc_lengths()[i], fresh.arc_lengths()[i]);
+    EXPECT_TRUE(kept.configurations()[i] == fresh.configurations()[i]) << "sample " << i;
+  }
+  EXPECT_EQ(&p.connection_self_motion(sheet, 0, t), &kept);
+  EXPECT_EQ(p.connection_self_motions_traced(), 1);
+  const auto& g = rm.graph->graph();
+  const auto& start = rm.node_paths[0][0];
+  const JointVector qa = start.configuration(start.lower_bound() + 0.3 * start.length());
+  int swept = 0;
+  for (const auto e : boost::make_iterator_range(boost::out_edges(rm.graph->vertex(0, 0), g))) {
+    const auto& end = rm.node_paths[1][static_cast<size_t>(g[boost::target(e, g)].branch)];
+    const JointVector qb = end.configuration(end.lower_bound() + 0.6 * end.length());
+    const auto first = sweep_subtask(p, 0, qa, qb, g[e].crossings);
+    const long traced = p.connection_self_motions_traced();
+    const auto again = sweep_subtask(p, 0, qa, qb, g[e].crossings);
+    EXPECT_EQ(p.connection_self_motions_traced(), traced) << "edge " << g[e].number << ": a circle traced again";
+    ASSERT_EQ(first.has_value(), again.has_value());
+    if (!first) continue;
+    ++swept;
+    ASSERT_EQ(first->size(), again->size());
+    for (size_t i = 0; i < first->size(); ++i) {
+      EXPECT_EQ((*first)[i].t, (*again)[i].t);
+      EXPECT_TRUE((*first)[i].q == (*again)[i].q) << "edge " << g[e].number << ", sample " << i;
+    }
+  }
+  EXPECT_EQ(swept, 5);  // Table 3.2: five classes leave branch 0
+}
+
 // sweep_arcs (session 18) measures what sweep_subtask would travel without planning it: on Task 3's
 // C1 roadmap (one circle for both connection paths) it is finite exactly where the sweep exists,
 // between 4 x 4 samples of the node paths for all 10 classes; the classes of one pair of nodes
