@@ -23,6 +23,15 @@ const selfmotion::SelfMotionPath& GlobalProblem::connection_self_motion(int shee
   return connection_paths_.emplace(key, tracer.trace(x, model.connection_configuration(sheet, landmark, x))).first->second;
 }
 
+const Samples* GlobalProblem::kept_sweep(const SweepKey& key) const {
+  const auto it = sweeps_.find(key);
+  return it == sweeps_.end() ? nullptr : &it->second;
+}
+
+void GlobalProblem::keep_sweep(SweepKey key, const Samples& path) {
+  if (sweeps_.size() < kKeptSweeps) sweeps_.emplace(std::move(key), path);
+}
+
 deform::PathBoundary GlobalProblem::boundary_of(int k0, int k1) const {
   const bool a = fixed_end(k0, 0) != nullptr, b = fixed_end(k1, 1) != nullptr;
   return a && b ? deform::PathBoundary::kFixed

@@ -2,6 +2,8 @@
 // The pieces every step of the bb-algorithm and its baselines share: the arm, the task, the arm's
 // bifurcation model, the bb-roadmap (Step 1) and the classification of sub-task joint paths into
 // roadmap edges.
+#include <array>
+#include <compare>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -58,6 +60,22 @@ class GlobalProblem {
   const selfmotion::SelfMotionPath& connection_self_motion(int sheet, int landmark, double t);
   [[nodiscard]] long connection_self_motions_traced() const { return static_cast<long>(connection_paths_.size()); }
 
+  /// A sweep planned over sub-task k (subtask_classes.hpp's sweep_subtask) kept by its arguments,
+  /// so that a sweep asked for again is not planned again (the window seeds, the least-travel chains
+  /// and the joins ask for the same ones; on ch3_general half of them are repeats). At most
+  /// kKeptSweeps are kept; beyond them every sweep is planned. Not thread-safe.
+  struct SweepKey {
+    int k = 0;
+    double end_fraction = 0.0;
+    std::array<int, 2> crossings{};
+    std::vector<double> ends;  // qa, then qb
+    auto operator<=>(const SweepKey&) const = default;
+  };
+  static constexpr size_t kKeptSweeps = 20000;
+  [[nodiscard]] const Samples* kept_sweep(const SweepKey& key) const;
+  void keep_sweep(SweepKey key, const Samples& path);
+  [[nodiscard]] long sweeps_kept() const { return static_cast<long>(sweeps_.size()); }
+
   selfmotion::SelfMotionTracer tracer;  ///< for orientations and self-motion paths (not thread-safe)
   /// The solve's termination condition: every deformation and connection of its steps polls it, so
   /// a budget ends the solve inside the step it is in (their results then count as not converged).
@@ -65,6 +83,7 @@ class GlobalProblem {
 
  private:
   std::map<std::tuple<int, int, double>, selfmotion::SelfMotionPath> connection_paths_;
+  std::map<SweepKey, Samples> sweeps_;
 };
 
 }  // namespace bb::global

@@ -170,8 +170,10 @@ std::vector<std::vector<double>> sweep_arcs(GlobalProblem& problem, int k, const
   return arcs;
 }
 
-std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
-                                     const std::array<int, 2>& crossings, double end_fraction) {
+namespace {
+
+std::optional<Samples> plan_sweep(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
+                                  const std::array<int, 2>& crossings, double end_fraction) {
   const auto& s = problem.subtask(k);
   if (problem.model.connection_paths(s.sheet) == 0) return std::nullopt;
   const double dt = s.t1 - s.t0;
@@ -229,6 +231,20 @@ std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointV
   lift_path_near(*tail, q, problem.angles());
   append(out, *tail);
   return out;
+}
+
+}  // namespace
+
+std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
+                                     const std::array<int, 2>& crossings, double end_fraction) {
+  GlobalProblem::SweepKey key{k, end_fraction, crossings, std::vector<double>(qa.begin(), qa.end())};
+  key.ends.insert(key.ends.end(), qb.begin(), qb.end());
+  if (const auto* kept = problem.kept_sweep(key)) return *kept;
+  auto path = plan_sweep(problem, k, qa, qb, crossings, end_fraction);
+  // the sweeps planned, not those that failed: a failure may be the solve's termination cutting a
+  // free path short (telling which would poll the condition, and after_polls counts the polls)
+  if (path) problem.keep_sweep(std::move(key), *path);
+  return path;
 }
 
 std::vector<SubtaskClassData> seed_subtask(GlobalProblem& problem, int k, const SubtaskSearchOptions& options,

@@ -119,10 +119,11 @@ TEST(SweepSeeds, EveryClassOfTaskThreeIsReachedFromBothBranches) {
   EXPECT_EQ(found, 10);  // Table 3.2
 }
 
-// The connection self-motions are traced once per (sheet, landmark, time) and kept (session 21):
-// the kept path is the one the tracer traces, sample for sample, and a sweep asked for again gives
-// the same path to the bit without tracing a circle again
-TEST(SweepSeeds, TheConnectionSelfMotionsAreTracedOnceAndTheSweepsRepeatToTheBit) {
+// The connection self-motions are traced once per (sheet, landmark, time) and the sweeps planned
+// once per argument list, and kept (session 21): the kept circle is the one the tracer traces,
+// sample for sample, and every sweep asked for again, with its circles or itself kept, is the one a
+// problem with nothing kept plans, to the bit
+TEST(SweepSeeds, TheConnectionSelfMotionsAndTheSweepsAreKeptAndRepeatToTheBit) {
   const auto config = load("ch3_task3");
   const arms::PlanarThreeRBifurcations model(*config.chain, config.task->space());
   const auto rm = roadmap::build_roadmap(*config.chain, *config.task, model);
@@ -141,27 +142,38 @@ TEST(SweepSeeds, TheConnectionSelfMotionsAreTracedOnceAndTheSweepsRepeatToTheBit
   }
   EXPECT_EQ(&p.connection_self_motion(sheet, 0, t), &kept);
   EXPECT_EQ(p.connection_self_motions_traced(), 1);
+  const auto same = [](const std::optional<Samples>& a, const std::optional<Samples>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    if (!a) return true;
+    if (a->size() != b->size()) return false;
+    for (size_t i = 0; i < a->size(); ++i)
+      if (!((*a)[i].t == (*b)[i].t && (*a)[i].q == (*b)[i].q && (*a)[i].phi == (*b)[i].phi &&
+            (*a)[i].cost_rate == (*b)[i].cost_rate))
+        return false;
+    return true;
+  };
   const auto& g = rm.graph->graph();
-  const auto& start = rm.node_paths[0][0];
-  const JointVector qa = start.configuration(start.lower_bound() + 0.3 * start.length());
   int swept = 0;
-  for (const auto e : boost::make_iterator_range(boost::out_edges(rm.graph->vertex(0, 0), g))) {
-    const auto& end = rm.node_paths[1][static_cast<size_t>(g[boost::target(e, g)].branch)];
-    const JointVector qb = end.configuration(end.lower_bound() + 0.6 * end.length());
-    const auto first = sweep_subtask(p, 0, qa, qb, g[e].crossings);
-    const long traced = p.connection_self_motions_traced();
-    const auto again = sweep_subtask(p, 0, qa, qb, g[e].crossings);
-    EXPECT_EQ(p.connection_self_motions_traced(), traced) << "edge " << g[e].number << ": a circle traced again";
-    ASSERT_EQ(first.has_value(), again.has_value());
-    if (!first) continue;
-    ++swept;
-    ASSERT_EQ(first->size(), again->size());
-    for (size_t i = 0; i < first->size(); ++i) {
-      EXPECT_EQ((*first)[i].t, (*again)[i].t);
-      EXPECT_TRUE((*first)[i].q == (*again)[i].q) << "edge " << g[e].number << ", sample " << i;
+  for (const double f : {0.3, 0.7}) {
+    const auto& start = rm.node_paths[0][0];
+    const JointVector qa = start.configuration(start.lower_bound() + f * start.length());
+    for (const auto e : boost::make_iterator_range(boost::out_edges(rm.graph->vertex(0, 0), g))) {
+      const auto& end = rm.node_paths[1][static_cast<size_t>(g[boost::target(e, g)].branch)];
+      const JointVector qb = end.configuration(end.lower_bound() + (1.0 - f) * end.length());
+      GlobalProblem nothing_kept(*config.chain, *config.task, model, rm, config.planner.criterion);
+      const auto reference = sweep_subtask(nothing_kept, 0, qa, qb, g[e].crossings);
+      const auto first = sweep_subtask(p, 0, qa, qb, g[e].crossings);  // the circles of the earlier edges kept
+      const long traced = p.connection_self_motions_traced(), sweeps = p.sweeps_kept();
+      const auto again = sweep_subtask(p, 0, qa, qb, g[e].crossings);  // the sweep itself kept
+      EXPECT_EQ(p.connection_self_motions_traced(), traced) << "edge " << g[e].number << ": a circle traced again";
+      EXPECT_EQ(p.sweeps_kept(), sweeps) << "edge " << g[e].number << ": planned again";
+      EXPECT_TRUE(same(first, reference)) << "edge " << g[e].number << ", f = " << f;
+      EXPECT_TRUE(same(again, reference)) << "edge " << g[e].number << ", f = " << f;
+      swept += reference ? 1 : 0;
     }
   }
-  EXPECT_EQ(swept, 5);  // Table 3.2: five classes leave branch 0
+  EXPECT_EQ(swept, 10);  // Table 3.2: five classes leave branch 0, swept from two starts each
+  EXPECT_EQ(p.sweeps_kept(), 10);
 }
 
 // sweep_arcs (session 18) measures what sweep_subtask would travel without planning it: on Task 3's
