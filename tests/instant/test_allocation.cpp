@@ -3,13 +3,46 @@
 #include <gtest/gtest.h>
 
 
+#include <random>
+
 #include "common/allocation_counter.hpp"
 #include "common/thesis_runs.hpp"
+#include "instant/weighted_pseudoinverse.hpp"
 
 
 
 namespace bb::instant {
 namespace {
+
+// The pseudoinverse's factor and solves, on every size the bounded types allow (m <= 9 rows),
+// allocate nothing once its workspace exists
+TEST(Allocation, PseudoinverseFactorAndSolvesAllocateNothing) {
+  std::mt19937 rng(4);
+  std::normal_distribution<double> g;
+  for (int m = 1; m <= kMaxTaskCoordinates; ++m) {
+    const int n = m + 1;
+    TaskJacobian J(m, n);
+    JointMatrix W(n, n);
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < n; ++j) J(i, j) = g(rng);
+    W.setIdentity();
+    W.diagonal().array() += 0.5;
+    TaskVector b(m);
+    b.setOnes();
+    JointVector pref(n), v(n);
+    pref.setOnes();
+    WeightedPseudoinverse p;
+    (void)p.factor(J, W);  // warm up
+    const long before = testing::allocations();
+    for (int k = 0; k < 20; ++k) {
+      const auto info = p.factor(J, W);
+      EXPECT_EQ(info.rank, m);
+      p.solve(b, v);
+      p.solve_about(b, pref, v);
+    }
+    EXPECT_EQ(testing::allocations() - before, 0) << m << " x " << n;
+  }
+}
 
 TEST(Allocation, AdmissibleVelocityKernelAllocatesNothing) {
   for (const auto& run : testing::chapter2_runs()) {

@@ -52,6 +52,38 @@ TEST(WeightedPseudoinverse, MatchesClosedFormForFullRank) {
   }
 }
 
+// Full row rank but ill-conditioned (rows parallel but for a relative 10^-d): the QR of J W^-1/2
+// gives the minimum-W-norm solution the SVD gives, to the rounding times the condition number (both
+// orthogonal: forward error ~ eps cond(A); 100 eps cond allows for the sizes here), and
+// rank_tolerance still separates full rank from rank deficient around its threshold.
+TEST(WeightedPseudoinverse, IllConditionedFullRankIsSolvedAsAccuratelyAsBySvd) {
+  std::mt19937 rng(17);
+  for (const auto& [m, n] : {std::pair{2, 3}, {3, 4}, {5, 6}}) {
+    for (int d = 2; d <= 9; ++d) {
+      TaskJacobian J = random_jacobian(m, n, rng);
+      J.row(m - 1) = J.row(0) + std::pow(10.0, -d) * J.row(m - 1);
+      const JointMatrix W = random_spd(n, rng);
+      const TaskVector b = Eigen::VectorXd::Random(m);
+      WeightedPseudoinverse p;
+      ASSERT_EQ(p.factor(J, W).rank, m) << m << " x " << n << ", 1e-" << d;
+      JointVector v;
+      p.solve(b, v);
+      const Eigen::LLT<Eigen::MatrixXd> llt{Eigen::MatrixXd(W)};
+      const Eigen::MatrixXd A = llt.matrixL().solve(Eigen::MatrixXd(J.transpose())).transpose();
+      const Eigen::JacobiSVD<Eigen::MatrixXd> svd(A, Eigen::ComputeThinU | Eigen::ComputeThinV);
+      const double cond = svd.singularValues()[0] / svd.singularValues()[m - 1];
+      const Eigen::VectorXd reference = llt.matrixU().solve(svd.solve(Eigen::VectorXd(b)));
+      EXPECT_LT((Eigen::VectorXd(v) - reference).norm(), 100 * 2.2e-16 * cond * reference.norm())
+          << m << " x " << n << ", 1e-" << d << ", cond " << cond;
+    }
+  }
+  // exactly parallel rows: rank deficient, whichever factorisation looks first
+  TaskJacobian J = random_jacobian(2, 3, rng);
+  J.row(1) = 3.0 * J.row(0);
+  WeightedPseudoinverse p;
+  EXPECT_EQ(p.factor(J, random_spd(3, rng)).rank, 1);
+}
+
 TEST(WeightedPseudoinverse, DetectsRankDeficiency) {
   std::mt19937 rng(5);
   TaskJacobian J = random_jacobian(3, 5, rng);
