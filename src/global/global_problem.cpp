@@ -29,7 +29,8 @@ const Samples* GlobalProblem::kept_sweep(const SweepKey& key) const {
 }
 
 void GlobalProblem::keep_sweep(SweepKey key, const Samples& path) {
-  if (sweeps_.size() < kKeptSweeps) sweeps_.emplace(std::move(key), path);
+  if (!keep_sweeps || sweep_samples_ + path.size() > kKeptSweepSamples) return;
+  if (sweeps_.emplace(std::move(key), path).second) sweep_samples_ += path.size();
 }
 
 deform::PathBoundary GlobalProblem::boundary_of(int k0, int k1) const {

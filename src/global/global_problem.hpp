@@ -4,6 +4,7 @@
 // roadmap edges.
 #include <array>
 #include <compare>
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <tuple>
@@ -27,7 +28,7 @@ class GlobalProblem {
   const rikc::TaskManipulationPath& task;
   const roadmap::BifurcationModel& model;
   const roadmap::Roadmap& roadmap;
-  rikc::Criterion criterion;
+  const rikc::Criterion criterion;
 
   [[nodiscard]] int subtasks() const { return static_cast<int>(roadmap.subtasks.size()); }
   [[nodiscard]] const roadmap::Subtask& subtask(int k) const { return roadmap.subtasks[static_cast<size_t>(k)]; }
@@ -60,18 +61,19 @@ class GlobalProblem {
   const selfmotion::SelfMotionPath& connection_self_motion(int sheet, int landmark, double t);
   [[nodiscard]] long connection_self_motions_traced() const { return static_cast<long>(connection_paths_.size()); }
 
-  /// A sweep planned over sub-task k (subtask_classes.hpp's sweep_subtask) kept by its arguments,
-  /// so that a sweep asked for again is not planned again (the window seeds, the least-travel chains
-  /// and the joins ask for the same ones; on ch3_general half of them are repeats). At most
-  /// kKeptSweeps are kept; beyond them every sweep is planned. Not thread-safe.
+  /// A sweep planned over sub-task k (subtask_classes.hpp's sweep_subtask) kept by its arguments
+  /// (their bit patterns), so that a sweep asked for again is not planned again (Step 5's window
+  /// seeds, least-travel chains and joins ask for the same ones; on ch3_general half of them are
+  /// repeats). Up to kKeptSweepSamples samples in all (about 300 bytes each); beyond them every
+  /// sweep is planned. Off where nothing asks twice (keep_sweeps = false: Steps 2-3). Not thread-safe.
   struct SweepKey {
     int k = 0;
-    double end_fraction = 0.0;
     std::array<int, 2> crossings{};
-    std::vector<double> ends;  // qa, then qb
+    std::vector<std::uint64_t> bits;  // end_fraction, qa, qb
     auto operator<=>(const SweepKey&) const = default;
   };
-  static constexpr size_t kKeptSweeps = 20000;
+  static constexpr size_t kKeptSweepSamples = 400000;
+  bool keep_sweeps = true;
   [[nodiscard]] const Samples* kept_sweep(const SweepKey& key) const;
   void keep_sweep(SweepKey key, const Samples& path);
   [[nodiscard]] long sweeps_kept() const { return static_cast<long>(sweeps_.size()); }
@@ -84,6 +86,7 @@ class GlobalProblem {
  private:
   std::map<std::tuple<int, int, double>, selfmotion::SelfMotionPath> connection_paths_;
   std::map<SweepKey, Samples> sweeps_;
+  size_t sweep_samples_ = 0;
 };
 
 }  // namespace bb::global

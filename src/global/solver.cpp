@@ -108,6 +108,7 @@ class Solve {
       try {  // exception boundary: a thread's exception is rethrown by the solve's thread
       GlobalProblem local(chain_, task(), model_, roadmap_, options_.deform.criterion);
       local.stop = stop_;
+      local.keep_sweeps = false;  // Step 2 asks for each sweep once
       for (int k = next++; k < K; k = next++) {
         if (stop_.should_stop() || failure) break;
         auto& classes = classes_[static_cast<size_t>(k)];

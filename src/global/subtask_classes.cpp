@@ -3,6 +3,8 @@
 #include "core/stopwatch.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -237,13 +239,16 @@ std::optional<Samples> plan_sweep(GlobalProblem& problem, int k, const JointVect
 
 std::optional<Samples> sweep_subtask(GlobalProblem& problem, int k, const JointVector& qa, const JointVector& qb,
                                      const std::array<int, 2>& crossings, double end_fraction) {
-  GlobalProblem::SweepKey key{k, end_fraction, crossings, std::vector<double>(qa.begin(), qa.end())};
-  key.ends.insert(key.ends.end(), qb.begin(), qb.end());
-  if (const auto* kept = problem.kept_sweep(key)) return *kept;
+  GlobalProblem::SweepKey key{k, crossings, {std::bit_cast<std::uint64_t>(end_fraction)}};
+  if (problem.keep_sweeps) {
+    for (const double v : qa) key.bits.push_back(std::bit_cast<std::uint64_t>(v));
+    for (const double v : qb) key.bits.push_back(std::bit_cast<std::uint64_t>(v));
+    if (const auto* kept = problem.kept_sweep(key)) return *kept;
+  }
   auto path = plan_sweep(problem, k, qa, qb, crossings, end_fraction);
   // the sweeps planned, not those that failed: a failure may be the solve's termination cutting a
   // free path short (telling which would poll the condition, and after_polls counts the polls)
-  if (path) problem.keep_sweep(std::move(key), *path);
+  if (path && problem.keep_sweeps) problem.keep_sweep(std::move(key), *path);
   return path;
 }
 

@@ -42,8 +42,11 @@ PseudoinverseInfo WeightedPseudoinverse::factor(const TaskJacobian& J, const Joi
 }
 
 // A^T = at_ = Q R by classical Gram-Schmidt, each column orthogonalised twice against the ones
-// before it. False (and nothing decided) where a |R_jj| is below rank_tolerance times the largest
-// or not finite: the pivoted decomposition decides the rank then.
+// before it. False (and nothing decided) unless A is well conditioned: cond_1(R) = |R|_1 |R^-1|_1
+// (R^-1 by back substitution; cond_1 of R is within a factor m of A's 2-norm condition number)
+// below 1 / (10 m rank_tolerance), so that every A within a factor 10 of the rank tolerance (and
+// every A whose rows differ in scale enough to hide a small singular value from the diagonal of R)
+// is left to the pivoted decomposition, which decides its rank as before.
 bool WeightedPseudoinverse::factor_orthogonal(double rank_tolerance) {
   const Eigen::Index n = at_.rows(), m = at_.cols();
   if (m == 0 || m > n) return false;
@@ -65,7 +68,22 @@ bool WeightedPseudoinverse::factor_orthogonal(double rank_tolerance) {
     largest = std::max(largest, norm);
     smallest = std::min(smallest, norm);
   }
-  if (!(smallest > rank_tolerance * largest)) return false;
+  // |R|_1 and |R^-1|_1, column by column (column j of R^-1 solves R x = e_j: back substitution)
+  double norm_r = 0.0, norm_inverse = 0.0;
+  for (Eigen::Index j = 0; j < m; ++j) {
+    double column = 0.0, inverse_column = 0.0;
+    for (Eigen::Index i = 0; i <= j; ++i) column += std::abs(r_(i, j));
+    for (Eigen::Index i = j; i >= 0; --i) {
+      double x = i == j ? 1.0 : 0.0;
+      for (Eigen::Index l = i + 1; l <= j; ++l) x -= r_(i, l) * inverse_[l];
+      inverse_[i] = x / r_(i, i);
+      inverse_column += std::abs(inverse_[i]);
+    }
+    norm_r = std::max(norm_r, column);
+    norm_inverse = std::max(norm_inverse, inverse_column);
+  }
+  const double condition = norm_r * norm_inverse;
+  if (!(condition * 10.0 * static_cast<double>(m) * rank_tolerance < 1.0)) return false;
   info_.rank = static_cast<int>(m);
   info_.largest_pivot = largest;
   info_.smallest_pivot = smallest;
@@ -74,6 +92,8 @@ bool WeightedPseudoinverse::factor_orthogonal(double rank_tolerance) {
 
 void WeightedPseudoinverse::solve(const TaskVector& b, JointVector& v) const {
   if (!factored_) throw InvalidInput("WeightedPseudoinverse: solve before factor()");
+  if (!info_.positive_definite_weight)
+    throw InvalidInput("WeightedPseudoinverse: solve after a factor() whose W was not positive definite");
   if (orthogonal_) {
     // A v' = b with v' in the range of A^T: v' = Q y, R^T y = b (forward substitution)
     const Eigen::Index m = r_.rows();

@@ -2,12 +2,13 @@
 // The weighted pseudoinverse (2.6) through a factor of W: for W = L L^T and A = J L^-T, the
 // minimiser of 1/2 v^T W v subject to J v = b is v = L^-T A^# b. A^T (n x m, m <= n) is factored
 // A^T = Q R by Gram-Schmidt with one reorthogonalisation (orthogonal to rounding, "twice is
-// enough"), and a full row rank A gives A^# b = Q R^-T b, accurate to the rounding times cond(A)
-// like any orthogonal factorisation. Rank deficiency is detected, not inverted: where a diagonal
-// entry of R falls below rank_tolerance times the largest, the rank-revealing complete orthogonal
-// decomposition of A decides, and where that finds A rank deficient the solve switches to an SVD
-// of A (the minimum-norm least-squares solution, and the singular values for the report). The
-// null-space projection (2.8) is the same problem about a preferred velocity.
+// enough"), and a well-conditioned A gives A^# b = Q R^-T b, accurate to the rounding times
+// cond(A) like any orthogonal factorisation. Rank deficiency is detected, not inverted: where R's
+// condition number comes within a factor 10 m of 1 / rank_tolerance, the rank-revealing complete
+// orthogonal decomposition of A decides, as it did for every A before session 21, and where that
+// finds A rank deficient the solve switches to an SVD of A (the minimum-norm least-squares
+// solution, and the singular values for the report). The null-space projection (2.8) is the same
+// problem about a preferred velocity.
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <Eigen/SVD>
@@ -47,7 +48,8 @@ class WeightedPseudoinverse {
   TaskJacobian a_;                                                // J L^-T
   BoundedMatrix<kMaxJointCoordinates, kMaxTaskCoordinates> q_;  // Q of A^T = Q R (n x m)
   BoundedMatrix<kMaxTaskCoordinates, kMaxTaskCoordinates> r_;    // R (m x m, upper)
-  bool orthogonal_ = false;  // A full row rank by its QR: the solves use Q and R
+  bool orthogonal_ = false;  // A well conditioned by its QR: the solves use Q and R
+  double inverse_[kMaxTaskCoordinates] = {};  // a column of R^-1 (the condition estimate)
   Eigen::CompleteOrthogonalDecomposition<TaskJacobian> cod_;
   Eigen::JacobiSVD<TaskJacobian> svd_;  // the rank-deficient path
   bool rank_deficient_ = false;

@@ -38,16 +38,19 @@ sys.exit(0 if listed == present else 1)
 EOF
 }
 
-# 1. budgets: --time-budget 1 ends within 1 s + 1 s, with a labelled summary
+# 1. budgets: --time-budget B (1 s unless BUDGET says otherwise) ends within B + 1 s, with a
+# labelled summary
 budget_case() {  # name, expected status regex (of summary['stop'] or ['status']), command...
-  local name=$1 expect=$2
+  local name=$1 expect=$2 budget=${BUDGET:-1}
   shift 2
   local t0 t1
   t0=$(now)
-  "$@" --time-budget 1 --out "$work/budget_$name" >/dev/null 2>"$work/budget_$name.err"
+  "$@" --time-budget "$budget" --out "$work/budget_$name" >/dev/null 2>"$work/budget_$name.err"
   local rc=$?
   t1=$(now)
-  if elapsed_below "$t0" "$t1" 2.0; then ok; else bad "$name with --time-budget 1 took $(python3 -c "print(round($t1 - $t0, 2))") s"; fi
+  if elapsed_below "$t0" "$t1" "$(python3 -c "print($budget + 1.0)")"; then ok; else
+    bad "$name with --time-budget $budget took $(python3 -c "print(round($t1 - $t0, 2))") s"
+  fi
   if [ $rc -eq 0 ] || [ $rc -eq 3 ]; then ok; else bad "$name with a budget exited $rc: $(tail -1 "$work/budget_$name.err")"; fi
   if complete_run "$work/budget_$name" && grep -qE "$expect" "$work/budget_$name/summary.json"; then ok; else
     bad "$name with a budget: summary.json missing or not labelled ($expect)"
@@ -56,7 +59,8 @@ budget_case() {  # name, expected status regex (of summary['stop'] or ['status']
 budget_case solve '"stop_reason": "time budget"' "$bbplan" solve "$general" --quiet
 budget_case solve_fixed '"stop_reason": "time budget"' "$bbplan" solve "$src/experiments/ch3_four_crossings_fixed.yaml" --quiet
 budget_case multistart '"stop_reason": "time budget"' "$bbplan" multistart "$general" --seeds 1000 --quiet
-budget_case dp '"terminated": true|"status": "terminated"' "$bbplan" dp "$general" --quiet
+# (DP takes about 0.9 s on ch3_general since session 21: a budget of 1 s would not stop it)
+BUDGET=0.2 budget_case dp '"terminated": true|"status": "terminated"' "$bbplan" dp "$general" --quiet
 "$bbplan" instantaneous "$general" --out "$work/general_path" 2>/dev/null
 # a deformation of 161 nodes takes about 0.17 s (0.6 s before sessions 8-19): a budget of 0.05 s
 # stops it inside (Ipopt's intermediate callback, or the tracing between its rounds)

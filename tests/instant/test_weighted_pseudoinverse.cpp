@@ -59,7 +59,7 @@ TEST(WeightedPseudoinverse, MatchesClosedFormForFullRank) {
 TEST(WeightedPseudoinverse, IllConditionedFullRankIsSolvedAsAccuratelyAsBySvd) {
   std::mt19937 rng(17);
   for (const auto& [m, n] : {std::pair{2, 3}, {3, 4}, {5, 6}}) {
-    for (int d = 2; d <= 9; ++d) {
+    for (int d = 2; d <= 8; ++d) {
       TaskJacobian J = random_jacobian(m, n, rng);
       J.row(m - 1) = J.row(0) + std::pow(10.0, -d) * J.row(m - 1);
       const JointMatrix W = random_spd(n, rng);
@@ -82,6 +82,49 @@ TEST(WeightedPseudoinverse, IllConditionedFullRankIsSolvedAsAccuratelyAsBySvd) {
   J.row(1) = 3.0 * J.row(0);
   WeightedPseudoinverse p;
   EXPECT_EQ(p.factor(J, random_spd(3, rng)).rank, 1);
+}
+
+// The rank is the pivoted decomposition's (as before session 21) on random J of every size, with
+// rows scaled apart by up to 10^+-8 and one row within 10^-d of a combination of the others
+// (d = 0..16), including rows whose scales hide a small singular value from the diagonal of an
+// unpivoted R (rows (1e-6, 0, 0) and (1, 1e-6, 0): diagonal 1e-6 and 1e-6, condition 1e12)
+TEST(WeightedPseudoinverse, DecidesTheRankAsThePivotedDecompositionDoes) {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> exponent(-8.0, 8.0);
+  std::uniform_int_distribution<int> digits(0, 16);
+  constexpr double kTolerance = 1e-10;  // factor()'s default
+  auto pivoted_rank = [&](const TaskJacobian& J, const JointMatrix& W) {
+    const Eigen::LLT<Eigen::MatrixXd> llt{Eigen::MatrixXd(W)};
+    const Eigen::MatrixXd A = llt.matrixL().solve(Eigen::MatrixXd(J.transpose())).transpose();
+    Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
+    cod.setThreshold(kTolerance);
+    cod.compute(A);
+    return static_cast<int>(cod.rank());
+  };
+  int deficient = 0, checked = 0;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int m = 1 + trial % 5, n = m + 1 + trial % 3;
+    TaskJacobian J = random_jacobian(m, n, rng);
+    if (m >= 2) {
+      const int d = digits(rng);
+      J.row(m - 1) = 0.7 * J.row(0) - 0.2 * J.row(m - 2) + std::pow(10.0, -d) * J.row(m - 1);
+    }
+    if (trial % 2 == 1)
+      for (int i = 0; i < m; ++i) J.row(i) *= std::pow(10.0, exponent(rng));
+    const JointMatrix W = random_spd(n, rng);
+    WeightedPseudoinverse p;
+    const int expected = pivoted_rank(J, W);
+    EXPECT_EQ(p.factor(J, W, kTolerance).rank, expected) << "trial " << trial << ", " << m << " x " << n;
+    deficient += expected < m ? 1 : 0;
+    ++checked;
+  }
+  EXPECT_GT(deficient, 20) << "too few rank-deficient cases to test the decision";
+  TaskJacobian J(2, 3);
+  J << 1e-6, 0, 0, 1, 1e-6, 0;
+  const JointMatrix I = JointMatrix::Identity(3, 3);
+  WeightedPseudoinverse p;
+  EXPECT_EQ(p.factor(J, I, kTolerance).rank, pivoted_rank(J, I));
+  EXPECT_EQ(p.factor(J, I, kTolerance).rank, 1);
 }
 
 TEST(WeightedPseudoinverse, DetectsRankDeficiency) {
