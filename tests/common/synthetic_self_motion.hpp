@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "deform/reduced_deformation.hpp"
 #include "rikc/planar_chain.hpp"
 #include "selfmotion/self_motion_path.hpp"
 
@@ -28,6 +29,17 @@ inline selfmotion::SelfMotionPath synthetic_path(const rikc::PlanarChain& chain,
     dq.push_back(a + 2 * s * b);
   }
   return selfmotion::SelfMotionPath(psi, q, dq, {}, {}, np);
+}
+
+// A free-end reduced deformation (3.13) of k nodes evenly spaced in [0, 1], each on a synthetic path
+inline ReducedDeformation synthetic_free_deformation(const rikc::PlanarChain& chain, std::mt19937& rng, int k) {
+  std::vector<double> t;
+  std::vector<selfmotion::SelfMotionPath> paths;
+  for (int i = 0; i < k; ++i) {
+    t.push_back(static_cast<double>(i) / (k - 1));
+    paths.push_back(synthetic_path(chain, rng));
+  }
+  return ReducedDeformation(chain, rikc::Criterion::kActuatorVelocity, t, std::move(paths), PathBoundary::kFree);
 }
 
 }  // namespace bb::deform

@@ -19,14 +19,7 @@ TEST(MumpsSaveEstimate, EveryMumpsFactorisationAndSolveSkipsIt) {
   const auto robots = testing::robot_cases();
   const auto& rc = robots.front();
   std::mt19937 rng(12);
-  const int k = 12;
-  std::vector<double> t;
-  std::vector<selfmotion::SelfMotionPath> paths;
-  for (int i = 0; i < k; ++i) {
-    t.push_back(static_cast<double>(i) / (k - 1));
-    paths.push_back(synthetic_path(rc.chain, rng));
-  }
-  const ReducedDeformation problem(rc.chain, rikc::Criterion::kActuatorVelocity, t, std::move(paths), PathBoundary::kFree);
+  const ReducedDeformation problem = synthetic_free_deformation(rc.chain, rng, 12);
   struct Case {
     DeformationForm form;
     LinearSolver solver;
