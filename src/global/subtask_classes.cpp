@@ -54,39 +54,39 @@ constexpr double kPi = std::numbers::pi;
 // The self-motion manifold at t traced from connection path `landmark` in the positive orientation,
 // with the arc length at which it passes the other connection path (C1) and a circle coordinate.
 struct Circle {
-  selfmotion::SelfMotionPath path;
+  const selfmotion::SelfMotionPath* path = nullptr;  ///< kept by the problem (connection_self_motion)
   double psi_other = -1.0;  ///< where the other connection path lies on it (-1: another manifold)
   [[nodiscard]] double theta(const JointVector& q) const {
-    const double L = path.length();
-    double psi = std::fmod(path.project(q).psi - path.lower_bound(), L);
+    const double L = path->length();
+    double psi = std::fmod(path->project(q).psi - path->lower_bound(), L);
     if (psi < 0) psi += L;
     if (psi_other < 0) return 2 * kPi * psi / L;
     return psi < psi_other ? kPi * psi / psi_other : kPi + kPi * (psi - psi_other) / (L - psi_other);
   }
   /// the arc length from the landmark at circle coordinate theta in [0, 2 pi)
   [[nodiscard]] double psi_of(double th) const {
-    const double L = path.length();
+    const double L = path->length();
     if (psi_other < 0) return th / (2 * kPi) * L;
     return th < kPi ? th / kPi * psi_other : psi_other + (th - kPi) / kPi * (L - psi_other);
   }
   [[nodiscard]] JointVector at(double theta) const {
     double th = std::fmod(theta, 2 * kPi);
     if (th < 0) th += 2 * kPi;
-    return path.configuration(path.lower_bound() + psi_of(th));
+    return path->configuration(path->lower_bound() + psi_of(th));
   }
 };
 
 std::optional<Circle> circle_at(GlobalProblem& problem, int sheet, int landmark, double t) {
   const auto& path = problem.connection_self_motion(sheet, landmark, t);  // traced once per (sheet, landmark, t)
   if (!path.closed()) return std::nullopt;
-  Circle c{path, -1.0};
+  Circle c{&path, -1.0};
   if (problem.model.connection_paths(sheet) >= 2) {
     TaskVector x;
     problem.task.evaluate(t, x);
     const JointVector other = problem.model.connection_configuration(sheet, 1 - landmark, x);
-    const auto pr = c.path.project(other);
+    const auto pr = c.path->project(other);
     if (pr.distance < 1e-6) {
-      c.psi_other = std::fmod(pr.psi - c.path.lower_bound() + c.path.length(), c.path.length());
+      c.psi_other = std::fmod(pr.psi - c.path->lower_bound() + c.path->length(), c.path->length());
     }
   }
   return c;
@@ -116,7 +116,7 @@ std::optional<double> swept_theta(double th1, double th2_base, const std::array<
 double circle_arc(const Circle& c, double th0, double th1) {
   auto unwrapped = [&](double th) {
     const double turns = std::floor(th / (2 * kPi));
-    return turns * c.path.length() + c.psi_of(th - 2 * kPi * turns);
+    return turns * c.path->length() + c.psi_of(th - 2 * kPi * turns);
   };
   return std::abs(unwrapped(th1) - unwrapped(th0));
 }
@@ -153,7 +153,7 @@ std::vector<std::vector<double>> sweep_arcs(GlobalProblem& problem, int k, const
     if (!path) return out;
     const JointVector& at = t_to > t_end ? path->back().q : path->front().q;
     for (size_t j = 0; j < usable; ++j)
-      if (circles[j]->path.project(at).distance < 1e-5) return std::pair<int, double>{static_cast<int>(j), circles[j]->theta(at)};
+      if (circles[j]->path->project(at).distance < 1e-5) return std::pair<int, double>{static_cast<int>(j), circles[j]->theta(at)};
     return out;
   };
   std::vector<std::pair<int, double>> a_on, b_on;
@@ -192,7 +192,7 @@ std::optional<Samples> plan_sweep(GlobalProblem& problem, int k, const JointVect
     auto a = circle_at(problem, s.sheet, j, t_a);
     auto b = circle_at(problem, s.sheet, j, t_b);
     if (!a || !b) return std::nullopt;
-    if (a->path.project(q1).distance < 1e-5 && b->path.project(q2).distance < 1e-5) {
+    if (a->path->project(q1).distance < 1e-5 && b->path->project(q2).distance < 1e-5) {
       landmark = j;
       c1 = std::move(a);
       c2 = std::move(b);
