@@ -40,6 +40,7 @@ if(BBPLAN_SKIP_MUMPS_SAVE_ESTIMATE AND (NOT BBPLAN_MUMPS_VERSION MATCHES "\"5\\.
 endif()
 find_package(NLopt REQUIRED)
 find_package(Boost 1.74 REQUIRED)
+find_package(LAPACK REQUIRED)  # Bunch-Kaufman for the block LDL^T (src/deform/block_kkt_factorisation.hpp)
 # SuiteSparse's LDL and AMD (libsuitesparse-dev): the reentrant linear solver given to Ipopt
 # (src/deform/ldl_linear_solver.hpp); no CMake package of theirs in Debian, so the libraries by name
 find_library(BBPLAN_LDL_LIBRARY ldl REQUIRED)

@@ -8,12 +8,13 @@ add_library(bbplan_deform
   ipopt_clock.cpp
   mumps_save_estimate.cpp
   ldl_linear_solver.cpp
+  block_kkt_factorisation.cpp
   nlopt_deformation.cpp
   path_deformer.cpp
   full_space_deformation.cpp
 )
 add_library(bbplan::deform ALIAS bbplan_deform)
-target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt ${BBPLAN_LDL_LIBRARIES} bbplan_warnings)
+target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt ${BBPLAN_LDL_LIBRARIES} LAPACK::LAPACK bbplan_warnings)
 if(BBPLAN_IPOPT_CLOCK)
   set_source_files_properties(ipopt_clock.cpp PROPERTIES COMPILE_DEFINITIONS BBPLAN_IPOPT_CLOCK)
 endif()

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>
+#include <optional>
 #include <cmath>
 
 namespace bb::deform {
@@ -217,10 +218,20 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
   bool crawled = false;
   if (sparse) {
     SparseDeformation sparse_problem(problem);
-    auto* raw = new SparseDeformationNlp(sparse_problem, result, stop, automatic ? o.crawl_iterations : 0);
-    const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
-    run = run_ipopt(nlp, o, "deformation");  // constraints: MUMPS whatever the option (run_ipopt)
-    crawled = raw->crawled();
+    const std::vector<int> groups = sparse_problem.kkt_groups();
+    for (IpoptOptions with = o;;) {
+      auto* raw = new SparseDeformationNlp(sparse_problem, result, stop, automatic ? o.crawl_iterations : 0);
+      const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
+      run = run_ipopt(nlp, with, "deformation", &groups);
+      crawled = raw->crawled();
+      if (!run.block_factorisation_failed) break;
+      // the block LDL^T did not trust an elimination, or met Ipopt's restoration phase: afresh with MUMPS
+      result = DeformationResult{};
+      result.cost_initial = problem.cost(problem.initial());
+      result.form = DeformationForm::kSparse;
+      result.mumps_after_block = true;
+      with.linear_solver = LinearSolver::kMumps;
+    }
     // the sparse form's iterate satisfies the spline equations to Ipopt's tolerance: the cost is
     // that of the exact spline through its nodes
     if (result.u.size() == problem.variables()) result.cost = problem.cost(result.u);
@@ -288,23 +299,33 @@ const char* status_text(Ipopt::ApplicationReturnStatus s) {
 
 }  // namespace
 
-IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& options, const std::string& what) {
+IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& options, const std::string& what,
+                   const std::vector<int>* kkt_groups) {
   // MUMPS, Ipopt's linear solver here, is not thread-safe (coin-or/Ipopt#733): one Ipopt solve at
-  // a time in the process; the threads of the bb-algorithm overlap their tracing with it
+  // a time in the process with it; the toolkit's factorisations keep their state in Ipopt's arrays
   static std::mutex ipopt_mutex;
   mumps_save_estimate::link();  // MUMPS without its save estimate (mumps_save_estimate.hpp)
   // a problem with constraints has saddle-point KKT matrices [H J^T; J 0], which the LDL^T without
-  // pivoting factorises unstably (ldl_linear_solver.hpp): MUMPS for them, whatever the option
+  // pivoting factorises unstably (ldl_linear_solver.hpp): the block LDL^T where the problem groups
+  // its rows, MUMPS otherwise
   Index n = 0, m = 0, nnz_jac = 0, nnz_h = 0;
   Ipopt::TNLP::IndexStyleEnum style;
   const bool unconstrained = nlp->get_nlp_info(n, m, nnz_jac, nnz_h, style) && m == 0;
-  const bool ldl = options.linear_solver == LinearSolver::kLdl && unconstrained;
+  const bool toolkit = options.linear_solver == LinearSolver::kLdl;
+  const bool ldl = toolkit && unconstrained;
+  const bool block = toolkit && !unconstrained && kkt_groups && static_cast<Index>(kkt_groups->size()) == n + m;
   std::unique_lock lock(ipopt_mutex, std::defer_lock);
-  if (ldl) install_ldl_linear_solver();
+  std::optional<BlockKktScope> scope;
+  if (ldl || block) install_ldl_linear_solver();
   else lock.lock();
+  if (block) scope.emplace(*kkt_groups);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  if (ldl) {
+  if (ldl || block) {
     app->Options()->SetStringValue("linear_solver", "ma27");
+    // the workspaces the analysis asks for are what the factors take (MA27's own estimate is a
+    // lower bound, which Ipopt's default factor 5 pads)
+    app->Options()->SetNumericValue("ma27_la_init_factor", 1.0);
+    app->Options()->SetNumericValue("ma27_liw_init_factor", 1.0);
   }
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
@@ -327,6 +348,10 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   run.status = status_text(app->OptimizeTNLP(nlp));
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();
   run.iterations = Ipopt::IsValid(stats) ? stats->IterationCount() : 0;
+  if (scope && scope->failed()) {
+    run.block_factorisation_failed = true;
+    run.block_factorisation_why = scope->why();
+  }
   return run;
 }
 

@@ -23,10 +23,12 @@ enum class DeformationForm { kAuto, kSparse, kDense };
 [[nodiscard]] const char* to_string(DeformationForm form);
 [[nodiscard]] DeformationForm deformation_form_from_string(const std::string& text, const std::string& key);
 
-/// Ipopt's linear solver for the dense form's KKT systems: MUMPS (Debian's Ipopt default; not
-/// thread-safe, so one Ipopt solve at a time in the process) or the toolkit's LDL^T
-/// (ldl_linear_solver.hpp: reentrant, so dense solves on several threads run at once). The sparse
-/// form, a saddle-point system that needs pivoting, always runs with MUMPS.
+/// Ipopt's linear solver: MUMPS (Debian's Ipopt default; not thread-safe, so one Ipopt solve at a
+/// time in the process) or the toolkit's factorisations (ldl_linear_solver.hpp; reentrant, so
+/// solves on several threads run at once): the dense form's positive definite systems by AMD's
+/// LDL^T, the sparse form's saddle points by a block LDL^T over its knots with Bunch-Kaufman
+/// pivoting inside each (block_kkt_factorisation.hpp), which hands a solve to MUMPS where it does
+/// not trust its elimination (DeformationResult::mumps_after_block).
 enum class LinearSolver { kMumps, kLdl };
 [[nodiscard]] const char* to_string(LinearSolver solver);
 
@@ -40,7 +42,7 @@ struct IpoptOptions {
   bool exact_hessian = true;   ///< the exact Hessian where W is separable (25x faster on the quarter turn); limited-memory otherwise
   DeformationForm form = DeformationForm::kAuto;
   int crawl_iterations = 25;   ///< kAuto: this many consecutive regularised sparse steps, then dense
-  LinearSolver linear_solver = LinearSolver::kMumps;
+  LinearSolver linear_solver = LinearSolver::kLdl;
 };
 
 struct DeformationResult {
@@ -56,6 +58,8 @@ struct DeformationResult {
   /// the form of the last solve, and whether kAuto's sparse solve continued in the dense form
   DeformationForm form = DeformationForm::kDense;
   bool dense_after_sparse = false;
+  /// the sparse form's block LDL^T refused a factorisation and the solve ran again with MUMPS
+  bool mumps_after_block = false;
 };
 
 /// `stop` is polled after every Ipopt iteration; when it fires, the result is the last iterate.

@@ -8,13 +8,40 @@ extern "C" {
 
 #include <algorithm>
 #include <atomic>
+#include <string>
+
+#include "deform/block_kkt_factorisation.hpp"
 #include <limits>
 #include <cmath>
 #include <mutex>
 #include <vector>
 
 namespace bb::deform {
+
+struct BlockKktScope::State {
+  std::vector<int> group_of_row;
+  double max_growth = kMaxGrowth;
+  BlockKktFactorisation factorisation;
+  bool analysed = false, failed = false;
+  std::string why;
+  long factorisations = 0;
+  double largest_growth = 0.0;
+  bool dense_next = false;  // the block elimination of the matrix in A was not trusted: dense, once
+  long dense_factorisations = 0;
+};
+
 namespace {
+
+thread_local BlockKktScope::State* block_scope = nullptr;
+
+// IW after a block factorisation: a header, then Bunch-Kaufman's pivots (n). A: the nz values,
+// then the factors.
+constexpr int kBlockMagic = 0x424c4b31;  // "BLK1"
+constexpr int kBlockHeader = 3;          // magic, n, 1 where the factors are dense
+
+void block_fail(BlockKktScope::State& s, std::string why) {
+  if (!s.failed) s.failed = true, s.why = std::move(why);
+}
 
 // IW after a factorisation: a header, then Lp (n + 1), Li (nnz(L)) and P (n). A: the matrix's nz
 // values (Ipopt's, left in place), then Lx (nnz(L)) and D (n).
@@ -82,9 +109,92 @@ void install_ldl_linear_solver() {
 
 namespace ldl_ma27 {
 
-std::atomic<long> factorisation_count{0};
+std::atomic<long> factorisation_count{0}, block_factorisation_count{0};
 
 long factorisations() { return factorisation_count.load(std::memory_order_relaxed); }
+long block_factorisations() { return block_factorisation_count.load(std::memory_order_relaxed); }
+
+namespace {
+void block_analyse(BlockKktScope::State& s, int N, int NZ, const int* irn, const int* icn, int* nsteps, int* info, double* ops) {
+  std::string why;
+  if (N != static_cast<int>(s.group_of_row.size())) {
+    // Ipopt's restoration phase (its slacks add rows), or a variable Ipopt removed
+    block_fail(s, "a KKT matrix of " + std::to_string(N) + " rows, not the grouped " + std::to_string(s.group_of_row.size()));
+    info[0] = -1;
+    return;
+  }
+  if (!s.factorisation.analyse(s.group_of_row, N, NZ, irn, icn, &why)) {
+    block_fail(s, "the block factorisation's analysis: " + why);
+    info[0] = -1;
+    return;
+  }
+  s.analysed = true;
+  s.dense_next = false;
+  *nsteps = 1;
+  *ops = static_cast<double>(s.factorisation.factor_doubles()) * s.factorisation.block_bandwidth();
+  info[4] = NZ + static_cast<int>(s.factorisation.factor_doubles());
+  info[5] = kBlockHeader + static_cast<int>(s.factorisation.factor_ints());
+}
+
+void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, int* iw, int liw, int* maxfrt, int* info) {
+  if (!s.analysed || N != s.factorisation.rows()) {
+    block_fail(s, "a factorisation without its analysis");
+    info[0] = -1;
+    return;
+  }
+  const long need_block = NZ + static_cast<long>(s.factorisation.factor_doubles());
+  const long need_dense = NZ + static_cast<long>(s.factorisation.dense_doubles());
+  const int need_iw = kBlockHeader + static_cast<int>(s.factorisation.factor_ints());
+  if (liw < need_iw) {
+    info[0] = -3, info[1] = need_iw;
+    return;
+  }
+  if (la < need_block) {
+    info[0] = -4, info[1] = static_cast<int>(need_block);
+    return;
+  }
+  iw[0] = 0, iw[1] = N, iw[2] = 0;  // no factors until they are complete
+  *maxfrt = N;  // the solve's workspace W holds the permuted right-hand side
+  BlockKktFactorisation::Outcome out;
+  if (!s.dense_next) {
+    out = s.factorisation.factorise(a, a + NZ, iw + kBlockHeader);
+    block_factorisation_count.fetch_add(1, std::memory_order_relaxed);
+    ++s.factorisations;
+    s.largest_growth = std::max(s.largest_growth, out.growth);
+    if (out.status == BlockKktFactorisation::Status::kOk && !(out.growth <= s.max_growth)) {
+      // not trusted: the same matrix dense (dsytrf), in a workspace Ipopt enlarges when asked
+      if (N > BlockKktScope::kMaxDenseRows) {
+        block_fail(s, "a multiplier of " + std::to_string(out.growth) + " in the block factorisation, and " +
+                          std::to_string(N) + " rows, too many to factorise dense");
+        info[0] = -5;
+        return;
+      }
+      s.dense_next = true;
+      if (la < need_dense) {
+        info[0] = -4, info[1] = static_cast<int>(need_dense);  // Ipopt reallocates A and calls again
+        return;
+      }
+    }
+  }
+  if (s.dense_next) {
+    if (la < need_dense) {
+      info[0] = -4, info[1] = static_cast<int>(need_dense);
+      return;
+    }
+    s.dense_next = false;
+    out = s.factorisation.factorise_dense(a, a + NZ, iw + kBlockHeader);
+    ++s.dense_factorisations;
+    iw[2] = 1;
+  }
+  switch (out.status) {
+    case BlockKktFactorisation::Status::kNotFinite: info[0] = -5; return;  // Ipopt: fatal
+    case BlockKktFactorisation::Status::kSingular: info[0] = 3, info[1] = out.rank; return;  // Ipopt perturbs
+    case BlockKktFactorisation::Status::kOk: break;
+  }
+  info[14] = out.negative;
+  iw[0] = kBlockMagic;
+}
+}  // namespace
 
 void initialise(int* icntl, double* cntl) {
   std::fill(icntl, icntl + 30, 0);
@@ -98,6 +208,7 @@ void analyse(int* n, int* nz, const int* irn, const int* icn, int*, int*, int* i
              double*, int* info, double* ops) {
   std::fill(info, info + 20, 0);
   const int N = *n, NZ = *nz;
+  if (block_scope) return block_analyse(*block_scope, N, NZ, irn, icn, nsteps, info, ops);
   Columns c;
   if (N < 1 || NZ < 0 || !columns(N, NZ, irn, icn, c)) {
     info[0] = -1;  // Ipopt treats any nonzero flag of the analysis as fatal
@@ -127,6 +238,7 @@ void factorise(int* n, int* nz, const int* irn, const int* icn, double* a, int* 
                int* maxfrt, int*, int*, double*, int* info) {
   std::fill(info, info + 20, 0);
   const int N = *n, NZ = *nz;
+  if (block_scope) return block_factorise(*block_scope, N, NZ, a, *la, iw, *liw, maxfrt, info);
   const int* P = ikeep;
   int* parent = ikeep + N;
   std::vector<int> lnz(ikeep + 2 * N, ikeep + 3 * N);  // LDL rewrites its copy (partly, when it stops)
@@ -181,6 +293,13 @@ void factorise(int* n, int* nz, const int* irn, const int* icn, double* a, int* 
 
 // MA27C: rhs := A^-1 rhs with the factors in A and IW.
 void solve(int* n, double* a, int*, int* iw, int*, double* w, int*, double* rhs, int*, int*, int*, double*) {
+  if (block_scope && iw[0] == kBlockMagic && iw[1] == *n && block_scope->factorisation.rows() == *n) {
+    // the nz values precede the factors: their count is the analysis's (entry per triplet)
+    const double* factors = a + block_scope->factorisation.values();
+    if (iw[2] == 1) block_scope->factorisation.solve_dense(factors, iw + kBlockHeader, rhs, w);
+    else block_scope->factorisation.solve(factors, iw + kBlockHeader, rhs, w);
+    return;
+  }
   if (iw[0] != kMagic) {  // no complete factors (a failed factorisation): no answer, and not a silent one
     std::fill(rhs, rhs + *n, std::numeric_limits<double>::quiet_NaN());
     return;
@@ -199,4 +318,17 @@ void solve(int* n, double* a, int*, int* iw, int*, double* w, int*, double* rhs,
 }
 
 }  // namespace ldl_ma27
+
+BlockKktScope::BlockKktScope(std::vector<int> group_of_row, double max_growth) : state_(std::make_unique<State>()) {
+  state_->group_of_row = std::move(group_of_row);
+  state_->max_growth = max_growth;
+  block_scope = state_.get();
+}
+BlockKktScope::~BlockKktScope() { block_scope = nullptr; }
+bool BlockKktScope::failed() const { return state_->failed; }
+const std::string& BlockKktScope::why() const { return state_->why; }
+long BlockKktScope::factorisations() const { return state_->factorisations; }
+long BlockKktScope::dense_factorisations() const { return state_->dense_factorisations; }
+double BlockKktScope::largest_growth() const { return state_->largest_growth; }
+
 }  // namespace bb::deform

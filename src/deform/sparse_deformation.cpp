@@ -9,6 +9,18 @@ namespace {
 constexpr double kUnbounded = 1e19;  // Ipopt's infinity
 }
 
+std::vector<int> SparseDeformation::kkt_groups() const {
+  std::vector<int> group(static_cast<size_t>(variables() + constraints()));
+  for (int s = 0; s < m_; ++s)
+    if (var_[static_cast<size_t>(s)] >= 0) group[static_cast<size_t>(var_[static_cast<size_t>(s)])] = s;
+  for (int r = 0; r < m_; ++r)
+    for (int c = 0; c < n_; ++c) {
+      group[static_cast<size_t>(mi(r, c))] = r;
+      group[static_cast<size_t>(variables() + r * n_ + c)] = r;  // the spline equation of knot r, coordinate c
+    }
+  return group;
+}
+
 int SparseDeformation::hessian_entry(int row, int col) {
   if (row < col) std::swap(row, col);
   const long long key = static_cast<long long>(row) * variables() + col;

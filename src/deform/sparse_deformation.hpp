@@ -31,6 +31,9 @@ class SparseDeformation {
   [[nodiscard]] int constraints() const { return m_ * n_; }
   [[nodiscard]] int self_motion_variables() const { return nu_; }
   void bounds(Eigen::VectorXd& lower, Eigen::VectorXd& upper) const;
+  /// The group of every row of Ipopt's KKT matrix (the variables, then the constraints): a knot's
+  /// node position, its second derivatives and its spline equations (block_kkt_factorisation.hpp).
+  [[nodiscard]] std::vector<int> kkt_groups() const;
   /// u = 0 and the knot second derivatives of the initial path's spline.
   [[nodiscard]] Eigen::VectorXd initial() const;
 

@@ -165,7 +165,7 @@ std::vector<Option> deform_options() {
              std::vector<deform::DeformationForm>{deform::DeformationForm::kAuto, deform::DeformationForm::kSparse, deform::DeformationForm::kDense},
              [](deform::DeformationForm f) { return deform::to_string(f); }),
       choice("deform", "linear_solver",
-             "Ipopt's linear solver for the dense form (form dense, and auto's continuation): mumps (one Ipopt solve at a time in the process) or ldl (the toolkit's reentrant LDL^T: dense solves on several threads at once); the sparse form always runs with mumps",
+             "Ipopt's linear solver: ldl (the toolkit's reentrant factorisations, so deformations on several threads run at once: the dense form by an LDL^T, the sparse form by a block LDL^T over its knots with Bunch-Kaufman pivoting inside each) or mumps (one Ipopt solve at a time in the process)",
              [](auto& c) -> auto& { return c.deform.ipopt.linear_solver; },
              std::vector<deform::LinearSolver>{deform::LinearSolver::kMumps, deform::LinearSolver::kLdl},
              [](deform::LinearSolver s) { return deform::to_string(s); }),

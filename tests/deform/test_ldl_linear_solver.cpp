@@ -1,9 +1,10 @@
 // The toolkit's LDL^T behind Ipopt's MA27 convention (ldl_linear_solver.hpp): solves and inertia
 // against dense references on random positive definite and indefinite matrices with a band and
 // sparse rows, MA27's flags for a singular matrix, short workspaces and bad indices; then Ipopt
-// with it on the deformation problems of test_sparse_deformation's kind (the dense form: the
-// optima reached with MUMPS; the sparse form: MUMPS whatever the option), and two threads
-// deforming at once with the same results, to the bit, as one after the other.
+// with it on the deformation problems of test_sparse_deformation's kind (the dense form with the
+// LDL^T, the sparse form with the block LDL^T of block_kkt_factorisation.hpp: the optima reached
+// with MUMPS), and two threads deforming at once with the same results, to the bit, as one after
+// the other.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -212,49 +213,47 @@ TEST(LdlLinearSolver, IpoptReachesTheOptimaItReachesWithMumps) {
     for (auto form : {DeformationForm::kSparse, DeformationForm::kDense}) {
       IpoptOptions mumps, ldl;
       mumps.form = ldl.form = form;
+      mumps.linear_solver = LinearSolver::kMumps;
       ldl.linear_solver = LinearSolver::kLdl;
-      const long before = ldl_ma27::factorisations();
+      const long before = ldl_ma27::factorisations(), before_block = ldl_ma27::block_factorisations();
       const DeformationResult a = deform_with_ipopt(*all[p], mumps);
       EXPECT_EQ(ldl_ma27::factorisations(), before) << "MUMPS asked for";
+      EXPECT_EQ(ldl_ma27::block_factorisations(), before_block) << "MUMPS asked for";
       const DeformationResult b = deform_with_ipopt(*all[p], ldl);
-      // the dense form runs with it; the sparse form has constraints and stays with MUMPS
+      // the dense form runs with the LDL^T, the sparse form (constraints) with the block LDL^T
       if (form == DeformationForm::kDense) EXPECT_GT(ldl_ma27::factorisations(), before) << p;
-      else EXPECT_EQ(ldl_ma27::factorisations(), before) << p;
+      else EXPECT_GT(ldl_ma27::block_factorisations(), before_block) << p;
+      EXPECT_FALSE(b.mumps_after_block) << p;
       ASSERT_TRUE(a.converged) << p << ": " << a.status;
       ASSERT_TRUE(b.converged) << p << ": " << b.status;
-      if (form == DeformationForm::kSparse) {
-        // a saddle-point system: MUMPS whatever the option (ldl_linear_solver.hpp), so the same solve
-        EXPECT_EQ(a.cost, b.cost) << p;
-        EXPECT_EQ(a.iterations, b.iterations) << p;
-        continue;
-      }
       std::string why;
       EXPECT_TRUE(first_order_point(*all[p], b.u, &why)) << p << " " << to_string(form) << ": " << why;
-      // the dense form's KKT matrix is H + Sigma + delta_w I: the two factorisations differ by
-      // rounding, so do the iterates, and the optima agree to Ipopt's tolerance (1e-9 on the
-      // scaled KKT error; measured: the same iteration counts and costs to 12 digits)
-      EXPECT_NEAR(a.cost, b.cost, 1e-8 * std::max(1.0, a.cost)) << p;
-      EXPECT_LT((a.u - b.u).cwiseAbs().maxCoeff(), 1e-4) << p;
+      // the two factorisations differ by rounding, so do the iterates, and the optima agree to
+      // Ipopt's tolerance (1e-9 on the scaled KKT error; measured: costs to 1e-12 relative)
+      EXPECT_NEAR(a.cost, b.cost, 1e-8 * std::max(1.0, a.cost)) << p << " " << to_string(form);
+      EXPECT_LT((a.u - b.u).cwiseAbs().maxCoeff(), 1e-4) << p << " " << to_string(form);
     }
 }
 
 TEST(LdlLinearSolver, TwoThreadsDeformAtOnceWithTheResultsOfOneAfterTheOther) {
   const auto all = problems();
-  IpoptOptions ldl;
-  ldl.linear_solver = LinearSolver::kLdl;
-  ldl.form = DeformationForm::kDense;
-  std::vector<DeformationResult> one(all.size()), two(all.size());
-  for (size_t p = 0; p < all.size(); ++p) one[p] = deform_with_ipopt(*all[p], ldl);
-  for (int round = 0; round < 3; ++round) {
-    std::jthread other([&] {
-      for (size_t p = 1; p < all.size(); p += 2) two[p] = deform_with_ipopt(*all[p], ldl);
-    });
-    for (size_t p = 0; p < all.size(); p += 2) two[p] = deform_with_ipopt(*all[p], ldl);
-    other.join();
-    for (size_t p = 0; p < all.size(); ++p) {
-      EXPECT_EQ(one[p].cost, two[p].cost) << p;
-      EXPECT_EQ(one[p].iterations, two[p].iterations) << p;
-      EXPECT_TRUE(one[p].u == two[p].u) << p;
+  for (auto form : {DeformationForm::kDense, DeformationForm::kSparse}) {
+    IpoptOptions ldl;
+    ldl.linear_solver = LinearSolver::kLdl;
+    ldl.form = form;
+    std::vector<DeformationResult> one(all.size()), two(all.size());
+    for (size_t p = 0; p < all.size(); ++p) one[p] = deform_with_ipopt(*all[p], ldl);
+    for (int round = 0; round < 3; ++round) {
+      std::jthread other([&] {
+        for (size_t p = 1; p < all.size(); p += 2) two[p] = deform_with_ipopt(*all[p], ldl);
+      });
+      for (size_t p = 0; p < all.size(); p += 2) two[p] = deform_with_ipopt(*all[p], ldl);
+      other.join();
+      for (size_t p = 0; p < all.size(); ++p) {
+        EXPECT_EQ(one[p].cost, two[p].cost) << p << " " << to_string(form);
+        EXPECT_EQ(one[p].iterations, two[p].iterations) << p;
+        EXPECT_TRUE(one[p].u == two[p].u) << p;
+      }
     }
   }
 }
