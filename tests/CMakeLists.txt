@@ -15,6 +15,7 @@ bbplan_test(test_rikc rikc/test_forward_map.cpp rikc/test_actuator_map.cpp rikc/
 bbplan_test(test_instant instant/test_weighted_pseudoinverse.cpp instant/test_sns.cpp
             instant/test_instantaneous_planner.cpp instant/test_dormand_prince.cpp)
 bbplan_test(test_allocation instant/test_allocation.cpp)
+target_link_libraries(test_allocation PRIVATE bbplan::deform)
 bbplan_test(test_io io/test_config.cpp io/test_docs.cpp io/test_fuzz_regressions.cpp)
 
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/cli_test.sh $<TARGET_FILE:bbplan> ${PROJECT_SOURCE_DIR})

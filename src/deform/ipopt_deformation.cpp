@@ -318,7 +318,7 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   std::optional<BlockKktScope> scope;
   if (ldl || block) install_ldl_linear_solver();
   else lock.lock();
-  if (block) scope.emplace(*kkt_groups);
+  if (block) scope.emplace(*kkt_groups, options.block_max_growth);
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   if (ldl || block) {
     app->Options()->SetStringValue("linear_solver", "ma27");

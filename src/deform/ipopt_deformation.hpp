@@ -43,6 +43,9 @@ struct IpoptOptions {
   DeformationForm form = DeformationForm::kAuto;
   int crawl_iterations = 25;   ///< kAuto: this many consecutive regularised sparse steps, then dense
   LinearSolver linear_solver = LinearSolver::kLdl;
+  /// kLdl, the sparse form: the largest multiplier of the block LDL^T it trusts; above it the same
+  /// matrix is factorised dense (ldl_linear_solver.hpp, BlockKktScope::kMaxGrowth)
+  double block_max_growth = 1e12;
 };
 
 struct DeformationResult {

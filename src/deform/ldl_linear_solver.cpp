@@ -109,10 +109,11 @@ void install_ldl_linear_solver() {
 
 namespace ldl_ma27 {
 
-std::atomic<long> factorisation_count{0}, block_factorisation_count{0};
+std::atomic<long> factorisation_count{0}, block_factorisation_count{0}, dense_factorisation_count{0};
 
 long factorisations() { return factorisation_count.load(std::memory_order_relaxed); }
 long block_factorisations() { return block_factorisation_count.load(std::memory_order_relaxed); }
+long dense_factorisations() { return dense_factorisation_count.load(std::memory_order_relaxed); }
 
 namespace {
 void block_analyse(BlockKktScope::State& s, int N, int NZ, const int* irn, const int* icn, int* nsteps, int* info, double* ops) {
@@ -161,9 +162,15 @@ void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, 
     block_factorisation_count.fetch_add(1, std::memory_order_relaxed);
     ++s.factorisations;
     s.largest_growth = std::max(s.largest_growth, out.growth);
-    if (out.status == BlockKktFactorisation::Status::kOk && !(out.growth <= s.max_growth)) {
-      // not trusted: the same matrix dense (dsytrf), in a workspace Ipopt enlarges when asked
+    const bool trusted = out.status == BlockKktFactorisation::Status::kOk && out.growth <= s.max_growth;
+    if (out.status != BlockKktFactorisation::Status::kNotFinite && !trusted) {
+      // not trusted, or a group's Schur complement exactly singular (K need not be): the same
+      // matrix dense (dsytrf), in a workspace Ipopt enlarges when asked
       if (N > BlockKktScope::kMaxDenseRows) {
+        if (out.status == BlockKktFactorisation::Status::kSingular) {
+          info[0] = 3, info[1] = out.rank;  // Ipopt perturbs
+          return;
+        }
         block_fail(s, "a multiplier of " + std::to_string(out.growth) + " in the block factorisation, and " +
                           std::to_string(N) + " rows, too many to factorise dense");
         info[0] = -5;
@@ -184,6 +191,7 @@ void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, 
     s.dense_next = false;
     out = s.factorisation.factorise_dense(a, a + NZ, iw + kBlockHeader);
     ++s.dense_factorisations;
+    dense_factorisation_count.fetch_add(1, std::memory_order_relaxed);
     iw[2] = 1;
   }
   switch (out.status) {

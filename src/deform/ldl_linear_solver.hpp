@@ -29,7 +29,8 @@ namespace bb::deform {
 /// matrix has group_of_row.size() rows (Ipopt's order: the variables, then the equality
 /// constraints' multipliers) factorises by BlockKktFactorisation with these groups. An elimination
 /// it does not trust (a multiplier |L_ij| of the equilibrated matrix above max_growth: a group's
-/// Schur complement near singular) is done again dense (Bunch-Kaufman over all rows), in a
+/// Schur complement near singular; or one exactly singular, which K need not be) is done again
+/// dense (Bunch-Kaufman over all rows), in a
 /// workspace Ipopt enlarges on MA27's "LA too small", up to kMaxDenseRows rows. A larger matrix
 /// not trusted, or a matrix of another size (Ipopt's restoration phase: its slacks add rows), fails
 /// as fatal and sets failed(): the caller then solves again with MUMPS. Scopes do not nest.
@@ -72,6 +73,7 @@ namespace ldl_ma27 {
 /// LDL^T: how a test sees Ipopt call these solvers.
 [[nodiscard]] long factorisations();
 [[nodiscard]] long block_factorisations();
+[[nodiscard]] long dense_factorisations();  ///< block factorisations done again dense
 void initialise(int* icntl, double* cntl);
 void analyse(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw, int* ikeep, int* iw1, int* nsteps,
              int* iflag, int* icntl, double* cntl, int* info, double* ops);

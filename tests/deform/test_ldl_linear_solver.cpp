@@ -235,6 +235,40 @@ TEST(LdlLinearSolver, IpoptReachesTheOptimaItReachesWithMumps) {
     }
 }
 
+// Every block elimination distrusted (a bound 0 on the multipliers): each matrix is factorised
+// again dense, in the workspace Ipopt enlarges on MA27's "LA too small" and calls again with; the
+// optima are MUMPS's.
+TEST(LdlLinearSolver, IpoptFactorisesDenseWhereTheBlockEliminationIsNotTrusted) {
+  const auto all = problems();
+  for (size_t p = 0; p < all.size(); p += 3) {
+    IpoptOptions mumps, dense;
+    mumps.form = dense.form = DeformationForm::kSparse;
+    mumps.linear_solver = LinearSolver::kMumps;
+    dense.block_max_growth = 0.0;
+    const DeformationResult a = deform_with_ipopt(*all[p], mumps);
+    const long before = ldl_ma27::dense_factorisations();
+    const DeformationResult b = deform_with_ipopt(*all[p], dense);
+    EXPECT_GE(ldl_ma27::dense_factorisations() - before, b.iterations) << p;
+    EXPECT_FALSE(b.mumps_after_block) << p;
+    ASSERT_TRUE(a.converged && b.converged) << p << ": " << a.status << " " << b.status;
+    EXPECT_NEAR(a.cost, b.cost, 1e-8 * std::max(1.0, a.cost)) << p;
+  }
+}
+
+// The MA27 entry points under a BlockKktScope: a matrix of another size than the groups (Ipopt's
+// restoration phase) is refused as fatal, and the scope says why.
+TEST(LdlLinearSolver, ABlockScopeRefusesAMatrixOfAnotherSize) {
+  std::mt19937 rng(5);
+  const Triplets t = kkt(12, 4, 0.0, true, rng);
+  std::vector<int> groups(static_cast<size_t>(t.n + 3));
+  for (size_t i = 0; i < groups.size(); ++i) groups[i] = static_cast<int>(i / 4);
+  BlockKktScope scope(groups);
+  const Factorised f = factorise(t);
+  EXPECT_EQ(f.info[0], -1);
+  EXPECT_TRUE(scope.failed());
+  EXPECT_NE(scope.why().find("rows"), std::string::npos) << scope.why();
+}
+
 TEST(LdlLinearSolver, TwoThreadsDeformAtOnceWithTheResultsOfOneAfterTheOther) {
   const auto all = problems();
   for (auto form : {DeformationForm::kDense, DeformationForm::kSparse}) {

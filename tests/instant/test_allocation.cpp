@@ -3,10 +3,13 @@
 #include <gtest/gtest.h>
 
 
+#include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "common/allocation_counter.hpp"
 #include "common/thesis_runs.hpp"
+#include "deform/block_kkt_factorisation.hpp"
 #include "instant/weighted_pseudoinverse.hpp"
 
 
@@ -42,6 +45,39 @@ TEST(Allocation, PseudoinverseFactorAndSolvesAllocateNothing) {
     }
     EXPECT_EQ(testing::allocations() - before, 0) << m << " x " << n;
   }
+}
+
+// The block LDL^T's factorisations and solves, block and dense, allocate nothing: every workspace is
+// the caller's (Ipopt's arrays). A chain of 20 groups of 1 + 2 * 3 rows, the sparse form's shape.
+TEST(Allocation, BlockKktFactorisationAndSolvesAllocateNothing) {
+  const int groups = 20, size = 7, n = groups * size;
+  std::vector<int> group(static_cast<size_t>(n)), irn, icn;
+  std::vector<double> a;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.1, 0.1);
+  for (int i = 0; i < n; ++i) group[static_cast<size_t>(i)] = i / size;
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - size - 3); j <= i; ++j) {
+      const bool constraint_pair = i % size >= 4 && j % size >= 4 && i != j;  // no constraint-constraint entries
+      if (constraint_pair) continue;
+      irn.push_back(i + 1), icn.push_back(j + 1);
+      a.push_back(i == j ? (i % size >= 4 ? 0.0 : 3.0) : u(rng));
+    }
+  bb::deform::BlockKktFactorisation f;
+  ASSERT_TRUE(f.analyse(group, n, static_cast<int>(a.size()), irn.data(), icn.data(), nullptr));
+  std::vector<double> factors(std::max(f.factor_doubles(), f.dense_doubles())), rhs(static_cast<size_t>(n), 1.0),
+      work(static_cast<size_t>(n));
+  std::vector<int> pivots(f.factor_ints());
+  (void)f.factorise(a.data(), factors.data(), pivots.data());  // warm up
+  const long before = testing::allocations();
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(f.factorise(a.data(), factors.data(), pivots.data()).status, bb::deform::BlockKktFactorisation::Status::kOk);
+    f.solve(factors.data(), pivots.data(), rhs.data(), work.data());
+    EXPECT_EQ(f.factorise_dense(a.data(), factors.data(), pivots.data()).status, bb::deform::BlockKktFactorisation::Status::kOk);
+    f.solve_dense(factors.data(), pivots.data(), rhs.data(), work.data());
+  }
+  EXPECT_EQ(testing::allocations(), before);
+  EXPECT_TRUE(std::all_of(rhs.begin(), rhs.end(), [](double x) { return std::isfinite(x); }));
 }
 
 TEST(Allocation, AdmissibleVelocityKernelAllocatesNothing) {
