@@ -5,8 +5,13 @@
 // the full-space method.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
 
+#include "deform/block_kkt_factorisation.hpp"
 #include "deform/full_space_deformation.hpp"
 #include "deform/path_deformer.hpp"
 #include "rikc/thesis_models.hpp"
@@ -86,6 +91,7 @@ void BM_DeformationNodeCount(benchmark::State& state) {
   o.max_refinements = 0;
   o.max_recentrings = 0;
   o.ipopt.form = state.range(1) != 0 ? deform::DeformationForm::kSparse : deform::DeformationForm::kDense;
+  o.ipopt.linear_solver = state.range(2) != 0 ? deform::LinearSolver::kLdl : deform::LinearSolver::kMumps;
   double optimiser = 0.0, total = 0.0, cost = 0.0;
   int iterations = 0;
   for (auto _ : state) {
@@ -101,16 +107,53 @@ void BM_DeformationNodeCount(benchmark::State& state) {
   state.counters["cost"] = cost;
   state.counters["iterations"] = iterations;
   state.counters["ms_per_iteration"] = 1e3 * optimiser / n / std::max(1, iterations);
-  state.SetLabel(state.range(1) != 0 ? "sparse" : "dense");
+  state.SetLabel(std::string(state.range(1) != 0 ? "sparse" : "dense") + (state.range(2) != 0 ? ", ldl" : ", mumps"));
 }
 
+// nodes, sparse form (1) or dense (0), the toolkit's factorisations (1: the block LDL^T for the
+// sparse form, the LDL^T for the dense) or MUMPS (0)
 BENCHMARK(BM_DeformationNodeCount)
-    ->Args({50, 1})
-    ->Args({200, 1})
-    ->Args({800, 1})
-    ->Args({50, 0})
-    ->Args({200, 0})
+    ->Args({50, 1, 1})
+    ->Args({200, 1, 1})
+    ->Args({800, 1, 1})
+    ->Args({50, 1, 0})
+    ->Args({200, 1, 0})
+    ->Args({800, 1, 0})
+    ->Args({50, 0, 1})
+    ->Args({200, 0, 1})
     ->Unit(benchmark::kMillisecond);
+
+// One factorisation and one solve of the block LDL^T on a chain of knots as the sparse form has
+// them (a node position, 3 knot second derivatives, 3 spline equations per knot; groups coupled to
+// their neighbours), at 31 and 157 knots (a window's and ch3_general's complete deformation's)
+void BM_BlockKktFactorisation(benchmark::State& state) {
+  const int knots = static_cast<int>(state.range(0)), nc = 3, size = 1 + 2 * nc, n = knots * size;
+  std::vector<int> group(static_cast<size_t>(n)), irn, icn;
+  std::vector<double> a;
+  for (int i = 0; i < n; ++i) group[static_cast<size_t>(i)] = i / size;
+  auto constraint = [&](int i) { return i % size > nc; };
+  for (int i = 0; i < n; ++i)
+    for (int j = std::max(0, i - 2 * size + 1); j <= i; ++j) {
+      if (constraint(i) && constraint(j) && i != j) continue;
+      irn.push_back(i + 1), icn.push_back(j + 1);
+      a.push_back(i == j ? (constraint(i) ? 0.0 : 2.0 + 0.01 * (i % 7)) : 0.05 * std::sin(0.37 * i + 1.3 * j));
+    }
+  deform::BlockKktFactorisation f;
+  if (!f.analyse(group, n, static_cast<int>(a.size()), irn.data(), icn.data(), nullptr)) {
+    state.SkipWithError("analysis");
+    return;
+  }
+  std::vector<double> factors(f.factor_doubles()), rhs(static_cast<size_t>(n)), work(2 * static_cast<size_t>(n));
+  std::vector<int> pivots(f.factor_ints());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(f.factorise(a.data(), factors.data(), pivots.data()));
+    std::fill(rhs.begin(), rhs.end(), 1.0);
+    f.solve(factors.data(), pivots.data(), rhs.data(), work.data());
+    benchmark::DoNotOptimize(rhs.data());
+  }
+  state.counters["rows"] = n;
+}
+BENCHMARK(BM_BlockKktFactorisation)->Arg(31)->Arg(157)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_DeformationOverInstantaneous)
     ->Args({0, 1})
     ->Args({0, 0})
