@@ -13,6 +13,7 @@
 
 #include "deform/block_kkt_factorisation.hpp"
 #include "deform/full_space_deformation.hpp"
+#include "deform/ldl_linear_solver.hpp"
 #include "deform/path_deformer.hpp"
 #include "rikc/thesis_models.hpp"
 #include "arms/planar_3r/four_bar_self_motion.hpp"
@@ -94,6 +95,7 @@ void BM_DeformationNodeCount(benchmark::State& state) {
   o.ipopt.linear_solver = state.range(2) != 0 ? deform::LinearSolver::kLdl : deform::LinearSolver::kMumps;
   double optimiser = 0.0, total = 0.0, cost = 0.0;
   int iterations = 0;
+  const long mumps_before = deform::ldl_ma27::block_fallbacks();
   for (auto _ : state) {
     const auto r = deform::deform_path(chain, task, initial.samples, o);
     optimiser += r.optimizer_seconds;
@@ -107,6 +109,7 @@ void BM_DeformationNodeCount(benchmark::State& state) {
   state.counters["cost"] = cost;
   state.counters["iterations"] = iterations;
   state.counters["ms_per_iteration"] = 1e3 * optimiser / n / std::max(1, iterations);
+  state.counters["mumps_after_block"] = static_cast<double>(deform::ldl_ma27::block_fallbacks() - mumps_before);
   state.SetLabel(std::string(state.range(1) != 0 ? "sparse" : "dense") + (state.range(2) != 0 ? ", ldl" : ", mumps"));
 }
 

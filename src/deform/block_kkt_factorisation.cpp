@@ -22,10 +22,12 @@ namespace {
 constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 
 
-// The eigenvalues of Bunch-Kaufman's pivot block at k (1 x 1, or 2 x 2 where ipiv[k] < 0; column-major s x s)
-int pivot_block(const double* d, int s, const int* ipiv, int k, double& smallest, int& negative) {
+// The eigenvalues of Bunch-Kaufman's pivot block at k (1 x 1, or 2 x 2 where ipiv[k] < 0; column-major
+// s x s, UPLO = 'L': D(k, k), D(k + 1, k), D(k + 1, k + 1)); `finite` false where one is not
+int pivot_block(const double* d, int s, const int* ipiv, int k, double& smallest, int& negative, bool& finite) {
   if (ipiv[k] > 0) {
     const double a = d[static_cast<std::size_t>(k) * s + k];
+    finite = finite && std::isfinite(a);
     smallest = std::min(smallest, std::abs(a));
     negative += a < 0.0 ? 1 : 0;
     return 1;
@@ -34,6 +36,7 @@ int pivot_block(const double* d, int s, const int* ipiv, int k, double& smallest
                c = d[static_cast<std::size_t>(k + 1) * s + k + 1];
   const double mean = 0.5 * (a + c), radius = std::hypot(0.5 * (a - c), b);
   const double hi = mean + radius, lo = mean - radius;
+  finite = finite && std::isfinite(hi) && std::isfinite(lo);
   smallest = std::min({smallest, std::abs(hi), std::abs(lo)});
   negative += (hi < 0.0 ? 1 : 0) + (lo < 0.0 ? 1 : 0);
   return 2;
@@ -43,7 +46,9 @@ int pivot_block(const double* d, int s, const int* ipiv, int k, double& smallest
 
 bool BlockKktFactorisation::analyse(const std::vector<int>& group_of_row, int n, int nz, const int* irn, const int* icn,
                                     std::string* why, int max_block_bandwidth) {
-  auto fail = [why](std::string text) {
+  *this = BlockKktFactorisation{};  // a failed analysis leaves none (rows() 0)
+  auto fail = [this, why](std::string text) {
+    *this = BlockKktFactorisation{};
     if (why) *why = std::move(text);
     return false;
   };
@@ -123,35 +128,49 @@ bool BlockKktFactorisation::analyse(const std::vector<int>& group_of_row, int n,
   return true;
 }
 
-// D K D with D_i = 1 / sqrt(max_j |K_ij|) (one pass of symmetric equilibration): the pivots and the
-// multipliers are judged on rows of one scale (Ipopt's barrier terms near a bound are 1e10 times
-// the spline equations' entries)
-bool BlockKktFactorisation::equilibrate(const double* values, double* D) const {
+// D K D with D_i = 1 / sqrt(max_j |K_ij|) (one pass of symmetric equilibration, on the summed
+// entries): the pivots and the multipliers are judged on rows of one scale (Ipopt's barrier terms
+// near a bound are 1e10 times the spline equations' entries). The blocks hold K; afterwards D K D.
+void BlockKktFactorisation::equilibrate(double* factors, double* D) const {
   std::fill(D, D + n_, 0.0);
-  bool finite = true;
-  for (int t = 0; t < nz_; ++t) {
-    finite = finite && std::isfinite(values[t]);
-    const double v = std::abs(values[t]);
-    double& di = D[entry_rows_[2 * static_cast<std::size_t>(t)]];
-    double& dj = D[entry_rows_[2 * static_cast<std::size_t>(t) + 1]];
-    di = std::max(di, v), dj = std::max(dj, v);
-  }
+  for (int p = 0; p < groups(); ++p)
+    for (int q = std::max(0, p - w_); q <= p; ++q) {
+      const int sp = size_[static_cast<std::size_t>(p)], sq = size_[static_cast<std::size_t>(q)];
+      const double* B = factors + block(p, q);
+      double* dp = D + start_[static_cast<std::size_t>(p)];
+      double* dq = D + start_[static_cast<std::size_t>(q)];
+      for (int j = 0; j < sq; ++j)
+        for (int i = 0; i < sp; ++i) {  // (a diagonal block's upper triangle holds zeros)
+          const double v = std::abs(B[static_cast<std::size_t>(j) * sp + i]);
+          dp[i] = std::max(dp[i], v), dq[j] = std::max(dq[j], v);
+        }
+    }
   for (int k = 0; k < n_; ++k) D[k] = D[k] > 0.0 ? 1.0 / std::sqrt(D[k]) : 1.0;
-  return finite;
+  for (int p = 0; p < groups(); ++p)
+    for (int q = std::max(0, p - w_); q <= p; ++q) {
+      const int sp = size_[static_cast<std::size_t>(p)], sq = size_[static_cast<std::size_t>(q)];
+      double* B = factors + block(p, q);
+      const double* dp = D + start_[static_cast<std::size_t>(p)];
+      const double* dq = D + start_[static_cast<std::size_t>(q)];
+      for (int j = 0; j < sq; ++j)
+        for (int i = 0; i < sp; ++i) B[static_cast<std::size_t>(j) * sp + i] *= dp[i] * dq[j];
+    }
 }
 
 BlockKktFactorisation::Outcome BlockKktFactorisation::factorise(const double* values, double* factors, int* pivots,
                                                                 double singular_tolerance) const {
   Outcome out;
   std::fill(factors, factors + blocks_doubles_, 0.0);
-  double* D = factors + scale_offset_;
-  if (!equilibrate(values, D)) {
+  bool finite = true;
+  for (int t = 0; t < nz_; ++t) {
+    finite = finite && std::isfinite(values[t]);
+    factors[entry_[static_cast<std::size_t>(t)]] += values[t];
+  }
+  if (!finite) {
     out.status = Status::kNotFinite;
     return out;
   }
-  for (int t = 0; t < nz_; ++t)
-    factors[entry_[static_cast<std::size_t>(t)]] +=
-        values[t] * D[entry_rows_[2 * static_cast<std::size_t>(t)]] * D[entry_rows_[2 * static_cast<std::size_t>(t) + 1]];
+  equilibrate(factors, factors + scale_offset_);
   const char lower = 'L';
   double* scratch = factors + blocks_doubles_;
   const int G = groups();
@@ -166,8 +185,8 @@ BlockKktFactorisation::Outcome BlockKktFactorisation::factorise(const double* va
     dsytf2_(&lower, &sp, S, &sp, ipiv, &info, 1);  // S_p = P L D L^T P^T (Bunch-Kaufman)
     double smallest = std::numeric_limits<double>::infinity();
     int negative = 0;
-    for (int k = 0; k < sp;) k += pivot_block(S, sp, ipiv, k, smallest, negative);
-    if (!(smallest <= std::numeric_limits<double>::max())) {  // NaN or no pivot
+    for (int k = 0; k < sp;) k += pivot_block(S, sp, ipiv, k, smallest, negative, finite);
+    if (!finite) {
       out.status = Status::kNotFinite;
       return out;
     }
@@ -218,13 +237,14 @@ BlockKktFactorisation::Outcome BlockKktFactorisation::factorise(const double* va
       for (int i = 0; i < sq; ++i)
         for (int j = 0; j < sp; ++j) {
           const double y = Y[static_cast<std::size_t>(i) * sp + j];
+          finite = finite && std::isfinite(y);
           out.growth = std::max(out.growth, std::abs(y));
           L[static_cast<std::size_t>(j) * sq + i] = y;
         }
       yr += sq;
     }
   }
-  if (!std::isfinite(out.growth)) out.status = Status::kNotFinite;
+  if (!finite) out.status = Status::kNotFinite;
   out.rank = n_;
   return out;
 }
@@ -282,23 +302,34 @@ BlockKktFactorisation::Outcome BlockKktFactorisation::factorise_dense(const doub
   const std::size_t N = static_cast<std::size_t>(n_);
   double* D = factors + N * N;
   double* work = D + N;
-  if (!equilibrate(values, D)) {
-    out.status = Status::kNotFinite;
-    return out;
-  }
   std::fill(factors, factors + N * N, 0.0);
+  bool finite = true;
   for (int t = 0; t < nz_; ++t) {  // the lower triangle in the permuted order
     const std::size_t i = static_cast<std::size_t>(entry_rows_[2 * static_cast<std::size_t>(t)]);
     const std::size_t j = static_cast<std::size_t>(entry_rows_[2 * static_cast<std::size_t>(t) + 1]);
-    factors[j * N + i] += values[t] * D[i] * D[j];
+    finite = finite && std::isfinite(values[t]);
+    factors[j * N + i] += values[t];
   }
+  if (!finite) {
+    out.status = Status::kNotFinite;
+    return out;
+  }
+  std::fill(D, D + N, 0.0);  // the equilibration of equilibrate(), on the summed lower triangle
+  for (std::size_t j = 0; j < N; ++j)
+    for (std::size_t i = j; i < N; ++i) {
+      const double v = std::abs(factors[j * N + i]);
+      D[i] = std::max(D[i], v), D[j] = std::max(D[j], v);
+    }
+  for (std::size_t k = 0; k < N; ++k) D[k] = D[k] > 0.0 ? 1.0 / std::sqrt(D[k]) : 1.0;
+  for (std::size_t j = 0; j < N; ++j)
+    for (std::size_t i = j; i < N; ++i) factors[j * N + i] *= D[i] * D[j];
   const char lower = 'L';
   const int lwork = kDenseWorkPerRow * n_;
   int info = 0;
   dsytrf_(&lower, &n_, factors, &n_, pivots, work, &lwork, &info, 1);
   double smallest = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < n_;) k += pivot_block(factors, n_, pivots, k, smallest, out.negative);
-  if (!(smallest <= std::numeric_limits<double>::max())) {
+  for (int k = 0; k < n_;) k += pivot_block(factors, n_, pivots, k, smallest, out.negative, finite);
+  if (!finite) {
     out.status = Status::kNotFinite;
     return out;
   }

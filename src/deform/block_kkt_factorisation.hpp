@@ -12,12 +12,12 @@
 // The inertia of K is the sum of the S_p's (Sylvester: K and D are congruent). There is no
 // pivoting between groups: every constraint's pivot partner (its own knot's second derivative,
 // whose coefficient in the diagonally dominant spline matrix is the row's largest) lies in its
-// group, so a saddle point's zero diagonal is pivoted where it arises; and a KKT matrix of the
-// inertia Ipopt asks for has every leading principal group submatrix nonsingular (a KKT matrix of
-// the problem with the later groups' variables fixed, whose reduced Hessian is a restriction of
-// the whole one). Where a Schur complement is nevertheless near singular the elimination is not
-// trusted: the factorisation reports the largest multiplier |L_ij|, and the caller decides
-// (ldl_linear_solver.hpp: above 1e12 the same matrix is factorised dense, factorise_dense).
+// group, so a saddle point's zero diagonal is pivoted where it arises. Nothing guarantees that
+// every S_p is nonsingular or well conditioned (a leading group's KKT block has the reduced
+// Hessian of its own constraints, not a restriction of the whole problem's), so the factorisation
+// reports an exactly singular S_p and the largest multiplier |L_ij|, and the caller decides
+// (ldl_linear_solver.hpp: the same matrix factorised dense, factorise_dense). A bound on |L| does
+// not bound the backward error (|L| |D| |L^T|); Ipopt's residual checks and refinement do.
 //
 // The groups are ordered by reverse Cuthill-McKee on the group graph (Boost.Graph), so a cyclic
 // chain of groups has block bandwidth 2, not G - 1. Storage is the caller's (Ipopt's arrays, as
@@ -71,7 +71,7 @@ class BlockKktFactorisation {
   void solve_dense(const double* factors, const int* pivots, double* rhs, double* work) const;
 
  private:
-  bool equilibrate(const double* values, double* D) const;  // false: a value not finite
+  void equilibrate(double* factors, double* D) const;
   [[nodiscard]] std::size_t block(int p, int q) const {  // block (p, q), q in [p - w, p]
     return block_offset_[static_cast<std::size_t>(p) * static_cast<std::size_t>(w_ + 1) + static_cast<std::size_t>(p - q)];
   }

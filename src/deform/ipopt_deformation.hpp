@@ -27,8 +27,9 @@ enum class DeformationForm { kAuto, kSparse, kDense };
 /// time in the process) or the toolkit's factorisations (ldl_linear_solver.hpp; reentrant, so
 /// solves on several threads run at once): the dense form's positive definite systems by AMD's
 /// LDL^T, the sparse form's saddle points by a block LDL^T over its knots with Bunch-Kaufman
-/// pivoting inside each (block_kkt_factorisation.hpp), which hands a solve to MUMPS where it does
-/// not trust its elimination (DeformationResult::mumps_after_block).
+/// pivoting inside each (block_kkt_factorisation.hpp), dense where it does not trust its
+/// elimination; a deformation runs again with MUMPS where neither applies (Ipopt's restoration
+/// phase, a matrix too large to factorise dense: DeformationResult::mumps_after_block).
 enum class LinearSolver { kMumps, kLdl };
 [[nodiscard]] const char* to_string(LinearSolver solver);
 

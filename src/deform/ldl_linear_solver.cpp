@@ -27,6 +27,7 @@ struct BlockKktScope::State {
   long factorisations = 0;
   double largest_growth = 0.0;
   bool dense_next = false;  // the block elimination of the matrix in A was not trusted: dense, once
+  int generation = 0;       // analyses so far
   long dense_factorisations = 0;
 };
 
@@ -37,7 +38,7 @@ thread_local BlockKktScope::State* block_scope = nullptr;
 // IW after a block factorisation: a header, then Bunch-Kaufman's pivots (n). A: the nz values,
 // then the factors.
 constexpr int kBlockMagic = 0x424c4b31;  // "BLK1"
-constexpr int kBlockHeader = 3;          // magic, n, 1 where the factors are dense
+constexpr int kBlockHeader = 4;          // magic, n, 1 where the factors are dense, the analysis's generation
 
 void block_fail(BlockKktScope::State& s, std::string why) {
   if (!s.failed) s.failed = true, s.why = std::move(why);
@@ -109,15 +110,21 @@ void install_ldl_linear_solver() {
 
 namespace ldl_ma27 {
 
-std::atomic<long> factorisation_count{0}, block_factorisation_count{0}, dense_factorisation_count{0};
+std::atomic<long> factorisation_count{0}, block_factorisation_count{0}, dense_factorisation_count{0}, block_fallback_count{0};
 
 long factorisations() { return factorisation_count.load(std::memory_order_relaxed); }
 long block_factorisations() { return block_factorisation_count.load(std::memory_order_relaxed); }
 long dense_factorisations() { return dense_factorisation_count.load(std::memory_order_relaxed); }
+long block_fallbacks() { return block_fallback_count.load(std::memory_order_relaxed); }
 
 namespace {
-void block_analyse(BlockKktScope::State& s, int N, int NZ, const int* irn, const int* icn, int* nsteps, int* info, double* ops) {
+// MA27's sizes are ints: a workspace beyond them is refused (fatal)
+bool fits_int(long size) { return size <= std::numeric_limits<int>::max(); }
+
+void block_analyse(BlockKktScope::State& s, int N, int NZ, const int* irn, const int* icn, int* ikeep, int* nsteps, int* info,
+                   double* ops) {
   std::string why;
+  s.analysed = false;
   if (N != static_cast<int>(s.group_of_row.size())) {
     // Ipopt's restoration phase (its slacks add rows), or a variable Ipopt removed
     block_fail(s, "a KKT matrix of " + std::to_string(N) + " rows, not the grouped " + std::to_string(s.group_of_row.size()));
@@ -129,18 +136,29 @@ void block_analyse(BlockKktScope::State& s, int N, int NZ, const int* irn, const
     info[0] = -1;
     return;
   }
+  const long need_a = NZ + static_cast<long>(s.factorisation.factor_doubles());
+  const long need_iw = kBlockHeader + static_cast<long>(s.factorisation.factor_ints());
+  if (!fits_int(need_a) || !fits_int(need_iw)) {
+    block_fail(s, "a block factorisation of " + std::to_string(need_a) + " doubles, beyond MA27's int sizes");
+    info[0] = -1;
+    return;
+  }
   s.analysed = true;
   s.dense_next = false;
+  // the analysis is the scope's, not in Ipopt's arrays: its generation in IKEEP (and, after a
+  // factorisation, in IW) lets a factorisation or solve of another analysis's arrays be caught
+  ikeep[0] = ++s.generation;
   *nsteps = 1;
   *ops = static_cast<double>(s.factorisation.factor_doubles()) * s.factorisation.block_bandwidth();
-  info[4] = NZ + static_cast<int>(s.factorisation.factor_doubles());
-  info[5] = kBlockHeader + static_cast<int>(s.factorisation.factor_ints());
+  info[4] = static_cast<int>(need_a);
+  info[5] = static_cast<int>(need_iw);
 }
 
-void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, int* iw, int liw, int* maxfrt, int* info) {
-  if (!s.analysed || N != s.factorisation.rows()) {
+void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, int* iw, int liw, const int* ikeep,
+                     int* maxfrt, int* info) {
+  if (!s.analysed || N != s.factorisation.rows() || NZ != s.factorisation.values() || ikeep[0] != s.generation) {
     block_fail(s, "a factorisation without its analysis");
-    info[0] = -1;
+    info[0] = -1;  // Ipopt: fatal
     return;
   }
   const long need_block = NZ + static_cast<long>(s.factorisation.factor_doubles());
@@ -154,7 +172,7 @@ void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, 
     info[0] = -4, info[1] = static_cast<int>(need_block);
     return;
   }
-  iw[0] = 0, iw[1] = N, iw[2] = 0;  // no factors until they are complete
+  iw[0] = 0, iw[1] = N, iw[2] = 0, iw[3] = s.generation;  // no factors until they are complete
   *maxfrt = N;  // the solve's workspace W holds the permuted right-hand side
   BlockKktFactorisation::Outcome out;
   if (!s.dense_next) {
@@ -173,7 +191,12 @@ void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, 
         }
         block_fail(s, "a multiplier of " + std::to_string(out.growth) + " in the block factorisation, and " +
                           std::to_string(N) + " rows, too many to factorise dense");
-        info[0] = -5;
+        info[0] = -1;  // Ipopt: fatal (the solve stops, and runs again with MUMPS)
+        return;
+      }
+      if (!fits_int(need_dense)) {
+        block_fail(s, "a dense factorisation of " + std::to_string(need_dense) + " doubles, beyond MA27's int sizes");
+        info[0] = -1;
         return;
       }
       s.dense_next = true;
@@ -195,7 +218,7 @@ void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, 
     iw[2] = 1;
   }
   switch (out.status) {
-    case BlockKktFactorisation::Status::kNotFinite: info[0] = -5; return;  // Ipopt: fatal
+    case BlockKktFactorisation::Status::kNotFinite: info[0] = -5; return;  // Ipopt: singular, and it perturbs
     case BlockKktFactorisation::Status::kSingular: info[0] = 3, info[1] = out.rank; return;  // Ipopt perturbs
     case BlockKktFactorisation::Status::kOk: break;
   }
@@ -216,7 +239,7 @@ void analyse(int* n, int* nz, const int* irn, const int* icn, int*, int*, int* i
              double*, int* info, double* ops) {
   std::fill(info, info + 20, 0);
   const int N = *n, NZ = *nz;
-  if (block_scope) return block_analyse(*block_scope, N, NZ, irn, icn, nsteps, info, ops);
+  if (block_scope) return block_analyse(*block_scope, N, NZ, irn, icn, ikeep, nsteps, info, ops);
   Columns c;
   if (N < 1 || NZ < 0 || !columns(N, NZ, irn, icn, c)) {
     info[0] = -1;  // Ipopt treats any nonzero flag of the analysis as fatal
@@ -246,7 +269,7 @@ void factorise(int* n, int* nz, const int* irn, const int* icn, double* a, int* 
                int* maxfrt, int*, int*, double*, int* info) {
   std::fill(info, info + 20, 0);
   const int N = *n, NZ = *nz;
-  if (block_scope) return block_factorise(*block_scope, N, NZ, a, *la, iw, *liw, maxfrt, info);
+  if (block_scope) return block_factorise(*block_scope, N, NZ, a, *la, iw, *liw, ikeep, maxfrt, info);
   const int* P = ikeep;
   int* parent = ikeep + N;
   std::vector<int> lnz(ikeep + 2 * N, ikeep + 3 * N);  // LDL rewrites its copy (partly, when it stops)
@@ -301,7 +324,8 @@ void factorise(int* n, int* nz, const int* irn, const int* icn, double* a, int* 
 
 // MA27C: rhs := A^-1 rhs with the factors in A and IW.
 void solve(int* n, double* a, int*, int* iw, int*, double* w, int*, double* rhs, int*, int*, int*, double*) {
-  if (block_scope && iw[0] == kBlockMagic && iw[1] == *n && block_scope->factorisation.rows() == *n) {
+  if (block_scope && iw[0] == kBlockMagic && iw[1] == *n && iw[3] == block_scope->generation &&
+      block_scope->factorisation.rows() == *n) {
     // the nz values precede the factors: their count is the analysis's (entry per triplet)
     const double* factors = a + block_scope->factorisation.values();
     if (iw[2] == 1) block_scope->factorisation.solve_dense(factors, iw + kBlockHeader, rhs, w);
@@ -332,7 +356,10 @@ BlockKktScope::BlockKktScope(std::vector<int> group_of_row, double max_growth) :
   state_->max_growth = max_growth;
   block_scope = state_.get();
 }
-BlockKktScope::~BlockKktScope() { block_scope = nullptr; }
+BlockKktScope::~BlockKktScope() {
+  if (state_->failed) ldl_ma27::block_fallback_count.fetch_add(1, std::memory_order_relaxed);
+  block_scope = nullptr;
+}
 bool BlockKktScope::failed() const { return state_->failed; }
 const std::string& BlockKktScope::why() const { return state_->why; }
 long BlockKktScope::factorisations() const { return state_->factorisations; }

@@ -2,8 +2,8 @@
 // A sparse LDL^T factorisation of Ipopt's KKT matrices (SuiteSparse's AMD ordering and LDL), given
 // to Ipopt through the MA27 calling convention of its HSL loader (LSL_setMA27), so that Ipopt's
 // option linear_solver = ma27 runs it. Every piece of state lives in the arrays Ipopt owns and
-// passes in (IKEEP: the ordering and the elimination tree; A and IW: the factors), so the solver
-// is reentrant: unlike MUMPS, which keeps global state and allows one solve per process, two
+// passes in (IKEEP: the ordering and the elimination tree; A and IW: the factors; the block LDL^T
+// below keeps its analysis in the thread's BlockKktScope instead), so the solver is reentrant: unlike MUMPS, which keeps global state and allows one solve per process, two
 // deformations may run at once on two threads (LinearSolver::kLdl in IpoptOptions).
 //
 // No pivoting: the ordering is AMD's, fixed at the analysis; a zero pivot is reported as a
@@ -74,6 +74,7 @@ namespace ldl_ma27 {
 [[nodiscard]] long factorisations();
 [[nodiscard]] long block_factorisations();
 [[nodiscard]] long dense_factorisations();  ///< block factorisations done again dense
+[[nodiscard]] long block_fallbacks();       ///< block scopes that failed (their solves ran again with MUMPS)
 void initialise(int* icntl, double* cntl);
 void analyse(int* n, int* nz, const int* irn, const int* icn, int* iw, int* liw, int* ikeep, int* iw1, int* nsteps,
              int* iflag, int* icntl, double* cntl, int* info, double* ops);

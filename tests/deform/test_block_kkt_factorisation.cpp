@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cstdio>
 #include <random>
 
 #include "deform/block_kkt_factorisation.hpp"
@@ -24,7 +25,7 @@ enum class Chain { kOpen, kCyclic, kNotAKnot };
 
 // knots groups: u (absent at fixed ends), M (nc), lambda (nc). H couples neighbouring knots, the
 // constraint of knot r its own M (coefficient `diagonal`), its neighbours' M and u. Rows in Ipopt's
-// order (u's, M's, then the constraints), shuffled within each kind so the groups are not contiguous.
+// order (u's, M's, then the constraints), so no group's rows are contiguous.
 Grouped grouped_kkt(int knots, int nc, Chain chain, bool definite, double delta_c, std::mt19937& rng, double diagonal = 0.66) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   std::vector<int> uvar(static_cast<size_t>(knots), -1);
@@ -95,6 +96,7 @@ Grouped grouped_kkt(int knots, int nc, Chain chain, bool definite, double delta_
 TEST(BlockKktFactorisation, SolvesAndCountsNegativeEigenvaluesAsDenseReferencesDo) {
   std::mt19937 rng(20261225);
   int cases = 0;
+  double largest_growth = 0.0, largest_residual = 0.0;
   for (Chain chain : {Chain::kOpen, Chain::kCyclic, Chain::kNotAKnot})
     for (int knots : {3, 5, 12, 30})
       for (int nc : {1, 3, 6})
@@ -121,10 +123,13 @@ TEST(BlockKktFactorisation, SolvesAndCountsNegativeEigenvaluesAsDenseReferencesD
             Eigen::VectorXd x = b;
             std::vector<double> work(static_cast<size_t>(n));
             f.solve(factors.data(), pivots.data(), x.data(), work.data());
-            // backward stable up to the growth of the elimination: the residual within
-            // 1e3 eps (1 + growth)^2 ||K|| ||x|| (measured: below 1e-13 relative at growths under 1e3)
+            // these matrices are well scaled and well conditioned (cond <= 1e10): the multipliers
+            // stay small (measured: at most 4.8e3) and the residual at rounding level (measured: 4.7e-15)
             const double residual = (g.dense * x - b).norm() / (g.dense.norm() * x.norm() + b.norm());
-            EXPECT_LT(residual, 1e3 * 2.2e-16 * (1.0 + out.growth) * (1.0 + out.growth)) << knots << " " << nc << " growth " << out.growth;
+            largest_growth = std::max(largest_growth, out.growth);
+            largest_residual = std::max(largest_residual, residual);
+            EXPECT_LT(out.growth, 1e4) << knots << " " << nc << " " << definite << " " << delta_c;
+            EXPECT_LT(residual, 1e-12) << knots << " " << nc << " growth " << out.growth;
             // the dense factorisation of the same matrix: the same inertia, and backward stable
             // (Bunch-Kaufman: the residual within 1e3 n eps, measured below 1e-14)
             std::vector<double> dense(f.dense_doubles());
@@ -137,11 +142,12 @@ TEST(BlockKktFactorisation, SolvesAndCountsNegativeEigenvaluesAsDenseReferencesD
             ++cases;
           }
   EXPECT_GT(cases, 150);
+  std::printf("largest growth %g, residual %g over %d cases\n", largest_growth, largest_residual, cases);
 }
 
 TEST(BlockKktFactorisation, ReportsASingularMatrixAndTheRowsBeforeIt) {
   std::mt19937 rng(7);
-  Grouped g = grouped_kkt(6, 3, Chain::kOpen, true, 0.0, rng, 0.0);  // constraints without their own M: group 0 singular
+  Grouped g = grouped_kkt(6, 3, Chain::kOpen, true, 0.0, rng);
   const int n = static_cast<int>(g.group.size());
   BlockKktFactorisation f;
   ASSERT_TRUE(f.analyse(g.group, n, static_cast<int>(g.a.size()), g.irn.data(), g.icn.data(), nullptr));
@@ -152,7 +158,7 @@ TEST(BlockKktFactorisation, ReportsASingularMatrixAndTheRowsBeforeIt) {
     if (g.irn[t] > n - 18 || g.icn[t] > n - 18) g.a[t] = 0.0;
   const auto out = f.factorise(g.a.data(), factors.data(), pivots.data());
   EXPECT_EQ(out.status, BlockKktFactorisation::Status::kSingular);
-  EXPECT_LT(out.rank, n);
+  EXPECT_EQ(out.rank, 0);  // every group's constraint rows are zero: the first group in the order stops it
   g.a[0] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(f.factorise(g.a.data(), factors.data(), pivots.data()).status, BlockKktFactorisation::Status::kNotFinite);
 }

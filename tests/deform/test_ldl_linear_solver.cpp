@@ -269,6 +269,48 @@ TEST(LdlLinearSolver, ABlockScopeRefusesAMatrixOfAnotherSize) {
   EXPECT_NE(scope.why().find("rows"), std::string::npos) << scope.why();
 }
 
+// A group whose Schur complement is exactly singular in a matrix that is not: the block LDL^T asks
+// for the dense factorisation's workspace (MA27's "LA too small"), and, called again as Ipopt calls
+// it, factorises dense: the inertia and the solution of the whole matrix.
+TEST(LdlLinearSolver, ABlockScopeFactorisesDenseWhereAGroupIsSingular) {
+  // rows a, lambda (group 0: [1 0; 0 0], singular) and b (group 1); K = [1 0 0; 0 0 1; 0 1 1]
+  const std::vector<int> irn{1, 2, 3, 3}, icn{1, 2, 2, 3};
+  const std::vector<double> values{1.0, 0.0, 1.0, 1.0};
+  Eigen::Matrix3d K;
+  K << 1, 0, 0, 0, 0, 1, 0, 1, 1;
+  BlockKktScope scope({0, 0, 1});
+  int icntl[30], n = 3, nz = 4, iflag = 0, nsteps = 0, maxfrt = 0, info[20] = {};
+  double cntl[5], ops = 0.0;
+  ldl_ma27::initialise(icntl, cntl);
+  int liw = 100;
+  std::vector<int> iw(100), iw1(6), ikeep(9);
+  ldl_ma27::analyse(&n, &nz, irn.data(), icn.data(), iw.data(), &liw, ikeep.data(), iw1.data(), &nsteps, &iflag, icntl,
+                    cntl, info, &ops);
+  ASSERT_EQ(info[0], 0);
+  int la = info[4];
+  liw = info[5];
+  std::vector<double> a(static_cast<size_t>(la));
+  iw.assign(static_cast<size_t>(liw), 0);
+  std::copy(values.begin(), values.end(), a.begin());
+  ldl_ma27::factorise(&n, &nz, irn.data(), icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(), &nsteps, &maxfrt,
+                      iw1.data(), icntl, cntl, info);
+  ASSERT_EQ(info[0], -4);  // the dense workspace, please
+  la = info[1];
+  a.assign(static_cast<size_t>(la), 0.0);
+  std::copy(values.begin(), values.end(), a.begin());
+  ldl_ma27::factorise(&n, &nz, irn.data(), icn.data(), a.data(), &la, iw.data(), &liw, ikeep.data(), &nsteps, &maxfrt,
+                      iw1.data(), icntl, cntl, info);
+  ASSERT_EQ(info[0], 0);
+  EXPECT_EQ(info[14], 1);  // eigenvalues 1 and (1 +- sqrt 5) / 2
+  EXPECT_EQ(scope.dense_factorisations(), 1);
+  Eigen::Vector3d x(1.0, 2.0, 3.0);
+  const Eigen::Vector3d b = x;
+  std::vector<double> w(static_cast<size_t>(maxfrt));
+  ldl_ma27::solve(&n, a.data(), &la, iw.data(), &liw, w.data(), &maxfrt, x.data(), iw1.data(), &nsteps, icntl, cntl);
+  EXPECT_LT((K * x - b).norm(), 1e-14);
+  EXPECT_FALSE(scope.failed());
+}
+
 TEST(LdlLinearSolver, TwoThreadsDeformAtOnceWithTheResultsOfOneAfterTheOther) {
   const auto all = problems();
   for (auto form : {DeformationForm::kDense, DeformationForm::kSparse}) {
