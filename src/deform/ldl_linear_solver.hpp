@@ -54,7 +54,6 @@ class BlockKktScope {
   [[nodiscard]] const std::string& why() const;  ///< why it failed, one line
   [[nodiscard]] long factorisations() const;     ///< block factorisations in this scope
   [[nodiscard]] long dense_factorisations() const;  ///< of which done again dense
-  [[nodiscard]] double largest_growth() const;   ///< the largest multiplier of any of them
 
   struct State;
 
