@@ -42,7 +42,9 @@ struct IpoptOptions {
   double derivative_test_perturbation = 1e-6;  ///< the checker's relative forward-difference step
   bool exact_hessian = true;   ///< the exact Hessian where W is separable (25x faster on the quarter turn); limited-memory otherwise
   DeformationForm form = DeformationForm::kAuto;
-  int crawl_iterations = 25;   ///< kAuto: this many consecutive regularised sparse steps, then dense
+  /// kAuto: this many consecutive regularised sparse steps, then dense (100 since session 22: at 25,
+  /// with the block LDL^T, a window of random12_s20261215_0 continued dense for 53 s, docs/performance.md)
+  int crawl_iterations = 100;
   LinearSolver linear_solver = LinearSolver::kLdl;
   /// kLdl, the sparse form: the largest multiplier of the block LDL^T it trusts; above it the same
   /// matrix is factorised dense (ldl_linear_solver.hpp, BlockKktScope::kMaxGrowth)

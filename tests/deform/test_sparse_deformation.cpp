@@ -209,7 +209,7 @@ TEST(SparseDeformation, IpoptReachesFirstOrderPointsAndTheDenseFormsOptimum) {
 }
 
 // kAuto (the default): the sparse form, continued in the dense form from its iterate once it has
-// regularised crawl_iterations consecutive steps. At the default (25) none of these small problems
+// regularised crawl_iterations consecutive steps. At the default (100) none of these small problems
 // crawls, so kAuto is the sparse solve itself; at crawl_iterations = 1 every problem whose first
 // sparse step needs a regularised Hessian continues dense, and must reach a first-order point
 // with the dense form's optimum (rigid arms; with VSAs the synthetic problems have several).
