@@ -24,7 +24,6 @@ struct BlockKktScope::State {
   BlockKktFactorisation factorisation;
   bool analysed = false, failed = false;
   std::string why;
-  long factorisations = 0;
   bool dense_next = false;  // the block elimination of the matrix in A was not trusted: dense, once
   int generation = 0;       // analyses so far
   long dense_factorisations = 0;
@@ -177,7 +176,6 @@ void block_factorise(BlockKktScope::State& s, int N, int NZ, double* a, int la, 
   if (!s.dense_next) {
     out = s.factorisation.factorise(a, a + NZ, iw + kBlockHeader);
     block_factorisation_count.fetch_add(1, std::memory_order_relaxed);
-    ++s.factorisations;
     const bool trusted = out.status == BlockKktFactorisation::Status::kOk && out.growth <= s.max_growth;
     if (out.status != BlockKktFactorisation::Status::kNotFinite && !trusted) {
       // not trusted, or a group's Schur complement exactly singular (K need not be): the same
@@ -360,7 +358,6 @@ BlockKktScope::~BlockKktScope() {
 }
 bool BlockKktScope::failed() const { return state_->failed; }
 const std::string& BlockKktScope::why() const { return state_->why; }
-long BlockKktScope::factorisations() const { return state_->factorisations; }
 long BlockKktScope::dense_factorisations() const { return state_->dense_factorisations; }
 
 }  // namespace bb::deform

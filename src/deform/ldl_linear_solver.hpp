@@ -52,8 +52,7 @@ class BlockKktScope {
   BlockKktScope& operator=(const BlockKktScope&) = delete;
   [[nodiscard]] bool failed() const;
   [[nodiscard]] const std::string& why() const;  ///< why it failed, one line
-  [[nodiscard]] long factorisations() const;     ///< block factorisations in this scope
-  [[nodiscard]] long dense_factorisations() const;  ///< of which done again dense
+  [[nodiscard]] long dense_factorisations() const;  ///< block factorisations done again dense in this scope
 
   struct State;
 
