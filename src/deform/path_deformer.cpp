@@ -6,6 +6,7 @@
 #include <cmath>
 #include <initializer_list>
 #include <numbers>
+#include <optional>
 
 #include "deform/nlopt_deformation.hpp"
 #include "instant/sample_interpolation.hpp"
@@ -227,6 +228,11 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   int k = static_cast<int>(times.size());
   std::vector<JointVector> node_q;
   for (int i = 0; i < k; ++i) node_q.push_back(discretised.configurations.row(i).transpose());
+  // A node's path of the last round and the arc length on it its configuration has now (a node
+  // of the first round, or a node a refinement adds, has none): a re-centred path is the last one
+  // cut and extended (SelfMotionTracer::recentre), not traced again.
+  std::vector<std::optional<selfmotion::SelfMotionPath>> last_path(static_cast<size_t>(k));
+  std::vector<double> last_psi(static_cast<size_t>(k), 0.0);
   bool first = true;
   for (int round = 0;; ++round) {
     const int m = periodic ? k - 1 : k;
@@ -234,7 +240,9 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     for (int i = 0; i < m; ++i) {
       TaskVector x;
       task.evaluate(times[static_cast<size_t>(i)], x);
-      auto traced = tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
+      const auto& last = last_path[static_cast<size_t>(i)];
+      auto traced = last ? tracer.recentre(x, *last, last_psi[static_cast<size_t>(i)])
+                         : tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
       if (!traced.path) {  // (in a later round: the earlier round's result is void)
         out.status = DeformStatus::kNodeSingular;
         out.converged = false;
@@ -262,7 +270,10 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     const bool stopped = r.terminated || stop.should_stop();  // no re-centring or refinement after this round
     out.cost = r.cost;
     const Eigen::MatrixXd Y = problem.nodes(r.u);
-    for (int i = 0; i < m; ++i) node_q[static_cast<size_t>(i)] = Y.row(i).transpose();
+    for (int i = 0; i < m; ++i) {
+      node_q[static_cast<size_t>(i)] = Y.row(i).transpose();
+      last_psi[static_cast<size_t>(i)] = problem.psi_of(i, r.u);
+    }
     if (periodic) node_q[static_cast<size_t>(k - 1)] = node_q[0] + shift;
     // re-centre where the optimum touches a prescribed bound +-s (not a limit or bifurcation)
     bool touched_s = false;
@@ -280,12 +291,14 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
         // a re-trace must not start on the bound itself (a singular configuration has no unique
         // tangent): keep the node a hair inside its path
         const double inside = 1e-6 * p.length();
-        node_q[static_cast<size_t>(i)] = p.configuration(upper ? r.u[v] - inside : r.u[v] + inside);
+        last_psi[static_cast<size_t>(i)] = upper ? r.u[v] - inside : r.u[v] + inside;
+        node_q[static_cast<size_t>(i)] = p.configuration(last_psi[static_cast<size_t>(i)]);
       }
       if (bound.reason == selfmotion::StopReason::kSingularity) at_bifurcation = true;
     }
     if (touched_s && out.recentrings < options.max_recentrings && !stopped) {
       ++out.recentrings;
+      for (int i = 0; i < m; ++i) last_path[static_cast<size_t>(i)] = problem.node_path(i);
       continue;
     }
     // the task error (3.14) on a mesh 20 times denser than the nodes
@@ -365,10 +378,17 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     ++out.refinements;
     std::vector<double> t2;
     std::vector<JointVector> q2;
+    std::vector<std::optional<selfmotion::SelfMotionPath>> path2;
+    std::vector<double> psi2;
     for (int i = 0; i < k; ++i) {
       t2.push_back(times[static_cast<size_t>(i)]);
       q2.push_back(node_q[static_cast<size_t>(i)]);
+      if (i < m) path2.emplace_back(problem.node_path(i));
+      else path2.emplace_back();  // (the periodic copy of node 0: not traced)
+      psi2.push_back(last_psi[static_cast<size_t>(i)]);
       if (i + 1 == k) break;
+      path2.emplace_back();
+      psi2.push_back(0.0);
       const double tm = 0.5 * (times[static_cast<size_t>(i)] + times[static_cast<size_t>(i + 1)]);
       problem.spline().evaluate(S, M, shift, tm, qv, &qdv);
       problem.coordinates().to_joint(qv, qdv);
@@ -387,6 +407,8 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     }
     times = std::move(t2);
     node_q = std::move(q2);
+    last_path = std::move(path2);
+    last_psi = std::move(psi2);
     k = static_cast<int>(times.size());
   }
   if (out.status != DeformStatus::kConverged && out.message.empty())

@@ -56,9 +56,10 @@ class ReducedDeformation {
   /// W(q) diagonal with each entry a function of its own coordinate (rikc::separable_weight): then
   /// the exact Hessian exists, and the sparse form (sparse_deformation.hpp) applies.
   [[nodiscard]] bool separable() const;
+  /// Node i's arc length on its path for u (0 for a held end).
+  [[nodiscard]] double psi_of(int node, const Eigen::VectorXd& u) const;
 
  private:
-  [[nodiscard]] double psi_of(int node, const Eigen::VectorXd& u) const;
   // d s_i / dpsi and d^2 s_i / dpsi^2 of variable v's node in spline coordinates (Q: nodes(u))
   void node_derivatives(int v, const Eigen::VectorXd& u, const Eigen::MatrixXd& Q, Eigen::VectorXd& d1,
                         Eigen::VectorXd& d2) const;

@@ -63,9 +63,11 @@ class SelfMotionPath {
   [[nodiscard]] const std::vector<double>& arc_lengths() const { return psi_; }
   [[nodiscard]] const std::vector<JointVector>& configurations() const { return q_; }
   [[nodiscard]] const std::vector<JointVector>& tangents() const { return dq_; }
+  /// The sample i whose segment [psi_i, psi_i+1] holds psi (the first or last beyond the ends; psi
+  /// not wrapped).
+  [[nodiscard]] size_t segment(double psi) const;
 
  private:
-  [[nodiscard]] size_t segment(double psi) const;
   [[nodiscard]] double wrap_psi(double psi, int& cycles) const;
   // The Hermite cubic's order-th derivative (0, 1, 2) at psi, whole-period shift included.
   [[nodiscard]] JointVector hermite(double psi, int order) const;

@@ -223,7 +223,8 @@ SelfMotionTracer::Step SelfMotionTracer::advance(const TaskVector& x, const Join
 }
 
 SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0,
-                                                   const TerminationCondition& termination) {
+                                                   const TerminationCondition& termination, double max_arc_length,
+                                                   const Prior* prior) {
   const int np = chain_.kinematic_joints();
   Half out;
   out.shift.setZero(q0.size());
@@ -238,8 +239,9 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
   }
   double psi = 0.0, h = options_.initial_step, farthest = 0.0;
   // the previous accepted state, for locating a minimum of sigma_min that lies in the last step
-  JointVector q_prev = q, dq_prev = dq;
-  double h_prev = 0.0, sigma = relative_smallest_singular(q), sigma_prev = sigma;
+  JointVector q_prev = prior ? prior->q : q, dq_prev = prior ? prior->dq : dq;
+  double h_prev = prior ? prior->h : 0.0, sigma = relative_smallest_singular(q);
+  double sigma_prev = prior ? relative_smallest_singular(prior->q) : sigma;
   out.psi.push_back(0.0);
   out.q.push_back(q);
   out.dq.push_back(dq);
@@ -267,7 +269,7 @@ SelfMotionTracer::Half SelfMotionTracer::trace_one(const TaskVector& x, const Jo
       out.stop.reason = StopReason::kTerminated;
       break;
     }
-    const double remaining = options_.max_arc_length - psi;
+    const double remaining = max_arc_length - psi;
     if (remaining <= 1e-15 || step >= options_.max_steps) {
       out.stop.reason = StopReason::kMaxArcLength;
       break;
@@ -446,7 +448,7 @@ TraceOutcome SelfMotionTracer::try_trace(const TaskVector& x, const JointVector&
                                                   " off the task point (project it first)");
   JointVector t0;
   if (!tangent(q, direction, t0)) return failed(TraceStatus::kStartSingular, "selfmotion: the start is singular (no unique tangent)");
-  Half forward = trace_one(x, q, t0, stop);
+  Half forward = trace_one(x, q, t0, stop, options_.max_arc_length);
   if (forward.psi.size() < 2 && forward.stop.reason == StopReason::kTerminated)
     return failed(TraceStatus::kTerminated, "selfmotion: terminated before the first step");
   if (forward.stop.reason == StopReason::kClosed || !options_.both_directions) {
@@ -460,7 +462,7 @@ TraceOutcome SelfMotionTracer::try_trace(const TaskVector& x, const JointVector&
     return out;
   }
   const JointVector back_dir = -t0;
-  Half backward = trace_one(x, q, back_dir, stop);
+  Half backward = trace_one(x, q, back_dir, stop, options_.max_arc_length);
   std::vector<double> psi;
   std::vector<JointVector> qs, dqs;
   for (size_t i = backward.psi.size(); i-- > 1;) {
@@ -479,6 +481,112 @@ TraceOutcome SelfMotionTracer::try_trace(const TaskVector& x, const JointVector&
   lower.psi = -lower.psi;
   out.path.emplace(std::move(psi), std::move(qs), std::move(dqs), lower, forward.stop, np);
   return out;
+}
+
+TraceOutcome SelfMotionTracer::recentre(const TaskVector& x, const SelfMotionPath& path, double centre,
+                                        const TerminationCondition& stop) {
+  const int n = chain_.joint_coordinates(), np = chain_.kinematic_joints();
+  if (x.size() != space_.dim())
+    throw InvalidInput("selfmotion: expected a task point of " + std::to_string(space_.dim()) + " coordinates");
+  const auto& psi = path.arc_lengths();
+  const auto& q = path.configurations();
+  const auto& dq = path.tangents();
+  if (q.front().size() != n)
+    throw InvalidInput("selfmotion: expected a path of " + std::to_string(n) + " joint coordinates, got " +
+                       std::to_string(q.front().size()));
+  if (!std::isfinite(centre) || (!path.closed() && (centre < path.lower_bound() || centre > path.upper_bound())))
+    throw InvalidInput("selfmotion: the centre psi = " + std::to_string(centre) + " lies outside the path's [" +
+                       std::to_string(path.lower_bound()) + ", " + std::to_string(path.upper_bound()) + "]");
+  auto afresh = [&] {
+    const JointVector start = path.configuration(centre), direction = path.derivative(centre);
+    return try_trace(x, start, &direction, stop);
+  };
+  auto rebased = [&](std::vector<double> p, std::vector<JointVector> qs, std::vector<JointVector> dqs, SelfMotionStop lower,
+                     SelfMotionStop upper, bool closed, const JointVector& shift) {
+    for (double& v : p) v -= centre;
+    lower.psi -= centre;
+    upper.psi -= centre;
+    TraceOutcome out;
+    if (p.size() < 2 || !strictly_increasing(p)) return afresh();  // (a re-based arc length rounding onto its neighbour)
+    out.path.emplace(std::move(p), std::move(qs), std::move(dqs), lower, upper, np, closed, shift);
+    return out;
+  };
+  if (path.closed()) return rebased(psi, q, dq, path.lower_stop(), path.upper_stop(), true, path.period_shift());
+
+  // No sample nearer a cut than this: a Hermite segment that short is ill-conditioned (its second
+  // derivative divides by h^2), and the kept sample and the cut point agree to the Newton tolerance.
+  constexpr double kMinGap = 1e-9;
+  const double w = options_.max_arc_length, lo = centre - w, hi = centre + w;
+  const size_t last = psi.size() - 1;
+  std::vector<double> P;
+  std::vector<JointVector> Q, D;
+  SelfMotionStop lower = path.lower_stop(), upper = path.upper_stop();
+  // the end cut at psi = c, a step from the sample before it (or back from the one after, where the
+  // one before is an end that stopped at a limit or singularity, whose tangent is a chord): false
+  // when the step does not converge
+  auto regular = [&](size_t j) {
+    return (j != 0 || path.lower_stop().reason == StopReason::kMaxArcLength) &&
+           (j != last || path.upper_stop().reason == StopReason::kMaxArcLength);
+  };
+  auto cut = [&](double c) {
+    const size_t i = path.segment(c);  // psi[i] <= c < psi[i + 1]
+    const size_t from = regular(i) ? i : i + 1;
+    if (!regular(from)) return false;
+    const double h = c - psi[from];
+    if (h == 0.0) {
+      P.push_back(c), Q.push_back(q[from]), D.push_back(dq[from]);
+      return true;
+    }
+    const JointVector along = h >= 0.0 ? dq[from] : JointVector(-dq[from]);
+    Step s = advance(x, q[from], along, std::abs(h), nullptr);
+    if (!s.ok) return false;
+    if (h < 0.0) s.dq = -s.dq;
+    P.push_back(c), Q.push_back(s.q), D.push_back(s.dq);
+    return true;
+  };
+  const bool cut_lower = lo > psi.front() + kMinGap, cut_upper = hi < psi.back() - kMinGap;
+  // the lower end
+  if (cut_lower) {
+    if (!cut(lo)) return afresh();
+    lower = SelfMotionStop{StopReason::kMaxArcLength, lo, -1, false, 0.0};
+  } else if (lo < psi.front() - kMinGap && lower.reason == StopReason::kMaxArcLength) {
+    const Prior prior{q[1], -dq[1], psi[1] - psi[0]};
+    const Half ext = trace_one(x, q[0], -dq[0], stop, psi.front() - lo, &prior);
+    if (ext.stop.reason == StopReason::kClosed) return afresh();
+    for (size_t j = ext.psi.size(); j-- > 1;) P.push_back(psi.front() - ext.psi[j]), Q.push_back(ext.q[j]), D.push_back(-ext.dq[j]);
+    lower = ext.stop;
+    lower.psi = psi.front() - ext.stop.psi;
+  }
+  // the old samples inside, and one at the centre: a traced point, on the task as a fresh trace's
+  // start is (the Hermite interpolant between samples is off it by up to h^4 |d^4q/dpsi^4| / 384)
+  const size_t at_centre = path.segment(centre);
+  const bool centre_sampled = std::abs(psi[at_centre] - centre) <= kMinGap ||
+                              (at_centre < last && std::abs(psi[at_centre + 1] - centre) <= kMinGap);
+  bool centred = centre_sampled;
+  auto sample_centre = [&] {
+    centred = true;
+    return cut(centre);
+  };
+  for (size_t j = 0; j <= last; ++j) {
+    if (cut_lower && !(psi[j] > lo + kMinGap)) continue;
+    if (cut_upper && !(psi[j] < hi - kMinGap)) break;
+    if (!centred && psi[j] > centre && !sample_centre()) return afresh();
+    P.push_back(psi[j]), Q.push_back(q[j]), D.push_back(dq[j]);
+  }
+  if (!centred && !sample_centre()) return afresh();
+  // the upper end
+  if (cut_upper) {
+    if (!cut(hi)) return afresh();
+    upper = SelfMotionStop{StopReason::kMaxArcLength, hi, -1, false, 0.0};
+  } else if (hi > psi.back() + kMinGap && upper.reason == StopReason::kMaxArcLength) {
+    const Prior prior{q[last - 1], dq[last - 1], psi[last] - psi[last - 1]};
+    const Half ext = trace_one(x, q[last], dq[last], stop, hi - psi.back(), &prior);
+    if (ext.stop.reason == StopReason::kClosed) return afresh();
+    for (size_t j = 1; j < ext.psi.size(); ++j) P.push_back(psi.back() + ext.psi[j]), Q.push_back(ext.q[j]), D.push_back(ext.dq[j]);
+    upper = ext.stop;
+    upper.psi = psi.back() + ext.stop.psi;
+  }
+  return rebased(std::move(P), std::move(Q), std::move(D), lower, upper, false, JointVector::Zero(n));
 }
 
 }  // namespace bb::selfmotion

@@ -80,6 +80,18 @@ class SelfMotionTracer {
   [[nodiscard]] SelfMotionPath trace(const TaskVector& x, const JointVector& q0, const JointVector* direction = nullptr,
                                      const TerminationCondition& stop = {});
 
+  /// `path` (traced by a tracer of these options at task point x) re-centred on psi = centre: what
+  /// try_trace from path.configuration(centre) gives, the path reaching max_arc_length either side
+  /// of centre (psi = 0 there) or stopping short of it, but for the tracing already done. Its samples
+  /// inside the new range are kept; an end inside the old range is cut there, advanced exactly from
+  /// the sample before it; an end past the old one where that stopped at its maximum arc length is
+  /// traced on from it; an end the old path stopped at (a limit, a singularity) stays. A closed path
+  /// is only re-based. Where a piece cannot be reused (the step to a cut fails, an extension closes)
+  /// the path is traced afresh from path.configuration(centre). Throws bb::InvalidInput for a centre
+  /// outside an open path or misfitting sizes.
+  [[nodiscard]] TraceOutcome recentre(const TaskVector& x, const SelfMotionPath& path, double centre,
+                                      const TerminationCondition& stop = {});
+
   /// The unit-W-speed tangent at q, oriented along ref (or det > 0 without ref); test receives
   /// det[J W^-1/2; n^T] for that orientation. False where J W^-1/2 has rank < m.
   bool tangent(const JointVector& q, const JointVector* ref, JointVector& dq, double* test = nullptr);
@@ -107,7 +119,14 @@ class SelfMotionTracer {
     double test = 0.0;
     bool ok = false;
   };
-  Half trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0, const TerminationCondition& stop);
+  /// The sample before a trace's start on the same path (a continued trace): its sigma_min test
+  /// then sees the start's neighbourhood as an interior sample's.
+  struct Prior {
+    JointVector q, dq;  ///< dq oriented along the trace
+    double h = 0.0;     ///< arc length from it to the start
+  };
+  Half trace_one(const TaskVector& x, const JointVector& q0, const JointVector& t0, const TerminationCondition& stop,
+                 double max_arc_length, const Prior* prior = nullptr);
   /// The step of length h from q, whose tangent is dq (oriented: tangent(q, &dq) == dq, the first
   /// stage's derivative, not evaluated again).
   Step advance(const TaskVector& x, const JointVector& q, const JointVector& dq, double h, double* err_norm);

@@ -6,6 +6,7 @@
 // on both elbows (the task's mirror symmetry), every bound holds, and the result does not depend
 // on the thread count; bad options are refused by name.
 #include <gtest/gtest.h>
+#include <Eigen/SVD>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -15,6 +16,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <tuple>
 
 #include "arms/planar_3r_vsa/rikc_coregular_values.hpp"
 #include "arms/planar_3r_vsa/rikc_joint_limit_bifurcations.hpp"
@@ -466,8 +468,18 @@ TEST(RikcRouteSolve, FixedEndsAtTheFreeOptimumsEndsGiveTheFreeOptimum) {
   EXPECT_NEAR(fixed.best_cost, free.best_cost, 1e-5 * free.best_cost);
   ASSERT_GE(fixed.best, 0);
   const auto& held = fixed.routes[static_cast<size_t>(fixed.best)].path;
-  EXPECT_LT((held.front().q - path.front().q).norm(), 1e-9);
-  EXPECT_LT((held.back().q - path.back().q).norm(), 1e-9);
+  // held where given, but for the projection onto the task of a given end off it by e (the free
+  // optimum's end: a traced sample, on the task to the tracer's Newton tolerance): a Newton step of
+  // |e| / sigma_min(J), taken 10 times for the second-order terms and the weighted step (measured
+  // at t = 1: e = 1.4e-11, sigma_min(J) = 0.0275, held 1.1e-9 from the given end, 2.2 |e| / sigma_min)
+  for (const auto& [h, g, t] : {std::tuple{held.front().q, path.front().q, 0.0}, std::tuple{held.back().q, path.back().q, 1.0}}) {
+    TaskVector x, fx;
+    TaskJacobian J;
+    c.task->evaluate(t, x);
+    rikc::forward_map(*c.chain, c.task->space(), g, fx, &J);
+    const double sigma_min = Eigen::JacobiSVD<TaskJacobian>(J).singularValues().minCoeff();
+    EXPECT_LT((h - g).norm(), 1e-12 + 10.0 * (fx - x).norm() / sigma_min) << "t = " << t;
+  }
   // both ends at the thesis's start configuration (projected onto the task by make_problem)
   c.deform.boundary = deform::PathBoundary::kFixed;
   c.end = c.start;

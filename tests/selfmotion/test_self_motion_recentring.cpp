@@ -1,0 +1,241 @@
+// Re-centring a traced self-motion path (SelfMotionTracer::recentre), as the deformation does every
+// round: against a fresh trace from the new centre on random configurations of the Ch. 3 arm and the
+// 3R VSA arm (fixed seeds), on closed paths, at a joint limit, and for bad centres.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "core/error.hpp"
+#include "rikc/forward_map.hpp"
+#include "rikc/thesis_models.hpp"
+#include "selfmotion/self_motion_tracer.hpp"
+
+namespace bb::selfmotion {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct Arm {
+  rikc::PlanarChain chain;
+  rikc::TaskSpace space;
+};
+
+// A random configuration inside the limits (angles in (-pi, pi), compliances in their range) and its
+// task point.
+std::pair<JointVector, TaskVector> random_start(const Arm& arm, std::mt19937& rng) {
+  const int n = arm.chain.joint_coordinates();
+  JointVector q(n);
+  for (int i = 0; i < n; ++i) {
+    const double lo = std::max(arm.chain.lower_limit(i), -0.95 * kPi), hi = std::min(arm.chain.upper_limit(i), 0.95 * kPi);
+    q[i] = std::uniform_real_distribution<double>(lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo))(rng);
+  }
+  TaskVector x;
+  rikc::forward_map(arm.chain, arm.space, q, x);
+  return std::pair{q, x};
+}
+
+double task_error(const Arm& arm, const JointVector& q, const TaskVector& x) {
+  TaskVector f;
+  rikc::forward_map(arm.chain, arm.space, q, f);
+  return (f - x).cwiseAbs().maxCoeff();
+}
+
+// The largest distance between two paths' configurations at the same arc length over their common
+// range (201 points).
+double largest_difference(const SelfMotionPath& a, const SelfMotionPath& b) {
+  const double lo = std::max(a.lower_bound(), b.lower_bound()), hi = std::min(a.upper_bound(), b.upper_bound());
+  double worst = 0.0;
+  for (int j = 0; j <= 200; ++j) {
+    const double psi = lo + (hi - lo) * j / 200.0;
+    worst = std::max(worst, wrapped_difference(a.configuration(psi), b.configuration(psi), a.angle_coordinates()).norm());
+  }
+  return worst;
+}
+
+// The largest task error of a path's samples, and of its interpolant at 201 points.
+std::pair<double, double> task_errors(const Arm& arm, const SelfMotionPath& p, const TaskVector& x) {
+  double samples = 0.0, interpolant = 0.0;
+  for (const auto& q : p.configurations()) samples = std::max(samples, task_error(arm, q, x));
+  for (int j = 0; j <= 200; ++j)
+    interpolant = std::max(interpolant, task_error(arm, p.configuration(p.lower_bound() + p.length() * j / 200.0), x));
+  return {samples, interpolant};
+}
+
+// On random starts of both arms, re-centring a path at a random arc length, five times in a row
+// (each from the last, as the rounds of a deformation do), gives the path a fresh trace from the
+// centre gives: the same stops, the same ends, the same curve, as much on the task.
+// Measured (seed 20261225, 295 paths, 259 extended, 103 limit stops): ends within 4e-8 of the fresh
+// trace's, all at limits (each locates its limit to 1e-10 in its own arc length, and two traces
+// from different starts drift apart in arc length by about 1e-8 per unit on the VSA arm, where W
+// varies most); configurations at the same arc length within 3e-6 (both interpolate samples up to
+// 0.05 apart by Hermite cubics, whose error h^4 |q''''| / 384 reaches 1e-6; the fresh trace is no
+// closer to the curve); asserted 2e-7 and 2e-5. Samples on the task as the fresh trace's (1e-12 by
+// the Newton tolerance, 2e-10 at a limit, where the limited coordinate is set to the limit:
+// asserted 1e-9), the interpolant to 1e-6 as a fresh path's (PathInterpolatesTheManifoldWithUnitSpeed).
+// The centre is a sample (on the task to 1e-11, as a fresh trace's start).
+TEST(SelfMotionRecentring, ARecentredPathIsTheFreshTraceFromItsCentre) {
+  const Arm arms[] = {{rikc::chapter3_arm(), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false}},
+                      {rikc::three_r_vsa(false), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, true}}};
+  TraceOptions options;
+  options.max_arc_length = 1.0;
+  std::mt19937 rng(20261225);
+  int compared = 0, extended = 0, limited = 0;
+  double worst_end = 0.0, worst_q = 0.0, worst_sample = 0.0, worst_fresh_sample = 0.0, worst_interpolant = 0.0;
+  for (const Arm& arm : arms) {
+    SelfMotionTracer tracer(arm.chain, arm.space, options);
+    for (int trial = 0; trial < 30; ++trial) {
+      const auto start = random_start(arm, rng);
+      auto first = tracer.try_trace(start.second, start.first);
+      if (!first.path) continue;
+      SelfMotionPath path = std::move(*first.path);
+      for (int round = 0; round < 5; ++round) {
+        const double centre = std::uniform_real_distribution<double>(path.lower_bound(), path.upper_bound())(rng);
+        const auto re = tracer.recentre(start.second, path, centre);
+        const JointVector from = path.configuration(centre), along = path.derivative(centre);
+        const auto fresh = tracer.try_trace(start.second, from, &along);
+        ASSERT_TRUE(re.path) << re.message;
+        if (!fresh.path) break;  // (the interpolated centre too near a singularity to start from)
+        const SelfMotionPath& r = *re.path;
+        const SelfMotionPath& f = *fresh.path;
+        ++compared;
+        EXPECT_EQ(r.closed(), f.closed());
+        for (const auto& [a, b] : {std::pair{&r.lower_stop(), &f.lower_stop()}, std::pair{&r.upper_stop(), &f.upper_stop()}}) {
+          EXPECT_EQ(a->reason, b->reason) << to_string(a->reason) << " against " << to_string(b->reason);
+          if (a->reason == StopReason::kLimit) ++limited;
+        }
+        if (!r.closed()) {
+          worst_end = std::max({worst_end, std::abs(r.lower_bound() - f.lower_bound()), std::abs(r.upper_bound() - f.upper_bound())});
+          EXPECT_NEAR(r.lower_bound(), f.lower_bound(), 2e-7);
+          EXPECT_NEAR(r.upper_bound(), f.upper_bound(), 2e-7);
+        }
+        if (r.upper_bound() > path.upper_bound() - centre + 1e-6 || r.lower_bound() < path.lower_bound() - centre - 1e-6) ++extended;
+        const double d = largest_difference(r, f);
+        worst_q = std::max(worst_q, d);
+        EXPECT_LT(d, 2e-5);
+        const auto [samples, interpolant] = task_errors(arm, r, start.second);
+        worst_sample = std::max(worst_sample, samples);
+        worst_fresh_sample = std::max(worst_fresh_sample, task_errors(arm, f, start.second).first);
+        worst_interpolant = std::max(worst_interpolant, interpolant);
+        EXPECT_LT(samples, 1e-9);
+        EXPECT_LT(interpolant, 1e-6);
+        // the centre a sample, on the task, where the old path's interpolant was
+        EXPECT_LT(task_error(arm, r.configuration(0.0), start.second), 1e-11);
+        EXPECT_LT(wrapped_difference(r.configuration(0.0), from, r.angle_coordinates()).norm(), 2e-5);
+        path = r;
+      }
+    }
+  }
+  std::printf("recentred %d paths (%d extended, %d limit stops): ends within %.2g, configurations within %.2g; "
+              "samples on the task to %.2g (fresh traces %.2g), interpolants %.2g\n",
+              compared, extended, limited, worst_end, worst_q, worst_sample, worst_fresh_sample, worst_interpolant);
+  EXPECT_GT(compared, 150);
+  EXPECT_GT(extended, 50);
+  EXPECT_GT(limited, 20);
+}
+
+// Re-centred on its own centre, a path keeps its samples: nothing is traced again.
+TEST(SelfMotionRecentring, ThePathItsOwnCentreIsTheSameSamples) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
+  TraceOptions options;
+  options.max_arc_length = 0.8;
+  SelfMotionTracer tracer(chain, space, options);
+  JointVector q(3);
+  q << 0.3, 1.1, -0.7;
+  TaskVector x;
+  rikc::forward_map(chain, space, q, x);
+  const SelfMotionPath path = tracer.trace(x, q);
+  ASSERT_FALSE(path.closed());
+  const auto re = tracer.recentre(x, path, 0.0);
+  ASSERT_TRUE(re.path);
+  EXPECT_EQ(re.path->arc_lengths(), path.arc_lengths());
+  EXPECT_EQ(re.path->configurations(), path.configurations());
+}
+
+// A closed path is only re-based: psi on the re-centred path is psi + centre on the old one, whole
+// turns included (a centre more than a cycle away).
+TEST(SelfMotionRecentring, AClosedPathIsOnlyReBased) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
+  SelfMotionTracer tracer(chain, space);  // max arc length 50: the manifold closes
+  JointVector q(3);
+  q << 0.3, 1.1, -0.7;
+  TaskVector x;
+  rikc::forward_map(chain, space, q, x);
+  const SelfMotionPath path = tracer.trace(x, q);
+  ASSERT_TRUE(path.closed());
+  for (const double centre : {0.4, -2.3, 1.7 * path.length()}) {
+    const auto re = tracer.recentre(x, path, centre);
+    ASSERT_TRUE(re.path);
+    EXPECT_TRUE(re.path->closed());
+    EXPECT_EQ(re.path->arc_lengths().size(), path.arc_lengths().size());
+    for (const double psi : {-0.5, 0.0, 0.9, 3.1})
+      EXPECT_LT((re.path->configuration(psi) - path.configuration(psi + centre)).norm(), 1e-12) << centre << " " << psi;
+  }
+}
+
+// An end the old path stopped at a joint limit stays where it was (in the new arc length), with its
+// stop; the other end is cut.
+TEST(SelfMotionRecentring, AnEndAtAJointLimitStays) {
+  rikc::PlanarChain::Parameters params = rikc::chapter3_arm().parameters();
+  params.joint_limits = {std::nullopt, rikc::JointInterval{-1.2, 1.2}, std::nullopt};
+  const rikc::PlanarChain chain(params);
+  const rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
+  TraceOptions options;
+  options.max_arc_length = 1.0;
+  SelfMotionTracer tracer(chain, space, options);
+  // a start whose path reaches the limit on one side within the arc length
+  std::mt19937 rng(7);
+  int checked = 0;
+  for (int trial = 0; trial < 200 && checked < 5; ++trial) {
+    JointVector q(3);
+    q << std::uniform_real_distribution<double>(-3, 3)(rng), std::uniform_real_distribution<double>(-1.15, 1.15)(rng),
+        std::uniform_real_distribution<double>(-3, 3)(rng);
+    TaskVector x;
+    rikc::forward_map(chain, space, q, x);
+    auto traced = tracer.try_trace(x, q);
+    if (!traced.path || traced.path->upper_stop().reason != StopReason::kLimit ||
+        traced.path->lower_stop().reason != StopReason::kMaxArcLength)
+      continue;
+    const SelfMotionPath& path = *traced.path;
+    const double centre = 0.5 * path.upper_bound();
+    const auto re = tracer.recentre(x, path, centre);
+    ASSERT_TRUE(re.path);
+    EXPECT_EQ(re.path->upper_stop().reason, StopReason::kLimit);
+    EXPECT_EQ(re.path->upper_stop().coordinate, 1);
+    EXPECT_DOUBLE_EQ(re.path->upper_bound(), path.upper_bound() - centre);
+    EXPECT_EQ(re.path->lower_stop().reason, StopReason::kMaxArcLength);
+    EXPECT_NEAR(re.path->lower_bound(), -1.0, 1e-12);
+    EXPECT_LT((re.path->configuration(re.path->upper_bound()) - path.configuration(path.upper_bound())).norm(), 1e-15);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 5);
+}
+
+TEST(SelfMotionRecentring, ACentreOffAnOpenPathIsRefusedNamingIt) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  const rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
+  TraceOptions options;
+  options.max_arc_length = 0.5;
+  SelfMotionTracer tracer(chain, space, options);
+  JointVector q(3);
+  q << 0.3, 1.1, -0.7;
+  TaskVector x;
+  rikc::forward_map(chain, space, q, x);
+  const SelfMotionPath path = tracer.trace(x, q);
+  for (const double centre : {0.7, -0.51, std::nan("")}) {
+    try {
+      (void)tracer.recentre(x, path, centre);
+      ADD_FAILURE() << "accepted the centre " << centre;
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("centre psi"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW((void)tracer.recentre(TaskVector::Zero(3), path, 0.0), InvalidInput);
+}
+
+}  // namespace
+}  // namespace bb::selfmotion
