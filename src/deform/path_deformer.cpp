@@ -241,8 +241,10 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       TaskVector x;
       task.evaluate(times[static_cast<size_t>(i)], x);
       const auto& last = last_path[static_cast<size_t>(i)];
-      auto traced = last ? tracer.recentre(x, *last, last_psi[static_cast<size_t>(i)])
-                         : tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
+      double centre = last_psi[static_cast<size_t>(i)];
+      if (last && !last->closed()) centre = std::clamp(centre, last->lower_bound(), last->upper_bound());  // (an optimiser's bound relaxation)
+      auto traced = last && std::isfinite(centre) ? tracer.recentre(x, *last, centre)
+                                                  : tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
       if (!traced.path) {  // (in a later round: the earlier round's result is void)
         out.status = DeformStatus::kNodeSingular;
         out.converged = false;

@@ -512,26 +512,33 @@ TraceOutcome SelfMotionTracer::recentre(const TaskVector& x, const SelfMotionPat
     return out;
   };
   if (path.closed()) return rebased(psi, q, dq, path.lower_stop(), path.upper_stop(), true, path.period_shift());
+  if (!options_.both_directions) return afresh();  // (a one-way trace's start is no stop to extend from)
 
-  // No sample nearer a cut than this: a Hermite segment that short is ill-conditioned (its second
-  // derivative divides by h^2), and the kept sample and the cut point agree to the Newton tolerance.
-  constexpr double kMinGap = 1e-9;
-  const double w = options_.max_arc_length, lo = centre - w, hi = centre + w;
+  // No kept sample nearer a cut or the centre than this (arc length; the steps are 1e-3 to 0.05): a
+  // Hermite segment between two points each corrected onto the task (to eps = 1e-12) on its own is
+  // off in its second derivative by about 6 eps / h^2, 0.06 at h = 1e-5.
+  constexpr double kMinGap = 1e-5;
+  const double w = options_.max_arc_length;
   const size_t last = psi.size() - 1;
-  std::vector<double> P;
-  std::vector<JointVector> Q, D;
-  SelfMotionStop lower = path.lower_stop(), upper = path.upper_stop();
-  // the end cut at psi = c, a step from the sample before it (or back from the one after, where the
-  // one before is an end that stopped at a limit or singularity, whose tangent is a chord): false
-  // when the step does not converge
+  // an end that stopped at anything but the maximum arc length (a singular end's tangent is a chord)
   auto regular = [&](size_t j) {
     return (j != 0 || path.lower_stop().reason == StopReason::kMaxArcLength) &&
            (j != last || path.upper_stop().reason == StopReason::kMaxArcLength);
   };
-  auto cut = [&](double c) {
-    const size_t i = path.segment(c);  // psi[i] <= c < psi[i + 1]
-    const size_t from = regular(i) ? i : i + 1;
-    if (!regular(from)) return false;
+  {  // the centre on a regular sample within kMinGap of it: the node moves that little along its path
+    const size_t i = path.segment(centre);
+    if (regular(i) && centre - psi[i] <= kMinGap) centre = psi[i];
+    else if (i < last && regular(i + 1) && psi[i + 1] - centre <= kMinGap) centre = psi[i + 1];
+  }
+  const double lo = centre - w, hi = centre + w;
+  std::vector<double> P;
+  std::vector<JointVector> Q, D;
+  SelfMotionStop lower = path.lower_stop(), upper = path.upper_stop();
+  // the point at psi = c, one step from sample `from` (from `other` where `from` is not regular):
+  // false when the step does not converge
+  auto point_at = [&](double c, size_t from, size_t other) {
+    if (!regular(from)) from = other;
+    if (from > last || !regular(from)) return false;
     const double h = c - psi[from];
     if (h == 0.0) {
       P.push_back(c), Q.push_back(q[from]), D.push_back(dq[from]);
@@ -544,44 +551,54 @@ TraceOutcome SelfMotionTracer::recentre(const TaskVector& x, const SelfMotionPat
     P.push_back(c), Q.push_back(s.q), D.push_back(s.dq);
     return true;
   };
+  // the old samples kept, [first, end): inside the cuts by more than kMinGap; each cut point is a
+  // step from the kept sample next to it
   const bool cut_lower = lo > psi.front() + kMinGap, cut_upper = hi < psi.back() - kMinGap;
+  size_t first = 0, end = last + 1;
+  if (cut_lower)
+    while (first <= last && !(psi[first] > lo + kMinGap)) ++first;
+  if (cut_upper) {
+    end = first;
+    while (end <= last && psi[end] < hi - kMinGap) ++end;
+  }
+  if (first >= end) return afresh();  // (a half width below the sample spacing)
+  // an extension that stopped at a singularity in the old path's last step (its prior's): the old
+  // samples past it would be kept, so the path is traced afresh
+  auto extension_usable = [](const Half& ext) {
+    return ext.stop.reason != StopReason::kClosed && !(ext.stop.reason == StopReason::kSingularity && ext.psi.size() < 2);
+  };
   // the lower end
   if (cut_lower) {
-    if (!cut(lo)) return afresh();
+    if (!point_at(lo, first, first - 1)) return afresh();
     lower = SelfMotionStop{StopReason::kMaxArcLength, lo, -1, false, 0.0};
   } else if (lo < psi.front() - kMinGap && lower.reason == StopReason::kMaxArcLength) {
     const Prior prior{q[1], -dq[1], psi[1] - psi[0]};
     const Half ext = trace_one(x, q[0], -dq[0], stop, psi.front() - lo, &prior);
-    if (ext.stop.reason == StopReason::kClosed) return afresh();
+    if (!extension_usable(ext)) return afresh();
     for (size_t j = ext.psi.size(); j-- > 1;) P.push_back(psi.front() - ext.psi[j]), Q.push_back(ext.q[j]), D.push_back(-ext.dq[j]);
     lower = ext.stop;
     lower.psi = psi.front() - ext.stop.psi;
   }
-  // the old samples inside, and one at the centre: a traced point, on the task as a fresh trace's
-  // start is (the Hermite interpolant between samples is off it by up to h^4 |d^4q/dpsi^4| / 384)
-  const size_t at_centre = path.segment(centre);
-  const bool centre_sampled = std::abs(psi[at_centre] - centre) <= kMinGap ||
-                              (at_centre < last && std::abs(psi[at_centre + 1] - centre) <= kMinGap);
-  bool centred = centre_sampled;
-  auto sample_centre = [&] {
-    centred = true;
-    return cut(centre);
-  };
-  for (size_t j = 0; j <= last; ++j) {
-    if (cut_lower && !(psi[j] > lo + kMinGap)) continue;
-    if (cut_upper && !(psi[j] < hi - kMinGap)) break;
-    if (!centred && psi[j] > centre && !sample_centre()) return afresh();
+  // the kept samples, and one at the centre: a traced point, on the task as a fresh trace's start
+  // is (the Hermite interpolant between samples is off it by up to h^4 |d^4q/dpsi^4| / 384)
+  bool centred = false;
+  for (size_t j = first; j < end; ++j) {
+    if (!centred && psi[j] > centre) {
+      centred = true;
+      if (j == 0 || !point_at(centre, j - 1, j)) return afresh();
+    }
+    if (psi[j] == centre) centred = true;
     P.push_back(psi[j]), Q.push_back(q[j]), D.push_back(dq[j]);
   }
-  if (!centred && !sample_centre()) return afresh();
+  if (!centred && !point_at(centre, end - 1, end)) return afresh();
   // the upper end
   if (cut_upper) {
-    if (!cut(hi)) return afresh();
+    if (!point_at(hi, end - 1, end)) return afresh();
     upper = SelfMotionStop{StopReason::kMaxArcLength, hi, -1, false, 0.0};
   } else if (hi > psi.back() + kMinGap && upper.reason == StopReason::kMaxArcLength) {
     const Prior prior{q[last - 1], dq[last - 1], psi[last] - psi[last - 1]};
     const Half ext = trace_one(x, q[last], dq[last], stop, hi - psi.back(), &prior);
-    if (ext.stop.reason == StopReason::kClosed) return afresh();
+    if (!extension_usable(ext)) return afresh();
     for (size_t j = 1; j < ext.psi.size(); ++j) P.push_back(psi.back() + ext.psi[j]), Q.push_back(ext.q[j]), D.push_back(ext.dq[j]);
     upper = ext.stop;
     upper.psi = psi.back() + ext.stop.psi;

@@ -83,12 +83,14 @@ class SelfMotionTracer {
   /// `path` (traced by a tracer of these options at task point x) re-centred on psi = centre: what
   /// try_trace from path.configuration(centre) gives, the path reaching max_arc_length either side
   /// of centre (psi = 0 there) or stopping short of it, but for the tracing already done. Its samples
-  /// inside the new range are kept; an end inside the old range is cut there, advanced exactly from
-  /// the sample before it; an end past the old one where that stopped at its maximum arc length is
-  /// traced on from it; an end the old path stopped at (a limit, a singularity) stays. A closed path
-  /// is only re-based. Where a piece cannot be reused (the step to a cut fails, an extension closes)
-  /// the path is traced afresh from path.configuration(centre). Throws bb::InvalidInput for a centre
-  /// outside an open path or misfitting sizes.
+  /// inside the new range are kept; an end inside the old range is cut there, one step from the
+  /// kept sample next to it; an end past the old one where that stopped at its maximum arc length is
+  /// traced on from it; an end the old path stopped at otherwise (a limit, a singularity, a failed
+  /// or terminated trace) stays. The centre becomes a sample (a step from its neighbour), or moves
+  /// onto a sample less than 1e-5 away. A closed path is only re-based. Where a piece cannot be
+  /// reused (a step fails, an extension closes or finds a singularity in the old path's last step,
+  /// a one-way tracer) the path is traced afresh from path.configuration(centre). Throws
+  /// bb::InvalidInput for a centre outside an open path or misfitting sizes.
   [[nodiscard]] TraceOutcome recentre(const TaskVector& x, const SelfMotionPath& path, double centre,
                                       const TerminationCondition& stop = {});
 

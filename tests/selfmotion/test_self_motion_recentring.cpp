@@ -67,22 +67,23 @@ std::pair<double, double> task_errors(const Arm& arm, const SelfMotionPath& p, c
 // On random starts of both arms, re-centring a path at a random arc length, five times in a row
 // (each from the last, as the rounds of a deformation do), gives the path a fresh trace from the
 // centre gives: the same stops, the same ends, the same curve, as much on the task.
-// Measured (seed 20261225, 295 paths, 259 extended, 103 limit stops): ends within 4e-8 of the fresh
-// trace's, all at limits (each locates its limit to 1e-10 in its own arc length, and two traces
-// from different starts drift apart in arc length by about 1e-8 per unit on the VSA arm, where W
-// varies most); configurations at the same arc length within 3e-6 (both interpolate samples up to
-// 0.05 apart by Hermite cubics, whose error h^4 |q''''| / 384 reaches 1e-6; the fresh trace is no
-// closer to the curve); asserted 2e-7 and 2e-5. Samples on the task as the fresh trace's (1e-12 by
-// the Newton tolerance, 2e-10 at a limit, where the limited coordinate is set to the limit:
-// asserted 1e-9), the interpolant to 1e-6 as a fresh path's (PathInterpolatesTheManifoldWithUnitSpeed).
-// The centre is a sample (on the task to 1e-11, as a fresh trace's start).
+// Measured (seed 20261225, 300 paths, 264 extended, 127 limit stops, a third of the centres at an
+// end of the old path or 1e-8 inside it): ends within 7.5e-11 of the fresh trace's, all at limits
+// (each located to 1e-10); configurations at the same arc length within 1.9e-6 (both interpolate
+// samples up to 0.05 apart by Hermite cubics, whose error h^4 |d^4q/dpsi^4| / 384 reaches 1e-6; the
+// fresh trace is no closer to the curve); asserted 1e-9 and 2e-5. Samples on the task as the fresh
+// trace's (1e-12 by the Newton tolerance, 2e-10 at a limit, where the limited coordinate is set to
+// the limit: asserted 1e-9), the interpolant to 1e-6 as a fresh path's
+// (PathInterpolatesTheManifoldWithUnitSpeed). The centre is a sample (on the task to 1e-11, as a
+// fresh trace's start), within 1e-5 in arc length of the one asked for; the old samples in range are
+// kept bit for bit (284 of the 300 paths: a third or more of their samples; a fallback keeps none).
 TEST(SelfMotionRecentring, ARecentredPathIsTheFreshTraceFromItsCentre) {
   const Arm arms[] = {{rikc::chapter3_arm(), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false}},
                       {rikc::three_r_vsa(false), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, true}}};
   TraceOptions options;
   options.max_arc_length = 1.0;
   std::mt19937 rng(20261225);
-  int compared = 0, extended = 0, limited = 0;
+  int compared = 0, extended = 0, limited = 0, reused = 0;
   double worst_end = 0.0, worst_q = 0.0, worst_sample = 0.0, worst_fresh_sample = 0.0, worst_interpolant = 0.0;
   for (const Arm& arm : arms) {
     SelfMotionTracer tracer(arm.chain, arm.space, options);
@@ -92,15 +93,29 @@ TEST(SelfMotionRecentring, ARecentredPathIsTheFreshTraceFromItsCentre) {
       if (!first.path) continue;
       SelfMotionPath path = std::move(*first.path);
       for (int round = 0; round < 5; ++round) {
-        const double centre = std::uniform_real_distribution<double>(path.lower_bound(), path.upper_bound())(rng);
+        // a random centre, or (as the deformation's re-centring has it) one at an end of the maximum
+        // arc length or 1e-8 inside it
+        double centre = std::uniform_real_distribution<double>(path.lower_bound(), path.upper_bound())(rng);
+        const bool at_upper = trial % 2 == 1 && path.upper_stop().reason == StopReason::kMaxArcLength;
+        const bool at_lower = trial % 2 == 0 && path.lower_stop().reason == StopReason::kMaxArcLength;
+        if (round % 3 == 1 && (at_upper || at_lower)) centre = at_upper ? path.upper_bound() : path.lower_bound();
+        if (round % 3 == 2 && (at_upper || at_lower)) centre = at_upper ? path.upper_bound() - 1e-8 : path.lower_bound() + 1e-8;
         const auto re = tracer.recentre(start.second, path, centre);
-        const JointVector from = path.configuration(centre), along = path.derivative(centre);
-        const auto fresh = tracer.try_trace(start.second, from, &along);
         ASSERT_TRUE(re.path) << re.message;
-        if (!fresh.path) break;  // (the interpolated centre too near a singularity to start from)
         const SelfMotionPath& r = *re.path;
+        // the fresh trace from the re-centred path's centre (a sample; the old path's interpolant
+        // there, or a sample less than 1e-5 from it)
+        const JointVector from = r.configuration(0.0), along = r.derivative(0.0);
+        EXPECT_LT(wrapped_difference(from, path.configuration(centre), r.angle_coordinates()).norm(), 1e-4);
+        const auto fresh = tracer.try_trace(start.second, from, &along);
+        if (!fresh.path) break;  // (the centre too near a singularity to start from)
         const SelfMotionPath& f = *fresh.path;
         ++compared;
+        // the old samples reused, bit for bit, not traced again
+        int kept = 0;
+        for (const auto& c : r.configurations())
+          kept += std::find(path.configurations().begin(), path.configurations().end(), c) != path.configurations().end() ? 1 : 0;
+        if (3 * kept >= static_cast<int>(r.configurations().size())) ++reused;
         EXPECT_EQ(r.closed(), f.closed());
         for (const auto& [a, b] : {std::pair{&r.lower_stop(), &f.lower_stop()}, std::pair{&r.upper_stop(), &f.upper_stop()}}) {
           EXPECT_EQ(a->reason, b->reason) << to_string(a->reason) << " against " << to_string(b->reason);
@@ -108,8 +123,8 @@ TEST(SelfMotionRecentring, ARecentredPathIsTheFreshTraceFromItsCentre) {
         }
         if (!r.closed()) {
           worst_end = std::max({worst_end, std::abs(r.lower_bound() - f.lower_bound()), std::abs(r.upper_bound() - f.upper_bound())});
-          EXPECT_NEAR(r.lower_bound(), f.lower_bound(), 2e-7);
-          EXPECT_NEAR(r.upper_bound(), f.upper_bound(), 2e-7);
+          EXPECT_NEAR(r.lower_bound(), f.lower_bound(), 1e-9);
+          EXPECT_NEAR(r.upper_bound(), f.upper_bound(), 1e-9);
         }
         if (r.upper_bound() > path.upper_bound() - centre + 1e-6 || r.lower_bound() < path.lower_bound() - centre - 1e-6) ++extended;
         const double d = largest_difference(r, f);
@@ -121,17 +136,16 @@ TEST(SelfMotionRecentring, ARecentredPathIsTheFreshTraceFromItsCentre) {
         worst_interpolant = std::max(worst_interpolant, interpolant);
         EXPECT_LT(samples, 1e-9);
         EXPECT_LT(interpolant, 1e-6);
-        // the centre a sample, on the task, where the old path's interpolant was
-        EXPECT_LT(task_error(arm, r.configuration(0.0), start.second), 1e-11);
-        EXPECT_LT(wrapped_difference(r.configuration(0.0), from, r.angle_coordinates()).norm(), 2e-5);
+        EXPECT_LT(task_error(arm, r.configuration(0.0), start.second), 1e-11);  // the centre a sample, on the task
         path = r;
       }
     }
   }
-  std::printf("recentred %d paths (%d extended, %d limit stops): ends within %.2g, configurations within %.2g; "
-              "samples on the task to %.2g (fresh traces %.2g), interpolants %.2g\n",
-              compared, extended, limited, worst_end, worst_q, worst_sample, worst_fresh_sample, worst_interpolant);
+  std::printf("recentred %d paths (%d extended, %d limit stops, %d with a third or more of their samples old): ends within %.2g, "
+              "configurations within %.2g; samples on the task to %.2g (fresh traces %.2g), interpolants %.2g\n",
+              compared, extended, limited, reused, worst_end, worst_q, worst_sample, worst_fresh_sample, worst_interpolant);
   EXPECT_GT(compared, 150);
+  EXPECT_GT(reused, compared * 9 / 10);
   EXPECT_GT(extended, 50);
   EXPECT_GT(limited, 20);
 }
