@@ -150,44 +150,54 @@ TEST(SelfMotionRecentring, ARecentredPathIsTheFreshTraceFromItsCentre) {
   EXPECT_GT(limited, 20);
 }
 
+// The Ch. 3 arm's self-motion path through q = (0.3, 1.1, -0.7), traced max_arc_length each way.
+TraceOptions with_arc_length(double max_arc_length) {
+  TraceOptions o;
+  o.max_arc_length = max_arc_length;
+  return o;
+}
+struct Ch3Path {
+  rikc::PlanarChain chain = rikc::chapter3_arm();
+  rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
+  SelfMotionTracer tracer;
+  TaskVector x;
+  SelfMotionPath path;
+  explicit Ch3Path(double max_arc_length)
+      : tracer(chain, space, with_arc_length(max_arc_length)), x(task_point()), path(tracer.trace(x, start())) {}
+  static JointVector start() {
+    JointVector q(3);
+    q << 0.3, 1.1, -0.7;
+    return q;
+  }
+  [[nodiscard]] TaskVector task_point() const {
+    TaskVector v;
+    rikc::forward_map(chain, space, start(), v);
+    return v;
+  }
+};
+
 // Re-centred on its own centre, a path keeps its samples: nothing is traced again.
 TEST(SelfMotionRecentring, ThePathItsOwnCentreIsTheSameSamples) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
-  TraceOptions options;
-  options.max_arc_length = 0.8;
-  SelfMotionTracer tracer(chain, space, options);
-  JointVector q(3);
-  q << 0.3, 1.1, -0.7;
-  TaskVector x;
-  rikc::forward_map(chain, space, q, x);
-  const SelfMotionPath path = tracer.trace(x, q);
-  ASSERT_FALSE(path.closed());
-  const auto re = tracer.recentre(x, path, 0.0);
+  Ch3Path c(0.8);
+  ASSERT_FALSE(c.path.closed());
+  const auto re = c.tracer.recentre(c.x, c.path, 0.0);
   ASSERT_TRUE(re.path);
-  EXPECT_EQ(re.path->arc_lengths(), path.arc_lengths());
-  EXPECT_EQ(re.path->configurations(), path.configurations());
+  EXPECT_EQ(re.path->arc_lengths(), c.path.arc_lengths());
+  EXPECT_EQ(re.path->configurations(), c.path.configurations());
 }
 
 // A closed path is only re-based: psi on the re-centred path is psi + centre on the old one, whole
 // turns included (a centre more than a cycle away).
 TEST(SelfMotionRecentring, AClosedPathIsOnlyReBased) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
-  SelfMotionTracer tracer(chain, space);  // max arc length 50: the manifold closes
-  JointVector q(3);
-  q << 0.3, 1.1, -0.7;
-  TaskVector x;
-  rikc::forward_map(chain, space, q, x);
-  const SelfMotionPath path = tracer.trace(x, q);
-  ASSERT_TRUE(path.closed());
-  for (const double centre : {0.4, -2.3, 1.7 * path.length()}) {
-    const auto re = tracer.recentre(x, path, centre);
+  Ch3Path c(50.0);  // the manifold closes
+  ASSERT_TRUE(c.path.closed());
+  for (const double centre : {0.4, -2.3, 1.7 * c.path.length()}) {
+    const auto re = c.tracer.recentre(c.x, c.path, centre);
     ASSERT_TRUE(re.path);
     EXPECT_TRUE(re.path->closed());
-    EXPECT_EQ(re.path->arc_lengths().size(), path.arc_lengths().size());
+    EXPECT_EQ(re.path->arc_lengths().size(), c.path.arc_lengths().size());
     for (const double psi : {-0.5, 0.0, 0.9, 3.1})
-      EXPECT_LT((re.path->configuration(psi) - path.configuration(psi + centre)).norm(), 1e-12) << centre << " " << psi;
+      EXPECT_LT((re.path->configuration(psi) - c.path.configuration(psi + centre)).norm(), 1e-12) << centre << " " << psi;
   }
 }
 
@@ -230,16 +240,10 @@ TEST(SelfMotionRecentring, AnEndAtAJointLimitStays) {
 }
 
 TEST(SelfMotionRecentring, ACentreOffAnOpenPathIsRefusedNamingIt) {
-  const rikc::PlanarChain chain = rikc::chapter3_arm();
-  const rikc::TaskSpace space{rikc::TaskKind::kParticlePlanar, false};
-  TraceOptions options;
-  options.max_arc_length = 0.5;
-  SelfMotionTracer tracer(chain, space, options);
-  JointVector q(3);
-  q << 0.3, 1.1, -0.7;
-  TaskVector x;
-  rikc::forward_map(chain, space, q, x);
-  const SelfMotionPath path = tracer.trace(x, q);
+  Ch3Path c(0.5);
+  auto& tracer = c.tracer;
+  const auto& x = c.x;
+  const auto& path = c.path;
   for (const double centre : {0.7, -0.51, std::nan("")}) {
     try {
       (void)tracer.recentre(x, path, centre);
