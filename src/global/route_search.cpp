@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 namespace bb::global {
@@ -51,6 +52,13 @@ void RouteQueue::settle() {
 }
 
 bool RouteQueue::next(std::vector<RoadmapEdge>& route, double& lower_bound) {
+  if (!given_back_.empty()) {
+    route = std::move(given_back_.front().first);
+    lower_bound = given_back_.front().second;
+    given_back_.pop_front();
+    ++taken_;
+    return true;
+  }
   settle();
   if (heap_.empty()) return false;
   const Partial p = heap_.top();
@@ -64,8 +72,14 @@ bool RouteQueue::next(std::vector<RoadmapEdge>& route, double& lower_bound) {
 }
 
 double RouteQueue::peek_lower_bound() {
+  if (!given_back_.empty()) return given_back_.front().second;
   settle();
   return heap_.empty() ? std::numeric_limits<double>::infinity() : heap_.top().f;
+}
+
+void RouteQueue::give_back(std::vector<std::pair<std::vector<RoadmapEdge>, double>> routes) {
+  taken_ -= static_cast<long>(routes.size());
+  given_back_.insert(given_back_.begin(), std::make_move_iterator(routes.begin()), std::make_move_iterator(routes.end()));
 }
 
 }  // namespace bb::global

@@ -6,8 +6,10 @@
 // lower bound, so the work grows with the routes taken, not with the millions that exist (the
 // k-shortest-paths idea for a layered DAG). On a closed roadmap (periodic ends) the routes from each
 // start branch go back to its own end branch, with a cost-to-go of their own.
+#include <deque>
 #include <functional>
 #include <queue>
+#include <utility>
 #include <vector>
 
 #include "roadmap/bifurcation_branch_roadmap.hpp"
@@ -26,6 +28,9 @@ class RouteQueue {
   /// The smallest lower bound of the routes not yet taken (+inf when none).
   [[nodiscard]] double peek_lower_bound();
   [[nodiscard]] long taken() const { return taken_; }
+  /// Gives routes taken back (Step 5's look-ahead), in the order they were taken: they come next,
+  /// in that order, before every route not taken.
+  void give_back(std::vector<std::pair<std::vector<RoadmapEdge>, double>> routes);
 
  private:
   struct Partial {
@@ -48,6 +53,7 @@ class RouteQueue {
   std::vector<TreeNode> tree_;
   int last_layer_ = 0;
   long taken_ = 0;
+  std::deque<std::pair<std::vector<RoadmapEdge>, double>> given_back_;
 };
 
 }  // namespace bb::global

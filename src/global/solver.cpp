@@ -6,6 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
+#include <future>
+#include <memory>
 #include <functional>
 #include <optional>
 #include <atomic>
@@ -54,6 +57,20 @@ class Solve {
     bool searched = false;                     // a deformation converged in the class
     bool left = false, not_converged = false;  // why not, if not
     double closure = kInf;                     // the cheapest local minimum on the class's boundary
+  };
+
+  // Step 5's look-ahead: the first initial path of a class, built and deformed before the class is
+  // committed (search_class then takes the outcome instead of deforming it again)
+  struct FirstAttempt {
+    std::optional<Samples> initial;
+    bool exists = true;  // (initial_path's)
+    double join_seconds = 0.0;
+    std::future<std::pair<deform::DeformOutcome, double>> outcome;  // with its seconds; none without an initial path
+  };
+  struct Ahead {  // a route taken from the queue ahead of its commit
+    std::vector<RoadmapEdge> route;
+    double lower_bound = 0.0;            // its sub-task bound
+    std::unique_ptr<FirstAttempt> first;  // none: culled ahead, or searched in an earlier round
   };
 
   const rikc::TaskManipulationPath& task() const { return bt_.task; }
@@ -317,45 +334,174 @@ class Solve {
                                   std::to_string(options_.prime_upper_bound) + " instantaneous paths");
   }
 
-  // Step 5: routes best-first by lower bound; each bounded by its windows, else searched
+  // Step 5: routes best-first by lower bound; each bounded by its windows, else searched. At two or
+  // more threads routes are taken ahead of their commit: bounded by their windows with the best cost
+  // known then, and the first initial path of each one the windows do not cull deformed on another
+  // thread while the next routes are bounded (Ahead). Each route is then committed in the order
+  // taken by the sequential loop's own iteration (step5_commit) with the best cost as it is then:
+  // since that is at or below the one the route was bounded with, the committed window bound takes
+  // the windows computed ahead and computes none (WindowBounds::route_bound), a cull ahead is a cull,
+  // and a deformation ahead of a class the commit culls (the best cost fell meanwhile) is discarded;
+  // the routes taken past where the sequential loop stops go back to the queue. The result is the
+  // same at any thread count.
   void step5_search() {
-    std::vector<RoadmapEdge> route;
-    double lb = 0.0;
+    const long in_flight_max = thread_count() - 1;  // complete deformations on other threads at once (0: no look-ahead)
+    constexpr long kMaxBuiltAhead = 8;               // first initial paths built ahead of their commit
+    std::deque<Ahead> ahead;
     auto last_report = Clock::now();
-    while (true) {
-      const double next_lb = queue_->peek_lower_bound();
-      if (!std::isfinite(next_lb)) {
-        out_.stop = SolveStop::kExhausted;
-        break;
+    const auto deforming = [&] {  // routes ahead whose first initial path is built (deformed or waiting to be)
+      return std::count_if(ahead.begin(), ahead.end(), [](const Ahead& a) { return a.first && a.first->initial; });
+    };
+    const auto number = [&](std::deque<Ahead>::const_iterator it) {  // its class's, if committed in turn (progress)
+      return out_.deformed_classes + 1 + std::count_if(ahead.cbegin(), it, [](const Ahead& a) { return a.first && a.first->initial; });
+    };
+    const auto ready = [](const Ahead& a) {  // to be committed without waiting
+      return !a.first || !a.first->initial || (a.first->outcome.valid() && a.first->outcome.wait_for(std::chrono::seconds(0)) == std::future_status::ready);
+    };
+    for (;;) {
+      // the deformations ahead started in the order taken, in_flight_max at a time
+      long unfinished = 0;
+      for (auto it = ahead.begin(); it != ahead.end(); ++it) {
+        if (!it->first || !it->first->initial) continue;
+        if (!it->first->outcome.valid() && unfinished < in_flight_max) launch_ahead(*it->first, number(it)), ++unfinished;
+        else if (it->first->outcome.valid() && !ready(*it)) ++unfinished;
       }
-      if (options_.cull && next_lb >= out_.best_cost) break;
-      if (stopped("step 5")) break;
-      if (options_.max_deformed_classes > 0 && out_.deformed_classes >= options_.max_deformed_classes) {
-        out_.stop = SolveStop::kMaxDeformedClasses;
-        break;
+      if (!ahead.empty() && ready(ahead.front())) {  // commit what is done, in order
+        if (!step5_commit(&ahead.front(), last_report)) break;
+        ahead.pop_front();
+        continue;
       }
-      queue_->next(route, lb);
-      const double subtask_bound = lb;
-      if (windows_) {
-        const double lb2 = windows_->route_bound(route, options_.cull ? out_.best_cost : kInf);
-        if (options_.cull && lb2 >= out_.best_cost) {
-          popped_bounds_.emplace_back(subtask_bound, lb2);
-          ++out_.culled_by_window_bounds;
+      // bound the next routes while the deformations run (their classes come in runs of similar
+      // bounds: ch3_general takes up to 7 classes to deform in a row)
+      if (in_flight_max > 0 && deforming() < kMaxBuiltAhead && may_take_ahead(ahead.size())) {
+        ahead.push_back(take_ahead());
+        continue;
+      }
+      if (!ahead.empty()) {
+        // rather than wait for the front's deformation, deform the next one waiting on this thread
+        const auto waiting = std::find_if(ahead.begin(), ahead.end(),
+                                          [](const Ahead& a) { return a.first && a.first->initial && !a.first->outcome.valid(); });
+        if (waiting != ahead.end()) {
+          deform_ahead_here(*waiting->first, number(waiting));
           continue;
         }
-        lb = std::max(lb, lb2);
+        if (!step5_commit(&ahead.front(), last_report)) break;  // waits for the front's deformation
+        ahead.pop_front();
+        continue;
       }
-      ++out_.deformed_classes;
-      popped_bounds_.emplace_back(subtask_bound, lb);
-      search_class(route, lb);
-      if (control_.progress && seconds_since(last_report) > options_.progress_interval) {
-        last_report = Clock::now();
-        char line[200];
-        std::snprintf(line, sizeof line, "%ld classes deformed, next lower bound %.6g, best cost %.6g",
-                      out_.deformed_classes, queue_->peek_lower_bound(), out_.best_cost);
-        step5_report("step 5", line);
-      }
+      if (!step5_commit(nullptr, last_report)) break;
     }
+    // the routes taken past the sequential loop's stop go back to the queue (the certificate's bound
+    // and the promising count read it); their deformations ahead are waited for and discarded
+    std::vector<std::pair<std::vector<RoadmapEdge>, double>> back;
+    for (auto& a : ahead) {
+      if (a.first && a.first->outcome.valid()) {
+        a.first->outcome.wait();
+        ++out_.deformations_ahead_discarded;
+      }
+      back.emplace_back(std::move(a.route), a.lower_bound);
+    }
+    queue_->give_back(std::move(back));
+  }
+
+  // A route may be taken ahead while the sequential loop would take it with the best cost known
+  // now (the commit checks again with the best cost as it is then)
+  bool may_take_ahead(size_t ahead) {
+    constexpr size_t kMaxAhead = 256;  // routes bounded ahead of the commits (culled ones commit at once)
+    const double next_lb = queue_->peek_lower_bound();
+    return ahead < kMaxAhead && std::isfinite(next_lb) && !(options_.cull && next_lb >= out_.best_cost) && !stop_.should_stop() &&
+           !(options_.max_deformed_classes > 0 && out_.deformed_classes + static_cast<long>(ahead) >= options_.max_deformed_classes);
+  }
+
+  // The next route bounded by its windows ahead (not committed) and, unless they cull it with the
+  // best cost known now, its first initial path built (launch_ahead deforms it)
+  Ahead take_ahead() {
+    Ahead a;
+    queue_->next(a.route, a.lower_bound);
+    if (windows_) {
+      const double lb2 = windows_->route_bound(a.route, options_.cull ? out_.best_cost : kInf, /*commit=*/false);
+      if (options_.cull && lb2 >= out_.best_cost) return a;
+    }
+    if (outcomes_.count(a.route) > 0) return a;  // searched in an earlier round of the bound repair
+    a.first = std::make_unique<FirstAttempt>();
+    const auto tj = Clock::now();
+    a.first->initial = initial_path(a.route, 0, &a.first->exists);
+    a.first->join_seconds = seconds_since(tj);
+    return a;
+  }
+
+  // A first initial path taken ahead deformed on another thread (deform_path reads the chain, the
+  // task and the options only); `number`: its class's, if committed in turn (progress)
+  void launch_ahead(FirstAttempt& f, long number) {
+    report_ahead(number);
+    f.outcome = std::async(std::launch::async, [this, initial = &*f.initial] { return deform_timed(*initial); });
+  }
+  // ... or on this thread, where it would wait for another
+  void deform_ahead_here(FirstAttempt& f, long number) {
+    report_ahead(number);
+    std::promise<std::pair<deform::DeformOutcome, double>> done;
+    try {  // exception boundary: kept for the commit, as std::async keeps it (a class the commit culls never throws)
+      done.set_value(deform_timed(*f.initial));
+    } catch (...) {  // exception boundary
+      done.set_exception(std::current_exception());
+    }
+    f.outcome = done.get_future();
+  }
+  void report_ahead(long number) {
+    char line[160];
+    std::snprintf(line, sizeof line, "initial path 1 of class %ld (%d nodes, ahead of its commit)", number, complete_.nodes);
+    step5_report("step 5: complete deformation", line);
+    ++out_.deformations_ahead;
+  }
+  std::pair<deform::DeformOutcome, double> deform_timed(const Samples& initial) const {
+    const auto td = Clock::now();
+    deform::DeformOutcome r = deform::deform_path(chain_, task(), initial, complete_, stop_);
+    return {std::move(r), seconds_since(td)};
+  }
+
+  // The sequential loop's iteration for the next route (a: the one taken ahead, nullptr: the
+  // queue's next); false where that loop ends (its stop set)
+  bool step5_commit(Ahead* a, Clock::time_point& last_report) {
+    const double next_lb = a ? a->lower_bound : queue_->peek_lower_bound();
+    if (!std::isfinite(next_lb)) {
+      out_.stop = SolveStop::kExhausted;
+      return false;
+    }
+    if (options_.cull && next_lb >= out_.best_cost) return false;
+    if (stopped("step 5")) return false;
+    if (options_.max_deformed_classes > 0 && out_.deformed_classes >= options_.max_deformed_classes) {
+      out_.stop = SolveStop::kMaxDeformedClasses;
+      return false;
+    }
+    std::vector<RoadmapEdge> route;
+    double lb = 0.0;
+    if (a) route = a->route, lb = a->lower_bound;
+    else queue_->next(route, lb);
+    const double subtask_bound = lb;
+    if (windows_) {
+      const double lb2 = windows_->route_bound(route, options_.cull ? out_.best_cost : kInf);
+      if (options_.cull && lb2 >= out_.best_cost) {
+        popped_bounds_.emplace_back(subtask_bound, lb2);
+        ++out_.culled_by_window_bounds;
+        if (a && a->first && a->first->outcome.valid()) {  // the best cost fell since it was taken
+          a->first->outcome.wait();
+          ++out_.deformations_ahead_discarded;
+        }
+        return true;
+      }
+      lb = std::max(lb, lb2);
+    }
+    ++out_.deformed_classes;
+    popped_bounds_.emplace_back(subtask_bound, lb);
+    search_class(route, lb, a ? a->first.get() : nullptr);
+    if (control_.progress && seconds_since(last_report) > options_.progress_interval) {
+      last_report = Clock::now();
+      char line[200];
+      std::snprintf(line, sizeof line, "%ld classes deformed, next lower bound %.6g, best cost %.6g", out_.deformed_classes,
+                    queue_->peek_lower_bound(), out_.best_cost);
+      step5_report("step 5", line);
+    }
+    return true;
   }
 
   // Step 5 and the bound repair. Every local optimum is a path of its class, a witness: over each
@@ -514,7 +660,7 @@ class Solve {
   // One class taken from the queue: its initial paths deformed until one converges in the class
   // (and initial_paths_per_class of them), its local optima kept, or it counts as unsearched
   // (a class taken again in a later round of the bound repair keeps its outcome, counted with its new bound)
-  void search_class(const std::vector<RoadmapEdge>& route, double lb) {
+  void search_class(const std::vector<RoadmapEdge>& route, double lb, FirstAttempt* first) {
     if (const auto it = outcomes_.find(route); it != outcomes_.end()) {
       account_class(route, lb, it->second);
       return;
@@ -526,10 +672,14 @@ class Solve {
     double closure = kInf;                     // the cheapest local minimum on the class's boundary
     const int paths = options_.initial_paths_per_class;
     for (int v = 0; v < paths || (!searched && v < paths + options_.retry_initial_paths); ++v) {
+      const bool ahead = v == 0 && first;  // built (and deformed) ahead
+      std::optional<std::pair<deform::DeformOutcome, double>> deformed_ahead;
+      if (ahead && first->outcome.valid()) deformed_ahead = first->outcome.get();  // (before its initial path is moved)
       const auto tj = Clock::now();
       bool exists = true;
-      const auto initial = initial_path(route, v, &exists);
-      out_.seconds.join += seconds_since(tj);
+      const auto initial = ahead ? std::move(first->initial) : initial_path(route, v, &exists);
+      if (ahead) exists = first->exists;
+      out_.seconds.join += ahead ? first->join_seconds : seconds_since(tj);
       if (!initial) {
         if (exists) ++out_.initial_path_failures;
         continue;
@@ -540,13 +690,19 @@ class Solve {
       // too sparse next to a pinch let it across) is deformed again on twice the nodes; when that
       // does not converge, the first outcome stands
       for (const deform::DeformOptions* d : {&complete_, &dense_}) {
-        const auto td = Clock::now();
-        char line[160];
-        std::snprintf(line, sizeof line, "initial path %d of class %ld (%d nodes%s, lower bound %.6g)", v + 1,
-                      out_.deformed_classes, d->nodes, d == &dense_ ? ", again after a slip" : "", lb);
-        step5_report("step 5: complete deformation", line);
-        deform::DeformOutcome attempt = deform::deform_path(chain_, task(), *initial, *d, stop_);
-        out_.seconds.deformation += seconds_since(td);
+        deform::DeformOutcome attempt;
+        if (d == &complete_ && deformed_ahead) {
+          attempt = std::move(deformed_ahead->first);
+          out_.seconds.deformation += deformed_ahead->second;
+        } else {
+          const auto td = Clock::now();
+          char line[160];
+          std::snprintf(line, sizeof line, "initial path %d of class %ld (%d nodes%s, lower bound %.6g)", v + 1,
+                        out_.deformed_classes, d->nodes, d == &dense_ ? ", again after a slip" : "", lb);
+          step5_report("step 5: complete deformation", line);
+          attempt = deform::deform_path(chain_, task(), *initial, *d, stop_);
+          out_.seconds.deformation += seconds_since(td);
+        }
         if (deform::reached_optimiser(attempt.status)) ++out_.complete_deformations;
         const bool usable = deform::reached_optimiser(attempt.status) && attempt.converged;
         if (d == &dense_ && !usable) break;  // the slipped outcome stands

@@ -77,6 +77,10 @@ struct SolveResult {
   long initial_path_failures = 0;                ///< Step 4 could not build a path in the class
   long left_class = 0;                           ///< complete deformations that ended in another class or on its boundary
   long slips_redeformed = 0;                     ///< complete deformations that slipped into another class, deformed again on twice the nodes
+  /// Step 5 at two or more threads: first complete deformations started ahead of their class's
+  /// commit, on another thread; discarded: the best cost fell before the commit, which culled the
+  /// class, or Step 5 stopped first (wasted work; the result is the same at any thread count).
+  long deformations_ahead = 0, deformations_ahead_discarded = 0;
   /// The bound repair (Step 5): every local optimum is a witness of its class; a sub-task or window
   /// bound more than 1e-3 above a witness's cost over its piece falls to that cost, or to the
   /// deformation from the witness's piece where that is lower (deepened), and Step 5 runs again on

@@ -31,27 +31,38 @@ double WindowBounds::singles(const std::vector<RoadmapEdge>& edges) const {
   return sum;
 }
 
-std::optional<double> WindowBounds::computed_optimum(const std::vector<RoadmapEdge>& route, int k0, int len) const {
-  if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return std::nullopt;
+void WindowBounds::commit(Window& w) {
+  if (w.committed) return;
+  w.committed = true;
+  ++committed_;
+  failed_ += w.optimum ? 0 : 1;
+  lowered_by_least_travel_ += w.lowered_by_least_travel ? 1 : 0;
+}
+
+const WindowBounds::Window* WindowBounds::committed_window(const std::vector<RoadmapEdge>& route, int k0, int len) const {
+  if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return nullptr;
   const auto it = memo_.find({k0, std::vector<RoadmapEdge>(route.begin() + k0, route.begin() + k0 + len)});
-  return it == memo_.end() ? std::nullopt : it->second;
+  return it == memo_.end() || !it->second.committed ? nullptr : &it->second;
+}
+
+std::optional<double> WindowBounds::computed_optimum(const std::vector<RoadmapEdge>& route, int k0, int len) const {
+  const Window* w = committed_window(route, k0, len);
+  return w ? w->optimum : std::nullopt;
 }
 
 std::optional<double> WindowBounds::computed_bound(const std::vector<RoadmapEdge>& route, int k0, int len) {
-  if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return std::nullopt;
-  const std::vector<RoadmapEdge> edges(route.begin() + k0, route.begin() + k0 + len);
-  const auto it = memo_.find({k0, edges});
-  if (it == memo_.end()) return std::nullopt;
-  return bound_of(k0, edges, it->second);
+  const Window* w = committed_window(route, k0, len);
+  if (!w) return std::nullopt;
+  return bound_of(k0, std::vector<RoadmapEdge>(route.begin() + k0, route.begin() + k0 + len), w->optimum, true);
 }
 
 bool WindowBounds::repair(const std::vector<RoadmapEdge>& route, int k0, int len, double cost, const Samples* seed, bool* deepened) {
   if (deepened) *deepened = false;
-  if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return false;
+  if (!committed_window(route, k0, len)) return false;
   const std::vector<RoadmapEdge> edges(route.begin() + k0, route.begin() + k0 + len);
-  const auto it = memo_.find({k0, edges});
-  if (it == memo_.end() || !it->second) return false;
-  const double before = *it->second;
+  Window* w = &memo_.find({k0, edges})->second;
+  if (!w->optimum) return false;
+  const double before = *w->optimum;
   double lowered = std::min(before, cost);
   if (seed)
     if (const auto piece = p_.piece_on_task(*seed, p_.subtask(k0).t0, p_.subtask(k0 + len - 1).t1))
@@ -59,22 +70,22 @@ bool WindowBounds::repair(const std::vector<RoadmapEdge>& route, int k0, int len
         lowered = *c;
         if (deepened) *deepened = true;
       }
-  it->second = lowered;
+  w->optimum = lowered;
   return lowered < before;
 }
 
-double WindowBounds::bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum) {
+double WindowBounds::bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum, bool commit) {
   double value = singles(edges);
   if (optimum) return std::max(value, (1.0 - margin_) * *optimum);
   // no window optimum: the best split of the window into two shorter windows stands
   for (size_t split = 1; split < edges.size(); ++split) {
     const std::vector<RoadmapEdge> a(edges.begin(), edges.begin() + split), b(edges.begin() + split, edges.end());
-    value = std::max(value, piece(k0, a) + piece(k0 + static_cast<int>(split), b));
+    value = std::max(value, piece(k0, a, commit) + piece(k0 + static_cast<int>(split), b, commit));
   }
   return value;
 }
 
-double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double cutoff) {
+double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double cutoff, bool commit) {
   const int K = static_cast<int>(route.size());
   const double thesis = singles(route);
   double best = thesis;
@@ -85,7 +96,7 @@ double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double c
     for (int k = 0; k < K && sum < cutoff;) {
       const int len = std::min(k == 0 && offset > 0 ? offset : window_, K - k);
       const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
-      sum += piece(k, edges) - singles(edges);
+      sum += piece(k, edges, commit) - singles(edges);
       k += len;
     }
     best = std::max(best, sum);
@@ -94,10 +105,13 @@ double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double c
   return best;
 }
 
-double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
+double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges, bool commit) {
   if (edges.size() == 1) return single_(edges.front());
   auto key = std::make_pair(k0, edges);
-  if (const auto it = memo_.find(key); it != memo_.end()) return bound_of(k0, edges, it->second);
+  if (const auto it = memo_.find(key); it != memo_.end()) {
+    if (commit) this->commit(it->second);
+    return bound_of(k0, edges, it->second.optimum, commit);
+  }
   const auto t_start = std::chrono::steady_clock::now();
   ++depth_;  // the fallback below recurses; only the outermost call counts time
   // the smallest optimum from five initial paths: the joined one, the swept one, a sweep to the
@@ -186,15 +200,15 @@ double WindowBounds::piece(int k0, const std::vector<RoadmapEdge>& edges) {
   if (build_failure) std::rethrow_exception(build_failure);
   for (const auto& f : failures)
     if (f) std::rethrow_exception(f);
-  std::optional<double> bound;
+  Window w;
   for (size_t i = 0; i < static_cast<size_t>(built); ++i)
     if (const auto c = judge(k0, edges, seeds[i], outcomes[i])) {
-      if (variants[i] == 4 && (!bound || *c < (1.0 - 1e-6) * *bound)) ++lowered_by_least_travel_;
-      bound = std::min(bound.value_or(*c), *c);
+      if (variants[i] == 4 && (!w.optimum || *c < (1.0 - 1e-6) * *w.optimum)) w.lowered_by_least_travel = true;
+      w.optimum = std::min(w.optimum.value_or(*c), *c);
     }
-  if (!bound) ++failed_;
-  const double value = bound_of(k0, edges, bound);
-  memo_.emplace(std::move(key), bound);
+  if (commit) this->commit(w);
+  const double value = bound_of(k0, edges, w.optimum, commit);
+  memo_.emplace(std::move(key), w);
   if (--depth_ == 0) seconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return value;
 }

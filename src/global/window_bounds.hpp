@@ -48,9 +48,15 @@ class WindowBounds {
                const deform::DeformOptions* dense = nullptr, int threads = 1);
 
   /// The route's bound; stops early (with a value >= cutoff) once a partition reaches cutoff.
-  double route_bound(const std::vector<RoadmapEdge>& route, double cutoff);
+  /// commit false: a look-ahead (Step 5 at two or more threads bounds routes ahead of its commits,
+  /// with the best cost known then, which is at or above the one they are committed with): the
+  /// windows it computes are kept but counted, and seen by computed_bound, computed_optimum and
+  /// repair, only once a committed call uses them. A committed call with a cutoff at or below a
+  /// look-ahead's evaluates a prefix of the pieces the look-ahead did, so it computes nothing again
+  /// and the counts are those of the solve without look-ahead.
+  double route_bound(const std::vector<RoadmapEdge>& route, double cutoff, bool commit = true);
 
-  [[nodiscard]] long computed() const { return static_cast<long>(memo_.size()); }
+  [[nodiscard]] long computed() const { return committed_; }
   [[nodiscard]] int window() const { return window_; }
 
   /// Step 5's bound repair. The optimum of the window of `len` sub-tasks of the route from sub-task
@@ -74,7 +80,7 @@ class WindowBounds {
 
  private:
   [[nodiscard]] double singles(const std::vector<RoadmapEdge>& edges) const;  ///< the thesis bound of the edges
-  double piece(int k0, const std::vector<RoadmapEdge>& edges);  ///< the bound of one window (one edge: its single)
+  double piece(int k0, const std::vector<RoadmapEdge>& edges, bool commit);  ///< the bound of one window (one edge: its single)
   std::optional<double> deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
   [[nodiscard]] deform::DeformOptions window_options(int k0, int n, const deform::DeformOptions& base) const;
   std::optional<double> judge(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed, const deform::DeformOutcome& first);
@@ -86,10 +92,18 @@ class WindowBounds {
   std::function<double(const RoadmapEdge&)> single_;
   double fraction_;
   double margin_;
-  /// the window optima, nullopt where none converged (the best split stands); the bound is taken
-  /// from them and the singles at each use, so that a repaired single counts at once
-  std::map<std::pair<int, std::vector<RoadmapEdge>>, std::optional<double>> memo_;
-  double bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum);
+  /// A window computed: its optimum, nullopt where none converged (the best split stands); the
+  /// bound is taken from it and the singles at each use, so that a repaired single counts at once
+  struct Window {
+    std::optional<double> optimum;
+    bool committed = false;          ///< used by a committed route_bound (counted, seen by the repair)
+    bool lowered_by_least_travel = false;
+  };
+  std::map<std::pair<int, std::vector<RoadmapEdge>>, Window> memo_;
+  void commit(Window& w);  ///< counts a window the first time a committed call uses it
+  [[nodiscard]] const Window* committed_window(const std::vector<RoadmapEdge>& route, int k0, int len) const;
+  double bound_of(int k0, const std::vector<RoadmapEdge>& edges, const std::optional<double>& optimum, bool commit);
+  long committed_ = 0;
   long failed_ = 0;
   long lowered_by_least_travel_ = 0;
   double seconds_ = 0.0;

@@ -101,6 +101,8 @@ nlohmann::json solve_summary(const global::SolveResult& r, const global::SolveOp
       {"left_class", r.left_class},
       {"left_at_boundary", r.left_at_boundary},
       {"slips_redeformed", r.slips_redeformed},
+      {"deformations_ahead", r.deformations_ahead},
+      {"deformations_ahead_discarded", r.deformations_ahead_discarded},
       {"culled_by_window_bounds", r.culled_by_window_bounds},
       {"bound_repairs", r.bound_repairs},
       {"deepened_repairs", r.deepened_repairs},

@@ -71,9 +71,43 @@ TEST(Budget, ATimeBudgetEndsTheMultistartWithTheSeedsDone) {
 namespace bb::global {
 namespace {
 
+// Every result of a solve but its seconds and its look-ahead counts, compared to the last bit
+// (costs with ==, not a tolerance)
+void expect_same_solve(const SolveResult& a, const SolveResult& b) {
+  EXPECT_EQ(a.best_cost, b.best_cost);
+  EXPECT_EQ(a.best_route, b.best_route);
+  EXPECT_EQ(a.certified, b.certified);
+  EXPECT_EQ(a.stop, b.stop);
+  EXPECT_EQ(a.promising_classes, b.promising_classes);
+  EXPECT_EQ(a.promising_after_window_bounds, b.promising_after_window_bounds);
+  EXPECT_EQ(a.deformed_classes, b.deformed_classes);
+  EXPECT_EQ(a.complete_deformations, b.complete_deformations);
+  EXPECT_EQ(a.left_class, b.left_class);
+  EXPECT_EQ(a.unsearched_classes, b.unsearched_classes);
+  EXPECT_EQ(a.lower_bound_not_deformed, b.lower_bound_not_deformed);
+  EXPECT_EQ(a.gap, b.gap);
+  EXPECT_EQ(a.window_bounds_computed, b.window_bounds_computed);
+  EXPECT_EQ(a.window_bounds_failed, b.window_bounds_failed);
+  EXPECT_EQ(a.window_bounds_lowered_by_least_travel, b.window_bounds_lowered_by_least_travel);
+  EXPECT_EQ(a.culled_by_window_bounds, b.culled_by_window_bounds);
+  EXPECT_EQ(a.bound_repairs, b.bound_repairs);
+  ASSERT_EQ(a.subtasks.size(), b.subtasks.size());
+  for (size_t k = 0; k < a.subtasks.size(); ++k) {
+    EXPECT_EQ(a.subtasks[k].best, b.subtasks[k].best) << "sub-task " << k;
+    EXPECT_EQ(a.subtasks[k].optima, b.subtasks[k].optima) << "sub-task " << k;
+  }
+  ASSERT_EQ(a.local_optima.size(), b.local_optima.size());
+  for (size_t i = 0; i < a.local_optima.size(); ++i) {
+    EXPECT_EQ(a.local_optima[i].cost, b.local_optima[i].cost);
+    EXPECT_EQ(a.local_optima[i].route, b.local_optima[i].route);
+    EXPECT_EQ(a.local_optima[i].lower_bound, b.local_optima[i].lower_bound);
+  }
+}
+
 // Steps 2-3 run one sub-task per thread and collect by sub-task, a window bound deforms its initial
-// paths on the threads and judges them in order (session 18): the same solve at 1 and 2 threads, to
-// the last bit (costs compared with ==, not a tolerance), on the four-crossing task (5 sub-tasks).
+// paths on the threads and judges them in order (session 18), Step 5 bounds and deforms routes
+// ahead of their commits (session 24): the same solve at 1 and 2 threads, to the last bit, on the
+// four-crossing task (5 sub-tasks). One thread takes nothing ahead.
 TEST(Threads, TheSolveIsTheSameAtOneAndTwoThreads) {
   const auto c = load("ch3_four_crossings");
   SolveOptions one = c.bb, two = c.bb;
@@ -81,27 +115,34 @@ TEST(Threads, TheSolveIsTheSameAtOneAndTwoThreads) {
   two.threads = 2;
   const auto problem = io::make_problem(c);
   const SolveResult a = solve(problem, one), b = solve(problem, two);
-  EXPECT_EQ(a.best_cost, b.best_cost);
-  EXPECT_EQ(a.best_route, b.best_route);
-  EXPECT_EQ(a.certified, b.certified);
-  EXPECT_EQ(a.promising_classes, b.promising_classes);
-  EXPECT_EQ(a.promising_after_window_bounds, b.promising_after_window_bounds);
-  EXPECT_EQ(a.deformed_classes, b.deformed_classes);
-  EXPECT_EQ(a.lower_bound_not_deformed, b.lower_bound_not_deformed);
   EXPECT_GT(a.window_bounds_computed, 0);
-  EXPECT_EQ(a.window_bounds_computed, b.window_bounds_computed);
-  EXPECT_EQ(a.window_bounds_failed, b.window_bounds_failed);
-  EXPECT_EQ(a.window_bounds_lowered_by_least_travel, b.window_bounds_lowered_by_least_travel);
-  EXPECT_EQ(a.culled_by_window_bounds, b.culled_by_window_bounds);
-  ASSERT_EQ(a.subtasks.size(), b.subtasks.size());
-  for (size_t k = 0; k < a.subtasks.size(); ++k) {
-    EXPECT_EQ(a.subtasks[k].best, b.subtasks[k].best) << "sub-task " << k;
-    EXPECT_EQ(a.subtasks[k].optima, b.subtasks[k].optima) << "sub-task " << k;
-  }
-  ASSERT_EQ(a.local_optima.size(), b.local_optima.size());
-  for (size_t i = 0; i < a.local_optima.size(); ++i) EXPECT_EQ(a.local_optima[i].cost, b.local_optima[i].cost);
+  expect_same_solve(a, b);
+  EXPECT_EQ(a.deformations_ahead, 0);
+  EXPECT_EQ(b.deformations_ahead, b.deformed_classes);  // (the DP's upper bound is the optimum: none discarded)
   RecordProperty("seconds_one_thread", std::to_string(a.seconds.total));
   RecordProperty("seconds_two_threads", std::to_string(b.seconds.total));
+}
+
+// Without the priming the best cost falls during Step 5, while classes taken ahead with the higher
+// one are deformed: those the commit does not reach (the loop stops first at the lower best cost)
+// are discarded and their routes go back to the queue, whose next bound the certificate reads. No
+// window bounds, so that the routes are taken ahead as fast as their initial paths are built (4 of
+// 10 discarded, measured).
+TEST(Threads, DeformationsAheadOfAFallingBestCostLeaveTheSolveAsOneThreadHasIt) {
+  const auto c = load("ch3_four_crossings");
+  SolveOptions one = c.bb;
+  one.prime_with_dp = false;
+  one.prime_upper_bound = 0;
+  one.bound_window = 1;
+  one.threads = 1;
+  SolveOptions two = one;
+  two.threads = 2;
+  const auto problem = io::make_problem(c);
+  const SolveResult a = solve(problem, one), b = solve(problem, two);
+  expect_same_solve(a, b);
+  EXPECT_TRUE(b.certified);
+  EXPECT_GT(b.deformations_ahead_discarded, 0) << "nothing discarded: the test no longer tests the give-back";
+  EXPECT_EQ(b.deformations_ahead - b.deformations_ahead_discarded, b.deformed_classes);
 }
 
 }  // namespace

@@ -67,6 +67,30 @@ TEST(RouteQueue, PopsEveryRouteOnceInIncreasingLowerBound) {
   }
   EXPECT_EQ(seen.size(), g.count_classes_by_traversal());  // 2 * 3 * 5 = 30
   EXPECT_EQ(seen.size(), 30u);
+  // routes given back (Step 5's look-ahead) come next in the order taken, then the rest as before
+  RouteQueue full(g, [&](const RoadmapEdge& e) { return w.at(e); }), again(g, [&](const RoadmapEdge& e) { return w.at(e); });
+  std::vector<std::pair<std::vector<RoadmapEdge>, double>> order, taken;
+  while (full.next(route, lb)) order.emplace_back(route, lb);
+  for (int i = 0; i < 7; ++i) {
+    ASSERT_TRUE(again.next(route, lb));
+    taken.emplace_back(route, lb);
+  }
+  again.give_back({taken.begin() + 3, taken.end()});  // the last four
+  EXPECT_EQ(again.taken(), 3);
+  EXPECT_EQ(again.peek_lower_bound(), order[3].second);
+  bool twice = false;
+  for (size_t i = 3; i < order.size(); ++i) {
+    ASSERT_TRUE(again.next(route, lb)) << i;
+    EXPECT_EQ(route, order[i].first) << i;
+    EXPECT_EQ(lb, order[i].second) << i;
+    if (i == 4 && !twice) {  // taken from those given back, and given back again
+      again.give_back({{route, lb}});
+      twice = true;
+      --i;
+    }
+  }
+  EXPECT_FALSE(again.next(route, lb));
+  EXPECT_EQ(again.taken(), 30);
 }
 
 // The piece of a sampled path over [t0, t1], the bound repair's seed: the samples inside, and the
@@ -423,6 +447,25 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
     EXPECT_EQ(two.computed_bound(route, 1, 3), bound);
     EXPECT_EQ(two.computed(), windows.computed());
     EXPECT_EQ(two.lowered_by_least_travel(), windows.lowered_by_least_travel());
+  }
+  {  // a look-ahead's windows (Step 5 at two threads) count, and the repair sees them, only once a
+     // committed call uses them; that call deforms nothing again
+    RouteJoiner joiner3(problem, classes);
+    WindowBounds ahead(problem, joiner3, 3, complete, weight, c.bb.join_fraction, c.bb.optimum_tolerance);
+    int deformed = 0;
+    ahead.on_window = [&](int, int, int) { ++deformed; };
+    const double looked = ahead.route_bound(route, std::numeric_limits<double>::infinity(), /*commit=*/false);
+    EXPECT_GT(deformed, 0);
+    EXPECT_EQ(ahead.computed(), 0);
+    EXPECT_FALSE(ahead.computed_bound(route, 1, 3));
+    EXPECT_FALSE(ahead.computed_optimum(route, 1, 3));
+    EXPECT_FALSE(ahead.repair(route, 1, 3, 0.0, nullptr, nullptr));
+    deformed = 0;
+    EXPECT_EQ(ahead.route_bound(route, std::numeric_limits<double>::infinity()), looked);
+    EXPECT_EQ(deformed, 0);
+    EXPECT_EQ(ahead.computed(), windows.computed());
+    EXPECT_EQ(ahead.failed(), windows.failed());
+    EXPECT_EQ(ahead.computed_bound(route, 1, 3), bound);
   }
   // the least-travel chain alone (session 18) lies in the window's classes, continuous, and deforms
   // to the classes' minimum, where the swept chain keeps its turn (7.99)
