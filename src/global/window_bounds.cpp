@@ -7,6 +7,8 @@
 #include <mutex>
 #include <thread>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <optional>
 
 namespace bb::global {
@@ -85,21 +87,43 @@ double WindowBounds::bound_of(int k0, const std::vector<RoadmapEdge>& edges, con
   return value;
 }
 
+double WindowBounds::partition_bound(const std::vector<RoadmapEdge>& route, int offset, double cutoff, bool commit, bool known) {
+  const int K = static_cast<int>(route.size());
+  double sum = singles(route);
+  for (int k = 0; k < K && sum < cutoff;) {
+    const int len = std::min(k == 0 && offset > 0 ? offset : window_, K - k);
+    const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
+    if (!known) {
+      sum += piece(k, edges, commit) - singles(edges);
+    } else if (len >= 2) {
+      const auto it = memo_.find({k, edges});
+      if (it != memo_.end() && it->second.committed && it->second.optimum) sum += bound_of(k, edges, it->second.optimum, commit) - singles(edges);
+    }
+    k += len;
+  }
+  return sum;
+}
+
 double WindowBounds::route_bound(const std::vector<RoadmapEdge>& route, double cutoff, bool commit) {
   const int K = static_cast<int>(route.size());
-  const double thesis = singles(route);
-  double best = thesis;
-  for (int offset = 0; offset < std::min(window_, K) && K >= 2; ++offset) {
-    // pieces [0, offset), then windows of window_ sub-tasks, the last one shorter; the running sum
-    // starts at the thesis bound and each piece replaces its singles by its window bound
-    double sum = thesis;
-    for (int k = 0; k < K && sum < cutoff;) {
-      const int len = std::min(k == 0 && offset > 0 ? offset : window_, K - k);
-      const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
-      sum += piece(k, edges, commit) - singles(edges);
-      k += len;
-    }
-    best = std::max(best, sum);
+  double best = singles(route);
+  if (K < 2) return best;
+  const int offsets = std::min(window_, K);
+  // first by the windows committed alone: a partition they take to the cutoff culls the route
+  // without a deformation
+  std::vector<std::pair<double, int>> known;
+  for (int offset = 0; offset < offsets && std::isfinite(cutoff); ++offset) {
+    const double sum = partition_bound(route, offset, cutoff, commit, /*known=*/true);
+    if (sum >= cutoff) return sum;
+    known.emplace_back(sum, offset);
+  }
+  if (known.empty())
+    for (int offset = 0; offset < offsets; ++offset) known.emplace_back(0.0, offset);
+  // then with the windows computed, the partitions the known windows bound highest first (the
+  // likeliest to reach the cutoff with the fewest deformations)
+  std::stable_sort(known.begin(), known.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [sum, offset] : known) {
+    best = std::max(best, partition_bound(route, offset, cutoff, commit, /*known=*/false));
     if (best >= cutoff) break;
   }
   return best;

@@ -80,6 +80,11 @@ class WindowBounds {
 
  private:
   [[nodiscard]] double singles(const std::vector<RoadmapEdge>& edges) const;  ///< the thesis bound of the edges
+  /// The bound of one partition of the route: pieces [0, offset), then windows of window_ sub-tasks,
+  /// the last one shorter; a running sum from the thesis bound, each piece replacing its singles by
+  /// its window bound, until it reaches cutoff. known: the committed windows with an optimum only
+  /// (the others stay at their singles, which bound them from below), so nothing is deformed.
+  double partition_bound(const std::vector<RoadmapEdge>& route, int offset, double cutoff, bool commit, bool known);
   double piece(int k0, const std::vector<RoadmapEdge>& edges, bool commit);  ///< the bound of one window (one edge: its single)
   std::optional<double> deform_window(int k0, const std::vector<RoadmapEdge>& edges, const Samples& seed);
   [[nodiscard]] deform::DeformOptions window_options(int k0, int n, const deform::DeformOptions& base) const;

@@ -467,6 +467,43 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
     EXPECT_EQ(ahead.failed(), windows.failed());
     EXPECT_EQ(ahead.computed_bound(route, 1, 3), bound);
   }
+  {  // a route whose committed windows alone take one of its partitions to the cutoff is culled
+     // without a deformation (session 24): another route through some of the same windows
+    const auto& g = roadmap.graph->graph();
+    std::optional<std::vector<RoadmapEdge>> other;  // another class between the same nodes in one sub-task
+    int changed = -1;
+    for (size_t k = 0; k < route.size() && !other; ++k)
+      for (const auto e : boost::make_iterator_range(boost::edges(g)))
+        if (e != route[k] && boost::source(e, g) == boost::source(route[k], g) && boost::target(e, g) == boost::target(route[k], g)) {
+          other = route, (*other)[k] = e, changed = static_cast<int>(k);
+          break;
+        }
+    ASSERT_TRUE(other) << "no second class between the nodes of any of the route's sub-tasks";
+    RouteJoiner joiner4(problem, classes);
+    WindowBounds known(problem, joiner4, 3, complete, weight, c.bb.join_fraction, c.bb.optimum_tolerance);
+    (void)known.route_bound(route, std::numeric_limits<double>::infinity());
+    const long computed = known.computed();
+    // the windows of the route's three partitions (5 sub-tasks, windows of 3) that miss the changed one
+    double singles_other = 0.0;
+    for (const auto& e : *other) singles_other += weight(e);
+    double cutoff = singles_other;
+    for (const auto& [k0, len] : std::vector<std::pair<int, int>>{{0, 3}, {3, 2}, {1, 3}, {0, 2}, {2, 3}})
+      if ((changed < k0 || changed >= k0 + len) && known.computed_optimum(route, k0, len)) {
+        double singles = 0.0;
+        for (int k = k0; k < k0 + len; ++k) singles += weight(route[static_cast<size_t>(k)]);
+        cutoff = std::max(cutoff, singles_other + *known.computed_bound(route, k0, len) - singles);
+      }
+    ASSERT_GT(cutoff, singles_other) << "no shared window above its singles: the test tests nothing";
+    int deformed = 0;
+    known.on_window = [&](int, int, int) { ++deformed; };
+    EXPECT_GE(known.route_bound(*other, cutoff), cutoff);
+    EXPECT_EQ(deformed, 0);
+    EXPECT_EQ(known.computed(), computed);
+    // above what the shared windows give, the route's own windows are deformed
+    EXPECT_GE(known.route_bound(*other, std::numeric_limits<double>::infinity()), cutoff);
+    EXPECT_GT(deformed, 0);
+    EXPECT_GT(known.computed(), computed);
+  }
   // the least-travel chain alone (session 18) lies in the window's classes, continuous, and deforms
   // to the classes' minimum, where the swept chain keeps its turn (7.99)
   const auto least = joiner.least_travel_range({route[1], route[2], route[3]}, 1);
