@@ -43,6 +43,7 @@ class Solve {
   }
 
   SolveResult run() {
+    start_dp_priming();
     if (step1_roadmap() && steps2_3_subtask_bounds()) {
       step5_prepare();
       step5_prime_upper_bound();
@@ -296,21 +297,39 @@ class Solve {
     out_.local_optima.push_back(std::move(o));
   }
 
-  // The DP baseline's deformed path as an upper bound (free ends; the DP refuses others)
-  void step5_prime_with_dp() {
-    if (!options_.prime_with_dp || problem_in_.boundary() != rikc::PathBoundary::kFree || stopped("step 5")) return;
-    const auto tp = Clock::now();
-    report("step 5: priming", "the DP baseline (" + std::to_string(options_.dp.times) + " times)");
+  // The DP baseline's deformed path as an upper bound (free ends; the DP refuses others). It needs
+  // nothing of Steps 1-3: at two or more threads it runs beside them (dp_ahead_, started by run()),
+  // filling the cores the sub-tasks leave idle; the same path either way.
+  bool primes_with_dp() const { return options_.prime_with_dp && problem_in_.boundary() == rikc::PathBoundary::kFree; }
+  struct DpPriming {
     DpResult dp;
+    std::string failure;  // the DP's InvalidInput, if it could not run
+    double seconds = 0.0;
+  };
+  DpPriming run_dp_priming() const {
+    DpPriming p;
+    const auto tp = Clock::now();
     try {  // exception boundary: the priming is optional; a DP that cannot join the task ends is no error of the solve
-      dp = dynamic_programming(problem_in_, options_, options_.dp, RunControl{stop_, {}});
+      p.dp = dynamic_programming(problem_in_, options_, options_.dp, RunControl{stop_, {}});
     } catch (const InvalidInput& e) {  // exception boundary
-      report("step 5: priming", std::string("no DP path: ") + e.what());
+      p.failure = e.what();
     }
-    out_.seconds.priming_dp = seconds_since(tp);
-    if (!dp.deformed) return;
+    p.seconds = seconds_since(tp);
+    return p;
+  }
+  void start_dp_priming() {
+    if (primes_with_dp() && thread_count() >= 2) dp_ahead_ = std::async(std::launch::async, [this] { return run_dp_priming(); });
+  }
+  void step5_prime_with_dp() {
+    if (!primes_with_dp() || stopped("step 5")) return;
+    report("step 5: priming", dp_ahead_.valid() ? "the DP baseline (" + std::to_string(options_.dp.times) + " times, run beside Steps 1-3)"
+                                                : "the DP baseline (" + std::to_string(options_.dp.times) + " times)");
+    const DpPriming p = dp_ahead_.valid() ? dp_ahead_.get() : run_dp_priming();
+    if (!p.failure.empty()) report("step 5: priming", "no DP path: " + p.failure);
+    out_.seconds.priming_dp = p.seconds;
+    if (!p.dp.deformed) return;
     ++out_.complete_deformations;
-    take_primed(dp.path, dp.cost);
+    take_primed(p.dp.path, p.dp.cost);
     report("step 5: priming", "upper bound " + std::to_string(out_.best_cost) + " after the DP baseline");
   }
 
@@ -841,6 +860,7 @@ class Solve {
   std::map<RoadmapEdge, double> repaired_;                     // sub-task bounds lowered by the bound repair
   std::vector<std::pair<double, double>> popped_bounds_;      // (sub-task bound, with the window bound) of every route taken
   double lowest_unsearched_ = kInf;
+  std::future<DpPriming> dp_ahead_;  // the DP priming beside Steps 1-3 (waited for by its destructor when unused)
   Clock::time_point last_step5_report_ = Clock::now();
   double lowest_unsearched_not_left_ = kInf;                  // ... but those that only left
 };
