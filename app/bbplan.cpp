@@ -95,7 +95,7 @@ int main(int argc, char** argv) {
   solve->add_option("config", config_path, "YAML config (its bb and deform sections)")->required();
   solve->add_option("--out", out_dir, "output folder for summary.json, best_path.csv and optimum_N.csv")->required();
   solve->add_option("--time-budget", budget, "seconds " + default_of("bb.time_budget"));
-  solve->add_option("--threads", threads, "threads of Steps 2-3, the window bounds and Step 5's complete deformations (0: every core) " + default_of("bb.threads"));
+  solve->add_option("--threads", threads, "threads of Steps 2-3, the window bounds and Step 5's complete deformations (0: every core; the same result at any count) " + default_of("bb.threads"));
   solve->add_flag("--quiet", quiet, "no progress on stderr");
   solve->add_flag("--every-class", every_class, "a 3R-VSA compliance task (Ch. 4): deform every class, whatever its bound (every local optimum)");
   auto* ms = app.add_subcommand("multistart", "the multi-start baseline (Sec. 3.7.3)");

@@ -358,11 +358,13 @@ class Solve {
   // known then, and the first initial path of each one the windows do not cull deformed on another
   // thread while the next routes are bounded (Ahead). Each route is then committed in the order
   // taken by the sequential loop's own iteration (step5_commit) with the best cost as it is then:
-  // since that is at or below the one the route was bounded with, the committed window bound takes
-  // the windows computed ahead and computes none (WindowBounds::route_bound), a cull ahead is a cull,
-  // and a deformation ahead of a class the commit culls (the best cost fell meanwhile) is discarded;
-  // the routes taken past where the sequential loop stops go back to the queue. The result is the
-  // same at any thread count.
+  // the committed window bound decides from the committed windows as the sequential loop would
+  // (WindowBounds::route_bound; it mostly finds the windows it needs computed ahead), a cull ahead
+  // is a cull (the best cost only falls), and a deformation ahead of a class the commit culls is
+  // discarded; the routes taken past where the sequential loop stops go back to the queue, and the
+  // windows computed ahead but never committed are dropped before the bound repair. The result is
+  // the same at any thread count (a solve its budget stops excepted: where it stops depends on the
+  // threads' timing).
   void step5_search() {
     const long in_flight_max = thread_count() - 1;  // complete deformations on other threads at once (0: no look-ahead)
     constexpr long kMaxBuiltAhead = 8;               // first initial paths built ahead of their commit
@@ -421,6 +423,7 @@ class Solve {
       back.emplace_back(std::move(a.route), a.lower_bound);
     }
     queue_->give_back(std::move(back));
+    if (windows_) windows_->forget_uncommitted();
   }
 
   // A route may be taken ahead while the sequential loop would take it with the best cost known
@@ -437,15 +440,20 @@ class Solve {
   Ahead take_ahead() {
     Ahead a;
     queue_->next(a.route, a.lower_bound);
-    if (windows_) {
-      const double lb2 = windows_->route_bound(a.route, options_.cull ? out_.best_cost : kInf, /*commit=*/false);
-      if (options_.cull && lb2 >= out_.best_cost) return a;
+    try {  // exception boundary: the commit does the same again, and throws where the sequential loop would
+      if (windows_) {
+        const double lb2 = windows_->route_bound(a.route, options_.cull ? out_.best_cost : kInf, /*commit=*/false);
+        if (options_.cull && lb2 >= out_.best_cost) return a;
+      }
+      if (outcomes_.count(a.route) > 0) return a;  // searched in an earlier round of the bound repair
+      auto first = std::make_unique<FirstAttempt>();
+      const auto tj = Clock::now();
+      first->initial = initial_path(a.route, 0, &first->exists);
+      first->join_seconds = seconds_since(tj);
+      a.first = std::move(first);
+    } catch (...) {  // exception boundary: (a route its commit may cull, or never reach)
+      a.first.reset();
     }
-    if (outcomes_.count(a.route) > 0) return a;  // searched in an earlier round of the bound repair
-    a.first = std::make_unique<FirstAttempt>();
-    const auto tj = Clock::now();
-    a.first->initial = initial_path(a.route, 0, &a.first->exists);
-    a.first->join_seconds = seconds_since(tj);
     return a;
   }
 

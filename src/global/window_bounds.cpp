@@ -41,6 +41,10 @@ void WindowBounds::commit(Window& w) {
   lowered_by_least_travel_ += w.lowered_by_least_travel ? 1 : 0;
 }
 
+void WindowBounds::forget_uncommitted() {
+  std::erase_if(memo_, [](const auto& entry) { return !entry.second.committed; });
+}
+
 const WindowBounds::Window* WindowBounds::committed_window(const std::vector<RoadmapEdge>& route, int k0, int len) const {
   if (k0 < 0 || len < 2 || k0 + len > static_cast<int>(route.size())) return nullptr;
   const auto it = memo_.find({k0, std::vector<RoadmapEdge>(route.begin() + k0, route.begin() + k0 + len)});

@@ -48,13 +48,19 @@ class WindowBounds {
                const deform::DeformOptions* dense = nullptr, int threads = 1);
 
   /// The route's bound; stops early (with a value >= cutoff) once a partition reaches cutoff.
-  /// commit false: a look-ahead (Step 5 at two or more threads bounds routes ahead of its commits,
-  /// with the best cost known then, which is at or above the one they are committed with): the
-  /// windows it computes are kept but counted, and seen by computed_bound, computed_optimum and
-  /// repair, only once a committed call uses them. A committed call with a cutoff at or below a
-  /// look-ahead's evaluates a prefix of the pieces the look-ahead did, so it computes nothing again
-  /// and the counts are those of the solve without look-ahead.
+  /// First by the committed windows alone (a partition they take to the cutoff culls the route
+  /// without a deformation), then partitions computed, the one the committed windows bound highest
+  /// first. commit false: a look-ahead (Step 5 at two or more threads bounds routes ahead of its
+  /// commits, with the best cost known then, at or above the one they are committed with): the
+  /// windows it computes are kept but counted, and seen by computed_bound, computed_optimum, repair
+  /// and the committed-windows pass, only once a committed call uses them, so a committed call
+  /// decides as it would without look-ahead and the counts are those of the solve without it. It
+  /// mostly finds the windows it needs computed ahead; where the committed windows have changed
+  /// since and order its partitions otherwise, it computes the others itself.
   double route_bound(const std::vector<RoadmapEdge>& route, double cutoff, bool commit = true);
+  /// Drops the windows computed ahead and never committed (at the end of a round of Step 5: the
+  /// bound repair may change the sub-task optima their initial paths were built from).
+  void forget_uncommitted();
 
   [[nodiscard]] long computed() const { return committed_; }
   [[nodiscard]] int window() const { return window_; }

@@ -211,7 +211,7 @@ std::vector<Option> bb_options() {
         [](auto& c) -> auto& { return c.bb.roadmap.search.seeds; }),
       b("progress_interval", "seconds between Step 5's progress lines on stderr",
         [](auto& c) -> auto& { return c.bb.progress_interval; }),
-      b("threads", "threads of Steps 2-3 (one sub-task each), of the window bounds (one initial path each; Ch. 3) and of Step 5 (classes deformed ahead of their commit) (0: every core); the results are the same at any count",
+      b("threads", "threads of Steps 2-3 (one sub-task each), of the window bounds (one initial path each; Ch. 3) and of Step 5 (classes deformed ahead of their commit) (0: every core); the results are the same at any count, but for a solve its time budget stops",
         [](auto& c) -> auto& { return c.bb.threads; }),
   };
 }

@@ -91,6 +91,11 @@ void expect_same_solve(const SolveResult& a, const SolveResult& b) {
   EXPECT_EQ(a.window_bounds_lowered_by_least_travel, b.window_bounds_lowered_by_least_travel);
   EXPECT_EQ(a.culled_by_window_bounds, b.culled_by_window_bounds);
   EXPECT_EQ(a.bound_repairs, b.bound_repairs);
+  EXPECT_EQ(a.deepened_repairs, b.deepened_repairs);
+  EXPECT_EQ(a.repair_rounds, b.repair_rounds);
+  EXPECT_EQ(a.worst_bound_violation, b.worst_bound_violation);
+  EXPECT_EQ(a.promising_counted, b.promising_counted);
+  EXPECT_EQ(a.lower_bound_without_left, b.lower_bound_without_left);
   ASSERT_EQ(a.subtasks.size(), b.subtasks.size());
   for (size_t k = 0; k < a.subtasks.size(); ++k) {
     EXPECT_EQ(a.subtasks[k].best, b.subtasks[k].best) << "sub-task " << k;
@@ -118,7 +123,9 @@ TEST(Threads, TheSolveIsTheSameAtOneAndTwoThreads) {
   EXPECT_GT(a.window_bounds_computed, 0);
   expect_same_solve(a, b);
   EXPECT_EQ(a.deformations_ahead, 0);
-  EXPECT_EQ(b.deformations_ahead, b.deformed_classes);  // (the DP's upper bound is the optimum: none discarded)
+  // (the DP's upper bound is the optimum, so none is discarded; no repair round takes a class again)
+  ASSERT_EQ(b.repair_rounds, 0);
+  EXPECT_EQ(b.deformations_ahead, b.deformed_classes);
   RecordProperty("seconds_one_thread", std::to_string(a.seconds.total));
   RecordProperty("seconds_two_threads", std::to_string(b.seconds.total));
 }
@@ -141,7 +148,9 @@ TEST(Threads, DeformationsAheadOfAFallingBestCostLeaveTheSolveAsOneThreadHasIt) 
   const SolveResult a = solve(problem, one), b = solve(problem, two);
   expect_same_solve(a, b);
   EXPECT_TRUE(b.certified);
+  // (how many are discarded depends on the threads' timing; the loop stops with 8 built ahead)
   EXPECT_GT(b.deformations_ahead_discarded, 0) << "nothing discarded: the test no longer tests the give-back";
+  ASSERT_EQ(b.repair_rounds, 0);
   EXPECT_EQ(b.deformations_ahead - b.deformations_ahead_discarded, b.deformed_classes);
 }
 

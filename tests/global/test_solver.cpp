@@ -466,6 +466,20 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
     EXPECT_EQ(ahead.computed(), windows.computed());
     EXPECT_EQ(ahead.failed(), windows.failed());
     EXPECT_EQ(ahead.computed_bound(route, 1, 3), bound);
+    // windows never committed are dropped at the end of a round (forget_uncommitted), committed ones kept
+    RouteJoiner joiner5(problem, classes);
+    WindowBounds dropped(problem, joiner5, 3, complete, weight, c.bb.join_fraction, c.bb.optimum_tolerance);
+    dropped.on_window = [&](int, int, int) { ++deformed; };
+    (void)dropped.route_bound(route, std::numeric_limits<double>::infinity(), /*commit=*/false);
+    dropped.forget_uncommitted();
+    deformed = 0;
+    EXPECT_EQ(dropped.route_bound(route, std::numeric_limits<double>::infinity()), looked);
+    EXPECT_GT(deformed, 0);  // computed again
+    dropped.forget_uncommitted();
+    deformed = 0;
+    EXPECT_EQ(dropped.route_bound(route, std::numeric_limits<double>::infinity()), looked);
+    EXPECT_EQ(deformed, 0);  // committed: kept
+    EXPECT_EQ(dropped.computed(), windows.computed());
   }
   {  // a route whose committed windows alone take one of its partitions to the cutoff is culled
      // without a deformation (session 24): another route through some of the same windows
@@ -473,9 +487,10 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
     std::optional<std::vector<RoadmapEdge>> other;  // another class between the same nodes in one sub-task
     int changed = -1;
     for (size_t k = 0; k < route.size() && !other; ++k)
-      for (const auto e : boost::make_iterator_range(boost::edges(g)))
-        if (e != route[k] && boost::source(e, g) == boost::source(route[k], g) && boost::target(e, g) == boost::target(route[k], g)) {
-          other = route, (*other)[k] = e, changed = static_cast<int>(k);
+      for (const auto parallel : boost::make_iterator_range(boost::edges(g)))
+        if (parallel != route[k] && boost::source(parallel, g) == boost::source(route[k], g) &&
+            boost::target(parallel, g) == boost::target(route[k], g)) {
+          other = route, (*other)[k] = parallel, changed = static_cast<int>(k);
           break;
         }
     ASSERT_TRUE(other) << "no second class between the nodes of any of the route's sub-tasks";
@@ -485,7 +500,7 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
     const long computed = known.computed();
     // the windows of the route's three partitions (5 sub-tasks, windows of 3) that miss the changed one
     double singles_other = 0.0;
-    for (const auto& e : *other) singles_other += weight(e);
+    for (const auto& edge : *other) singles_other += weight(edge);
     double cutoff = singles_other;
     for (const auto& [k0, len] : std::vector<std::pair<int, int>>{{0, 3}, {3, 2}, {1, 3}, {0, 2}, {2, 3}})
       if ((changed < k0 || changed >= k0 + len) && known.computed_optimum(route, k0, len)) {
