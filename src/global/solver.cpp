@@ -467,7 +467,7 @@ class Solve {
   void deform_ahead_here(FirstAttempt& f, long number) {
     report_ahead(number);
     std::promise<std::pair<deform::DeformOutcome, double>> done;
-    try {  // exception boundary: kept for the commit, as std::async keeps it (a class the commit culls never throws)
+    try {  // exception boundary: kept for the commit to rethrow, as std::async keeps it (a discarded one never does)
       done.set_value(deform_timed(*f.initial));
     } catch (...) {  // exception boundary
       done.set_exception(std::current_exception());
