@@ -8,7 +8,6 @@
 #include <thread>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
 namespace bb::global {
@@ -99,9 +98,8 @@ double WindowBounds::partition_bound(const std::vector<RoadmapEdge>& route, int 
     const std::vector<RoadmapEdge> edges(route.begin() + k, route.begin() + k + len);
     if (!known) {
       sum += piece(k, edges, commit) - singles(edges);
-    } else if (len >= 2) {
-      const auto it = memo_.find({k, edges});
-      if (it != memo_.end() && it->second.committed && it->second.optimum) sum += bound_of(k, edges, it->second.optimum, commit) - singles(edges);
+    } else if (const Window* w = committed_window(route, k, len); w && w->optimum) {
+      sum += bound_of(k, edges, w->optimum, commit) - singles(edges);
     }
     k += len;
   }
