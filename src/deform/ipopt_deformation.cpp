@@ -7,8 +7,12 @@
 #include "deform/sparse_deformation.hpp"
 
 #include <IpIpoptApplication.hpp>
+#include <IpIpoptCalculatedQuantities.hpp>
+#include <IpIpoptData.hpp>
+#include <IpOrigIpoptNLP.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
+#include <IpTNLPAdapter.hpp>
 #include <algorithm>
 #include <cstdlib>
 #include <mutex>
@@ -21,13 +25,67 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+// IpoptOptions::arc_stop_distance: watches the iterates for one within the distance of a bound
+// that only the prescribed arc length s sets (not a limit or a bifurcation), where path_deformer
+// re-centres the node's self-motion path and solves again anyway: converging onto that bound first
+// is wasted (session 25: 62% of the iterations of the rounds ending so on ch3_general).
+class ArcStop {
+ public:
+  /// n: the solve's variables (the first problem.variables() of them the self-motion positions)
+  ArcStop(const ReducedDeformation& problem, double distance, Index n) : distance_(distance) {
+    if (!(distance_ > 0.0)) return;
+    Eigen::VectorXd lo, hi;
+    problem.bounds(lo, hi);
+    for (int v = 0; v < problem.variables(); ++v) {
+      const auto& path = problem.node_path(problem.node_of_variable(v));
+      if (path.closed()) continue;
+      if (path.lower_stop().reason == selfmotion::StopReason::kMaxArcLength) bounds_.push_back({v, lo[v], -1.0});
+      if (path.upper_stop().reason == selfmotion::StopReason::kMaxArcLength) bounds_.push_back({v, hi[v], 1.0});
+    }
+    if (!bounds_.empty()) x_.resize(static_cast<size_t>(n));
+  }
+  /// True (and the variables there kept) when the current iterate of a regular-mode iteration lies
+  /// within the distance of such a bound.
+  bool reached(Ipopt::AlgorithmMode mode, const Ipopt::IpoptData* data, Ipopt::IpoptCalculatedQuantities* cq) {
+    if (bounds_.empty() || mode != Ipopt::RegularMode || !data || !cq) return false;
+    auto* orig = dynamic_cast<Ipopt::OrigIpoptNLP*>(Ipopt::GetRawPtr(cq->GetIpoptNLP()));
+    auto* adapter = orig ? dynamic_cast<Ipopt::TNLPAdapter*>(Ipopt::GetRawPtr(orig->nlp())) : nullptr;
+    if (!adapter || !Ipopt::IsValid(data->curr())) return false;
+    adapter->ResortX(*data->curr()->x(), x_.data());  // (the caller's order, fixed variables included)
+    for (const auto& b : bounds_)
+      if (b.side * (b.value - x_[static_cast<size_t>(b.variable)]) < distance_) reached_ = true;
+    return reached_;
+  }
+  [[nodiscard]] bool stopped() const { return reached_; }
+  /// the variables within the distance of their arc bound at the last iterate (after a stop)
+  void at_bound(const Eigen::VectorXd& u, std::vector<int>& out) const {
+    for (const auto& b : bounds_)
+      if (b.side * (b.value - u[b.variable]) < distance_ && std::find(out.begin(), out.end(), b.variable) == out.end())
+        out.push_back(b.variable);
+    std::sort(out.begin(), out.end());
+  }
+
+ private:
+  struct Bound {
+    int variable;
+    double value;
+    double side;  // +1: an upper bound, -1: a lower one
+  };
+  double distance_;
+  std::vector<Bound> bounds_;
+  std::vector<Number> x_;
+  bool reached_ = false;
+};
+
 // The adapter: raw Ipopt arrays in, Eigen maps to our problem; evaluations cached on new_x.
 class DeformationNlp : public Ipopt::TNLP {
  public:
   /// start: the initial self-motion positions (empty: the problem's, its nodes' own configurations)
   DeformationNlp(const ReducedDeformation& problem, DeformationResult& result, bool exact_hessian,
-                 const TerminationCondition& stop, Eigen::VectorXd start = {})
-      : problem_(problem), result_(result), start_(std::move(start)), exact_hessian_(exact_hessian), stop_(stop) {}
+                 const TerminationCondition& stop, Eigen::VectorXd start = {}, double arc_stop_distance = 0.0)
+      : problem_(problem), result_(result), start_(std::move(start)), exact_hessian_(exact_hessian), stop_(stop),
+        arc_stop_(problem, arc_stop_distance, problem.variables()) {}
+  [[nodiscard]] const ArcStop& arc_stop() const { return arc_stop_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = problem_.variables();
@@ -72,8 +130,9 @@ class DeformationNlp : public Ipopt::TNLP {
       for (Index j = 0; j <= i; ++j) values[e++] = obj_factor * H(i, j);
     return true;
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number, Number, Number,
-                             Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number, Number, Number, Number, Number, Number, Number,
+                             Index, const Ipopt::IpoptData* data, Ipopt::IpoptCalculatedQuantities* cq) override {
+    if (arc_stop_.reached(mode, data, cq)) return false;
     return !stop_.should_stop();  // false: Ipopt ends with User_Requested_Stop at this iterate
   }
   bool eval_g(Index, const Number*, bool, Index, Number*) override { return true; }
@@ -84,7 +143,8 @@ class DeformationNlp : public Ipopt::TNLP {
     result_.u = Eigen::Map<const Eigen::VectorXd>(x, n);
     result_.cost = obj_value;
     result_.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
-    result_.terminated = status == Ipopt::USER_REQUESTED_STOP;
+    result_.stopped_at_arc_bound = status == Ipopt::USER_REQUESTED_STOP && arc_stop_.stopped();
+    result_.terminated = status == Ipopt::USER_REQUESTED_STOP && !arc_stop_.stopped();
   }
 
  private:
@@ -102,6 +162,7 @@ class DeformationNlp : public Ipopt::TNLP {
   bool evaluated_ = false;
   bool exact_hessian_ = false;
   const TerminationCondition& stop_;
+  ArcStop arc_stop_;
 };
 
 // The sparse form (sparse_deformation.hpp): [u; M] with the spline equations as constraints, the
@@ -111,9 +172,11 @@ class SparseDeformationNlp : public Ipopt::TNLP {
   /// crawl_limit > 0: stop (crawled() true, not terminated) after that many consecutive iterations
   /// whose step needed a regularised Hessian (DeformationForm)
   SparseDeformationNlp(const SparseDeformation& problem, DeformationResult& result, const TerminationCondition& stop,
-                       int crawl_limit = 0)
-      : problem_(problem), result_(result), stop_(stop), crawl_limit_(crawl_limit) {}
+                       int crawl_limit, const ReducedDeformation& reduced, double arc_stop_distance)
+      : problem_(problem), result_(result), stop_(stop), crawl_limit_(crawl_limit),
+        arc_stop_(reduced, arc_stop_distance, problem.variables()) {}
   [[nodiscard]] bool crawled() const { return crawled_; }
+  [[nodiscard]] const ArcStop& arc_stop() const { return arc_stop_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
     n = problem_.variables();
@@ -169,13 +232,14 @@ class SparseDeformationNlp : public Ipopt::TNLP {
     problem_.hessian_values(Eigen::Map<const Eigen::VectorXd>(x, n), state_, obj_factor, lambda, values);
     return Eigen::Map<const Eigen::VectorXd>(values, nele).allFinite();
   }
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number regularization_size,
-                             Number, Number, Index, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  bool intermediate_callback(Ipopt::AlgorithmMode mode, Index, Number, Number, Number, Number, Number, Number regularization_size,
+                             Number, Number, Index, const Ipopt::IpoptData* data, Ipopt::IpoptCalculatedQuantities* cq) override {
     regularised_ = regularization_size > 0.0 ? regularised_ + 1 : 0;
     if (crawl_limit_ > 0 && regularised_ >= crawl_limit_) {
       crawled_ = true;
       return false;
     }
+    if (arc_stop_.reached(mode, data, cq)) return false;
     return !stop_.should_stop();
   }
   void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*, const Number*, Index,
@@ -184,7 +248,8 @@ class SparseDeformationNlp : public Ipopt::TNLP {
     result_.u = Eigen::Map<const Eigen::VectorXd>(x, problem_.self_motion_variables());
     result_.cost = obj_value;
     result_.converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
-    result_.terminated = status == Ipopt::USER_REQUESTED_STOP && !crawled_;
+    result_.stopped_at_arc_bound = status == Ipopt::USER_REQUESTED_STOP && !crawled_ && arc_stop_.stopped();
+    result_.terminated = status == Ipopt::USER_REQUESTED_STOP && !crawled_ && !arc_stop_.stopped();
   }
 
  private:
@@ -198,6 +263,7 @@ class SparseDeformationNlp : public Ipopt::TNLP {
   const TerminationCondition& stop_;
   int crawl_limit_ = 0, regularised_ = 0;
   bool crawled_ = false;
+  ArcStop arc_stop_;
   SparseDeformation::NodeState state_;
   bool evaluated_ = false;
 };
@@ -216,14 +282,18 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
   result.form = sparse ? DeformationForm::kSparse : DeformationForm::kDense;
   IpoptRun run;
   bool crawled = false;
+  std::vector<int> arc_bound;  // a solve stopped at an arc bound: the variables there
   if (sparse) {
     SparseDeformation sparse_problem(problem);
     const std::vector<int> groups = sparse_problem.kkt_groups();
     for (IpoptOptions with = o;;) {
-      auto* raw = new SparseDeformationNlp(sparse_problem, result, stop, automatic ? o.crawl_iterations : 0);
+      arc_bound.clear();
+      auto* raw = new SparseDeformationNlp(sparse_problem, result, stop, automatic ? o.crawl_iterations : 0, problem,
+                                           o.arc_stop_distance);
       const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
       run = run_ipopt(nlp, with, "deformation", &groups);
       crawled = raw->crawled();
+      if (result.stopped_at_arc_bound) raw->arc_stop().at_bound(result.u, arc_bound);
       if (!run.block_factorisation_failed) break;
       // the block LDL^T did not trust an elimination, or met Ipopt's restoration phase: afresh with MUMPS
       result = DeformationResult{};
@@ -236,7 +306,10 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
     // that of the exact spline through its nodes
     if (result.u.size() == problem.variables()) result.cost = problem.cost(result.u);
   } else {
-    run = run_ipopt(new DeformationNlp(problem, result, o.exact_hessian, stop), o, "deformation");
+    auto* raw = new DeformationNlp(problem, result, o.exact_hessian, stop, {}, o.arc_stop_distance);
+    const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
+    run = run_ipopt(nlp, o, "deformation");
+    if (result.stopped_at_arc_bound) raw->arc_stop().at_bound(result.u, arc_bound);
   }
   if (crawled) {
     // kAuto: the dense form from the sparse solve's last iterate (see DeformationForm)
@@ -245,7 +318,11 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
     if (result.u.size() == problem.variables() && std::isfinite(problem.cost(result.u))) start = result.u;
     result = DeformationResult{};
     result.cost_initial = problem.cost(problem.initial());
-    run = run_ipopt(new DeformationNlp(problem, result, o.exact_hessian, stop, std::move(start)), o, "deformation");
+    auto* raw = new DeformationNlp(problem, result, o.exact_hessian, stop, std::move(start), o.arc_stop_distance);
+    const Ipopt::SmartPtr<Ipopt::TNLP> nlp = raw;
+    run = run_ipopt(nlp, o, "deformation");
+    arc_bound.clear();
+    if (result.stopped_at_arc_bound) raw->arc_stop().at_bound(result.u, arc_bound);
     run.iterations += sparse_iterations;
     result.form = DeformationForm::kDense;
     result.dense_after_sparse = true;
@@ -257,7 +334,8 @@ DeformationResult deform_with_ipopt(const ReducedDeformation& problem, const Ipo
     Eigen::VectorXd lo, hi;
     problem.bounds(lo, hi);
     for (int v = 0; v < problem.variables(); ++v)
-      if (result.u[v] - lo[v] < 1e-6 || hi[v] - result.u[v] < 1e-6) result.at_bound.push_back(v);
+      if (result.u[v] - lo[v] < 1e-6 || hi[v] - result.u[v] < 1e-6 || std::binary_search(arc_bound.begin(), arc_bound.end(), v))
+        result.at_bound.push_back(v);
   }
   return result;
 }
@@ -319,19 +397,35 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   if (ldl || block) install_ldl_linear_solver();
   else lock.lock();
   if (block) scope.emplace(*kkt_groups, options.block_max_growth);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  if (ldl || block) {
-    app->Options()->SetStringValue("linear_solver", "ma27");
-    // the workspaces the analysis asks for are what the factors take (MA27's own estimate is a
-    // lower bound, which Ipopt's default factor 5 pads)
-    app->Options()->SetNumericValue("ma27_la_init_factor", 1.0);
-    app->Options()->SetNumericValue("ma27_liw_init_factor", 1.0);
+  // One application per thread for the toolkit's factorisations, initialised once (registering
+  // Ipopt's options took 3% of ch3_general's solve when every run made its own), and every option
+  // this function sets set again before each run, so no run sees another's. An application keeps its
+  // last run's algorithm until its next run replaces it, so a MUMPS run gets an application of its
+  // own, destroyed while it holds the lock (MUMPS ends its job then); so does a run with output (a
+  // print level, the derivative checker's file, which Initialize opens).
+  const bool reusable = (ldl || block) && options.print_level == 0 && options.derivative_test_file.empty();
+  thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> reused;
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = reusable ? reused : Ipopt::SmartPtr<Ipopt::IpoptApplication>();
+  const bool initialise = Ipopt::IsNull(app);
+  if (initialise) {  // (an ipopt.opt in the working directory is read here; the options below override it)
+    app = IpoptApplicationFactory();
+    app->Options()->SetStringValue("sb", "yes");
+    app->Options()->SetIntegerValue("print_level", options.print_level);
+    if (!options.derivative_test_file.empty()) {
+      app->Options()->SetStringValue("output_file", options.derivative_test_file);
+      app->Options()->SetIntegerValue("file_print_level", 5);
+    }
+    if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput(what + ": Ipopt failed to initialise");
+    if (reusable) reused = app;
   }
+  // the workspaces the analysis asks for are what the factors take (MA27's own estimate is a lower
+  // bound, which Ipopt's default factor 5 pads)
+  app->Options()->SetStringValue("linear_solver", ldl || block ? "ma27" : "mumps");
+  app->Options()->SetNumericValue("ma27_la_init_factor", ldl || block ? 1.0 : 5.0);
+  app->Options()->SetNumericValue("ma27_liw_init_factor", ldl || block ? 1.0 : 5.0);
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
-  app->Options()->SetIntegerValue("print_level", options.print_level);
   app->Options()->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
-  app->Options()->SetStringValue("sb", "yes");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
   if (!options.derivative_test_file.empty()) {
     // forward differences with a relative step of 1e-6: truncation ~1e-6 |f''| and rounding
@@ -340,10 +434,7 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
     app->Options()->SetStringValue("derivative_test", second ? "second-order" : "first-order");
     app->Options()->SetNumericValue("derivative_test_tol", 1e-5);
     app->Options()->SetNumericValue("derivative_test_perturbation", options.derivative_test_perturbation);
-    app->Options()->SetStringValue("output_file", options.derivative_test_file);
-    app->Options()->SetIntegerValue("file_print_level", 5);
   }
-  if (app->Initialize() != Ipopt::Solve_Succeeded) throw InvalidInput(what + ": Ipopt failed to initialise");
   IpoptRun run;
   run.status = status_text(app->OptimizeTNLP(nlp));
   const Ipopt::SmartPtr<Ipopt::SolveStatistics> stats = app->Statistics();

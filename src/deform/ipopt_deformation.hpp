@@ -49,6 +49,11 @@ struct IpoptOptions {
   /// kLdl, the sparse form: the largest multiplier of the block LDL^T it trusts; above it the same
   /// matrix is factorised dense (ldl_linear_solver.hpp, BlockKktScope::kMaxGrowth)
   double block_max_growth = 1e12;
+  /// > 0: an iterate within this distance of a self-motion bound that only the prescribed arc length
+  /// sets (not a limit or a bifurcation) ends the solve there (DeformationResult::stopped_at_arc_bound;
+  /// at_bound has the variables within it). path_deformer sets it in the rounds it may re-centre
+  /// after (DeformOptions::recentre_within); 0: every solve runs to its convergence.
+  double arc_stop_distance = 0.0;
 };
 
 struct DeformationResult {
@@ -58,6 +63,8 @@ struct DeformationResult {
   int iterations = 0;
   bool converged = false;
   bool terminated = false;    ///< the termination condition stopped the optimiser (u: its last iterate)
+  /// stopped at an iterate within IpoptOptions::arc_stop_distance of an arc bound (u: that iterate)
+  bool stopped_at_arc_bound = false;
   std::string status;         ///< the optimiser's return status, as text
   double seconds = 0.0;
   std::vector<int> at_bound;  ///< variables that ended on their self-motion bounds

@@ -122,6 +122,8 @@ const char* to_string(Optimizer optimizer) {
 void DeformOptions::validate() const {
   if (nodes < 3) throw InvalidInput("deform.nodes: expected at least 3, got " + std::to_string(nodes));
   if (!(arc_half_width > 0.0)) throw InvalidInput("deform.arc_half_width: expected a positive arc length");
+  if (!(recentre_within >= 0.0 && recentre_within < arc_half_width))
+    throw InvalidInput("deform.recentre_within: expected an arc length in [0, arc_half_width), got " + std::to_string(recentre_within));
   if (!(task_error_threshold > 0.0)) throw InvalidInput("deform.task_error_threshold: expected a positive number");
   if (max_refinements < 0) throw InvalidInput("deform.max_refinements: expected 0 or more, got " + std::to_string(max_refinements));
   if (max_recentrings < 0) throw InvalidInput("deform.max_recentrings: expected 0 or more, got " + std::to_string(max_recentrings));
@@ -260,16 +262,20 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
                                      options.compliance_spline);
     if (first) out.cost_initial = problem.cost(problem.initial());
     first = false;
+    IpoptOptions ipopt = options.ipopt;
+    if (out.recentrings < options.max_recentrings) ipopt.arc_stop_distance = options.recentre_within;  // (a re-centring may follow)
     const DeformationResult r =
-        options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, options.ipopt, stop)
+        options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, ipopt, stop)
                                                : deform_with_nlopt(problem, options.optimizer, 1e-12, 20000, stop);
     out.iterations += r.iterations;
     out.dense_after_sparse += r.dense_after_sparse ? 1 : 0;
     out.optimizer_seconds += r.seconds;
     out.converged = r.converged;
-    out.status = r.converged ? DeformStatus::kConverged : r.terminated ? DeformStatus::kTerminated : DeformStatus::kNotConverged;
-    out.optimizer_status = r.status;
     const bool stopped = r.terminated || stop.should_stop();  // no re-centring or refinement after this round
+    out.status = r.converged                                     ? DeformStatus::kConverged
+                 : r.terminated || (r.stopped_at_arc_bound && stopped) ? DeformStatus::kTerminated
+                                                               : DeformStatus::kNotConverged;
+    out.optimizer_status = r.status;
     out.cost = r.cost;
     const Eigen::MatrixXd Y = problem.nodes(r.u);
     for (int i = 0; i < m; ++i) {

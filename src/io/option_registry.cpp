@@ -144,6 +144,8 @@ std::vector<Option> deform_options() {
       std::move(required),
       d("arc_half_width", "s: each node's self-motion path is traced at most this far each way (W arc length)",
         [](auto& c) -> auto& { return c.deform.arc_half_width; }),
+      d("recentre_within", "a round that may re-centre stops once an iterate is this close to +-s (W arc length) and re-centres there (0: converges first)",
+        [](auto& c) -> auto& { return c.deform.recentre_within; }),
       choice("deform", "compliance_spline",
              "VSA arms: the joint compliances' spline in log q_c (default; stays inside q_c > 0) or linear in q_c (Sec. 3.6)",
              [](auto& c) -> auto& { return c.deform.compliance_spline; },

@@ -118,6 +118,18 @@ TEST(PathDeformer, RecentresRefinesAndKeepsRequiredNodes) {
   const DeformOutcome recentred = deform_path(chain, task, initial.samples, narrow);
   EXPECT_GT(recentred.recentrings, 0);
   EXPECT_NEAR(recentred.cost, plain.cost, 1e-6 * plain.cost);
+  // the rounds that touch +-s stop as soon as an iterate comes within recentre_within of it: the
+  // same optimum (Ipopt's tolerance, relative 1e-6 as above), in fewer iterations than rounds that
+  // converge onto the bound first (recentre_within 0)
+  DeformOptions converging = narrow;
+  converging.recentre_within = 0.0;
+  const DeformOutcome converged_first = deform_path(chain, task, initial.samples, converging);
+  EXPECT_GT(converged_first.recentrings, 0);
+  EXPECT_NEAR(converged_first.cost, plain.cost, 1e-6 * plain.cost);
+  EXPECT_TRUE(recentred.converged && converged_first.converged);
+  EXPECT_LT(recentred.iterations, converged_first.iterations);
+  RecordProperty("iterations_recentring_early", recentred.iterations);
+  RecordProperty("iterations_converging_first", converged_first.iterations);
   DeformOptions coarse = o;
   coarse.nodes = 4;
   coarse.task_error_threshold = 1e-12;
