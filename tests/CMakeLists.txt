@@ -29,7 +29,7 @@ add_test(NAME sweep COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/app/sweep_test.sh $<TARG
 # about 45 s in Release, 190-485 s under the sanitizers (several solves): above ctest --timeout 600
 set_tests_properties(sweep PROPERTIES TIMEOUT 1500)
 bbplan_test(test_selfmotion selfmotion/test_self_motion_tracer.cpp selfmotion/test_bidirectional_task3.cpp
-            selfmotion/test_self_motion_recentring.cpp
+            selfmotion/test_self_motion_recentring.cpp selfmotion/test_self_motion_atlas.cpp
 )
 target_link_libraries(test_selfmotion PRIVATE bbplan::selfmotion)
 bbplan_test(test_feasible feasible/test_boundary_edge.cpp feasible/test_feasible_slice.cpp)

@@ -235,6 +235,11 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   // cut and extended (SelfMotionTracer::recentre), not traced again.
   std::vector<std::optional<selfmotion::SelfMotionPath>> last_path(static_cast<size_t>(k));
   std::vector<double> last_psi(static_cast<size_t>(k), 0.0);
+  // a node whose path is a whole component from the atlas: re-based in later rounds, not re-centred
+  std::vector<char> whole(static_cast<size_t>(k), 0);
+  auto is_whole = [](const selfmotion::SelfMotionPath& p) {
+    return p.lower_stop().reason != selfmotion::StopReason::kMaxArcLength && p.upper_stop().reason != selfmotion::StopReason::kMaxArcLength;
+  };
   bool first = true;
   for (int round = 0;; ++round) {
     const int m = periodic ? k - 1 : k;
@@ -245,8 +250,18 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       const auto& last = last_path[static_cast<size_t>(i)];
       double centre = last_psi[static_cast<size_t>(i)];
       if (last && !last->closed()) centre = std::clamp(centre, last->lower_bound(), last->upper_bound());  // (an optimiser's bound relaxation)
-      auto traced = last && std::isfinite(centre) ? tracer.recentre(x, *last, centre)
-                                                  : tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
+      selfmotion::TraceOutcome traced;
+      if (last && std::isfinite(centre)) {
+        if (whole[static_cast<size_t>(i)]) traced.path = last->rebased(centre);
+        else traced = tracer.recentre(x, *last, centre);
+      } else {
+        if (options.atlas)
+          if (auto p = options.atlas->path_through(x, node_q[static_cast<size_t>(i)]); p && is_whole(*p)) {
+            traced.path = std::move(*p);
+            whole[static_cast<size_t>(i)] = 1;
+          }
+        if (!traced.path) traced = tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
+      }
       if (!traced.path) {  // (in a later round: the earlier round's result is void)
         out.status = DeformStatus::kNodeSingular;
         out.converged = false;
@@ -388,15 +403,18 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     std::vector<JointVector> q2;
     std::vector<std::optional<selfmotion::SelfMotionPath>> path2;
     std::vector<double> psi2;
+    std::vector<char> whole2;
     for (int i = 0; i < k; ++i) {
       t2.push_back(times[static_cast<size_t>(i)]);
       q2.push_back(node_q[static_cast<size_t>(i)]);
       if (i < m) path2.emplace_back(problem.node_path(i));
       else path2.emplace_back();  // (the periodic copy of node 0: not traced)
       psi2.push_back(last_psi[static_cast<size_t>(i)]);
+      whole2.push_back(whole[static_cast<size_t>(i)]);
       if (i + 1 == k) break;
       path2.emplace_back();
       psi2.push_back(0.0);
+      whole2.push_back(0);
       const double tm = 0.5 * (times[static_cast<size_t>(i)] + times[static_cast<size_t>(i + 1)]);
       problem.spline().evaluate(S, M, shift, tm, qv, &qdv);
       problem.coordinates().to_joint(qv, qdv);
@@ -417,6 +435,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     node_q = std::move(q2);
     last_path = std::move(path2);
     last_psi = std::move(psi2);
+    whole = std::move(whole2);
     k = static_cast<int>(times.size());
   }
   if (out.status != DeformStatus::kConverged && out.message.empty())

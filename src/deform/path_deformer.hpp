@@ -11,6 +11,7 @@
 #include "deform/optimizer.hpp"
 #include "instant/instantaneous_planner.hpp"
 #include "rikc/task_manipulation_path.hpp"
+#include "selfmotion/self_motion_atlas.hpp"
 
 namespace bb::deform {
 
@@ -38,6 +39,11 @@ struct DeformOptions {
   int max_recentrings = 8;
   Optimizer optimizer = Optimizer::kIpopt;
   IpoptOptions ipopt;
+  /// Where set (the caller keeps it alive), a node on one of its points gets the whole component of
+  /// its self-motion manifold as its path (closed, or open between limits and singularities: no +-s
+  /// bound, never re-centred), from the atlas's one trace of it; the other nodes are traced +-s as
+  /// above (self_motion_atlas.hpp). The bb-algorithm's Step 5 sets it at its complete node times.
+  const selfmotion::SelfMotionAtlas* atlas = nullptr;
   void validate() const;
 };
 

@@ -24,6 +24,8 @@
 #include "global/rikc_step_cost.hpp"
 #include "global/route_search.hpp"
 #include "global/window_bounds.hpp"
+#include "instant/sample_interpolation.hpp"
+#include "selfmotion/self_motion_atlas.hpp"
 
 namespace bb::global {
 namespace {
@@ -220,6 +222,7 @@ class Solve {
     joiner_.emplace(*problem_, classes_);
     complete_ = complete_deform_options(options_.deform, roadmap_, options_.complete_nodes_per_subtask);
     dense_ = complete_deform_options(options_.deform, roadmap_, 2 * options_.complete_nodes_per_subtask);
+    if (options_.whole_node_paths) build_atlas();
     if (options_.bound_window >= 2 && subtasks() >= 2) {
       windows_.emplace(*problem_, *joiner_, options_.bound_window, complete_, weight_function(), options_.join_fraction,
                        options_.optimum_tolerance, options_.redeform_slips ? &dense_ : nullptr, thread_count());
@@ -230,6 +233,32 @@ class Solve {
                                                   " (" + std::to_string(nodes) + " nodes)");
       };
     }
+  }
+
+  // bb.whole_node_paths: the atlas's points are the dense node times (the complete ones and one
+  // refinement between them), its seeds there the configurations of every sub-task optimum and
+  // Step 2 seed over them, in the order of the classes (the components they lie on are traced from
+  // the first; a node elsewhere is traced +-s)
+  void build_atlas() {
+    selfmotion::TraceOptions o;
+    o.criterion = options_.deform.criterion;
+    atlas_.emplace(chain_, task().space(), o);
+    const int K = subtasks();
+    for (const double t : dense_.node_times) {
+      std::vector<JointVector> seeds;
+      for (int k = 0; k < K; ++k) {
+        if (t < problem_->subtask(k).t0 - 1e-12 || t > problem_->subtask(k).t1 + 1e-12) continue;
+        for (const auto& c : classes_[static_cast<size_t>(k)]) {
+          for (const auto& optimum : c.optima) seeds.push_back(instant::interpolate(optimum.path, t));
+          for (const auto& sd : c.seeds) seeds.push_back(instant::interpolate(sd, t));
+        }
+      }
+      TaskVector x;
+      task().evaluate(t, x);
+      atlas_->add_point(x, seeds);
+    }
+    complete_.atlas = &*atlas_;
+    dense_.atlas = &*atlas_;
   }
 
   void step5_report(const char* stage, const std::string& detail) {
@@ -793,6 +822,10 @@ class Solve {
 
   // The bounds of what was not searched, the promising counts, the gap and the certificates
   void certify() {
+    if (atlas_) {
+      const auto c = atlas_->counts();
+      out_.whole_node_paths_served = c.served, out_.whole_node_path_components = c.traced, out_.whole_node_paths_unseeded = c.unseeded;
+    }
     if (windows_) {
       out_.window_bounds_computed = windows_->computed();
       out_.window_bounds_failed = windows_->failed();
@@ -862,6 +895,7 @@ class Solve {
   std::optional<RouteQueue> queue_;
   std::optional<RouteJoiner> joiner_;
   deform::DeformOptions complete_, dense_;  // the complete deformations' nodes, and twice as many for slips
+  std::optional<selfmotion::SelfMotionAtlas> atlas_;  // bb.whole_node_paths (before windows_: their deformations read it)
   std::optional<WindowBounds> windows_;
   std::set<std::vector<RoadmapEdge>> primed_;                 // classes whose optimum the priming found
   std::map<std::vector<RoadmapEdge>, ClassOutcome> outcomes_;  // of every class searched (kept across the repair's rounds)

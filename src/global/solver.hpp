@@ -81,6 +81,9 @@ struct SolveResult {
   /// commit, on another thread; discarded: the best cost fell before the commit, which culled the
   /// class, or Step 5 stopped first (wasted work; the result is the same at any thread count).
   long deformations_ahead = 0, deformations_ahead_discarded = 0;
+  /// bb.whole_node_paths: node paths handed out from a component traced before, components traced
+  /// (once each), paths traced for a node on no Step 2-3 path's component (selfmotion::SelfMotionAtlas)
+  long whole_node_paths_served = 0, whole_node_path_components = 0, whole_node_paths_unseeded = 0;
   /// The bound repair (Step 5): every local optimum is a witness of its class; a sub-task or window
   /// bound more than 1e-3 above a witness's cost over its piece falls to that cost, or to the
   /// deformation from the witness's piece where that is lower (deepened), and Step 5 runs again on

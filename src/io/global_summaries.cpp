@@ -103,6 +103,7 @@ nlohmann::json solve_summary(const global::SolveResult& r, const global::SolveOp
       {"slips_redeformed", r.slips_redeformed},
       {"deformations_ahead", r.deformations_ahead},
       {"deformations_ahead_discarded", r.deformations_ahead_discarded},
+      {"whole_node_paths", {{"served", r.whole_node_paths_served}, {"components", r.whole_node_path_components}, {"unseeded", r.whole_node_paths_unseeded}}},
       {"culled_by_window_bounds", r.culled_by_window_bounds},
       {"bound_repairs", r.bound_repairs},
       {"deepened_repairs", r.deepened_repairs},

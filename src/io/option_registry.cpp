@@ -198,6 +198,8 @@ std::vector<Option> bb_options() {
         [](auto& c) -> auto& { return c.bb.prime_upper_bound; }),
       flag("bb", "redeform_slips", "Step 5: a deformation that slipped into another class, deformed again on twice the nodes",
            [](auto& c) -> auto& { return c.bb.redeform_slips; }),
+      flag("bb", "whole_node_paths", "Step 5: nodes at the complete node times get the whole component of their self-motion manifold (traced once per solve), not +-s",
+           [](auto& c) -> auto& { return c.bb.whole_node_paths; }),
       flag("bb", "prime_with_dp", "free ends: the DP baseline (its grid: the dp section) primes the upper bound before Step 5",
            [](auto& c) -> auto& { return c.bb.prime_with_dp; }),
       b("bound_window", "sub-tasks per window of the window bounds (1: the sub-task bounds alone, as the thesis)",

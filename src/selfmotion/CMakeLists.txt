@@ -1,5 +1,6 @@
 add_library(bbplan_selfmotion
   self_motion_path.cpp
+  self_motion_atlas.cpp
   self_motion_tracer.cpp
   manifold_search.cpp
   singular_branches.cpp

@@ -89,6 +89,18 @@ double SelfMotionPath::distance(const JointVector& a, const JointVector& b) cons
   return wrapped_difference(a, b, angle_coordinates_).norm();
 }
 
+SelfMotionPath SelfMotionPath::rebased(double centre, const JointVector& turns) const {
+  std::vector<double> psi = psi_;
+  for (double& v : psi) v -= centre;
+  std::vector<JointVector> q = q_;
+  if (turns.size() != 0)
+    for (JointVector& v : q) v += turns;
+  SelfMotionStop lower = lower_, upper = upper_;
+  lower.psi -= centre;
+  upper.psi -= centre;
+  return {std::move(psi), std::move(q), dq_, lower, upper, angle_coordinates_, closed_, shift_};
+}
+
 SelfMotionPath::Projection SelfMotionPath::project(const JointVector& q) const {
   size_t best = 0;
   double best_d = distance(q, q_[0]);

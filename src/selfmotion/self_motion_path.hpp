@@ -59,6 +59,10 @@ class SelfMotionPath {
   };
   /// The point of the path nearest to q (Euclidean in joint space, angles modulo 2 pi).
   [[nodiscard]] Projection project(const JointVector& q) const;
+  /// The same path with psi = 0 at `centre` (its samples and stops moved along psi) and every
+  /// configuration moved by `turns` (whole turns of the angles: the same manifold, another copy of
+  /// its angles; empty: none).
+  [[nodiscard]] SelfMotionPath rebased(double centre, const JointVector& turns = {}) const;
 
   [[nodiscard]] const std::vector<double>& arc_lengths() const { return psi_; }
   [[nodiscard]] const std::vector<JointVector>& configurations() const { return q_; }

@@ -90,6 +90,39 @@ TEST(PathDeformer, OneFixedEndStaysAndTheOtherMoves) {
   }
 }
 
+// Whole node paths from an atlas at the node times (bb.whole_node_paths): no re-centring however
+// small s, and the optimum of the plain run (Ipopt's tolerance, relative 1e-6 as below); one trace
+// per node's component, the nodes' own configurations as the seeds.
+TEST(PathDeformer, WholeNodePathsFromAnAtlasNeedNoRecentring) {
+  const QuarterTurn q;
+  const auto& [chain, task, initial] = q;
+  DeformOptions o;
+  o.boundary = PathBoundary::kFixed;
+  o.max_refinements = 0;  // (a refinement's nodes lie off the atlas's points: traced +-s)
+  const DeformOutcome plain = deform_path(chain, task, initial.samples, o);
+  selfmotion::SelfMotionAtlas atlas(chain, task.space(), {.criterion = o.criterion});
+  const PathNodes nodes = discretise_initial_path(chain, task, initial.samples, o.nodes);
+  for (size_t i = 0; i < nodes.times.size(); ++i) {
+    TaskVector x;
+    task.evaluate(nodes.times[i], x);
+    atlas.add_point(x, {nodes.configurations.row(static_cast<Eigen::Index>(i)).transpose()});
+  }
+  DeformOptions narrow = o;
+  narrow.arc_half_width = 0.02;
+  narrow.max_recentrings = 50;
+  const DeformOutcome recentred = deform_path(chain, task, initial.samples, narrow);
+  narrow.atlas = &atlas;
+  const DeformOutcome whole = deform_path(chain, task, initial.samples, narrow);
+  ASSERT_TRUE(plain.converged && recentred.converged && whole.converged) << whole.message;
+  EXPECT_GT(recentred.recentrings, 0);
+  EXPECT_EQ(whole.recentrings, 0);
+  EXPECT_NEAR(whole.cost, plain.cost, 1e-6 * plain.cost);
+  EXPECT_EQ(atlas.counts().traced, o.nodes);  // a quarter turn's nodes each on a manifold of their own point
+  EXPECT_EQ(atlas.counts().unseeded, 0);
+  RecordProperty("iterations_whole", whole.iterations);
+  RecordProperty("iterations_recentred", recentred.iterations);
+}
+
 TEST(PathDeformer, NloptFindsTheSameOptimumAsIpopt) {
   const QuarterTurn q;
   const auto& [chain, task, initial] = q;
