@@ -17,6 +17,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <optional>
+#include <string>
 #include <cmath>
 
 namespace bb::deform {
@@ -407,7 +408,7 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   thread_local Ipopt::SmartPtr<Ipopt::IpoptApplication> reused;
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = reusable ? reused : Ipopt::SmartPtr<Ipopt::IpoptApplication>();
   const bool initialise = Ipopt::IsNull(app);
-  if (initialise) {  // (an ipopt.opt in the working directory is read here; the options below override it)
+  if (initialise) {  // (an ipopt.opt in the working directory is read here: its options win over the ones set below)
     app = IpoptApplicationFactory();
     app->Options()->SetStringValue("sb", "yes");
     app->Options()->SetIntegerValue("print_level", options.print_level);
@@ -427,6 +428,9 @@ IpoptRun run_ipopt(const Ipopt::SmartPtr<Ipopt::TNLP>& nlp, const IpoptOptions& 
   app->Options()->SetIntegerValue("max_iter", options.max_iterations);
   app->Options()->SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
   app->Options()->SetStringValue("mu_strategy", "adaptive");
+  if (std::string solver; (ldl || block) && app->Options()->GetStringValue("linear_solver", solver, "") && solver != "ma27")
+    throw InvalidInput(what + ": an ipopt.opt in the working directory sets linear_solver " + solver +
+                       ", where the toolkit's factorisation runs (deform.linear_solver ldl); remove it or set deform.linear_solver: mumps");
   if (!options.derivative_test_file.empty()) {
     // forward differences with a relative step of 1e-6: truncation ~1e-6 |f''| and rounding
     // ~1e-10 |f| relative to the derivative, both below the tolerance 1e-5

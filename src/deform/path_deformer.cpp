@@ -122,8 +122,8 @@ const char* to_string(Optimizer optimizer) {
 void DeformOptions::validate() const {
   if (nodes < 3) throw InvalidInput("deform.nodes: expected at least 3, got " + std::to_string(nodes));
   if (!(arc_half_width > 0.0)) throw InvalidInput("deform.arc_half_width: expected a positive arc length");
-  if (!(recentre_within >= 0.0 && recentre_within < arc_half_width))
-    throw InvalidInput("deform.recentre_within: expected an arc length in [0, arc_half_width), got " + std::to_string(recentre_within));
+  if (!(recentre_within >= 0.0) || !std::isfinite(recentre_within))
+    throw InvalidInput("deform.recentre_within: expected an arc length of 0 or more, got " + std::to_string(recentre_within));
   if (!(task_error_threshold > 0.0)) throw InvalidInput("deform.task_error_threshold: expected a positive number");
   if (max_refinements < 0) throw InvalidInput("deform.max_refinements: expected 0 or more, got " + std::to_string(max_refinements));
   if (max_recentrings < 0) throw InvalidInput("deform.max_recentrings: expected 0 or more, got " + std::to_string(max_recentrings));
@@ -278,7 +278,9 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     if (first) out.cost_initial = problem.cost(problem.initial());
     first = false;
     IpoptOptions ipopt = options.ipopt;
-    if (out.recentrings < options.max_recentrings) ipopt.arc_stop_distance = options.recentre_within;  // (a re-centring may follow)
+    // a round stops early only where another re-centring follows and one more is left after it, so
+    // that the last re-centring allowed follows a converged round
+    if (out.recentrings + 1 < options.max_recentrings) ipopt.arc_stop_distance = std::min(options.recentre_within, 0.5 * options.arc_half_width);
     const DeformationResult r =
         options.optimizer == Optimizer::kIpopt ? deform_with_ipopt(problem, ipopt, stop)
                                                : deform_with_nlopt(problem, options.optimizer, 1e-12, 20000, stop);

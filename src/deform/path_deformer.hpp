@@ -25,10 +25,11 @@ struct DeformOptions {
   /// `required_times` (the bb-algorithm places nodes per sub-task).
   std::vector<double> node_times;
   double arc_half_width = 1.0;          ///< s: each node's self-motion path spans at most [-s, s]
-  /// A round that may re-centre (recentrings left) stops as soon as an iterate comes this close (W
-  /// arc length) to a +-s bound, and re-centres there: an optimum touching +-s is re-centred anyway,
-  /// and converging onto it first took 62% of those rounds' Ipopt iterations on ch3_general (session
-  /// 25). 0: every round converges first (Ipopt only; NLopt's rounds always do).
+  /// A round that may re-centre (two re-centrings left or more) stops as soon as an iterate comes
+  /// this close (W arc length, at most s / 2) to a +-s bound, and re-centres there: an optimum
+  /// touching +-s is re-centred anyway, and converging onto it first took 62% of those rounds' Ipopt
+  /// iterations on ch3_general (docs/performance.md, session 25). 0: every round converges first
+  /// (Ipopt only; NLopt's rounds always do; the bb-algorithm's Step 3 sets 0).
   double recentre_within = 1e-3;
   /// The joint compliances' spline (VSA arms; spline_coordinates.hpp): in log q_c it stays inside
   /// q_c > 0 between the nodes, which the spline in q_c of Sec. 3.6 does not where the feasible set

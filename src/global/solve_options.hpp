@@ -25,10 +25,10 @@ struct SolveOptions {
   /// A complete deformation or window that slipped into another class (without touching the
   /// boundary between them) deformed again on twice complete_nodes_per_subtask
   bool redeform_slips = true;
-  /// Step 5's complete deformations and window bounds give a node at a complete node time (or one
-  /// refinement between them) the whole component of its self-motion manifold, traced once per
-  /// solve from the Step 2-3 paths (selfmotion::SelfMotionAtlas): no +-s bound, no re-centring.
-  /// false: every node traced +-s as Sec. 3.6 (and Steps 2-3 always)
+  /// Step 5's complete deformations and window bounds give a node at a complete node time (a
+  /// midpoint between two, a dense node time) the whole component of its self-motion manifold,
+  /// traced once per solve from the Step 2-3 paths (selfmotion::SelfMotionAtlas): no +-s bound, no
+  /// re-centring. false: every node traced +-s as Sec. 3.6 (and Steps 2-3 always)
   bool whole_node_paths = true;
   double optimum_tolerance = 1e-3;       ///< relative cost difference of two complete optima in one class (discretisation moves costs by ~1e-4)
   double join_fraction = 0.1;            ///< of a sub-task, replaced around each coregular time by a join

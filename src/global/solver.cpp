@@ -235,16 +235,26 @@ class Solve {
     }
   }
 
-  // bb.whole_node_paths: the atlas's points are the dense node times (the complete ones and one
-  // refinement between them), its seeds there the configurations of every sub-task optimum and
-  // Step 2 seed over them, in the order of the classes (the components they lie on are traced from
+  // bb.whole_node_paths: the atlas's points are the complete node times, the midpoints between them
+  // and the dense node times; its seeds at each the configurations of every sub-task optimum and
+  // Step 2 seed over it, in the order of the classes (the components they lie on are traced from
   // the first; a node elsewhere is traced +-s)
   void build_atlas() {
     selfmotion::TraceOptions o;
     o.criterion = options_.deform.criterion;
     atlas_.emplace(chain_, task().space(), o);
     const int K = subtasks();
-    for (const double t : dense_.node_times) {
+    // the points: the complete node times, the midpoints between them (a refinement's) and the dense
+    // ones (a slip's deformation on twice the nodes per sub-task)
+    std::vector<double> times = dense_.node_times;
+    const auto& complete = complete_.node_times;
+    for (size_t i = 0; i < complete.size(); ++i) {
+      times.push_back(complete[i]);
+      if (i + 1 < complete.size()) times.push_back(0.5 * (complete[i] + complete[i + 1]));
+    }
+    std::sort(times.begin(), times.end());
+    times.erase(std::unique(times.begin(), times.end(), [](double a, double b) { return b - a < 1e-12; }), times.end());
+    for (const double t : times) {
       std::vector<JointVector> seeds;
       for (int k = 0; k < K; ++k) {
         if (t < problem_->subtask(k).t0 - 1e-12 || t > problem_->subtask(k).t1 + 1e-12) continue;

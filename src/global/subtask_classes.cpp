@@ -328,6 +328,10 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
   d.boundary = problem.boundary_of(k, k);  // free, but a fixed task end stays
   d.nodes = options.nodes;
   d.required_times.clear();
+  // Step 3's optima are the certificate's bounds: their rounds converge before a re-centring, as
+  // Sec. 3.6 has it (stopping at +-s early reaches other local optima in a few classes: ch3_task1_fixed
+  // 2 promising classes -> 1, three of six random tasks' promising counts moved; session 25)
+  d.recentre_within = 0.0;
   auto deform_seed = [&](SubtaskClassData& c, const Samples& seed) {
     ++stats.deformations;
     const deform::DeformOutcome r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d, problem.stop);

@@ -1,5 +1,6 @@
 #include "selfmotion/self_motion_atlas.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -30,49 +31,52 @@ SelfMotionAtlas::Point* SelfMotionAtlas::point_at(const TaskVector& x) const {
   return nullptr;
 }
 
-std::optional<SelfMotionPath> SelfMotionAtlas::through(const SelfMotionPath& component, const JointVector& q) const {
-  const auto projection = component.project(q);
-  if (!(projection.distance < kOnPath)) return std::nullopt;
-  JointVector turns = q - component.configuration(projection.psi);
+std::optional<SelfMotionPath> SelfMotionAtlas::through(const SelfMotionPath& component, const JointVector& q,
+                                                      double psi) const {
+  JointVector turns = q - component.configuration(psi);
   for (int i = 0; i < turns.size(); ++i)
     turns[i] = i < chain_.kinematic_joints() ? 2.0 * std::numbers::pi * std::round(turns[i] / (2.0 * std::numbers::pi)) : 0.0;
-  return component.rebased(projection.psi, turns);
+  return component.rebased(psi, turns);
+}
+
+void SelfMotionAtlas::trace_components(Point& p) const {
+  // every seed's component, in the order of the seeds, skipping the seeds on one traced before (a
+  // seed the tracer cannot start from, a singular one at a pinch, is skipped too)
+  SelfMotionTracer tracer(chain_, space_, options_);
+  for (const JointVector& seed : p.seeds) {
+    if (std::any_of(p.components.begin(), p.components.end(),
+                    [&](const auto& c) { return c->project(seed).distance < kOnPath; }))
+      continue;
+    auto traced = tracer.try_trace(p.x, seed);
+    if (!traced.path) continue;
+    p.components.push_back(std::make_shared<const SelfMotionPath>(std::move(*traced.path)));
+    ++traced_;
+  }
+  p.traced = true;
 }
 
 std::optional<SelfMotionPath> SelfMotionAtlas::path_through(const TaskVector& x, const JointVector& q) const {
   Point* p = point_at(x);
   if (!p) return std::nullopt;
-  std::vector<std::shared_ptr<const SelfMotionPath>> known;
   {
-    const std::lock_guard lock(p->mutex);
-    known = p->components;
+    const std::lock_guard lock(p->mutex);  // (another thread asking about this point waits for its traces)
+    if (!p->traced) trace_components(*p);
   }
-  for (const auto& c : known)
-    if (auto path = through(*c, q)) {
-      ++served_;
-      return path;
-    }
-  // on no component traced so far: its component traced from q, then from the first seed on it
+  // the nearest component within kOnPath (the earliest seed's on a tie: at a pinch q may lie next
+  // to two); the components are fixed once traced, so the answer depends on q alone
+  const SelfMotionPath* best = nullptr;
+  SelfMotionPath::Projection nearest{0.0, kOnPath};
+  for (const auto& c : p->components) {
+    const auto projection = c->project(q);
+    if (projection.distance < nearest.distance) nearest = projection, best = c.get();
+  }
+  if (best) {
+    ++served_;
+    return through(*best, q, nearest.psi);
+  }
   SelfMotionTracer tracer(chain_, space_, options_);
   auto local = tracer.try_trace(p->x, q);
   if (!local.path) return std::nullopt;
-  for (const JointVector& seed : p->seeds) {
-    if (!(local.path->project(seed).distance < kOnPath)) continue;
-    const std::lock_guard lock(p->mutex);  // (traced under the lock: another thread asking about this point waits for it)
-    for (const auto& c : p->components)  // another thread may have traced it meanwhile, from the same seed
-      if (auto path = through(*c, q)) {
-        ++served_;
-        return path;
-      }
-    auto canonical = tracer.try_trace(p->x, seed);
-    if (!canonical.path) break;
-    auto component = std::make_shared<const SelfMotionPath>(std::move(*canonical.path));
-    auto path = through(*component, q);
-    if (!path) break;  // (q within kOnPath of the trace from q, not of the seed's: taken from q)
-    p->components.push_back(std::move(component));
-    ++traced_;
-    return path;
-  }
   ++unseeded_;
   return std::move(local.path);
 }

@@ -330,7 +330,7 @@ case_config "negative deform.tolerance"          deform.tolerance            ch3
 case_config "zero deform.nodes"                  deform.nodes                ch3_task1.yaml deform.nodes=0 -- deform
 case_config "list for deform.nodes"              deform.nodes                ch3_task1.yaml "deform.nodes=[21]" -- deform
 case_config "NaN deform.arc_half_width"          deform.arc_half_width       ch3_task1.yaml deform.arc_half_width=.nan -- deform
-case_config "deform.recentre_within past s"     deform.recentre_within      ch3_task1.yaml deform.recentre_within=2 -- deform
+case_config "negative deform.recentre_within"  deform.recentre_within      ch3_task1.yaml deform.recentre_within=-1 -- deform
 case_config "inf deform.task_error_threshold"    deform.task_error_threshold ch3_task1.yaml deform.task_error_threshold=.inf -- deform
 case_config "huge deform.max_iterations"         deform.max_iterations       ch3_task1.yaml deform.max_iterations=1e300 -- deform
 case_config "negative deform.max_refinements"    deform.max_refinements      ch3_task1.yaml deform.max_refinements=-1 -- deform

@@ -4,6 +4,7 @@
 // threads of the requests; unseeded components and unknown points.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -67,10 +68,10 @@ std::vector<JointVector> along(const Arm& arm, const TaskVector& x, const JointV
 
 // Every request on a seeded component gets that component, re-based at the request: its
 // configuration at psi = 0 the request's (up to the Hermite interpolation of the whole trace, samples
-// up to 0.05 apart, h^4 |d^4q/dpsi^4| / 384: measured 2.1e-7, asserted 1e-6), its stops and length those of the one trace from
-// the seed (bit for bit: one path, re-based), every sample on the task (the tracer's Newton
+// up to 0.05 apart, h^4 |d^4q/dpsi^4| / 384: measured 2.1e-7, asserted 1e-6), its samples' tangents
+// and its stops those of the one trace from the seed (one path, re-based), every sample on the task (the tracer's Newton
 // tolerance 1e-12; 2e-10 at a limit, where the limited coordinate is set onto it: asserted 1e-9).
-// One trace per component, every later request served from it.
+// One trace per component (at the first request), every request served from it.
 TEST(SelfMotionAtlas, EveryConfigurationOnASeededComponentGetsItsOneTrace) {
   std::mt19937 rng(20261225);
   int closed = 0, open = 0;
@@ -79,7 +80,7 @@ TEST(SelfMotionAtlas, EveryConfigurationOnASeededComponentGetsItsOneTrace) {
     for (int trial = 0; trial < 12; ++trial) {
       const auto [q0, x] = random_start(arm, rng);
       const auto requests = along(arm, x, q0, 9);
-      if (requests.empty()) continue;
+      if (requests.size() != 9) continue;  // (a start next to a singularity)
       SelfMotionAtlas atlas(arm.chain, arm.space, TraceOptions{});
       atlas.add_point(x, {requests[4]});  // (a seed apart from the requests' own trace)
       std::optional<SelfMotionPath> first;
@@ -100,11 +101,13 @@ TEST(SelfMotionAtlas, EveryConfigurationOnASeededComponentGetsItsOneTrace) {
         }
         EXPECT_EQ(p->closed(), first->closed());
         EXPECT_NEAR(p->length(), first->length(), 1e-12 * first->length());  // (psi moved by the centre: rounding)
-        EXPECT_EQ(p->arc_lengths().size(), first->arc_lengths().size());
+        EXPECT_EQ(p->tangents(), first->tangents());
+        EXPECT_EQ(p->lower_stop().reason, first->lower_stop().reason);
+        EXPECT_EQ(p->upper_stop().reason, first->upper_stop().reason);
       }
       const auto c = atlas.counts();
       EXPECT_EQ(c.traced, 1);
-      EXPECT_EQ(c.served, static_cast<long>(requests.size()) - 1);
+      EXPECT_EQ(c.served, static_cast<long>(requests.size()));
       EXPECT_EQ(c.unseeded, 0);
     }
   }
@@ -123,7 +126,7 @@ TEST(SelfMotionAtlas, ThePathsDoNotDependOnTheOrderOrTheThreadsOfTheRequests) {
   for (int i = 0; i < 6; ++i) {
     const auto [q0, x] = random_start(arm, rng);
     auto requests = along(arm, x, q0, 5);
-    if (!requests.empty()) points.emplace_back(x, std::move(requests));
+    if (requests.size() == 5) points.emplace_back(x, std::move(requests));
   }
   ASSERT_GE(points.size(), 4u);
   auto build = [&] {
@@ -156,6 +159,75 @@ TEST(SelfMotionAtlas, ThePathsDoNotDependOnTheOrderOrTheThreadsOfTheRequests) {
       EXPECT_TRUE(same_bits(*a[i][j], *t[i][j])) << "point " << i << ", request " << j;
     }
   EXPECT_EQ(threaded->counts().traced, forward->counts().traced);
+}
+
+// A request with its angles whole turns away gets the same component with its angles moved by those
+// turns: the path through the request itself, not through its copy modulo 2 pi.
+TEST(SelfMotionAtlas, ARequestWholeTurnsAwayGetsItsOwnTurns) {
+  std::mt19937 rng(11);
+  const Arm arm = chapter3();
+  const auto [q0, x] = random_start(arm, rng);
+  const auto requests = along(arm, x, q0, 3);
+  ASSERT_EQ(requests.size(), 3u);
+  SelfMotionAtlas atlas(arm.chain, arm.space, TraceOptions{});
+  atlas.add_point(x, {requests[0]});
+  JointVector turned = requests[1];
+  turned[0] += 2.0 * kPi;
+  turned[2] -= 4.0 * kPi;
+  const auto plain = atlas.path_through(x, requests[1]), moved = atlas.path_through(x, turned);
+  ASSERT_TRUE(plain && moved);
+  EXPECT_LT((moved->configuration(0.0) - turned).norm(), 1e-6);
+  // the same path moved by the turns (their projections differ by rounding, the angles 4 pi apart:
+  // measured 5.7e-12)
+  EXPECT_LT((moved->configuration(0.7) - plain->configuration(0.7) - (turned - requests[1])).norm(), 1e-9);
+  EXPECT_EQ(atlas.counts().traced, 1);
+}
+
+// At a coregular task point the manifold's branches meet at a singular configuration, where the
+// traces of both end: a request next to it (1e-5 and 1e-3 along either branch, and on it) lies within
+// kOnPath of both, and gets the nearer, whatever the order of the requests (the components are all
+// traced at the first request, from the seeds in their order).
+TEST(SelfMotionAtlas, NextToABifurcationPointTheNearerBranchWinsInAnyOrder) {
+  const Arm arm = chapter3();
+  JointVector qs(3);
+  qs << 0.3, 0.0, kPi;  // links 1 and 2 aligned, link 3 folded back: |x| = 0.4 + 1/3 - 4/15 = 7/15, a d3 crossing
+  TaskVector x;
+  rikc::forward_map(arm.chain, arm.space, qs, x);
+  // points on the branches: configurations near qs corrected onto x, traced whole, one per branch
+  SelfMotionTracer tracer(arm.chain, arm.space, TraceOptions{});
+  std::vector<SelfMotionPath> branches;
+  std::mt19937 rng(5);
+  for (int i = 0; i < 40 && branches.size() < 4; ++i) {
+    JointVector q = qs;
+    for (int j = 0; j < 3; ++j) q[j] += std::uniform_real_distribution<double>(-0.3, 0.3)(rng);
+    if (!tracer.correct(x, q) || (q - qs).norm() < 1e-2) continue;
+    if (std::any_of(branches.begin(), branches.end(), [&](const SelfMotionPath& b) { return b.project(q).distance < 1e-6; })) continue;
+    if (auto t = tracer.try_trace(x, q); t.path && !t.path->closed()) branches.push_back(std::move(*t.path));
+  }
+  ASSERT_GE(branches.size(), 2u) << "no two branches through the singular configuration";
+  std::vector<JointVector> seeds, requests{qs};
+  for (const auto& b : branches) {
+    seeds.push_back(b.configuration(b.lower_bound() + 0.5 * b.length()));
+    for (const double d : {1e-5, 1e-3})
+      for (const double psi : {b.lower_bound() + d, b.upper_bound() - d}) {
+        JointVector q = b.configuration(psi);
+        if (tracer.correct(x, q)) requests.push_back(q);
+      }
+  }
+  SelfMotionAtlas forward(arm.chain, arm.space, TraceOptions{}), backward(arm.chain, arm.space, TraceOptions{});
+  forward.add_point(x, seeds);
+  backward.add_point(x, seeds);
+  std::vector<std::optional<SelfMotionPath>> a, b(requests.size());
+  for (const auto& q : requests) a.push_back(forward.path_through(x, q));
+  for (size_t j = requests.size(); j-- > 0;) b[j] = backward.path_through(x, requests[j]);
+  for (size_t j = 0; j < requests.size(); ++j) {
+    ASSERT_EQ(a[j].has_value(), b[j].has_value()) << "request " << j;
+    if (a[j]) {
+      EXPECT_TRUE(same_bits(*a[j], *b[j])) << "request " << j;
+    }
+  }
+  EXPECT_EQ(forward.counts().traced, static_cast<long>(branches.size()));
+  RecordProperty("branches", static_cast<int>(branches.size()));
 }
 
 // A request on a component no seed lies on is traced from itself each time (counted, not kept); a
