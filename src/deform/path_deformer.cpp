@@ -273,7 +273,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       }
       paths.push_back(std::move(*traced.path));
     }
-    const ReducedDeformation problem(chain, options.criterion, times, paths, options.boundary, shift,
+    const ReducedDeformation problem(chain, options.criterion, times, std::move(paths), options.boundary, shift,
                                      options.compliance_spline);
     if (first) out.cost_initial = problem.cost(problem.initial());
     first = false;
