@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "common/random_arm_configuration.hpp"
 #include "rikc/forward_map.hpp"
 #include "rikc/thesis_models.hpp"
 #include "selfmotion/self_motion_atlas.hpp"
@@ -19,34 +20,14 @@
 namespace bb::selfmotion {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using testing::Arm;
+using testing::random_start;
+using testing::task_error;
 
-struct Arm {
-  rikc::PlanarChain chain;
-  rikc::TaskSpace space;
-};
+constexpr double kPi = std::numbers::pi;
 
 Arm chapter3() { return {rikc::chapter3_arm(), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false}}; }
 Arm vsa() { return {rikc::three_r_vsa(false), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, true}}; }
-
-// A random configuration inside the limits and its task point.
-std::pair<JointVector, TaskVector> random_start(const Arm& arm, std::mt19937& rng) {
-  const int n = arm.chain.joint_coordinates();
-  JointVector q(n);
-  for (int i = 0; i < n; ++i) {
-    const double lo = std::max(arm.chain.lower_limit(i), -0.95 * kPi), hi = std::min(arm.chain.upper_limit(i), 0.95 * kPi);
-    q[i] = std::uniform_real_distribution<double>(lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo))(rng);
-  }
-  TaskVector x;
-  rikc::forward_map(arm.chain, arm.space, q, x);
-  return {q, x};
-}
-
-double task_error(const Arm& arm, const JointVector& q, const TaskVector& x) {
-  TaskVector f;
-  rikc::forward_map(arm.chain, arm.space, q, f);
-  return (f - x).cwiseAbs().maxCoeff();
-}
 
 bool same_bits(const SelfMotionPath& a, const SelfMotionPath& b) {
   return a.arc_lengths() == b.arc_lengths() && a.configurations() == b.configurations() && a.tangents() == b.tangents() &&

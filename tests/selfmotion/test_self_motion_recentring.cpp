@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "common/random_arm_configuration.hpp"
 #include "rikc/forward_map.hpp"
 #include "rikc/thesis_models.hpp"
 #include "selfmotion/self_motion_tracer.hpp"
@@ -16,32 +17,11 @@
 namespace bb::selfmotion {
 namespace {
 
+using testing::Arm;
+using testing::random_start;
+using testing::task_error;
+
 constexpr double kPi = std::numbers::pi;
-
-struct Arm {
-  rikc::PlanarChain chain;
-  rikc::TaskSpace space;
-};
-
-// A random configuration inside the limits (angles in (-pi, pi), compliances in their range) and its
-// task point.
-std::pair<JointVector, TaskVector> random_start(const Arm& arm, std::mt19937& rng) {
-  const int n = arm.chain.joint_coordinates();
-  JointVector q(n);
-  for (int i = 0; i < n; ++i) {
-    const double lo = std::max(arm.chain.lower_limit(i), -0.95 * kPi), hi = std::min(arm.chain.upper_limit(i), 0.95 * kPi);
-    q[i] = std::uniform_real_distribution<double>(lo + 0.05 * (hi - lo), hi - 0.05 * (hi - lo))(rng);
-  }
-  TaskVector x;
-  rikc::forward_map(arm.chain, arm.space, q, x);
-  return std::pair{q, x};
-}
-
-double task_error(const Arm& arm, const JointVector& q, const TaskVector& x) {
-  TaskVector f;
-  rikc::forward_map(arm.chain, arm.space, q, f);
-  return (f - x).cwiseAbs().maxCoeff();
-}
 
 // The largest distance between two paths' configurations at the same arc length over their common
 // range (201 points).
