@@ -20,9 +20,10 @@ nlohmann::json self_motion_json(const rikc::PlanarChain& chain, const rikc::Task
                                 const selfmotion::SelfMotionPath& path) {
   double max_error = 0.0, max_spline_error = 0.0;
   TaskVector f, e;
-  const auto& psi = path.arc_lengths();
+  const auto psi = path.arc_lengths();
+  const auto qs = path.configurations();
   for (size_t i = 0; i < psi.size(); ++i) {
-    rikc::forward_map(chain, space, path.configurations()[i], f);
+    rikc::forward_map(chain, space, qs[i], f);
     rikc::task_difference(space, f, x, e);
     max_error = std::max(max_error, e.norm());
     if (i + 1 < psi.size()) {
@@ -47,9 +48,11 @@ std::string self_motion_csv(const rikc::PlanarChain& chain, const selfmotion::Se
   out << "psi";
   for (int i = 0; i < chain.joint_coordinates(); ++i) out << ',' << chain.coordinate_name(i);
   out << '\n';
-  for (size_t k = 0; k < path.arc_lengths().size(); ++k) {
-    out << path.arc_lengths()[k];
-    for (int i = 0; i < chain.joint_coordinates(); ++i) out << ',' << path.configurations()[k][i];
+  const auto psi = path.arc_lengths();
+  const auto qs = path.configurations();
+  for (size_t k = 0; k < psi.size(); ++k) {
+    out << psi[k];
+    for (int i = 0; i < chain.joint_coordinates(); ++i) out << ',' << qs[k][i];
     out << '\n';
   }
   return out.str();

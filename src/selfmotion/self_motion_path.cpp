@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include "rikc/task_space.hpp"
 
@@ -28,42 +30,57 @@ JointVector wrapped_difference(const JointVector& a, const JointVector& b, int a
 SelfMotionPath::SelfMotionPath(std::vector<double> psi, std::vector<JointVector> q, std::vector<JointVector> dq,
                                SelfMotionStop lower, SelfMotionStop upper, int angle_coordinates, bool closed,
                                JointVector period_shift)
-    : psi_(std::move(psi)),
-      q_(std::move(q)),
-      dq_(std::move(dq)),
-      lower_(lower),
-      upper_(upper),
-      angle_coordinates_(angle_coordinates),
-      closed_(closed),
-      shift_(std::move(period_shift)) {
-  if (psi_.size() < 2 || q_.size() != psi_.size() || dq_.size() != psi_.size())
+    : lower_(lower), upper_(upper), angle_coordinates_(angle_coordinates), closed_(closed), shift_(std::move(period_shift)) {
+  if (psi.size() < 2 || q.size() != psi.size() || dq.size() != psi.size())
     throw InvalidInput("self-motion path: expected at least 2 samples with one configuration and tangent each");
-  for (size_t i = 1; i < psi_.size(); ++i)
-    if (!(psi_[i] > psi_[i - 1])) throw InvalidInput("self-motion path: arc lengths must increase");
-  if (shift_.size() == 0) shift_.setZero(q_.front().size());
+  for (size_t i = 1; i < psi.size(); ++i)
+    if (!(psi[i] > psi[i - 1])) throw InvalidInput("self-motion path: arc lengths must increase");
+  if (shift_.size() == 0) shift_.setZero(q.front().size());
+  s_ = std::make_shared<const Samples>(Samples{std::move(psi), std::move(q), std::move(dq)});
 }
 
-size_t SelfMotionPath::segment(double psi) const {
-  const auto it = std::upper_bound(psi_.begin(), psi_.end(), psi);
-  const auto i = static_cast<size_t>(std::max<std::ptrdiff_t>(1, it - psi_.begin()));
-  return std::min(i, psi_.size() - 1) - 1;
+std::vector<double> SelfMotionPath::arc_lengths() const {
+  std::vector<double> psi = s_->psi;
+  if (origin_ != 0.0)
+    for (double& v : psi) v -= origin_;
+  return psi;
 }
+
+std::vector<JointVector> SelfMotionPath::configurations() const {
+  std::vector<JointVector> q = s_->q;
+  if (turns_.size() != 0)
+    for (JointVector& v : q) v += turns_;
+  return q;
+}
+
+size_t SelfMotionPath::stored_segment(double p) const {
+  const auto& psi = s_->psi;
+  const auto it = std::upper_bound(psi.begin(), psi.end(), p);
+  const auto i = static_cast<size_t>(std::max<std::ptrdiff_t>(1, it - psi.begin()));
+  return std::min(i, psi.size() - 1) - 1;
+}
+
+size_t SelfMotionPath::segment(double psi) const { return stored_segment(psi + origin_); }
 
 double SelfMotionPath::wrap_psi(double psi, int& cycles) const {
   cycles = 0;
-  if (!closed_) return std::clamp(psi, psi_.front(), psi_.back());
+  const double p = psi + origin_;
+  if (!closed_) return std::clamp(p, s_->psi.front(), s_->psi.back());
   const double L = length();
-  const double k = std::floor((psi - psi_.front()) / L);
+  const double k = std::floor((p - s_->psi.front()) / L);
   cycles = static_cast<int>(k);
-  return psi - k * L;
+  return p - k * L;
 }
 
 JointVector SelfMotionPath::hermite(double psi, int order) const {
   int cycles;
   const double p = wrap_psi(psi, cycles);
-  const size_t i = segment(p);
-  const double h = psi_[i + 1] - psi_[i];
-  const double s = (p - psi_[i]) / h;
+  const size_t i = stored_segment(p);
+  const auto& P = s_->psi;
+  const auto& Q = s_->q;
+  const auto& D = s_->dq;
+  const double h = P[i + 1] - P[i];
+  const double s = (p - P[i]) / h;
   // weights of q_i, dq_i, q_i+1, dq_i+1 in the cubic Hermite basis and its derivatives in psi
   double a0, b0, a1, b1;
   if (order == 0) {
@@ -76,8 +93,11 @@ JointVector SelfMotionPath::hermite(double psi, int order) const {
     a0 = (12 * s - 6) / (h * h), b0 = (6 * s - 4) / h;
     a1 = -a0, b1 = (6 * s - 2) / h;
   }
-  JointVector q = a0 * q_[i] + b0 * dq_[i] + a1 * q_[i + 1] + b1 * dq_[i + 1];
-  if (order == 0 && cycles != 0) q += static_cast<double>(cycles) * shift_;
+  JointVector q = a0 * Q[i] + b0 * D[i] + a1 * Q[i + 1] + b1 * D[i + 1];
+  if (order == 0) {
+    if (cycles != 0) q += static_cast<double>(cycles) * shift_;
+    if (turns_.size() != 0) q += turns_;
+  }
   return q;
 }
 
@@ -90,48 +110,86 @@ double SelfMotionPath::distance(const JointVector& a, const JointVector& b) cons
 }
 
 SelfMotionPath SelfMotionPath::rebased(double centre, const JointVector& turns) const {
-  std::vector<double> psi = psi_;
-  for (double& v : psi) v -= centre;
-  std::vector<JointVector> q = q_;
-  if (turns.size() != 0)
-    for (JointVector& v : q) v += turns;
-  SelfMotionStop lower = lower_, upper = upper_;
-  lower.psi -= centre;
-  upper.psi -= centre;
-  return {std::move(psi), std::move(q), dq_, lower, upper, angle_coordinates_, closed_, shift_};
+  SelfMotionPath out = *this;
+  out.origin_ += centre;
+  out.lower_.psi -= centre;
+  out.upper_.psi -= centre;
+  if (turns.size() != 0) out.turns_ = turns_.size() != 0 ? JointVector(turns_ + turns) : turns;
+  return out;
 }
 
-SelfMotionPath::Projection SelfMotionPath::project(const JointVector& q) const {
-  size_t best = 0;
-  double best_d = distance(q, q_[0]);
-  for (size_t i = 1; i < q_.size(); ++i) {
-    const double d = distance(q, q_[i]);
-    if (d < best_d) best_d = d, best = i;
+namespace {
+// a - b with the first `angles` entries moved by whole turns into about (-pi, pi]: the scan's
+// cheap comparison (a rounding off the exact wrap; the projection's distance uses the exact one)
+double squared_wrapped_distance(const JointVector& a, const JointVector& b, int angles) {
+  double sum = 0.0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    double d = a[i] - b[i];
+    if (i < angles && !(d > -std::numbers::pi && d <= std::numbers::pi)) d -= kTwoPi * std::nearbyint(d / kTwoPi);
+    sum += d * d;
   }
-  // refine on the neighbouring segments by golden-section search of the distance
-  // a closed path continues across its seam: there the neighbouring segment is at the other end
-  const size_t last = psi_.size() - 1;
-  const double a0 = best > 0 ? psi_[best - 1] : (closed_ ? psi_[0] - (psi_[last] - psi_[last - 1]) : psi_[0]);
-  const double b0 = best < last ? psi_[best + 1] : (closed_ ? psi_[last] + (psi_[1] - psi_[0]) : psi_[last]);
-  double a = a0, b = b0;
-  constexpr double kGolden = 0.6180339887498949;
-  double c = b - kGolden * (b - a), d = a + kGolden * (b - a);
-  double fc = distance(q, configuration(c)), fd = distance(q, configuration(d));
-  for (int it = 0; it < 80 && b - a > 1e-14 * std::max(1.0, std::abs(a)); ++it) {
-    if (fc < fd) {
-      b = d, d = c, fd = fc;
-      c = b - kGolden * (b - a);
-      fc = distance(q, configuration(c));
+  return sum;
+}
+}  // namespace
+
+SelfMotionPath::Projection SelfMotionPath::project(const JointVector& q) const {
+  const auto& P = s_->psi;
+  const auto& Q = s_->q;
+  // the nearest sample (to q less the turns: the stored samples have none)
+  const JointVector unturned = turns_.size() != 0 ? JointVector(q - turns_) : q;
+  size_t best = 0;
+  double best_squared = squared_wrapped_distance(unturned, Q[0], angle_coordinates_);
+  for (size_t i = 1; i < Q.size(); ++i) {
+    const double d = squared_wrapped_distance(unturned, Q[i], angle_coordinates_);
+    if (d < best_squared) best_squared = d, best = i;
+  }
+  const double best_d = distance(unturned, Q[best]);
+  // refine on the neighbouring segments [a0, b0] (this path's psi); a closed path continues across
+  // its seam, where the neighbouring segment is at the other end
+  const size_t last = P.size() - 1;
+  const double a0 = (best > 0 ? P[best - 1] : (closed_ ? P[0] - (P[last] - P[last - 1]) : P[0])) - origin_;
+  const double b0 = (best < last ? P[best + 1] : (closed_ ? P[last] + (P[1] - P[0]) : P[last])) - origin_;
+  // q's whole turns against the nearest sample: d(psi) = q - turns - q(psi) is smooth on [a0, b0]
+  JointVector target = q;
+  for (int i = 0; i < angle_coordinates_; ++i) target[i] -= kTwoPi * std::nearbyint((unturned[i] - Q[best][i]) / kTwoPi);
+  // g(psi) = d/dpsi 1/2 |d|^2 = -d . q'(psi), g' = |q'|^2 - d . q''. The nearest sample's g says
+  // on which side the distance falls; there a sign change of g brackets the minimum, found by a
+  // safeguarded Newton iteration (bisection where Newton leaves the bracket or shrinks it too
+  // slowly); without one the side's far end is the nearer (the distance falls all the way).
+  auto g = [&](double psi, double* slope) {
+    const JointVector d = target - configuration(psi);
+    const JointVector dq = derivative(psi);
+    if (slope) *slope = dq.squaredNorm() - d.dot(second_derivative(psi));
+    return -d.dot(dq);
+  };
+  Projection p;
+  const double centre = P[best] - origin_, g_centre = g(centre, nullptr);
+  p.psi = centre;
+  if (g_centre != 0.0) {
+    const double end = g_centre > 0.0 ? a0 : b0;
+    const double g_end = end == centre ? g_centre : g(end, nullptr);
+    if ((g_end > 0.0) == (g_centre > 0.0)) {
+      p.psi = end;
     } else {
-      a = c, c = d, fc = fd;
-      d = a + kGolden * (b - a);
-      fd = distance(q, configuration(d));
+      double lo = g_centre > 0.0 ? end : centre, hi = g_centre > 0.0 ? centre : end;  // g(lo) < 0 < g(hi)
+      double x = 0.5 * (lo + hi), slope = 0.0, step_before = hi - lo, step = step_before;
+      double gx = g(x, &slope);
+      for (int it = 0; it < 100 && gx != 0.0; ++it) {
+        if (gx < 0.0) lo = x; else hi = x;
+        const double newton = slope > 0.0 ? x - gx / slope : lo - 1.0;  // (no Newton step where g' <= 0)
+        if (newton > lo && newton < hi && std::abs(newton - x) < 0.5 * std::abs(step_before)) {
+          step_before = step, step = newton - x, x = newton;
+        } else {
+          step_before = step, step = 0.5 * (hi - lo), x = lo + step;
+        }
+        if (std::abs(step) <= 1e-15 * std::max(1.0, std::abs(x))) break;
+        gx = g(x, &slope);
+      }
+      p.psi = x;
     }
   }
-  Projection p;
-  p.psi = 0.5 * (a + b);
   p.distance = distance(q, configuration(p.psi));
-  if (best_d < p.distance) p.psi = psi_[best], p.distance = best_d;
+  if (best_d < p.distance) p.psi = centre, p.distance = best_d;
   return p;
 }
 

@@ -3,7 +3,9 @@
 // length psi in the W-metric (3.5)-(3.6), with the reason each end stops (Sec. 3.4.4). Stored as
 // samples with their exact tangents dq/dpsi and evaluated by cubic Hermite interpolation (a C^1
 // cubic spline in psi). A closed path is periodic: q(psi + length) = q(psi) + period_shift, where
-// the shift holds the multiples of 2 pi its joint angles gain over one cycle.
+// the shift holds the multiples of 2 pi its joint angles gain over one cycle. The samples are shared
+// by the paths re-based from one another (rebased() copies no sample).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,9 +39,9 @@ class SelfMotionPath {
                  SelfMotionStop lower, SelfMotionStop upper, int angle_coordinates,
                  bool closed = false, JointVector period_shift = {});
 
-  [[nodiscard]] double lower_bound() const { return psi_.front(); }
-  [[nodiscard]] double upper_bound() const { return psi_.back(); }
-  [[nodiscard]] double length() const { return psi_.back() - psi_.front(); }
+  [[nodiscard]] double lower_bound() const { return s_->psi.front() - origin_; }
+  [[nodiscard]] double upper_bound() const { return s_->psi.back() - origin_; }
+  [[nodiscard]] double length() const { return s_->psi.back() - s_->psi.front(); }
   [[nodiscard]] bool closed() const { return closed_; }
   [[nodiscard]] const JointVector& period_shift() const { return shift_; }
   [[nodiscard]] const SelfMotionStop& lower_stop() const { return lower_; }
@@ -61,24 +63,34 @@ class SelfMotionPath {
   [[nodiscard]] Projection project(const JointVector& q) const;
   /// The same path with psi = 0 at `centre` (its samples and stops moved along psi) and every
   /// configuration moved by `turns` (whole turns of the angles: the same manifold, another copy of
-  /// its angles; empty: none).
+  /// its angles; empty: none). Shares the samples: no copy of them.
   [[nodiscard]] SelfMotionPath rebased(double centre, const JointVector& turns = {}) const;
 
-  [[nodiscard]] const std::vector<double>& arc_lengths() const { return psi_; }
-  [[nodiscard]] const std::vector<JointVector>& configurations() const { return q_; }
-  [[nodiscard]] const std::vector<JointVector>& tangents() const { return dq_; }
+  [[nodiscard]] size_t sample_count() const { return s_->psi.size(); }
+  /// The samples' arc lengths, configurations and tangents (copies, re-based and turned).
+  [[nodiscard]] std::vector<double> arc_lengths() const;
+  [[nodiscard]] std::vector<JointVector> configurations() const;
+  [[nodiscard]] const std::vector<JointVector>& tangents() const { return s_->dq; }
   /// The sample i whose segment [psi_i, psi_i+1] holds psi (the first or last beyond the ends; psi
   /// not wrapped).
   [[nodiscard]] size_t segment(double psi) const;
 
  private:
+  // the stored arc length p of a path's psi (p = psi + origin_), wrapped into the stored bounds of a
+  // closed path (the whole cycles in `cycles`), clamped into those of an open one
   [[nodiscard]] double wrap_psi(double psi, int& cycles) const;
-  // The Hermite cubic's order-th derivative (0, 1, 2) at psi, whole-period shift included.
+  [[nodiscard]] size_t stored_segment(double p) const;
+  // The Hermite cubic's order-th derivative (0, 1, 2) at psi, whole-period shift and turns included.
   [[nodiscard]] JointVector hermite(double psi, int order) const;
   [[nodiscard]] double distance(const JointVector& a, const JointVector& b) const;
 
-  std::vector<double> psi_;
-  std::vector<JointVector> q_, dq_;
+  struct Samples {
+    std::vector<double> psi;
+    std::vector<JointVector> q, dq;
+  };
+  std::shared_ptr<const Samples> s_;
+  double origin_ = 0.0;  // the stored arc length at psi = 0
+  JointVector turns_;    // added to every stored configuration (empty: none)
   SelfMotionStop lower_, upper_;
   int angle_coordinates_ = 0;
   bool closed_ = false;

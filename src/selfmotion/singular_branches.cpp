@@ -105,11 +105,9 @@ SingularBranches trace_branches(SelfMotionTracer& tracer, const TaskVector& x, c
     const double first = std::sqrt((q - q_s).dot(gs.W * (q - q_s)));
     std::vector<double> psi{0.0};
     std::vector<JointVector> qs{q_s}, dqs{d};
-    for (size_t i = 0; i < path.arc_lengths().size(); ++i) {
-      psi.push_back(first + path.arc_lengths()[i]);
-      qs.push_back(path.configurations()[i]);
-      dqs.push_back(path.tangents()[i]);
-    }
+    for (const double v : path.arc_lengths()) psi.push_back(first + v);
+    for (const JointVector& v : path.configurations()) qs.push_back(v);
+    dqs.insert(dqs.end(), path.tangents().begin(), path.tangents().end());
     SelfMotionStop lower{StopReason::kSingularity, 0.0, -1, false, 0.0};
     SelfMotionStop upper = path.upper_stop();
     upper.psi += first;

@@ -159,10 +159,12 @@ TEST(SweepSeeds, TheConnectionSelfMotionsAndTheSweepsAreKeptAndRepeatToTheBit) {
   const auto fresh = p.tracer.trace(x, model.connection_configuration(sheet, 0, x));
   const auto& kept = p.connection_self_motion(sheet, 0, t);
   EXPECT_EQ(p.connection_self_motions_traced(), 1);
-  ASSERT_EQ(kept.arc_lengths().size(), fresh.arc_lengths().size());
-  for (size_t i = 0; i < kept.arc_lengths().size(); ++i) {
-    EXPECT_EQ(kept.arc_lengths()[i], fresh.arc_lengths()[i]);
-    EXPECT_TRUE(kept.configurations()[i] == fresh.configurations()[i]) << "sample " << i;
+  const auto kept_psi = kept.arc_lengths(), fresh_psi = fresh.arc_lengths();
+  const auto kept_q = kept.configurations(), fresh_q = fresh.configurations();
+  ASSERT_EQ(kept_psi.size(), fresh_psi.size());
+  for (size_t i = 0; i < kept_psi.size(); ++i) {
+    EXPECT_EQ(kept_psi[i], fresh_psi[i]);
+    EXPECT_TRUE(kept_q[i] == fresh_q[i]) << "sample " << i;
   }
   EXPECT_EQ(&p.connection_self_motion(sheet, 0, t), &kept);
   EXPECT_EQ(p.connection_self_motions_traced(), 1);
@@ -506,9 +508,11 @@ TEST(WindowBounds, AWindowBoundLiesBelowTheCompleteOptimumOfItsClasses) {
       if ((changed < k0 || changed >= k0 + len) && known.computed_optimum(route, k0, len)) {
         double singles = 0.0;
         for (int k = k0; k < k0 + len; ++k) singles += weight(route[static_cast<size_t>(k)]);
-        cutoff = std::max(cutoff, singles_other + *known.computed_bound(route, k0, len) - singles);
+        cutoff = std::max(cutoff, singles_other + (*known.computed_bound(route, k0, len) - singles));
       }
     ASSERT_GT(cutoff, singles_other) << "no shared window above its singles: the test tests nothing";
+    // (the partition's sum adds its windows in its own order: a rounding below this cutoff)
+    cutoff -= 1e-12 * std::abs(cutoff);
     int deformed = 0;
     known.on_window = [&](int, int, int) { ++deformed; };
     EXPECT_GE(known.route_bound(*other, cutoff), cutoff);

@@ -93,9 +93,10 @@ TEST(SelfMotionRecentring, ARecentredPathIsTheFreshTraceFromItsCentre) {
         ++compared;
         // the old samples reused, bit for bit, not traced again
         int kept = 0;
-        for (const auto& c : r.configurations())
-          kept += std::find(path.configurations().begin(), path.configurations().end(), c) != path.configurations().end() ? 1 : 0;
-        if (3 * kept >= static_cast<int>(r.configurations().size())) ++reused;
+        const auto old_samples = path.configurations(), new_samples = r.configurations();
+        for (const auto& c : new_samples)
+          kept += std::find(old_samples.begin(), old_samples.end(), c) != old_samples.end() ? 1 : 0;
+        if (3 * kept >= static_cast<int>(new_samples.size())) ++reused;
         EXPECT_EQ(r.closed(), f.closed());
         for (const auto& [a, b] : {std::pair{&r.lower_stop(), &f.lower_stop()}, std::pair{&r.upper_stop(), &f.upper_stop()}}) {
           EXPECT_EQ(a->reason, b->reason) << to_string(a->reason) << " against " << to_string(b->reason);
