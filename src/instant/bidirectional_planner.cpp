@@ -133,8 +133,10 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
   std::vector<PathSample> forward, backward;
   JointVector ua, ub, pref;
   double ra = 0.0, rb = 0.0;
-  half_velocity(t_A, a, 1.0, JointVector::Zero(n), ua, ra);
-  half_velocity(t_B, b, -1.0, JointVector::Zero(n), ub, rb);
+  // the derivative at the start of the next step where both halves have it: the step's first stage
+  // (the same arithmetic as the right-hand side's at (tau, y), so the same numbers)
+  bool have_first = half_velocity(t_A, a, 1.0, JointVector::Zero(n), ua, ra);
+  have_first = half_velocity(t_B, b, -1.0, JointVector::Zero(n), ub, rb) && have_first;
   forward.push_back(sample(t_A, a, ra));
   backward.push_back(sample(t_B, b, rb));
 
@@ -154,9 +156,12 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
     rate = r1 + r2;
     return true;
   };
-  Pair y(2 * n), y_new, err;
+  Pair y(2 * n), y_new, err, first(2 * n);
   y.head(n) = a;
   y.tail(n) = b;
+  double first_rate = ra + rb;
+  first.head(n) = ua;
+  first.tail(n) = ub;
   double tau = 0.0, h = options_.initial_step, cost = 0.0;
   for (int step = 0; tau < tau_end; ++step) {
     if (step >= options_.max_steps) {
@@ -176,7 +181,7 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
       break;
     }
     double dcost = 0.0;
-    if (!stepper_.step(tau, y, h, rhs, y_new, err, dcost)) {
+    if (!stepper_.step(tau, y, h, rhs, y_new, err, dcost, have_first ? &first : nullptr, first_rate)) {
       h *= 0.5;
       continue;
     }
@@ -204,9 +209,12 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
     double r1 = 0.0, r2 = 0.0;
     const double s = smoothstep(tau / half);
     pref = (s / (T - 2.0 * tau)) * (qb - qa);
-    half_velocity(t_A + tau, qa, 1.0, pref, ua, r1);
+    have_first = half_velocity(t_A + tau, qa, 1.0, pref, ua, r1);
     pref = -pref;
-    half_velocity(t_B - tau, qb, -1.0, pref, ub, r2);
+    have_first = half_velocity(t_B - tau, qb, -1.0, pref, ub, r2) && have_first;
+    first.head(n) = ua;
+    first.tail(n) = ub;
+    first_rate = r1 + r2;
     forward.push_back(sample(t_A + tau, qa, r1));
     backward.push_back(sample(t_B - tau, qb, r2));
     for (int i = 0; i < n; ++i)
