@@ -163,6 +163,7 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
   first.head(n) = ua;
   first.tail(n) = ub;
   double tau = 0.0, h = options_.initial_step, cost = 0.0;
+  DormandPrince<Pair>::Controller controller;
   for (int step = 0; tau < tau_end; ++step) {
     if (step >= options_.max_steps) {
       result.status = ConnectStatus::kMaxSteps;
@@ -174,7 +175,10 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
       result.message = "stopped by the termination condition at tau = " + format("%.6g", tau);
       break;
     }
-    h = std::min({h, options_.max_step, tau_end - tau});
+    if (tau_end - tau < options_.min_step) break;  // (there to a rounding: the last stretch below covers it)
+    // a step covers at most half of what is left to the middle time, where the steering's rate
+    // 1 / (T - 2 tau) is unbounded: a longer one puts its last stages next to that pole
+    h = std::min({h, options_.max_step, tau_end - tau, 0.5 * (half - tau)});
     if (h < options_.min_step) {
       result.status = ConnectStatus::kStepFailed;
       result.message = "no step above the minimum keeps the error within tolerance at tau = " + format("%.6g", tau);
@@ -187,7 +191,7 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
     }
     const double en = DormandPrince<Pair>::error_norm(y, y_new, err, options_.relative_tolerance, options_.absolute_tolerance);
     if (!(en <= 1.0)) {
-      h *= DormandPrince<Pair>::step_factor(en);
+      h *= controller.rejected(en);
       continue;
     }
     JointVector qa = y_new.head(n), qb = y_new.tail(n);
@@ -202,7 +206,7 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
       tau = tau_end + 1.0;  // stop, as at a limit
       break;
     }
-    tau += h;
+    tau = h == tau_end - tau ? tau_end : tau + h;  // (the last step lands on tau_end, not a rounding short of it)
     y.head(n) = qa;
     y.tail(n) = qb;
     cost += dcost;
@@ -224,15 +228,23 @@ BidirectionalResult BidirectionalPlanner::connect(double t_A, const JointVector&
           result.message = "a half left the limits of " + chain_.coordinate_name(i) + " at tau = " + format("%.6g", tau);
           tau = tau_end + 1.0;  // stop
         }
-    h *= DormandPrince<Pair>::step_factor(en);
+    h *= controller.accepted(en);
   }
-  // the last fraction to the middle time without the singular steering term
+  // the last fraction to the middle time by one Euler step with the velocities at tau, steering
+  // included: the steering makes the middle a removable singularity of the joined path (the gap
+  // closes as T - 2 tau), so each half covers half of the gap in its null space and the other
+  // half's task motion in its range, and they meet up to the second order in the step
   JointVector qa = y.head(n), qb = y.tail(n);
   if (tau <= tau_end + 0.5) {
     double r;
     const double rest = half - tau;
-    if (half_velocity(t_A + tau, qa, 1.0, JointVector::Zero(n), ua, r)) qa += rest * ua;
-    if (half_velocity(t_B - tau, qb, -1.0, JointVector::Zero(n), ub, r)) qb += rest * ub;
+    if (have_first) {
+      qa += rest * ua;
+      qb += rest * ub;
+    } else {  // (a half without a velocity at tau: each follows the task alone)
+      if (half_velocity(t_A + tau, qa, 1.0, JointVector::Zero(n), ua, r)) qa += rest * ua;
+      if (half_velocity(t_B - tau, qb, -1.0, JointVector::Zero(n), ub, r)) qb += rest * ub;
+    }
     correct(result.t_meet, qa);
     correct(result.t_meet, qb);
     if (!rikc::in_actuator_domain(chain_, qa)) qa = forward.back().q;  // (the last sample's, then: the halves miss)

@@ -25,7 +25,9 @@ struct BidirectionalOptions {
   double newton_tolerance = 1e-12;
   int max_newton_iterations = 8;
   double meet_tolerance = 1e-6;       ///< the halves met if |q_b - q_a| at the middle time is below this
-  double end_fraction = 1e-9;         ///< (3.10) is singular at the middle: the coupled integration stops this fraction short of it
+  /// (3.10) is singular at the middle: the coupled integration stops this fraction of the half
+  /// interval short of it, and one Euler step covers the rest (its error is second order there)
+  double end_fraction = 1e-4;
   int max_steps = 1000000;
   void validate() const;
 };

@@ -63,6 +63,35 @@ class DormandPrince {
     return e;
   }
 
+  /// The step-size controller of DOPRI5 (Hairer, Norsett & Wanner, Solving Ordinary Differential
+  /// Equations I, Sec. II.4 and its code): proportional-integral, (err)^-(0.2 - 0.75 beta) times
+  /// (err of the last accepted step)^beta with beta = 0.04, so that a step size held by stability (a
+  /// stiff term, such as the bi-directional planner's steering near the middle time) settles instead
+  /// of growing into a rejection every other step; no growth in the step after a rejection.
+  class Controller {
+   public:
+    /// The factor on h after an accepted step with this error norm (<= 1).
+    double accepted(double err_norm) {
+      const double err = std::max(err_norm, 1e-300);
+      double f = 0.9 * std::pow(err, -kExponent) * std::pow(previous_, kBeta);
+      f = std::clamp(f, 0.2, after_rejection_ ? 1.0 : 10.0);
+      previous_ = std::max(err, 1e-4);
+      after_rejection_ = false;
+      return std::isfinite(f) ? f : 1.0;
+    }
+    /// The factor on h after a rejected step (error norm > 1, or not finite).
+    double rejected(double err_norm) {
+      after_rejection_ = true;
+      if (!std::isfinite(err_norm)) return 0.2;
+      return std::clamp(0.9 * std::pow(err_norm, -kExponent), 0.2, 1.0);
+    }
+
+   private:
+    static constexpr double kBeta = 0.04, kExponent = 0.2 - 0.75 * kBeta;
+    double previous_ = 1e-4;
+    bool after_rejection_ = false;
+  };
+
   /// The usual step-size factor for an error norm, clamped to [0.2, 5].
   static double step_factor(double err_norm) {
     if (!std::isfinite(err_norm)) return 0.2;
