@@ -36,8 +36,9 @@ bbplan_test(test_feasible feasible/test_boundary_edge.cpp feasible/test_feasible
 target_link_libraries(test_feasible PRIVATE bbplan::feasible)
 bbplan_test(test_deform deform/test_path_cost.cpp deform/test_reduced_deformation.cpp deform/test_path_deformer.cpp
             deform/test_homotopy_guard.cpp deform/test_sparse_deformation.cpp deform/test_ldl_linear_solver.cpp
-            deform/test_ipopt_clock.cpp deform/test_mumps_save_estimate.cpp deform/test_block_kkt_factorisation.cpp)
-target_link_libraries(test_deform PRIVATE bbplan::deform)
+            deform/test_ipopt_clock.cpp deform/test_mumps_save_estimate.cpp deform/test_block_kkt_factorisation.cpp
+            deform/test_bunch_kaufman.cpp)
+target_link_libraries(test_deform PRIVATE bbplan::deform LAPACK::LAPACK)
 bbplan_test(test_arms arms/test_rikc_manifolds.cpp)
 target_link_libraries(test_arms PRIVATE bbplan::selfmotion)
 bbplan_test(test_roadmap roadmap/test_roadmap.cpp)

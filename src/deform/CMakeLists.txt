@@ -9,6 +9,7 @@ add_library(bbplan_deform
   mumps_save_estimate.cpp
   ldl_linear_solver.cpp
   block_kkt_factorisation.cpp
+  bunch_kaufman.cpp
   nlopt_deformation.cpp
   path_deformer.cpp
   full_space_deformation.cpp

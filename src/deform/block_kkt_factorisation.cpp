@@ -1,5 +1,7 @@
 #include "deform/block_kkt_factorisation.hpp"
 
+#include "deform/bunch_kaufman.hpp"
+
 #include <algorithm>
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/cuthill_mckee_ordering.hpp>
@@ -9,7 +11,6 @@
 
 extern "C" {
 // LAPACK (Fortran conventions: every argument by pointer, the hidden length of a character argument last)
-void dsytf2_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv, int* info, std::size_t uplo_length);
 void dsytrf_(const char* uplo, const int* n, double* a, const int* lda, int* ipiv, double* work, const int* lwork, int* info,
              std::size_t uplo_length);
 void dsytrs_(const char* uplo, const int* n, const int* nrhs, const double* a, const int* lda, const int* ipiv, double* b,
@@ -171,7 +172,6 @@ BlockKktFactorisation::Outcome BlockKktFactorisation::factorise(const double* va
     return out;
   }
   equilibrate(factors, factors + scale_offset_);
-  const char lower = 'L';
   double* scratch = factors + blocks_doubles_;
   const int G = groups();
   for (int p = 0; p < G; ++p) {
@@ -181,8 +181,7 @@ BlockKktFactorisation::Outcome BlockKktFactorisation::factorise(const double* va
     double scale = 0.0;
     for (int j = 0; j < sp; ++j)
       for (int i = j; i < sp; ++i) scale = std::max(scale, std::abs(S[static_cast<std::size_t>(j) * sp + i]));
-    int info = 0;
-    dsytf2_(&lower, &sp, S, &sp, ipiv, &info, 1);  // S_p = P L D L^T P^T (Bunch-Kaufman)
+    const int info = bunch_kaufman_factor(sp, S, sp, ipiv);  // S_p = P L D L^T P^T (dsytf2's, to the bit)
     double smallest = std::numeric_limits<double>::infinity();
     int negative = 0;
     for (int k = 0; k < sp;) k += pivot_block(S, sp, ipiv, k, smallest, negative, finite);
@@ -208,7 +207,7 @@ BlockKktFactorisation::Outcome BlockKktFactorisation::factorise(const double* va
         for (int j = 0; j < sp; ++j) Y[static_cast<std::size_t>(i) * sp + j] = X[static_cast<std::size_t>(j) * sq + i];
       columns += sq;
     }
-    dsytrs_(&lower, &sp, &columns, S, &sp, ipiv, scratch, &sp, &info, 1);
+    bunch_kaufman_solve(sp, columns, S, sp, ipiv, scratch, sp);
     // K(q, r) -= X_q Y_r for p < r <= q (the Schur complement of group p); small blocks, so plain loops
     int yr = 0;
     for (int r = p + 1; r <= last; ++r) {
@@ -263,13 +262,10 @@ void BlockKktFactorisation::solve(const double* factors, const int* pivots, doub
         for (int i = 0; i < sp; ++i) z[i] -= L[static_cast<std::size_t>(j) * sp + i] * y[j];
     }
   }
-  const char lower = 'L';
-  const int one = 1;
   for (int p = 0; p < G; ++p) {  // z := D^-1 z
     const int sp = size_[static_cast<std::size_t>(p)];
-    int info = 0;
-    dsytrs_(&lower, &sp, &one, factors + block(p, p), &sp, pivots + start_[static_cast<std::size_t>(p)],
-            work + start_[static_cast<std::size_t>(p)], &sp, &info, 1);
+    bunch_kaufman_solve(sp, 1, factors + block(p, p), sp, pivots + start_[static_cast<std::size_t>(p)],
+                        work + start_[static_cast<std::size_t>(p)], sp);
   }
   for (int p = G - 1; p >= 0; --p) {  // z := L^-T z
     const int sp = size_[static_cast<std::size_t>(p)];
