@@ -6,6 +6,7 @@
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <Eigen/Cholesky>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -21,6 +22,7 @@ namespace bb::selfmotion {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 const rikc::TaskSpace kPosition{rikc::TaskKind::kParticlePlanar, false};
 
 Eigen::Matrix3d chapter3_weight() {
@@ -97,6 +99,65 @@ TEST(SelfMotionTracer, PathInterpolatesTheManifoldWithUnitSpeed) {
   for (const double near_seam : {path.upper_bound() - 1e-3, path.lower_bound() + 1e-4}) {
     const auto s = path.project(path.configuration(near_seam));
     EXPECT_LT(s.distance, 1e-9) << near_seam;
+  }
+}
+
+// project() finds the nearest point of the path (a safeguarded Newton iteration on the nearest
+// sample's two segments): for random points near a closed path and an open one (seed 20261225), the
+// same arc length as a dense scan of those segments (to 1e-9: the scan's resolution is 1e-7 of a
+// segment, and the distance is flat there to second order), a distance no larger than the scan's,
+// and the same answer for the point moved by whole turns, on the path re-based and turned.
+TEST(SelfMotionTracer, ProjectionIsTheNearestPointOfThePath) {
+  const rikc::PlanarChain chain = rikc::chapter3_arm();
+  SelfMotionTracer tracer(chain, kPosition);
+  std::mt19937 rng(20261225);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto closed = find_self_motion_paths(tracer, point(0.7, 1.0));
+  ASSERT_EQ(closed.size(), 1u);
+  TraceOptions cut;
+  cut.max_arc_length = 0.8;
+  SelfMotionTracer open_tracer(chain, kPosition, cut);
+  const auto open = open_tracer.try_trace(point(0.7, 1.0), closed[0].configuration(0.4));
+  ASSERT_TRUE(open.path);
+  ASSERT_FALSE(open.path->closed());
+  for (const SelfMotionPath* path : {&closed[0], &*open.path}) {
+    const auto psi = path->arc_lengths();
+    for (int trial = 0; trial < 100; ++trial) {
+      const double at = path->lower_bound() + 0.5 * (1.0 + u(rng)) * path->length();
+      JointVector q = path->configuration(at);
+      const double offset = trial % 4 == 0 ? 0.0 : std::pow(10.0, -2.0 - 6.0 * std::abs(u(rng)));
+      for (int i = 0; i < 3; ++i) q[i] += offset * u(rng);
+      const auto p = path->project(q);
+      // the dense scan of the segments next to p (p lies within one segment of the nearest sample)
+      const size_t i = path->segment(p.psi);
+      const double lo = psi[i > 0 ? i - 1 : 0], hi = psi[std::min(i + 2, psi.size() - 1)];
+      double best = lo, best_d = kInfinity;
+      for (int k = 0; k <= 200000; ++k) {
+        const double s = lo + (hi - lo) * k / 200000.0;
+        const double d = wrapped_difference(q, path->configuration(s), 3).norm();
+        if (d < best_d) best_d = d, best = s;
+      }
+      EXPECT_LE(p.distance, best_d + 1e-15) << "trial " << trial;
+      if (offset < 1e-3) {
+        EXPECT_NEAR(p.psi, best, std::max(1e-9, 2.0 * (hi - lo) / 200000.0)) << "trial " << trial;
+      }
+      EXPECT_NEAR(p.distance, wrapped_difference(q, path->configuration(p.psi), 3).norm(), 1e-15);
+      // whole turns of the point: the same projection
+      JointVector turned = q;
+      turned[0] += 2.0 * kPi, turned[2] -= 4.0 * kPi;
+      const auto t = path->project(turned);
+      EXPECT_NEAR(t.psi, p.psi, 1e-12) << "trial " << trial;
+      EXPECT_NEAR(t.distance, p.distance, 1e-12);
+      // the path re-based at c and turned: the arc length moves by c, the distance stays
+      const double c = 0.3 * u(rng);
+      JointVector turns = JointVector::Zero(3);
+      turns[1] = 2.0 * kPi;
+      const SelfMotionPath moved = path->rebased(c, turns);
+      const auto r = moved.project(q + turns);
+      EXPECT_NEAR(r.psi, p.psi - c, 1e-12) << "trial " << trial;
+      EXPECT_NEAR(r.distance, p.distance, 1e-12);
+      EXPECT_LT((moved.configuration(r.psi) - turns - path->configuration(p.psi)).norm(), 1e-12);
+    }
   }
 }
 
