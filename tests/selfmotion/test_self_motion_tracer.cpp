@@ -104,8 +104,8 @@ TEST(SelfMotionTracer, PathInterpolatesTheManifoldWithUnitSpeed) {
 
 // project() finds the nearest point of the path (a safeguarded Newton iteration on the nearest
 // sample's two segments): for random points near a closed path and an open one (seed 20261225), the
-// same arc length as a dense scan of those segments (to 1e-9: the scan's resolution is 1e-7 of a
-// segment, and the distance is flat there to second order), a distance no larger than the scan's,
+// same arc length as a dense scan of those segments (to two of the scan's 200,000 steps, for points
+// within 1e-3 of the path), a distance no larger than the scan's,
 // and the same answer for the point moved by whole turns, on the path re-based and turned.
 TEST(SelfMotionTracer, ProjectionIsTheNearestPointOfThePath) {
   const rikc::PlanarChain chain = rikc::chapter3_arm();
