@@ -236,6 +236,8 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   std::vector<std::optional<selfmotion::SelfMotionPath>> last_path(static_cast<size_t>(k));
   std::vector<double> last_psi(static_cast<size_t>(k), 0.0);
   // a node whose path is a whole component from the atlas: re-based in later rounds, not re-centred
+  // (1); or a piece +-s of one, re-centred by cutting the piece anew (2)
+  constexpr char kWhole = 1, kPiece = 2;
   std::vector<char> whole(static_cast<size_t>(k), 0);
   auto is_whole = [](const selfmotion::SelfMotionPath& p) {
     return p.lower_stop().reason != selfmotion::StopReason::kMaxArcLength && p.upper_stop().reason != selfmotion::StopReason::kMaxArcLength;
@@ -252,13 +254,14 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       if (last && !last->closed()) centre = std::clamp(centre, last->lower_bound(), last->upper_bound());  // (an optimiser's bound relaxation)
       selfmotion::TraceOutcome traced;
       if (last && std::isfinite(centre)) {
-        if (whole[static_cast<size_t>(i)]) traced.path = last->rebased(centre);
+        if (whole[static_cast<size_t>(i)] == kWhole) traced.path = last->rebased(centre);
+        else if (whole[static_cast<size_t>(i)] == kPiece) traced.path = last->around(centre, options.arc_half_width);
         else traced = tracer.recentre(x, *last, centre);
       } else {
         if (options.atlas)
           if (auto p = options.atlas->path_through(x, node_q[static_cast<size_t>(i)]); p && is_whole(*p)) {
-            traced.path = std::move(*p);
-            whole[static_cast<size_t>(i)] = 1;
+            traced.path = options.atlas_whole ? std::move(*p) : p->around(0.0, options.arc_half_width);
+            whole[static_cast<size_t>(i)] = options.atlas_whole ? kWhole : kPiece;
           }
         if (!traced.path) traced = tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
       }

@@ -45,6 +45,10 @@ struct DeformOptions {
   /// bound, never re-centred), from the atlas's one trace of it; the other nodes are traced +-s as
   /// above (self_motion_atlas.hpp). The bb-algorithm's Step 5 sets it at its complete node times.
   const selfmotion::SelfMotionAtlas* atlas = nullptr;
+  /// With an atlas and false, a node on one of its points gets the piece +-s of its component
+  /// (SelfMotionPath::around) instead of the whole: the +-s path of Sec. 3.6 without a trace, and
+  /// its re-centrings cut from the same component (the bb-algorithm's Step 3).
+  bool atlas_whole = true;
   void validate() const;
 };
 

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 
 namespace bb::global {
 namespace {
@@ -332,6 +333,25 @@ void deform_subtask(GlobalProblem& problem, int k, std::vector<SubtaskClassData>
   // Sec. 3.6 has it (stopping at +-s early reaches other local optima in a few classes: ch3_task1_fixed
   // 2 promising classes -> 1, three of six random tasks' promising counts moved; session 25)
   d.recentre_within = 0.0;
+  // node_pieces: an atlas at the uniform node times (the window's, as deform_path computes them),
+  // seeded with every class's seeds there in class order; a node it cannot serve is traced
+  std::optional<selfmotion::SelfMotionAtlas> atlas;
+  if (options.node_pieces && d.node_times.empty()) {
+    selfmotion::TraceOptions o;
+    o.criterion = d.criterion;
+    atlas.emplace(problem.chain, window.space(), o);
+    for (int i = 0; i < d.nodes; ++i) {
+      const double tw = static_cast<double>(i) / (d.nodes - 1);
+      std::vector<JointVector> seeds;
+      for (const auto& c : classes)
+        for (const auto& sd : c.seeds) seeds.push_back(instant::interpolate(sd, s.t0 + tw * dt));
+      TaskVector x;
+      window.evaluate(tw, x);
+      atlas->add_point(x, seeds);
+    }
+    d.atlas = &*atlas;
+    d.atlas_whole = false;
+  }
   auto deform_seed = [&](SubtaskClassData& c, const Samples& seed) {
     ++stats.deformations;
     const deform::DeformOutcome r = deform::deform_path(problem.chain, window, to_window(seed, s.t0, s.t1), d, problem.stop);

@@ -49,6 +49,10 @@ struct SubtaskSearchOptions {
   /// Step 3 deforms the first seed of every class, then the other seeds only of the classes whose
   /// optimum costs at most this times the sub-task's cheapest (the others cannot enter a promising route)
   double extra_seed_factor = 10.0;
+  /// The nodes' +-s self-motion paths cut from one trace of each component at each node time (a
+  /// self-motion atlas of the sub-task, seeded by its classes' seeds; SelfMotionPath::around), not
+  /// traced per node and deformation; re-centrings cut anew. False: each traced (Sec. 3.6).
+  bool node_pieces = true;
   void validate() const;
 };
 

@@ -36,21 +36,83 @@ SelfMotionPath::SelfMotionPath(std::vector<double> psi, std::vector<JointVector>
   for (size_t i = 1; i < psi.size(); ++i)
     if (!(psi[i] > psi[i - 1])) throw InvalidInput("self-motion path: arc lengths must increase");
   if (shift_.size() == 0) shift_.setZero(q.front().size());
-  s_ = std::make_shared<const Samples>(Samples{std::move(psi), std::move(q), std::move(dq)});
+  lo_ = psi.front();
+  hi_ = psi.back();
+  s_ = std::make_shared<const Samples>(Samples{std::move(psi), std::move(q), std::move(dq), lower, upper, closed});
 }
 
 std::vector<double> SelfMotionPath::arc_lengths() const {
-  std::vector<double> psi = s_->psi;
-  if (origin_ != 0.0)
-    for (double& v : psi) v -= origin_;
+  if (!cut_) {
+    std::vector<double> psi = s_->psi;
+    if (origin_ != 0.0)
+      for (double& v : psi) v -= origin_;
+    return psi;
+  }
+  // the piece's ends and the samples between them (a periodic path's samples repeated by cycles),
+  // none within 1e-9 of an end
+  const auto& P = s_->psi;
+  std::vector<double> psi{lo_ - origin_};
+  const double L = P.back() - P.front();
+  const double first_cycle = s_->periodic ? std::floor((lo_ - P.front()) / L) : 0.0;
+  const double last_cycle = s_->periodic ? std::floor((hi_ - P.front()) / L) : 0.0;
+  for (double c = first_cycle; c <= last_cycle; c += 1.0)
+    for (size_t i = 0; i + (s_->periodic ? 1 : 0) < P.size(); ++i) {
+      const double p = P[i] + c * L;
+      if (p > lo_ + 1e-9 && p < hi_ - 1e-9) psi.push_back(p - origin_);
+    }
+  psi.push_back(hi_ - origin_);
   return psi;
 }
 
 std::vector<JointVector> SelfMotionPath::configurations() const {
-  std::vector<JointVector> q = s_->q;
-  if (turns_.size() != 0)
-    for (JointVector& v : q) v += turns_;
+  if (!cut_) {
+    std::vector<JointVector> q = s_->q;
+    if (turns_.size() != 0)
+      for (JointVector& v : q) v += turns_;
+    return q;
+  }
+  std::vector<JointVector> q;
+  for (const double psi : arc_lengths()) q.push_back(configuration(psi));
   return q;
+}
+
+std::vector<JointVector> SelfMotionPath::tangents() const {
+  if (!cut_) return s_->dq;
+  std::vector<JointVector> dq;
+  for (const double psi : arc_lengths()) dq.push_back(derivative(psi));
+  return dq;
+}
+
+SelfMotionPath SelfMotionPath::uncut() const {
+  return {arc_lengths(), configurations(), tangents(), lower_, upper_, angle_coordinates_, closed_, shift_};
+}
+
+SelfMotionPath SelfMotionPath::around(double centre, double s) const {
+  if (!(s > 0.0)) throw InvalidInput("self-motion path: a piece needs a positive half width, got " + std::to_string(s));
+  const auto& S = *s_;
+  SelfMotionPath out = *this;
+  const double c = centre + origin_;  // stored
+  out.origin_ = c;
+  out.cut_ = true;
+  out.closed_ = false;
+  double lo = c - s, hi = c + s;
+  SelfMotionStop lower{StopReason::kMaxArcLength, 0.0, -1, false, 0.0}, upper = lower;
+  if (S.periodic) {
+    if (S.psi.back() - S.psi.front() <= s) {  // whole: the trace would close on it
+      out.closed_ = true;
+      out.cut_ = false;
+      lo = S.psi.front(), hi = S.psi.back();
+      lower = S.lower, upper = S.upper;
+    }
+  } else {
+    if (lo <= S.psi.front()) lo = S.psi.front(), lower = S.lower;
+    if (hi >= S.psi.back()) hi = S.psi.back(), upper = S.upper;
+    out.cut_ = lo != S.psi.front() || hi != S.psi.back();
+  }
+  out.lo_ = lo, out.hi_ = hi;
+  lower.psi = lo - c, upper.psi = hi - c;
+  out.lower_ = lower, out.upper_ = upper;
+  return out;
 }
 
 size_t SelfMotionPath::stored_segment(double p) const {
@@ -60,13 +122,17 @@ size_t SelfMotionPath::stored_segment(double p) const {
   return std::min(i, psi.size() - 1) - 1;
 }
 
-size_t SelfMotionPath::segment(double psi) const { return stored_segment(psi + origin_); }
+size_t SelfMotionPath::segment(double psi) const {
+  if (cut_) return uncut().segment(psi);
+  return stored_segment(psi + origin_);
+}
 
 double SelfMotionPath::wrap_psi(double psi, int& cycles) const {
   cycles = 0;
-  const double p = psi + origin_;
-  if (!closed_) return std::clamp(p, s_->psi.front(), s_->psi.back());
-  const double L = length();
+  double p = psi + origin_;
+  if (!closed_) p = std::clamp(p, lo_, hi_);
+  if (!s_->periodic) return p;
+  const double L = s_->psi.back() - s_->psi.front();
   const double k = std::floor((p - s_->psi.front()) / L);
   cycles = static_cast<int>(k);
   return p - k * L;
@@ -133,6 +199,7 @@ double squared_wrapped_distance(const JointVector& a, const JointVector& b, int 
 }  // namespace
 
 SelfMotionPath::Projection SelfMotionPath::project(const JointVector& q) const {
+  if (cut_) return uncut().project(q);
   const auto& P = s_->psi;
   const auto& Q = s_->q;
   // the nearest sample (to q less the turns: the stored samples have none)

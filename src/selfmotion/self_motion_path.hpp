@@ -4,7 +4,8 @@
 // samples with their exact tangents dq/dpsi and evaluated by cubic Hermite interpolation (a C^1
 // cubic spline in psi). A closed path is periodic: q(psi + length) = q(psi) + period_shift, where
 // the shift holds the multiples of 2 pi its joint angles gain over one cycle. The samples are shared
-// by the paths re-based from one another (rebased() copies no sample).
+// by the paths re-based from one another and by the pieces cut from it (rebased() and around() copy
+// no sample).
 #include <memory>
 #include <string>
 #include <vector>
@@ -39,9 +40,9 @@ class SelfMotionPath {
                  SelfMotionStop lower, SelfMotionStop upper, int angle_coordinates,
                  bool closed = false, JointVector period_shift = {});
 
-  [[nodiscard]] double lower_bound() const { return s_->psi.front() - origin_; }
-  [[nodiscard]] double upper_bound() const { return s_->psi.back() - origin_; }
-  [[nodiscard]] double length() const { return s_->psi.back() - s_->psi.front(); }
+  [[nodiscard]] double lower_bound() const { return lo_ - origin_; }
+  [[nodiscard]] double upper_bound() const { return hi_ - origin_; }
+  [[nodiscard]] double length() const { return hi_ - lo_; }
   [[nodiscard]] bool closed() const { return closed_; }
   [[nodiscard]] const JointVector& period_shift() const { return shift_; }
   [[nodiscard]] const SelfMotionStop& lower_stop() const { return lower_; }
@@ -65,12 +66,20 @@ class SelfMotionPath {
   /// configuration moved by `turns` (whole turns of the angles: the same manifold, another copy of
   /// its angles; empty: none). Shares the samples: no copy of them.
   [[nodiscard]] SelfMotionPath rebased(double centre, const JointVector& turns = {}) const;
+  /// The piece [centre - s, centre + s] of the path this one was cut from (the whole traced path,
+  /// whatever piece of it this one is), re-based to psi = 0 at `centre`: what a trace of +-s from
+  /// q(centre) gives (SelfMotionTracer::try_trace with max_arc_length s), up to the interpolation,
+  /// without tracing. Its ends are kMaxArcLength stops, or the traced path's own stops where the
+  /// piece reaches them; a closed path no longer than s is kept whole, as a trace closes on it.
+  /// Shares the samples. s > 0.
+  [[nodiscard]] SelfMotionPath around(double centre, double s) const;
 
-  [[nodiscard]] size_t sample_count() const { return s_->psi.size(); }
-  /// The samples' arc lengths, configurations and tangents (copies, re-based and turned).
+  /// The samples' arc lengths, configurations and tangents (copies, re-based and turned; a cut
+  /// piece has the samples inside it and two at its ends).
+  [[nodiscard]] size_t sample_count() const { return cut_ ? arc_lengths().size() : s_->psi.size(); }
   [[nodiscard]] std::vector<double> arc_lengths() const;
   [[nodiscard]] std::vector<JointVector> configurations() const;
-  [[nodiscard]] const std::vector<JointVector>& tangents() const { return s_->dq; }
+  [[nodiscard]] std::vector<JointVector> tangents() const;
   /// The sample i whose segment [psi_i, psi_i+1] holds psi (the first or last beyond the ends; psi
   /// not wrapped).
   [[nodiscard]] size_t segment(double psi) const;
@@ -84,12 +93,19 @@ class SelfMotionPath {
   [[nodiscard]] JointVector hermite(double psi, int order) const;
   [[nodiscard]] double distance(const JointVector& a, const JointVector& b) const;
 
+  // a cut piece's samples as a path of its own (project() and segment() on a piece)
+  [[nodiscard]] SelfMotionPath uncut() const;
+
   struct Samples {
     std::vector<double> psi;
     std::vector<JointVector> q, dq;
+    SelfMotionStop lower, upper;  // the traced path's own stops (stored arc lengths)
+    bool periodic = false;        // closed: evaluated periodically beyond its samples
   };
   std::shared_ptr<const Samples> s_;
   double origin_ = 0.0;  // the stored arc length at psi = 0
+  double lo_ = 0.0, hi_ = 0.0;  // the stored arc lengths of the bounds (the samples' ends unless cut)
+  bool cut_ = false;     // a piece of the samples (around())
   JointVector turns_;    // added to every stored configuration (empty: none)
   SelfMotionStop lower_, upper_;
   int angle_coordinates_ = 0;

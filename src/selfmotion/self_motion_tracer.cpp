@@ -488,9 +488,9 @@ TraceOutcome SelfMotionTracer::recentre(const TaskVector& x, const SelfMotionPat
   const int n = chain_.joint_coordinates(), np = chain_.kinematic_joints();
   if (x.size() != space_.dim())
     throw InvalidInput("selfmotion: expected a task point of " + std::to_string(space_.dim()) + " coordinates");
-  if (path.tangents().front().size() != n)
+  if (path.configuration(0.0).size() != n)
     throw InvalidInput("selfmotion: expected a path of " + std::to_string(n) + " joint coordinates, got " +
-                       std::to_string(path.tangents().front().size()));
+                       std::to_string(path.configuration(0.0).size()));
   if (!std::isfinite(centre) || (!path.closed() && (centre < path.lower_bound() || centre > path.upper_bound())))
     throw InvalidInput("selfmotion: the centre psi = " + std::to_string(centre) + " lies outside the path's [" +
                        std::to_string(path.lower_bound()) + ", " + std::to_string(path.upper_bound()) + "]");
@@ -516,7 +516,7 @@ TraceOutcome SelfMotionTracer::recentre(const TaskVector& x, const SelfMotionPat
   if (!options_.both_directions) return afresh();  // (a one-way trace's start is no stop to extend from)
   const std::vector<double> psi = path.arc_lengths();
   const std::vector<JointVector> q = path.configurations();
-  const auto& dq = path.tangents();
+  const std::vector<JointVector> dq = path.tangents();
 
   // No kept sample nearer a cut or the centre than this (arc length; the steps are 1e-3 to 0.05): a
   // Hermite segment between two points each corrected onto the task (to eps = 1e-12) on its own is

@@ -107,7 +107,7 @@ SingularBranches trace_branches(SelfMotionTracer& tracer, const TaskVector& x, c
     std::vector<JointVector> qs{q_s}, dqs{d};
     for (const double v : path.arc_lengths()) psi.push_back(first + v);
     for (const JointVector& v : path.configurations()) qs.push_back(v);
-    dqs.insert(dqs.end(), path.tangents().begin(), path.tangents().end());
+    for (const JointVector& v : path.tangents()) dqs.push_back(v);
     SelfMotionStop lower{StopReason::kSingularity, 0.0, -1, false, 0.0};
     SelfMotionStop upper = path.upper_stop();
     upper.psi += first;

@@ -76,7 +76,7 @@ TEST(Docs, EveryOptionReadsItsOwnDefault) {
     EXPECT_EQ(o.value(c), value) << o.path();
     EXPECT_FALSE(o.doc.empty()) << o.path();
   }
-  EXPECT_EQ(options_in("bb").size(), 20u);
+  EXPECT_EQ(options_in("bb").size(), 21u);
   EXPECT_THROW((void)option("bb.no_such_key"), InvalidInput);
 }
 
