@@ -239,8 +239,14 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   // (1); or a piece +-s of one, re-centred by cutting the piece anew (2)
   constexpr char kWhole = 1, kPiece = 2;
   std::vector<char> whole(static_cast<size_t>(k), 0);
+  // (a component whose trace failed or ran out of arc length at an end is no whole one: a node on
+  // it is traced +-s, whose own trace may locate the singularity that stopped the other)
   auto is_whole = [](const selfmotion::SelfMotionPath& p) {
-    return p.lower_stop().reason != selfmotion::StopReason::kMaxArcLength && p.upper_stop().reason != selfmotion::StopReason::kMaxArcLength;
+    auto whole_end = [](const selfmotion::SelfMotionStop& end) {
+      return end.reason == selfmotion::StopReason::kClosed || end.reason == selfmotion::StopReason::kLimit ||
+             end.reason == selfmotion::StopReason::kSingularity;
+    };
+    return whole_end(p.lower_stop()) && whole_end(p.upper_stop());
   };
   bool first = true;
   for (int round = 0;; ++round) {

@@ -51,8 +51,11 @@ struct SubtaskSearchOptions {
   double extra_seed_factor = 10.0;
   /// The nodes' +-s self-motion paths cut from one trace of each component at each node time (a
   /// self-motion atlas of the sub-task, seeded by its classes' seeds; SelfMotionPath::around), not
-  /// traced per node and deformation; re-centrings cut anew. False: each traced (Sec. 3.6).
-  bool node_pieces = true;
+  /// traced per node and deformation; re-centrings cut anew. False (the default): each traced
+  /// (Sec. 3.6). Off by default: a deformation ending on a bifurcation point lies on its class's
+  /// boundary, and whether its path classifies into the class turns on the node paths' 1e-7
+  /// differences (ch3_four_crossings_fixed: promising 16 -> 40; docs/performance.md, session 26).
+  bool node_pieces = false;
   void validate() const;
 };
 

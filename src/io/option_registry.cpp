@@ -189,7 +189,7 @@ std::vector<Option> bb_options() {
       b("seeds_per_class", "Step 2: initial paths kept per sub-task class", [](auto& c) -> auto& { return c.bb.subtask.seeds_per_class; }),
       b("subtask_nodes", "Step 3: spline nodes of a sub-task deformation (free ends)",
         [](auto& c) -> auto& { return c.bb.subtask.nodes; }),
-      flag("bb", "subtask_node_pieces", "Step 3: the nodes' +-s self-motion paths cut from one trace of each component at each node time, not traced per deformation",
+      flag("bb", "subtask_node_pieces", "Step 3: the nodes' +-s self-motion paths cut from one trace of each component at each node time, not traced per deformation (off: a class-boundary outcome's classification is sensitive to it)",
            [](auto& c) -> auto& { return c.bb.subtask.node_pieces; }),
       b("complete_nodes_per_subtask", "Step 5: nodes of a complete deformation in each sub-task, at least",
         [](auto& c) -> auto& { return c.bb.complete_nodes_per_subtask; }),

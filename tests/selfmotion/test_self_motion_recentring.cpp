@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -218,6 +219,123 @@ TEST(SelfMotionRecentring, AnEndAtAJointLimitStays) {
     ++checked;
   }
   EXPECT_EQ(checked, 5);
+}
+
+// A piece +-s cut from a whole traced component (SelfMotionPath::around: Step 3's node paths,
+// bb.subtask_node_pieces) is the fresh trace of +-s from its centre: on random starts of both arms
+// (seed 7), the component traced once (closed, or open between limits), then pieces around random
+// centres, and pieces of those pieces. The same stops and ends as the fresh trace (ends at a limit
+// the same configuration, ends at +-s within 1e-12 in arc length), the same curve to 2e-5 (both are
+// Hermite interpolants of samples up to 0.05 apart, as in ARecentredPathIsTheFreshTraceFromItsCentre),
+// the interpolant on the task to 1e-6; its samples' arc lengths increase from one end to the other;
+// a piece of a piece is the piece of the component around the sum of the centres, to the bit; and a
+// piece projects onto itself.
+TEST(SelfMotionRecentring, APieceOfAWholeComponentIsTheFreshTraceOfItsHalfWidth) {
+  const Arm arms[] = {{rikc::chapter3_arm(), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false}},
+                      {rikc::three_r_vsa(false), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, true}}};
+  constexpr double s = 1.0;
+  TraceOptions whole_options, piece_options;
+  whole_options.max_arc_length = 1e3;
+  piece_options.max_arc_length = s;
+  std::mt19937 rng(7);
+  int compared = 0, limited = 0, cut_both = 0;
+  double worst_q = 0.0;
+  for (const Arm& arm : arms) {
+    SelfMotionTracer whole_tracer(arm.chain, arm.space, whole_options), tracer(arm.chain, arm.space, piece_options);
+    for (int trial = 0; trial < 25; ++trial) {
+      const auto start = random_start(arm, rng);
+      const auto traced = whole_tracer.try_trace(start.second, start.first);
+      if (!traced.path) continue;
+      const SelfMotionPath& whole = *traced.path;
+      if (whole.lower_stop().reason == StopReason::kMaxArcLength || whole.upper_stop().reason == StopReason::kMaxArcLength) continue;
+      for (int round = 0; round < 4; ++round) {
+        const double centre = std::uniform_real_distribution<double>(whole.lower_bound(), whole.upper_bound())(rng);
+        const SelfMotionPath piece = whole.around(centre, s);
+        const auto fresh = tracer.try_trace(start.second, whole.configuration(centre), nullptr);
+        if (!fresh.path) continue;  // (a centre too near a singularity to start from)
+        // the fresh trace runs the other way where its start's tangent points against the component's
+        const bool reversed = whole.derivative(centre).dot(fresh.path->derivative(0.0)) < 0.0;
+        if (reversed) continue;
+        const SelfMotionPath& f = *fresh.path;
+        ++compared;
+        ASSERT_EQ(piece.closed(), f.closed());
+        for (const auto& [a, b] : {std::pair{&piece.lower_stop(), &f.lower_stop()}, std::pair{&piece.upper_stop(), &f.upper_stop()}}) {
+          EXPECT_EQ(a->reason, b->reason) << to_string(a->reason) << " against " << to_string(b->reason);
+          if (a->reason == StopReason::kLimit) ++limited;
+        }
+        if (!piece.closed()) {
+          // an end at a limit: the same configuration (each located to 1e-10), at arc lengths that two
+          // integrations from different starts put up to 6.7e-9 apart (seed 7; asserted 2e-8)
+          const double tolerance_lower = piece.lower_stop().reason == StopReason::kMaxArcLength ? 1e-12 : 2e-8;
+          const double tolerance_upper = piece.upper_stop().reason == StopReason::kMaxArcLength ? 1e-12 : 2e-8;
+          EXPECT_NEAR(piece.lower_bound(), f.lower_bound(), tolerance_lower);
+          EXPECT_NEAR(piece.upper_bound(), f.upper_bound(), tolerance_upper);
+          if (piece.lower_stop().reason == StopReason::kLimit) {
+            EXPECT_LT(wrapped_difference(piece.configuration(piece.lower_bound()), f.configuration(f.lower_bound()), 3).norm(), 1e-8);
+          }
+          if (piece.upper_stop().reason == StopReason::kLimit) {
+            EXPECT_LT(wrapped_difference(piece.configuration(piece.upper_bound()), f.configuration(f.upper_bound()), 3).norm(), 1e-8);
+          }
+          if (piece.lower_stop().reason == StopReason::kMaxArcLength && piece.upper_stop().reason == StopReason::kMaxArcLength) ++cut_both;
+        }
+        const double d = largest_difference(piece, f);
+        worst_q = std::max(worst_q, d);
+        EXPECT_LT(d, 2e-5);
+        EXPECT_LT(task_errors(arm, piece, start.second).second, 1e-6);
+        const auto psi = piece.arc_lengths();
+        ASSERT_GE(psi.size(), 2u);
+        EXPECT_DOUBLE_EQ(psi.front(), piece.lower_bound());
+        EXPECT_DOUBLE_EQ(psi.back(), piece.upper_bound());
+        EXPECT_TRUE(std::is_sorted(psi.begin(), psi.end()) && std::adjacent_find(psi.begin(), psi.end()) == psi.end());
+        EXPECT_EQ(piece.configurations().size(), psi.size());
+        EXPECT_EQ(piece.sample_count(), psi.size());
+        // a piece of the piece: the component's piece around the sum of the centres
+        const double c2 = std::uniform_real_distribution<double>(piece.lower_bound(), piece.upper_bound())(rng);
+        const SelfMotionPath twice = piece.around(c2, s), direct = whole.around(centre + c2, s);
+        EXPECT_EQ(twice.lower_bound(), direct.lower_bound());
+        EXPECT_EQ(twice.upper_bound(), direct.upper_bound());
+        for (int j = 0; j <= 20; ++j) {
+          const double at = twice.lower_bound() + twice.length() * j / 20.0;
+          EXPECT_TRUE(twice.configuration(at) == direct.configuration(at)) << "trial " << trial << " at " << at;
+        }
+        // the piece projects onto itself
+        const double inside = 0.3 * piece.upper_bound() + 0.7 * piece.lower_bound();
+        const auto p = piece.project(piece.configuration(inside));
+        EXPECT_NEAR(p.psi, inside, 1e-9);
+        EXPECT_LT(p.distance, 1e-12);
+      }
+    }
+  }
+  std::printf("pieces %d (%d limit stops, %d cut at both ends): configurations within %.2g of a fresh trace's\n", compared,
+              limited, cut_both, worst_q);
+  EXPECT_GT(compared, 60);
+  EXPECT_GT(limited, 10);
+  EXPECT_GT(cut_both, 20);
+}
+
+// A closed component no longer than s is a piece of itself, whole (a trace of +-s closes on it).
+TEST(SelfMotionRecentring, AShortClosedComponentIsItsOwnPiece) {
+  const Arm arm{rikc::chapter3_arm(), rikc::TaskSpace{rikc::TaskKind::kParticlePlanar, false}};
+  TraceOptions whole_options;
+  whole_options.max_arc_length = 1e3;
+  SelfMotionTracer tracer(arm.chain, arm.space, whole_options);
+  std::mt19937 rng(3);
+  const auto start = random_start(arm, rng);
+  const auto traced = tracer.try_trace(start.second, start.first);
+  ASSERT_TRUE(traced.path);
+  ASSERT_TRUE(traced.path->closed());
+  const SelfMotionPath& whole = *traced.path;
+  const SelfMotionPath piece = whole.around(0.25 * whole.length(), 1.5 * whole.length());
+  EXPECT_TRUE(piece.closed());
+  EXPECT_EQ(piece.length(), whole.length());
+  for (int j = 0; j <= 20; ++j) {
+    const double at = -whole.length() + 3.0 * whole.length() * j / 20.0;
+    EXPECT_LT(wrapped_difference(piece.configuration(at), whole.configuration(at + 0.25 * whole.length()), 3).norm(), 1e-12);
+  }
+  const SelfMotionPath shorter = whole.around(0.0, 0.25 * whole.length());
+  EXPECT_FALSE(shorter.closed());
+  EXPECT_NEAR(shorter.length(), 0.5 * whole.length(), 1e-12);
+  EXPECT_THROW((void)whole.around(0.0, 0.0), InvalidInput);
 }
 
 TEST(SelfMotionRecentring, ACentreOffAnOpenPathIsRefusedNamingIt) {
