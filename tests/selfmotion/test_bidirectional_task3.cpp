@@ -5,6 +5,8 @@
 // dependent; the thesis's "twists 1 and 3" is a slip, docs/reproduction.md).
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <numbers>
 
 #include "instant/bidirectional_planner.hpp"
@@ -128,6 +130,44 @@ TEST(BidirectionalPlanner, JoinedPathIsContinuousAndExact) {
                                               std::max(r.samples[i].t - r.samples[i - 1].t, 1e-12));
   EXPECT_LT(largest_jump, 50.0);  // finite joint speed everywhere, the join included
   EXPECT_GT(r.cost, reference.cost);  // the free instantaneous path is the cheaper here
+}
+
+// The coupled integration stops 1e-4 of the half interval short of the middle time, where the
+// steering's rate 1 / (T - 2 tau) is unbounded, and one Euler step with the steered velocities closes
+// the rest: the gap they leave is second order in that step. On the three Ch. 3 tasks, from the start
+// and from the instantaneous path's middle sample to ends 0.05 to 0.25 along the end's self-motion, every connection that meets leaves a
+// gap below 1e-10 (30 met, gaps at most 3.8e-12; meet_tolerance 1e-6), on the task to 1e-8.
+TEST(BidirectionalPlanner, TheLastStretchClosesTheGapToSecondOrder) {
+  int met = 0;
+  double worst_gap = 0.0;
+  for (int n = 1; n <= 3; ++n) {
+    const io::Config config = io::load_config(std::string(BBPLAN_SOURCE_DIR) + "/experiments/ch3_task" + std::to_string(n) + ".yaml");
+    const auto& chain = *config.chain;
+    const auto& task = *config.task;
+    const auto start = instant::project_onto_task(chain, task, 0.0, *config.start, config.projection);
+    instant::InstantaneousPlanner forward(chain, task, config.planner);
+    const auto reference = forward.plan(start.q);
+    if (!reference.completed()) continue;
+    TaskVector x1;
+    task.evaluate(1.0, x1);
+    SelfMotionTracer tracer(chain, task.space(), {.max_arc_length = 0.5, .both_directions = false});
+    const SelfMotionPath end = tracer.trace(x1, reference.samples.back().q);
+    instant::BidirectionalPlanner planner(chain, task, {.criterion = config.planner.criterion});
+    for (const double along : {0.05, 0.1, 0.15, 0.2, 0.25}) {
+      const JointVector target = end.configuration(along);
+      const auto& middle = reference.samples[reference.samples.size() / 2];
+      for (const bool from_start : {true, false}) {
+        const auto r = from_start ? planner.connect(0.0, start.q, 1.0, target) : planner.connect(middle.t, middle.q, 1.0, target);
+        if (!r.met) continue;
+        ++met;
+        worst_gap = std::max(worst_gap, r.gap);
+        EXPECT_LT(r.gap, 1e-10) << "task " << n << " along " << along;
+        EXPECT_LT(r.max_task_error, 1e-8);
+      }
+    }
+  }
+  std::printf("%d connections met, gaps at most %.3g\n", met, worst_gap);
+  EXPECT_GE(met, 20);
 }
 
 }  // namespace
