@@ -21,7 +21,7 @@ void BM_TraceClosedManifold(benchmark::State& state) {
   size_t samples = 0;
   for (auto _ : state) {
     const auto path = tracer.trace(x, start.q);
-    samples = path.arc_lengths().size();
+    samples = path.sample_count();
     benchmark::DoNotOptimize(path.length());
   }
   state.counters["samples"] = static_cast<double>(samples);

@@ -16,6 +16,8 @@ add_library(bbplan_deform
 )
 add_library(bbplan::deform ALIAS bbplan_deform)
 target_link_libraries(bbplan_deform PUBLIC bbplan::selfmotion PRIVATE PkgConfig::IPOPT NLopt::nlopt ${BBPLAN_LDL_LIBRARIES} LAPACK::LAPACK bbplan_warnings)
+# (LAPACK's arithmetic to the bit: no fused multiply-adds, whatever the target's -march)
+set_source_files_properties(bunch_kaufman.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 if(BBPLAN_IPOPT_CLOCK)
   set_source_files_properties(ipopt_clock.cpp PROPERTIES COMPILE_DEFINITIONS BBPLAN_IPOPT_CLOCK)
 endif()

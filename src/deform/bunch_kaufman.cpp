@@ -8,7 +8,8 @@
 namespace bb::deform {
 namespace {
 
-// The first index of the largest |x_i| of n >= 1 entries `inc` apart (NaNs never win, as in IDAMAX).
+// The first index of the largest |x_i| of n >= 1 entries `inc` apart, as IDAMAX (a NaN wins only in
+// the first place, where the comparisons start).
 int largest_magnitude(int n, const double* x, int inc) {
   int best = 0;
   double largest = std::abs(x[0]);

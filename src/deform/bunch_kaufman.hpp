@@ -4,7 +4,8 @@
 // Math. Comp. 31 (1977), with the partial pivoting threshold alpha = (1 + sqrt 17) / 8), and the
 // solve with its factors. The same algorithm, the same storage (column-major, L below the diagonal,
 // LAPACK's 1-based pivot signs) and the same arithmetic, operation for operation, as the reference
-// LAPACK's unblocked dsytf2 / dsytrs with UPLO = 'L' over the reference BLAS, so the factors and
+// LAPACK's unblocked dsytf2 / dsytrs with UPLO = 'L' over the reference BLAS (Debian's liblapack3 and
+// libblas3, the toolkit's dependencies; compiled without fused multiply-adds), so the factors and
 // solutions agree with those to the bit (tests/deform/test_bunch_kaufman.cpp compares them); what it
 // saves is a library call per BLAS-1/2 operation, which dominated the block KKT factorisation's
 // groups of a few rows (block_kkt_factorisation.hpp).

@@ -89,6 +89,9 @@ SelfMotionPath SelfMotionPath::uncut() const {
 
 SelfMotionPath SelfMotionPath::around(double centre, double s) const {
   if (!(s > 0.0)) throw InvalidInput("self-motion path: a piece needs a positive half width, got " + std::to_string(s));
+  if (!std::isfinite(centre) || (!closed_ && (centre < lower_bound() || centre > upper_bound())))
+    throw InvalidInput("self-motion path: the piece's centre psi = " + std::to_string(centre) + " lies outside the path's [" +
+                       std::to_string(lower_bound()) + ", " + std::to_string(upper_bound()) + "]");
   const auto& S = *s_;
   SelfMotionPath out = *this;
   const double c = centre + origin_;  // stored

@@ -71,7 +71,8 @@ class SelfMotionPath {
   /// q(centre) gives (SelfMotionTracer::try_trace with max_arc_length s), up to the interpolation,
   /// without tracing. Its ends are kMaxArcLength stops, or the traced path's own stops where the
   /// piece reaches them; a closed path no longer than s is kept whole, as a trace closes on it.
-  /// Shares the samples. s > 0.
+  /// Shares the samples. s > 0, and the centre on the path (an open one's bounds); else
+  /// bb::InvalidInput.
   [[nodiscard]] SelfMotionPath around(double centre, double s) const;
 
   /// The samples' arc lengths, configurations and tangents (copies, re-based and turned; a cut

@@ -1,5 +1,8 @@
 // The small-block Bunch-Kaufman factorisation and solve (bunch_kaufman.hpp) against LAPACK's
-// dsytf2 / dsytrs (UPLO = 'L'): the same factors, pivots, INFO and solutions, compared bit for bit,
+// dsytf2 / dsytrs (UPLO = 'L'; the reference LAPACK and BLAS the toolkit depends on, Debian's
+// liblapack3 / libblas3: an optimised BLAS in their place may round otherwise, and the residual
+// check below is the part that holds whatever the library): the same factors, pivots, INFO and
+// solutions, compared bit for bit,
 // on random symmetric blocks of 1 to 10 rows (definite, indefinite, with zero diagonals that force
 // 2 x 2 pivots, saddle-point KKT blocks, rows scaled over twelve decades, and singular ones).
 #include <gtest/gtest.h>
@@ -89,6 +92,22 @@ TEST(BunchKaufman, FactorsAndSolvesAsLapackToTheBit) {
           dsytrs_("L", &n, &nrhs, lapack.data(), &lda, lapack_pivots.data(), lapack_x.data(), &ldb, &solve_info, 1);
           ASSERT_EQ(solve_info, 0);
           ASSERT_TRUE(same_bits(ours_x, lapack_x)) << "solution, n " << n << " nrhs " << nrhs << " trial " << trial;
+          // and, whatever LAPACK says, a solution: the residual |A x - b| within 1e-10 |A| |x| + |b|
+          // (Bunch-Kaufman's backward error: the growth, at most 2.57^(n-1) < 5e3 here, times n eps)
+          for (int j = 0; j < nrhs; ++j) {
+            double residual = 0.0, scale = 0.0;
+            for (int i = 0; i < n; ++i) {
+              double r = -b[static_cast<size_t>(i + j * ldb)], row = 0.0;
+              for (int k = 0; k < n; ++k) {
+                const double aik = a0[static_cast<size_t>(i >= k ? i + k * lda : k + i * lda)];
+                r += aik * ours_x[static_cast<size_t>(k + j * ldb)];
+                row += std::abs(aik) * std::abs(ours_x[static_cast<size_t>(k + j * ldb)]);
+              }
+              residual = std::max(residual, std::abs(r));
+              scale = std::max(scale, row + std::abs(b[static_cast<size_t>(i + j * ldb)]));
+            }
+            EXPECT_LE(residual, 1e-10 * scale) << "n " << n << " nrhs " << nrhs << " trial " << trial;
+          }
         }
       }
   // the comparison reached both pivot kinds and the singular path

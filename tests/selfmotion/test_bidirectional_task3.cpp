@@ -134,11 +134,12 @@ TEST(BidirectionalPlanner, JoinedPathIsContinuousAndExact) {
 
 // The coupled integration stops 1e-4 of the half interval short of the middle time, where the
 // steering's rate 1 / (T - 2 tau) is unbounded, and one Euler step with the steered velocities closes
-// the rest: the gap they leave is second order in that step. On the three Ch. 3 tasks, from the
+// the rest: the gap they leave is second order in that step (1e-4 of it would leave ~1e-4 of the
+// gap unsteered, the first order). On the three Ch. 3 tasks, from the
 // start and from the instantaneous path's middle sample to ends 0.05 to 0.25 along the end's
 // self-motion, every connection that meets leaves a gap below 1e-10 (30 met, gaps at most 3.8e-12;
 // meet_tolerance 1e-6), on the task to 1e-8.
-TEST(BidirectionalPlanner, TheLastStretchClosesTheGapToSecondOrder) {
+TEST(BidirectionalPlanner, TheLastStretchLeavesAGapFarBelowTheMeetTolerance) {
   int met = 0;
   double worst_gap = 0.0;
   for (int n = 1; n <= 3; ++n) {

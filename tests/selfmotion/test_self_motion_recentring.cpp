@@ -248,6 +248,9 @@ TEST(SelfMotionRecentring, APieceOfAWholeComponentIsTheFreshTraceOfItsHalfWidth)
       if (!traced.path) continue;
       const SelfMotionPath& whole = *traced.path;
       if (whole.lower_stop().reason == StopReason::kMaxArcLength || whole.upper_stop().reason == StopReason::kMaxArcLength) continue;
+      if (!whole.closed()) {
+        EXPECT_THROW((void)whole.around(whole.upper_bound() + 0.1, s), InvalidInput);  // (a centre off the path)
+      }
       for (int round = 0; round < 4; ++round) {
         const double centre = std::uniform_real_distribution<double>(whole.lower_bound(), whole.upper_bound())(rng);
         const SelfMotionPath piece = whole.around(centre, s);
