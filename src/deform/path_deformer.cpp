@@ -238,7 +238,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
   // a node whose path is a whole component from the atlas: re-based in later rounds, not re-centred
   // (1); or a piece +-s of one, re-centred by cutting the piece anew (2)
   constexpr char kWhole = 1, kPiece = 2;
-  std::vector<char> whole(static_cast<size_t>(k), 0);
+  std::vector<char> from_atlas(static_cast<size_t>(k), 0);
   // (a component whose trace failed or ran out of arc length at an end is no whole one: a node on
   // it is traced +-s, whose own trace may locate the singularity that stopped the other)
   auto is_whole = [](const selfmotion::SelfMotionPath& p) {
@@ -260,14 +260,14 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
       if (last && !last->closed()) centre = std::clamp(centre, last->lower_bound(), last->upper_bound());  // (an optimiser's bound relaxation)
       selfmotion::TraceOutcome traced;
       if (last && std::isfinite(centre)) {
-        if (whole[static_cast<size_t>(i)] == kWhole) traced.path = last->rebased(centre);
-        else if (whole[static_cast<size_t>(i)] == kPiece) traced.path = last->around(centre, options.arc_half_width);
+        if (from_atlas[static_cast<size_t>(i)] == kWhole) traced.path = last->rebased(centre);
+        else if (from_atlas[static_cast<size_t>(i)] == kPiece) traced.path = last->around(centre, options.arc_half_width);
         else traced = tracer.recentre(x, *last, centre);
       } else {
         if (options.atlas)
           if (auto p = options.atlas->path_through(x, node_q[static_cast<size_t>(i)]); p && is_whole(*p)) {
             traced.path = options.atlas_whole ? std::move(*p) : p->around(0.0, options.arc_half_width);
-            whole[static_cast<size_t>(i)] = options.atlas_whole ? kWhole : kPiece;
+            from_atlas[static_cast<size_t>(i)] = options.atlas_whole ? kWhole : kPiece;
           }
         if (!traced.path) traced = tracer.try_trace(x, node_q[static_cast<size_t>(i)]);
       }
@@ -414,18 +414,18 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     std::vector<JointVector> q2;
     std::vector<std::optional<selfmotion::SelfMotionPath>> path2;
     std::vector<double> psi2;
-    std::vector<char> whole2;
+    std::vector<char> from_atlas2;
     for (int i = 0; i < k; ++i) {
       t2.push_back(times[static_cast<size_t>(i)]);
       q2.push_back(node_q[static_cast<size_t>(i)]);
       if (i < m) path2.emplace_back(problem.node_path(i));
       else path2.emplace_back();  // (the periodic copy of node 0: not traced)
       psi2.push_back(last_psi[static_cast<size_t>(i)]);
-      whole2.push_back(whole[static_cast<size_t>(i)]);
+      from_atlas2.push_back(from_atlas[static_cast<size_t>(i)]);
       if (i + 1 == k) break;
       path2.emplace_back();
       psi2.push_back(0.0);
-      whole2.push_back(0);
+      from_atlas2.push_back(0);
       const double tm = 0.5 * (times[static_cast<size_t>(i)] + times[static_cast<size_t>(i + 1)]);
       problem.spline().evaluate(S, M, shift, tm, qv, &qdv);
       problem.coordinates().to_joint(qv, qdv);
@@ -446,7 +446,7 @@ DeformOutcome deform_path(const rikc::PlanarChain& chain, const rikc::TaskManipu
     node_q = std::move(q2);
     last_path = std::move(path2);
     last_psi = std::move(psi2);
-    whole = std::move(whole2);
+    from_atlas = std::move(from_atlas2);
     k = static_cast<int>(times.size());
   }
   if (out.status != DeformStatus::kConverged && out.message.empty())

@@ -498,14 +498,15 @@ TraceOutcome SelfMotionTracer::recentre(const TaskVector& x, const SelfMotionPat
     const JointVector start = path.configuration(centre), direction = path.derivative(centre);
     return try_trace(x, start, &direction, stop);
   };
-  auto rebased = [&](std::vector<double> p, std::vector<JointVector> qs, std::vector<JointVector> dqs, SelfMotionStop lower,
-                     SelfMotionStop upper, bool closed, const JointVector& shift) {
+  // the open path of the kept and new samples, psi = 0 at the centre
+  auto assemble = [&](std::vector<double> p, std::vector<JointVector> qs, std::vector<JointVector> dqs, SelfMotionStop lower,
+                      SelfMotionStop upper) {
     for (double& v : p) v -= centre;
     lower.psi -= centre;
     upper.psi -= centre;
     TraceOutcome out;
     if (p.size() < 2 || !strictly_increasing(p)) return afresh();  // (a re-based arc length rounding onto its neighbour)
-    out.path.emplace(std::move(p), std::move(qs), std::move(dqs), lower, upper, np, closed, shift);
+    out.path.emplace(std::move(p), std::move(qs), std::move(dqs), lower, upper, np);
     return out;
   };
   if (path.closed()) {  // the whole manifold already: the same samples, psi = 0 at the centre
@@ -607,7 +608,7 @@ TraceOutcome SelfMotionTracer::recentre(const TaskVector& x, const SelfMotionPat
     upper = ext.stop;
     upper.psi = psi.back() + ext.stop.psi;
   }
-  return rebased(std::move(P), std::move(Q), std::move(D), lower, upper, false, JointVector::Zero(n));
+  return assemble(std::move(P), std::move(Q), std::move(D), lower, upper);
 }
 
 }  // namespace bb::selfmotion
